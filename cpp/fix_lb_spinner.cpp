@@ -1,0 +1,383 @@
+/* ----------------------------------------------------------------------
+   fix lb/spinner: glue between LAMMPS and the Rust solver of lbspinner.
+
+   Syntax:
+     fix ID group-ID lb/spinner dx D density RHO viscosity ETA keyword values ...
+   keywords (see README.md for units and defaults):
+     nevery N                 LB update every N steps (default 1)
+     torque Tx Ty Tz          active torque on every sphere of the group, every step
+     solid superposition|nebb PSM solid operator (model lb)
+     weighting nt|eps         PSM weighting B (model lb)
+     lubrication INNER OUTER  pairwise lubrication corrections (gap cutoffs)
+     output N FILE            fluid output every N steps
+     model lb | drag G GR     hydrodynamic model (default lb)
+
+   All physics is in Rust; this file splits the arguments, hands owned and
+   ghost sphere data to Rust every nevery steps, sums ghost loads onto their
+   owners (reverse communication) and applies the stored loads every step.
+------------------------------------------------------------------------- */
+
+#include "fix_lb_spinner.h"
+
+#include "atom.h"
+#include "comm.h"
+#include "domain.h"
+#include "error.h"
+#include "memory.h"
+#include "update.h"
+#include "utils.h"
+
+#include "lbspinner/src/bridge.rs.h"
+#include "rust/cxx.h"
+
+#include <cmath>
+#include <cstring>
+#include <string>
+#include <vector>
+
+using namespace LAMMPS_NS;
+using namespace FixConst;
+
+namespace {
+constexpr int NLOAD = 6;    // force xyz, torque xyz
+}
+
+struct FixLbSpinner::Impl {
+  explicit Impl(rust::Box<lbspinner::Solver> s) : solver(std::move(s)) {}
+  rust::Box<lbspinner::Solver> solver;
+  lbspinner::FixArgs args;
+  // packed sphere data of one coupling call: owned group members, then ghosts
+  std::vector<int> index;
+  std::vector<double> x, v, omega, radius, force, torque;
+  std::vector<int64_t> tag;
+};
+
+/* ---------------------------------------------------------------------- */
+
+static lbspinner::FixArgs parse_args(LAMMPS *lmp, Error *error, int narg, char **arg)
+{
+  lbspinner::FixArgs a{};
+  a.has_dx = a.has_density = a.has_viscosity = false;
+  a.nevery = 1;
+  a.torque = {0.0, 0.0, 0.0};
+  a.has_lubrication = a.has_output = false;
+  a.model = "lb";
+
+  auto need = [&](int iarg, int n) {
+    if (iarg + n >= narg)
+      error->all(FLERR,
+                 std::string("Illegal fix lb/spinner command: keyword ") + arg[iarg] + " needs " +
+                     std::to_string(n) + (n == 1 ? " value" : " values"));
+  };
+  auto num = [&](int i) { return utils::numeric(FLERR, arg[i], false, lmp); };
+
+  int iarg = 3;
+  while (iarg < narg) {
+    const std::string key = arg[iarg];
+    if (key == "dx") {
+      need(iarg, 1);
+      a.has_dx = true;
+      a.dx = num(iarg + 1);
+      iarg += 2;
+    } else if (key == "density") {
+      need(iarg, 1);
+      a.has_density = true;
+      a.density = num(iarg + 1);
+      iarg += 2;
+    } else if (key == "viscosity") {
+      need(iarg, 1);
+      a.has_viscosity = true;
+      a.viscosity = num(iarg + 1);
+      iarg += 2;
+    } else if (key == "nevery") {
+      need(iarg, 1);
+      a.nevery = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
+      iarg += 2;
+    } else if (key == "torque") {
+      need(iarg, 3);
+      for (int k = 0; k < 3; k++) a.torque[k] = num(iarg + 1 + k);
+      iarg += 4;
+    } else if (key == "solid") {
+      need(iarg, 1);
+      a.solid = arg[iarg + 1];
+      iarg += 2;
+    } else if (key == "weighting") {
+      need(iarg, 1);
+      a.weighting = arg[iarg + 1];
+      iarg += 2;
+    } else if (key == "lubrication") {
+      need(iarg, 2);
+      a.has_lubrication = true;
+      a.lub_inner = num(iarg + 1);
+      a.lub_outer = num(iarg + 2);
+      iarg += 3;
+    } else if (key == "output") {
+      need(iarg, 2);
+      a.has_output = true;
+      a.output_every = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
+      a.output_file = arg[iarg + 2];
+      iarg += 3;
+    } else if (key == "model") {
+      need(iarg, 1);
+      a.model = arg[iarg + 1];
+      if (a.model == "drag") {
+        need(iarg, 3);
+        a.drag_gamma = num(iarg + 2);
+        a.drag_gamma_r = num(iarg + 3);
+        iarg += 4;
+      } else {
+        iarg += 2;
+      }
+    } else {
+      error->all(FLERR, std::string("Unknown fix lb/spinner keyword: ") + key);
+    }
+  }
+  return a;
+}
+
+/* ---------------------------------------------------------------------- */
+
+FixLbSpinner::FixLbSpinner(LAMMPS *lmp, int narg, char **arg) :
+    Fix(lmp, narg, arg), hydro(nullptr), last_coupled(-1)
+{
+  if (!atom->sphere_flag)
+    error->all(FLERR, std::string("fix lb/spinner requires atom style sphere"));
+
+  lbspinner::FixArgs args = parse_args(lmp, error, narg, arg);
+  try {
+    impl = std::make_unique<Impl>(lbspinner::new_solver(args));
+  } catch (rust::Error &e) {
+    error->all(FLERR, std::string(e.what()));
+  }
+  impl->args = args;
+  nevery = args.nevery;
+  for (int k = 0; k < 3; k++) active_torque[k] = args.torque[k];
+
+  comm_reverse = NLOAD;
+  grow_arrays(atom->nmax);
+  atom->add_callback(Atom::GROW);
+  for (int i = 0; i < atom->nmax; i++)
+    for (int k = 0; k < NLOAD; k++) hydro[i][k] = 0.0;
+}
+
+FixLbSpinner::~FixLbSpinner()
+{
+  atom->delete_callback(id, Atom::GROW);
+  memory->destroy(hydro);
+}
+
+int FixLbSpinner::setmask()
+{
+  return POST_FORCE;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixLbSpinner::init()
+{
+  if (!comm->ghost_velocity)
+    error->all(FLERR,
+               std::string("fix lb/spinner requires ghost atoms with velocities: "
+                           "add 'comm_modify vel yes' to the input"));
+}
+
+void FixLbSpinner::setup(int /*vflag*/)
+{
+  // global extrema over the group: for the setup table and the checks in Rust
+  int nlocal = atom->nlocal;
+  int *mask = atom->mask;
+  double local_min[2] = {INFINITY, INFINITY};    // diameter, mass
+  double local_max[3] = {0.0, 0.0, 0.0};         // diameter, speed, spin
+  double count = 0;
+  for (int i = 0; i < nlocal; i++) {
+    if (!(mask[i] & groupbit)) continue;
+    double d = 2.0 * atom->radius[i];
+    double *v = atom->v[i], *w = atom->omega[i];
+    local_min[0] = std::fmin(local_min[0], d);
+    local_min[1] = std::fmin(local_min[1], atom->rmass[i]);
+    local_max[0] = std::fmax(local_max[0], d);
+    local_max[1] = std::fmax(local_max[1], std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]));
+    local_max[2] = std::fmax(local_max[2], std::sqrt(w[0] * w[0] + w[1] * w[1] + w[2] * w[2]));
+    count += 1.0;
+  }
+  double global_min[2], global_max[3], total;
+  MPI_Allreduce(local_min, global_min, 2, MPI_DOUBLE, MPI_MIN, world);
+  MPI_Allreduce(local_max, global_max, 3, MPI_DOUBLE, MPI_MAX, world);
+  MPI_Allreduce(&count, &total, 1, MPI_DOUBLE, MPI_SUM, world);
+
+  lbspinner::SphereSummary summary{};
+  summary.count = (uint64_t) total;
+  summary.d_min = global_min[0];
+  summary.m_min = global_min[1];
+  summary.d_max = global_max[0];
+  summary.speed_max = global_max[1];
+  summary.omega_max = global_max[2];
+
+  lbspinner::BoxInfo box{};
+  for (int k = 0; k < 3; k++) {
+    box.lo[k] = domain->boxlo[k];
+    box.hi[k] = domain->boxhi[k];
+    box.periodic[k] = domain->periodicity[k] != 0;
+    box.sublo[k] = domain->sublo[k];
+    box.subhi[k] = domain->subhi[k];
+    box.procgrid[k] = comm->procgrid[k];
+    box.myloc[k] = comm->myloc[k];
+  }
+  box.dt = update->dt;
+  if (domain->triclinic)
+    error->all(FLERR, std::string("fix lb/spinner requires an orthogonal box"));
+
+  try {
+    auto out = impl->solver->setup(box, summary);
+    if (comm->me == 0) {
+      utils::logmesg(lmp, std::string(out.table));
+      for (auto &w : out.warnings) error->warning(FLERR, std::string(w));
+    }
+  } catch (rust::Error &e) {
+    error->all(FLERR, std::string(e.what()));
+  }
+
+  // ghosts must cover every sphere that overlaps this rank's nodes or its lubrication partners
+  double reach = summary.d_max + (impl->args.has_lubrication ? impl->args.lub_outer : 0.0);
+  double cutghost = std::fmin(comm->cutghost[0], std::fmin(comm->cutghost[1], comm->cutghost[2]));
+  if (total > 0 && cutghost < reach)
+    error->all(FLERR,
+               "fix lb/spinner needs ghost atoms out to one diameter plus the lubrication cutoff (" +
+                   std::to_string(reach) + "), but the ghost cutoff is " + std::to_string(cutghost) +
+                   ": add 'comm_modify cutoff " + std::to_string(reach) + "' (or larger)");
+
+  if (last_coupled != update->ntimestep) couple();
+  apply_loads();
+}
+
+void FixLbSpinner::post_force(int /*vflag*/)
+{
+  if (update->ntimestep % nevery == 0 && last_coupled != update->ntimestep) couple();
+  apply_loads();
+}
+
+/* ----------------------------------------------------------------------
+   one coupling interval: pack owned then ghost group members, call Rust,
+   scatter loads onto atoms and sum ghost contributions onto their owners
+------------------------------------------------------------------------- */
+
+void FixLbSpinner::couple()
+{
+  int nlocal = atom->nlocal;
+  int nall = nlocal + atom->nghost;
+  int *mask = atom->mask;
+  Impl &m = *impl;
+
+  m.index.clear();
+  for (int i = 0; i < nall; i++)
+    if (mask[i] & groupbit) m.index.push_back(i);
+  size_t n = m.index.size();
+  size_t n_owned = 0;
+  for (int i : m.index)
+    if (i < nlocal) n_owned++;
+
+  m.x.resize(3 * n);
+  m.v.resize(3 * n);
+  m.omega.resize(3 * n);
+  m.radius.resize(n);
+  m.tag.resize(n);
+  m.force.resize(3 * n);
+  m.torque.resize(3 * n);
+  for (size_t j = 0; j < n; j++) {
+    int i = m.index[j];
+    for (int k = 0; k < 3; k++) {
+      m.x[3 * j + k] = atom->x[i][k];
+      m.v[3 * j + k] = atom->v[i][k];
+      m.omega[3 * j + k] = atom->omega[i][k];
+    }
+    m.radius[j] = atom->radius[i];
+    m.tag[j] = atom->tag[i];
+  }
+
+  try {
+    m.solver->couple(n_owned, rust::Slice<const double>(m.x.data(), m.x.size()),
+                     rust::Slice<const double>(m.v.data(), m.v.size()),
+                     rust::Slice<const double>(m.omega.data(), m.omega.size()),
+                     rust::Slice<const double>(m.radius.data(), m.radius.size()),
+                     rust::Slice<const int64_t>(m.tag.data(), m.tag.size()),
+                     rust::Slice<double>(m.force.data(), m.force.size()),
+                     rust::Slice<double>(m.torque.data(), m.torque.size()));
+  } catch (rust::Error &e) {
+    error->one(FLERR, std::string(e.what()));
+  }
+
+  for (int i = 0; i < nall; i++)
+    for (int k = 0; k < NLOAD; k++) hydro[i][k] = 0.0;
+  for (size_t j = 0; j < n; j++) {
+    int i = m.index[j];
+    for (int k = 0; k < 3; k++) {
+      hydro[i][k] = m.force[3 * j + k];
+      hydro[i][3 + k] = m.torque[3 * j + k];
+    }
+  }
+  comm->reverse_comm_fix(this);
+  last_coupled = update->ntimestep;
+}
+
+/* the stored hydrodynamic loads plus the active torque, on owned group members */
+
+void FixLbSpinner::apply_loads()
+{
+  double **f = atom->f;
+  double **torque = atom->torque;
+  int *mask = atom->mask;
+  int nlocal = atom->nlocal;
+  for (int i = 0; i < nlocal; i++) {
+    if (!(mask[i] & groupbit)) continue;
+    for (int k = 0; k < 3; k++) {
+      f[i][k] += hydro[i][k];
+      torque[i][k] += hydro[i][3 + k] + active_torque[k];
+    }
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+int FixLbSpinner::pack_reverse_comm(int n, int first, double *buf)
+{
+  int m = 0;
+  for (int i = first; i < first + n; i++)
+    for (int k = 0; k < NLOAD; k++) buf[m++] = hydro[i][k];
+  return m;
+}
+
+void FixLbSpinner::unpack_reverse_comm(int n, int *list, double *buf)
+{
+  int m = 0;
+  for (int i = 0; i < n; i++)
+    for (int k = 0; k < NLOAD; k++) hydro[list[i]][k] += buf[m++];
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixLbSpinner::grow_arrays(int nmax)
+{
+  memory->grow(hydro, nmax, NLOAD, "lb/spinner:hydro");
+}
+
+void FixLbSpinner::copy_arrays(int i, int j, int /*delflag*/)
+{
+  for (int k = 0; k < NLOAD; k++) hydro[j][k] = hydro[i][k];
+}
+
+int FixLbSpinner::pack_exchange(int i, double *buf)
+{
+  for (int k = 0; k < NLOAD; k++) buf[k] = hydro[i][k];
+  return NLOAD;
+}
+
+int FixLbSpinner::unpack_exchange(int nlocal, double *buf)
+{
+  for (int k = 0; k < NLOAD; k++) hydro[nlocal][k] = buf[k];
+  return NLOAD;
+}
+
+double FixLbSpinner::memory_usage()
+{
+  return (double) atom->nmax * NLOAD * sizeof(double);
+}

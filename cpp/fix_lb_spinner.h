@@ -1,0 +1,54 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   fix lb/spinner: lattice-Boltzmann fluid with partially saturated cells,
+   computed by the Rust solver of lbspinner. This class is glue only.
+------------------------------------------------------------------------- */
+
+#ifdef FIX_CLASS
+// clang-format off
+FixStyle(lb/spinner,FixLbSpinner);
+// clang-format on
+#else
+
+#ifndef LMP_FIX_LB_SPINNER_H
+#define LMP_FIX_LB_SPINNER_H
+
+#include "fix.h"
+
+#include <memory>
+
+namespace LAMMPS_NS {
+
+class FixLbSpinner : public Fix {
+ public:
+  FixLbSpinner(class LAMMPS *, int, char **);
+  ~FixLbSpinner() override;
+  int setmask() override;
+  void init() override;
+  void setup(int) override;
+  void post_force(int) override;
+
+  void grow_arrays(int) override;
+  void copy_arrays(int, int, int) override;
+  int pack_exchange(int, double *) override;
+  int unpack_exchange(int, double *) override;
+  int pack_reverse_comm(int, int, double *) override;
+  void unpack_reverse_comm(int, int *, double *) override;
+  double memory_usage() override;
+
+ private:
+  struct Impl;    // the Rust solver and its buffers, hidden from LAMMPS headers
+  std::unique_ptr<Impl> impl;
+
+  int nevery;
+  double active_torque[3];
+  double **hydro;           // per-atom hydrodynamic force (0-2) and torque (3-5), LAMMPS units
+  bigint last_coupled;      // timestep of the last coupling call
+
+  void couple();
+  void apply_loads();
+};
+
+}    // namespace LAMMPS_NS
+
+#endif
+#endif

@@ -1,0 +1,16 @@
+//! Coupling between LAMMPS's spheres and a hydrodynamic model, as one small trait so each model
+//! (and the fluid alone, in tests) runs without LAMMPS.
+
+mod drag;
+mod spheres;
+
+pub use drag::Drag;
+pub use spheres::{Spheres, SphereLoads};
+
+/// A hydrodynamic model: sphere kinematics in, force and torque on every sphere entry out.
+pub trait HydroCoupling: Send {
+    /// Advance the model by one coupling interval and return the force and torque on each entry
+    /// of `spheres` (owned and ghost), in LAMMPS units. Contributions landing on ghost entries
+    /// are summed onto their owners by the caller.
+    fn couple(&mut self, spheres: &Spheres, loads: &mut SphereLoads) -> Result<(), String>;
+}

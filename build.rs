@@ -19,6 +19,16 @@ fn mpi_include_dirs() -> Vec<String> {
 }
 
 fn main() {
+    println!("cargo:rustc-check-cfg=cfg(lbspinner_driver)");
+    println!("cargo:rerun-if-env-changed=LBSPINNER_BRIDGE_ONLY");
+    if std::env::var_os("LBSPINNER_BRIDGE_ONLY").is_some() {
+        // plugin build (cmake/): only the bridge; the fix is compiled there against the LAMMPS
+        // that loads it, and there is no driver.
+        cxx_build::bridge("src/bridge.rs").std("c++17").compile("lbspinner_bridge");
+        println!("cargo:rerun-if-changed=src/bridge.rs");
+        return;
+    }
+    println!("cargo:rustc-cfg=lbspinner_driver");
     let lammps_include = std::env::var("LAMMPS_INCLUDE_DIR").unwrap_or_else(|_| LAMMPS_INCLUDE.into());
     if !PathBuf::from(&lammps_include).join("library.h").exists() {
         panic!(

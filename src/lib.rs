@@ -8,6 +8,7 @@
 
 pub mod bridge;
 pub mod coupling;
+#[cfg(lbspinner_driver)]
 pub mod lammps_sys;
 pub mod params;
 pub mod solver;

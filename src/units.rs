@@ -130,6 +130,7 @@ pub fn sig(x: f64, digits: usize) -> String {
 }
 
 /// The setup report: a printable table and the warnings it raises.
+#[derive(Debug)]
 pub struct SetupReport {
     pub table: String,
     pub warnings: Vec<String>,

@@ -1,0 +1,15 @@
+#!/usr/bin/env bash
+# The main job: set-up, build, then a short spinner run at the default small size on 2 ranks.
+# Output goes to out/spinner_small/ (log, particle dump).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bash scripts/setup.sh
+export PATH="$HOME/.cargo/bin:$PATH"
+export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
+cargo build --release --bins
+out=out/spinner_small
+mkdir -p "$out"
+NP=${NP:-2}
+mpirun -np "$NP" --oversubscribe target/release/lmp_spinner \
+  -in lammps-inputs/spinner_small.in -log "$out/log.lammps" -var outdir "$out" "$@"
+echo "run.sh: finished; log and dump in $out/"

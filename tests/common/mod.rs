@@ -1,0 +1,111 @@
+//! Helpers of the integration tests: run `lmp_spinner` on an input, on N ranks, and read the
+//! thermo table from its log.
+#![allow(dead_code)]
+
+use std::path::PathBuf;
+use std::process::{Command, Output};
+
+pub fn lmp() -> &'static str {
+    env!("CARGO_BIN_EXE_lmp_spinner")
+}
+
+/// A fresh scratch directory for one test.
+pub fn scratch(name: &str) -> PathBuf {
+    let dir = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join(name);
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    dir
+}
+
+pub struct Run {
+    pub ok: bool,
+    pub code: Option<i32>,
+    /// Screen output and the log, concatenated.
+    pub text: String,
+    pub stdout: String,
+    pub log: String,
+}
+
+/// Run `input` with `np` ranks (`np = 0`: without mpirun) in `dir`, with extra command-line
+/// flags `flags`.
+pub fn run_lammps(dir: &PathBuf, np: usize, input: &str, flags: &[&str]) -> Run {
+    let input_path = dir.join("in.test");
+    std::fs::write(&input_path, input).unwrap();
+    let mut cmd = if np == 0 {
+        Command::new(lmp())
+    } else {
+        let mut c = Command::new("mpirun");
+        c.args(["-np", &np.to_string(), "--oversubscribe", lmp()]);
+        c
+    };
+    cmd.current_dir(dir)
+        .env("OMPI_ALLOW_RUN_AS_ROOT", "1")
+        .env("OMPI_ALLOW_RUN_AS_ROOT_CONFIRM", "1")
+        .env("OMPI_MCA_rmaps_base_oversubscribe", "1")
+        .env("RAYON_NUM_THREADS", "1")
+        .args(["-in", "in.test", "-log", "log.test"])
+        .args(flags);
+    let out: Output = cmd.output().expect("failed to start lmp_spinner");
+    let log = std::fs::read_to_string(dir.join("log.test")).unwrap_or_default();
+    let text = format!(
+        "{}\n{}\n{}",
+        String::from_utf8_lossy(&out.stdout),
+        String::from_utf8_lossy(&out.stderr),
+        log
+    );
+    let stdout = String::from_utf8_lossy(&out.stdout).into_owned();
+    Run { ok: out.status.success(), code: out.status.code(), text, stdout, log }
+}
+
+/// The rows of every thermo table in a log (lines between the `Step` header and `Loop time`).
+pub fn thermo(log: &str) -> Vec<Vec<f64>> {
+    let mut rows = Vec::new();
+    let mut inside = false;
+    for line in log.lines() {
+        let t = line.trim_start();
+        if t.starts_with("Step") {
+            inside = true;
+            continue;
+        }
+        if t.starts_with("Loop time") {
+            inside = false;
+            continue;
+        }
+        if inside {
+            let row: Result<Vec<f64>, _> = t.split_whitespace().map(str::parse::<f64>).collect();
+            if let Ok(row) = row {
+                if !row.is_empty() {
+                    rows.push(row);
+                }
+            }
+        }
+    }
+    rows
+}
+
+/// A small granular box of spheres of diameter 1 in a 6 x 6 x 3 box (boundary p p f), with
+/// `fix_line` as the fix lb/spinner command and `extra` appended before the run.
+pub fn granular_input(atoms: &[[f64; 3]], fix_line: &str, extra: &str, steps: usize) -> String {
+    let mut s = String::from(
+        "units lj\natom_style sphere\natom_modify map array\nboundary p p f\ncomm_modify vel yes cutoff 1.5\n\
+         region box block 0 6 0 6 0 3\ncreate_box 1 box\n",
+    );
+    for a in atoms {
+        s.push_str(&format!("create_atoms 1 single {} {} {}\n", a[0], a[1], a[2]));
+    }
+    s.push_str(
+        "set type 1 diameter 1.0 density 1.0\n\
+         pair_style granular\npair_coeff * * hooke 1000 0 tangential linear_nohistory 0 0\n\
+         fix nve all nve/sphere\ntimestep 0.001\n",
+    );
+    s.push_str(fix_line);
+    s.push('\n');
+    s.push_str(extra);
+    s.push_str(&format!("\nrun {steps}\n"));
+    s
+}
+
+pub fn assert_close(a: f64, b: f64, rel: f64, what: &str) {
+    let scale = a.abs().max(b.abs()).max(1e-300);
+    assert!((a - b).abs() <= rel * scale, "{what}: {a} vs {b} (rel tol {rel})");
+}

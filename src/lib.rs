@@ -8,6 +8,9 @@
 
 pub mod bridge;
 pub mod coupling;
+pub mod fluid;
+pub mod lattice;
+pub mod psm;
 #[cfg(lbspinner_driver)]
 pub mod lammps_sys;
 pub mod params;

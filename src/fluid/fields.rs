@@ -1,0 +1,52 @@
+//! Macroscopic fields from the populations: density, velocity (with the Guo half-force shift),
+//! totals over the interior nodes of a rank.
+
+use super::sweep::{gather, source_offsets};
+use super::{Collision, Grid, Populations};
+use crate::lattice::{moments, Q};
+
+/// Total mass of the interior nodes (lattice units). Exact for the stored post-collision
+/// populations since collision conserves mass.
+pub fn total_mass(grid: &Grid, f: &Populations) -> f64 {
+    let mut mass = 0.0;
+    for (_, _, _, n) in grid.interior() {
+        for i in 0..Q {
+            mass += f.get(i, n);
+        }
+    }
+    mass
+}
+
+/// Density and velocity of every interior node as the next sweep will see them (gathered,
+/// pre-collision, with half the body force), in the order of `Grid::interior`.
+pub fn velocity_field(grid: &Grid, f: &Populations, collision: &Collision) -> Vec<(f64, [f64; 3])> {
+    let offsets = source_offsets(grid);
+    let mut fi = [0.0; Q];
+    grid.interior()
+        .map(|(x, y, z, n)| {
+            gather(grid, f, &offsets, x, y, z, n, &mut fi);
+            let (rho, j) = moments(&fi);
+            let u = [0, 1, 2].map(|k| (j[k] + 0.5 * collision.body_force[k]) / rho);
+            (rho, u)
+        })
+        .collect()
+}
+
+/// Totals over a rank's fluid: mass, kinetic energy (lattice units), fastest speed.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct FluidSummary {
+    pub mass: f64,
+    pub kinetic_energy: f64,
+    pub max_speed: f64,
+}
+
+pub fn summarize(grid: &Grid, f: &Populations, collision: &Collision) -> FluidSummary {
+    let mut s = FluidSummary::default();
+    for (rho, u) in velocity_field(grid, f, collision) {
+        let u2 = u[0] * u[0] + u[1] * u[1] + u[2] * u[2];
+        s.mass += rho;
+        s.kinetic_energy += 0.5 * rho * u2;
+        s.max_speed = s.max_speed.max(u2.sqrt());
+    }
+    s
+}

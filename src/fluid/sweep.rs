@@ -1,0 +1,172 @@
+//! The fused stream-collide sweep (pull scheme): each interior node gathers f_i from
+//! `x - c_i` (post-collision values of the last step, halo included), collides and stores its
+//! post-collision populations. Walls at z are half-way bounce-back inside the gather.
+
+use super::shared::SharedMut;
+use super::{Grid, Populations, ZBoundary};
+use crate::lattice::{equilibrium, moments, C, OPPOSITE, Q, W};
+use crate::params::{SolidOperator, Weighting};
+use crate::psm::{psm_collide, SolidField, MAX_COVER};
+
+/// Collision parameters of one sweep (lattice units).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Collision {
+    /// BGK relaxation time.
+    pub tau: f64,
+    /// Uniform body force density (Guo et al. 2002 forcing); zero for none.
+    pub body_force: [f64; 3],
+    pub solid: SolidOperator,
+    pub weighting: Weighting,
+}
+
+/// Per-direction linear offset of the source node `x - c_i`.
+pub(crate) fn source_offsets(grid: &Grid) -> [isize; Q] {
+    let mut off = [0isize; Q];
+    for i in 0..Q {
+        off[i] = C[i][0] as isize + C[i][1] as isize * grid.sx() as isize + C[i][2] as isize * grid.sz() as isize;
+    }
+    off
+}
+
+/// Gather the populations streaming into interior node `(x, y, z)` (linear index `n`).
+#[inline(always)]
+#[allow(clippy::too_many_arguments)]
+pub(crate) fn gather(grid: &Grid, src: &Populations, offsets: &[isize; Q], x: usize, y: usize, z: usize, n: usize, f: &mut [f64; Q]) {
+    let nz = grid.n[2] as isize;
+    let data = &src.data;
+    let stride = src.n_nodes;
+    for i in 0..Q {
+        let zs = z as isize - C[i][2] as isize;
+        if zs >= 0 && zs < nz {
+            f[i] = data[i * stride + (n as isize - offsets[i]) as usize];
+            continue;
+        }
+        match grid.z_boundary {
+            ZBoundary::Walls { top_velocity } => {
+                let o = OPPOSITE[i];
+                let mut value = data[o * stride + n];
+                if zs >= nz {
+                    let cu = C[i][0] as f64 * top_velocity[0] + C[i][1] as f64 * top_velocity[1];
+                    value += 6.0 * W[i] * cu;
+                }
+                f[i] = value;
+            }
+            ZBoundary::Periodic => {
+                let wrapped = (zs + nz) % nz;
+                let xs = (x as isize - C[i][0] as isize) as usize;
+                let ys = (y as isize - C[i][1] as isize) as usize;
+                let source = grid.index(xs, ys, wrapped as usize);
+                f[i] = data[i * stride + source];
+            }
+        }
+    }
+}
+
+/// Guo forcing source term and the velocity shift: u = (j + F/2) / rho.
+#[inline(always)]
+fn guo_source(tau: f64, force: [f64; 3], u: [f64; 3], s: &mut [f64; Q]) {
+    let pref = 1.0 - 0.5 / tau;
+    for i in 0..Q {
+        let c = [C[i][0] as f64, C[i][1] as f64, C[i][2] as f64];
+        let cu = c[0] * u[0] + c[1] * u[1] + c[2] * u[2];
+        let mut sum = 0.0;
+        for k in 0..3 {
+            sum += (3.0 * (c[k] - u[k]) + 9.0 * cu * c[k]) * force[k];
+        }
+        s[i] = pref * W[i] * sum;
+    }
+}
+
+#[cfg(feature = "parallel")]
+fn for_each_row(rows: usize, body: impl Fn(usize) + Sync + Send) {
+    use rayon::prelude::*;
+    (0..rows).into_par_iter().for_each(body);
+}
+
+#[cfg(not(feature = "parallel"))]
+fn for_each_row(rows: usize, body: impl Fn(usize)) {
+    (0..rows).for_each(body);
+}
+
+/// One LB step of every interior node: `src` (post-collision, halo filled) -> `dst`.
+/// For each covered node, the momentum exchange on each covering sphere (lattice units,
+/// `-B_s sum_i c_i Omega^s_i`) is written to `exchange[cover]`.
+pub fn stream_collide(
+    grid: &Grid,
+    collision: &Collision,
+    src: &Populations,
+    dst: &mut Populations,
+    solids: &SolidField,
+    exchange: &mut [[[f64; 3]; MAX_COVER]],
+) {
+    assert_eq!(src.n_nodes, grid.n_nodes());
+    assert_eq!(dst.n_nodes, grid.n_nodes());
+    assert_eq!(exchange.len(), solids.covers.len());
+    let offsets = source_offsets(grid);
+    let stride = dst.n_nodes;
+    let out = SharedMut::new(&mut dst.data);
+    let exch = SharedMut::new(exchange);
+    let omega = 1.0 / collision.tau;
+    let forced = collision.body_force != [0.0; 3];
+    let (ny, nx) = (grid.n[1], grid.n[0]);
+
+    for_each_row(grid.n[2] * ny, |row| {
+        let z = row / ny;
+        let y = row % ny + 1;
+        let mut f = [0.0; Q];
+        let mut feq = [0.0; Q];
+        let mut fpost = [0.0; Q];
+        let mut source = [0.0; Q];
+        for x in 1..=nx {
+            let n = grid.index(x, y, z);
+            gather(grid, src, &offsets, x, y, z, n, &mut f);
+            let (rho, j) = moments(&f);
+            let mut u = [j[0] / rho, j[1] / rho, j[2] / rho];
+            if forced {
+                for k in 0..3 {
+                    u[k] += 0.5 * collision.body_force[k] / rho;
+                }
+                guo_source(collision.tau, collision.body_force, u, &mut source);
+            }
+            equilibrium(rho, u, &mut feq);
+            let cover = solids.cover_of(n);
+            match cover {
+                None => {
+                    for i in 0..Q {
+                        fpost[i] = f[i] - omega * (f[i] - feq[i]);
+                    }
+                    if forced {
+                        for i in 0..Q {
+                            fpost[i] += source[i];
+                        }
+                    }
+                }
+                Some(c) => {
+                    let mut momentum = [[0.0; 3]; MAX_COVER];
+                    let b_n = psm_collide(
+                        collision.solid,
+                        collision.weighting,
+                        collision.tau,
+                        &f,
+                        rho,
+                        &feq,
+                        &solids.covers[c],
+                        &mut fpost,
+                        &mut momentum,
+                    );
+                    if forced {
+                        for i in 0..Q {
+                            fpost[i] += (1.0 - b_n) * source[i];
+                        }
+                    }
+                    // SAFETY: cover c belongs to node n alone, and node n to this row alone.
+                    unsafe { exch.write(c, momentum) };
+                }
+            }
+            for i in 0..Q {
+                // SAFETY: node n is written by this row only.
+                unsafe { out.write(i * stride + n, fpost[i]) };
+            }
+        }
+    });
+}

@@ -1,0 +1,97 @@
+//! The solid field of one LB step: for every node covered by spheres, which spheres, their
+//! solid fractions and solid velocities. Uncovered nodes take the plain BGK path.
+
+/// At most this many spheres share one node; more (a rare triple junction) keep the largest.
+pub const MAX_COVER: usize = 4;
+
+/// The spheres covering one node.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Cover {
+    pub count: usize,
+    /// Index of the sphere entry (owned + ghost order of the coupling call).
+    pub sphere: [u32; MAX_COVER],
+    /// Solid fraction eps_s of each sphere in this node; the sum is at most 1.
+    pub eps: [f64; MAX_COVER],
+    /// Solid velocity u_s = v + omega x (x_node - X) of each sphere (lattice units).
+    pub velocity: [[f64; 3]; MAX_COVER],
+}
+
+const NONE: u32 = u32::MAX;
+
+#[derive(Clone, Debug, Default)]
+pub struct SolidField {
+    node_cover: Vec<u32>,
+    /// The covers, one per covered node.
+    pub covers: Vec<Cover>,
+    /// Node index of each cover.
+    pub nodes: Vec<usize>,
+}
+
+impl SolidField {
+    pub fn empty(n_nodes: usize) -> SolidField {
+        SolidField { node_cover: vec![NONE; n_nodes], covers: Vec::new(), nodes: Vec::new() }
+    }
+
+    pub fn clear(&mut self) {
+        for &n in &self.nodes {
+            self.node_cover[n] = NONE;
+        }
+        self.covers.clear();
+        self.nodes.clear();
+    }
+
+    #[inline(always)]
+    pub fn cover_of(&self, node: usize) -> Option<usize> {
+        match self.node_cover[node] {
+            NONE => None,
+            c => Some(c as usize),
+        }
+    }
+
+    /// Add sphere `sphere` with fraction `eps` and solid velocity `velocity` to node `node`.
+    pub fn add(&mut self, node: usize, sphere: u32, eps: f64, velocity: [f64; 3]) {
+        let c = match self.cover_of(node) {
+            Some(c) => c,
+            None => {
+                self.node_cover[node] = self.covers.len() as u32;
+                self.covers.push(Cover::default());
+                self.nodes.push(node);
+                self.covers.len() - 1
+            }
+        };
+        let cover = &mut self.covers[c];
+        if cover.count < MAX_COVER {
+            let k = cover.count;
+            cover.sphere[k] = sphere;
+            cover.eps[k] = eps;
+            cover.velocity[k] = velocity;
+            cover.count += 1;
+        } else {
+            let (k, smallest) = (0..MAX_COVER)
+                .map(|k| (k, cover.eps[k]))
+                .fold((0, f64::INFINITY), |a, b| if b.1 < a.1 { b } else { a });
+            if eps > smallest {
+                cover.sphere[k] = sphere;
+                cover.eps[k] = eps;
+                cover.velocity[k] = velocity;
+            }
+        }
+    }
+
+    /// Rescale the fractions of nodes whose spheres add up past 1.
+    pub fn cap_fractions(&mut self) {
+        for cover in &mut self.covers {
+            let total: f64 = cover.eps[..cover.count].iter().sum();
+            if total > 1.0 {
+                for e in &mut cover.eps[..cover.count] {
+                    *e /= total;
+                }
+            }
+        }
+    }
+
+    /// Total solid fraction of node `node`.
+    pub fn fraction(&self, node: usize) -> f64 {
+        self.cover_of(node).map_or(0.0, |c| self.covers[c].eps[..self.covers[c].count].iter().sum())
+    }
+}

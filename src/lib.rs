@@ -8,6 +8,7 @@
 
 pub mod bridge;
 pub mod coupling;
+pub mod decomposition;
 pub mod fluid;
 pub mod lattice;
 pub mod psm;

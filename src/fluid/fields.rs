@@ -5,16 +5,19 @@ use super::sweep::{gather, source_offsets};
 use super::{Collision, Grid, Populations};
 use crate::lattice::{moments, Q};
 
-/// Total mass of the interior nodes (lattice units). Exact for the stored post-collision
-/// populations since collision conserves mass.
+/// Total mass of the interior nodes (lattice units), summed with Neumaier's compensation so
+/// that conservation can be checked to round-off of the dynamics, not of the sum.
 pub fn total_mass(grid: &Grid, f: &Populations) -> f64 {
-    let mut mass = 0.0;
+    let (mut sum, mut carry) = (0.0f64, 0.0f64);
     for (_, _, _, n) in grid.interior() {
         for i in 0..Q {
-            mass += f.get(i, n);
+            let v = f.get(i, n);
+            let t = sum + v;
+            carry += if sum.abs() >= v.abs() { (sum - t) + v } else { (v - t) + sum };
+            sum = t;
         }
     }
-    mass
+    sum + carry
 }
 
 /// Density and velocity of every interior node as the next sweep will see them (gathered,

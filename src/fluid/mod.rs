@@ -6,9 +6,11 @@ mod fields;
 mod grid;
 mod populations;
 mod shared;
+mod stepper;
 mod sweep;
 
 pub use fields::{total_mass, velocity_field, FluidSummary, summarize};
 pub use grid::{Grid, ZBoundary};
 pub use populations::Populations;
+pub use stepper::LbFluid;
 pub use sweep::{stream_collide, Collision};

@@ -1,0 +1,57 @@
+//! One-layer halo exchange of the populations in x, then y (so the y layers carry the x halo
+//! columns and the corners are filled). Only the populations that stream across a face travel:
+//! those with c = +1 along the axis from the last interior layer to the plus neighbour's first
+//! halo layer, and those with c = -1 the other way.
+
+use super::Transport;
+use crate::fluid::{Grid, Populations};
+use crate::lattice::{C, Q};
+
+fn crossing(axis: usize, sign: i32) -> Vec<usize> {
+    (0..Q).filter(|&i| C[i][axis] == sign).collect()
+}
+
+/// Node indices of layer `layer` normal to `axis` (x: interior y only; y: every x incl. halo).
+fn layer_nodes(grid: &Grid, axis: usize, layer: usize) -> Vec<usize> {
+    let mut nodes = Vec::new();
+    for z in 0..grid.n[2] {
+        if axis == 0 {
+            for y in 1..=grid.n[1] {
+                nodes.push(grid.index(layer, y, z));
+            }
+        } else {
+            for x in 0..grid.n[0] + 2 {
+                nodes.push(grid.index(x, layer, z));
+            }
+        }
+    }
+    nodes
+}
+
+/// Fill the halo of `f` from the neighbouring sub-grids (or this one, periodically).
+pub fn exchange_halo(grid: &Grid, f: &mut Populations, transport: &mut dyn Transport) -> Result<(), String> {
+    let stride = f.n_nodes;
+    for axis in 0..2 {
+        let last = grid.n[axis];
+        // (side, sign of c, source layer, destination layer)
+        for (side, sign, from, to) in [(1usize, 1i32, last, 0usize), (0, -1, 1, last + 1)] {
+            let dirs = crossing(axis, sign);
+            let src_nodes = layer_nodes(grid, axis, from);
+            let dst_nodes = layer_nodes(grid, axis, to);
+            let mut send = Vec::with_capacity(dirs.len() * src_nodes.len());
+            for &i in &dirs {
+                send.extend(src_nodes.iter().map(|&n| f.data[i * stride + n]));
+            }
+            let mut recv = vec![0.0; send.len()];
+            transport.shift(axis, side, &send, &mut recv)?;
+            let mut k = 0;
+            for &i in &dirs {
+                for &n in &dst_nodes {
+                    f.data[i * stride + n] = recv[k];
+                    k += 1;
+                }
+            }
+        }
+    }
+    Ok(())
+}

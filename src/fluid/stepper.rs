@@ -1,0 +1,66 @@
+//! One LB fluid with its solid field: the stages of an LB step (halo exchange, sweep, momentum
+//! sums) around the pure kernels.
+
+use super::{stream_collide, Collision, Grid, Populations};
+use crate::decomposition::{exchange_halo, Transport};
+use crate::psm::{map_spheres, momentum_exchange, LatticeSphere, SolidField, SphereMomentum, MAX_COVER};
+
+pub struct LbFluid {
+    pub grid: Grid,
+    pub collision: Collision,
+    /// Post-collision populations of the last step (the halo is refreshed before each sweep).
+    pub f: Populations,
+    scratch: Populations,
+    pub solids: SolidField,
+    /// Momentum exchange of each covered node with each of its spheres, from the last sweep.
+    pub exchange: Vec<[[f64; 3]; MAX_COVER]>,
+    /// LB steps taken.
+    pub steps: u64,
+}
+
+impl LbFluid {
+    /// A fluid at rest at unit density.
+    pub fn new(grid: Grid, collision: Collision) -> LbFluid {
+        let f = Populations::at_rest(&grid, 1.0);
+        let scratch = f.clone();
+        let solids = SolidField::empty(grid.n_nodes());
+        LbFluid { grid, collision, f, scratch, solids, exchange: Vec::new(), steps: 0 }
+    }
+
+    /// Map spheres onto the lattice for the next step.
+    pub fn map(&mut self, spheres: &[LatticeSphere]) {
+        map_spheres(&self.grid, spheres, &mut self.solids);
+    }
+
+    /// Put every covered node at equilibrium with the fraction-weighted solid velocity
+    /// (start-up: the fluid inside a sphere moves with it).
+    pub fn equilibrate_solid_nodes(&mut self) {
+        for (cover, &n) in self.solids.covers.iter().zip(&self.solids.nodes) {
+            let mut u = [0.0; 3];
+            for s in 0..cover.count {
+                for k in 0..3 {
+                    u[k] += cover.eps[s] * cover.velocity[s][k];
+                }
+            }
+            self.f.set_equilibrium(n, 1.0, u);
+        }
+    }
+
+    /// One LB step: halo exchange, then stream and collide every interior node.
+    pub fn step(&mut self, transport: &mut dyn Transport) -> Result<(), String> {
+        exchange_halo(&self.grid, &mut self.f, transport)?;
+        self.exchange.clear();
+        self.exchange.resize(self.solids.covers.len(), [[0.0; 3]; MAX_COVER]);
+        stream_collide(&self.grid, &self.collision, &self.f, &mut self.scratch, &self.solids, &mut self.exchange);
+        std::mem::swap(&mut self.f, &mut self.scratch);
+        self.steps += 1;
+        Ok(())
+    }
+
+    /// Force and torque (lattice units) of the last step on each mapped sphere entry.
+    pub fn sphere_momentum(&self, centres: &[[f64; 3]]) -> Vec<SphereMomentum> {
+        let mut out = vec![SphereMomentum::default(); centres.len()];
+        momentum_exchange(&self.grid, &self.solids, &self.exchange, centres, &mut out);
+        out
+    }
+}

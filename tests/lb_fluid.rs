@@ -1,0 +1,141 @@
+//! Plain lattice-Boltzmann checks against exact solutions (lattice units): mass conservation,
+//! Poiseuille and Couette flow between the walls, and the decay of a shear wave.
+
+use lbspinner::decomposition::LocalTransport;
+use lbspinner::fluid::{total_mass, velocity_field, Collision, Grid, LbFluid, ZBoundary};
+use lbspinner::params::{SolidOperator, Weighting};
+use lbspinner::psm::LatticeSphere;
+
+fn collision(tau: f64, body_force: [f64; 3]) -> Collision {
+    Collision { tau, body_force, solid: SolidOperator::Superposition, weighting: Weighting::NobleTorczynski }
+}
+
+fn walls(top: [f64; 2]) -> ZBoundary {
+    ZBoundary::Walls { top_velocity: top }
+}
+
+/// Run to a steady state: stop when the largest velocity change over `check` steps is below
+/// `tol` (relative to the largest speed), or after `max_steps`.
+fn run_steady(fluid: &mut LbFluid, check: usize, max_steps: usize, tol: f64) {
+    let mut t = LocalTransport;
+    let mut last = velocity_field(&fluid.grid, &fluid.f, &fluid.collision);
+    for _ in 0..max_steps / check {
+        for _ in 0..check {
+            fluid.step(&mut t).unwrap();
+        }
+        let now = velocity_field(&fluid.grid, &fluid.f, &fluid.collision);
+        let scale = now.iter().map(|(_, u)| u[0].abs().max(u[1].abs())).fold(1e-300, f64::max);
+        let change = now.iter().zip(&last).map(|(a, b)| (a.1[0] - b.1[0]).abs().max((a.1[1] - b.1[1]).abs())).fold(0.0, f64::max);
+        last = now;
+        if change < tol * scale {
+            return;
+        }
+    }
+    panic!("no steady state within {max_steps} steps");
+}
+
+/// u_x(z) of the first column, z = 0..nz.
+fn profile(fluid: &LbFluid) -> Vec<f64> {
+    let field = velocity_field(&fluid.grid, &fluid.f, &fluid.collision);
+    let per_plane = fluid.grid.n[0] * fluid.grid.n[1];
+    (0..fluid.grid.n[2]).map(|z| field[z * per_plane].1[0]).collect()
+}
+
+#[test]
+fn mass_is_conserved_with_walls_and_moving_spheres() {
+    let grid = Grid::single([24, 20, 12], walls([0.01, 0.0]));
+    for solid in [SolidOperator::Superposition, SolidOperator::NonEquilibriumBounceBack] {
+        let mut c = collision(0.68, [0.0; 3]);
+        c.solid = solid;
+        let mut fluid = LbFluid::new(grid.clone(), c);
+        let m0 = total_mass(&fluid.grid, &fluid.f);
+        let mut t = LocalTransport;
+        for step in 0..300 {
+            // two spinning, moving spheres crossing the periodic x boundary
+            let shift = 0.05 * step as f64;
+            let spheres = [
+                LatticeSphere { centre: [(20.0 + shift) % 24.0, 6.0, 2.0], radius: 2.0, velocity: [0.05, 0.0, 0.0], omega: [0.0, 0.0, -0.01] },
+                LatticeSphere { centre: [8.0, 13.5, 2.0], radius: 2.0, velocity: [0.0; 3], omega: [0.0, 0.0, 0.01] },
+            ];
+            fluid.map(&spheres);
+            fluid.step(&mut t).unwrap();
+        }
+        let m1 = total_mass(&fluid.grid, &fluid.f);
+        assert!(((m1 - m0) / m0).abs() < 1e-13, "{solid:?}: mass {m0} -> {m1}");
+        // and the spheres did stir the fluid
+        let moving = velocity_field(&fluid.grid, &fluid.f, &fluid.collision).iter().any(|(_, u)| u[1].abs() > 1e-4);
+        assert!(moving);
+    }
+}
+
+/// Poiseuille flow u(z) = g z (h - z) / (2 nu), z measured from the bottom wall. Half-way
+/// bounce-back is exact at tau = 1/2 + sqrt(3)/4 and second-order accurate otherwise.
+#[test]
+fn poiseuille_between_the_walls() {
+    let h = 16usize;
+    let g = 1e-6;
+    for (tau, tol) in [(0.5 + 3f64.sqrt() / 4.0, 1e-6), (0.68, 0.02), (1.2, 0.02)] {
+        let nu = (tau - 0.5) / 3.0;
+        let mut fluid = LbFluid::new(Grid::single([2, 2, h], walls([0.0; 2])), collision(tau, [g, 0.0, 0.0]));
+        run_steady(&mut fluid, 200, 200_000, 1e-10);
+        let u_max = g * (h * h) as f64 / (8.0 * nu);
+        for (k, u) in profile(&fluid).iter().enumerate() {
+            let z = k as f64 + 0.5;
+            let exact = g * z * (h as f64 - z) / (2.0 * nu);
+            assert!((u - exact).abs() < tol * u_max, "tau {tau}, z {z}: {u} vs {exact}");
+        }
+    }
+}
+
+/// Couette flow: a top wall moving at U gives u(z) = U z / h, exact at steady state.
+#[test]
+fn couette_profile_is_linear() {
+    let (h, u_top) = (12usize, 0.02);
+    let mut fluid = LbFluid::new(Grid::single([2, 2, h], walls([u_top, 0.0])), collision(0.9, [0.0; 3]));
+    run_steady(&mut fluid, 200, 200_000, 1e-12);
+    for (k, u) in profile(&fluid).iter().enumerate() {
+        let exact = u_top * (k as f64 + 0.5) / h as f64;
+        assert!((u - exact).abs() < 1e-9, "z {}: {u} vs {exact}", k as f64 + 0.5);
+    }
+}
+
+/// A shear wave u_x = U sin(2 pi y / L) decays as exp(-nu k^2 t): the measured viscosity is the
+/// input (tau - 1/2)/3 to 1%.
+#[test]
+fn shear_wave_decay_gives_the_viscosity() {
+    let l = 32usize;
+    for tau in [0.68, 1.0] {
+        let grid = Grid::single([2, l, 2], ZBoundary::Periodic);
+        let mut fluid = LbFluid::new(grid.clone(), collision(tau, [0.0; 3]));
+        let k = 2.0 * std::f64::consts::PI / l as f64;
+        for (x, y, z, n) in grid.interior() {
+            let _ = (x, z);
+            let yy = grid.position(x, y, z)[1];
+            fluid.f.set_equilibrium(n, 1.0, [1e-3 * (k * yy).sin(), 0.0, 0.0]);
+        }
+        let amplitude = |fluid: &LbFluid| {
+            let field = velocity_field(&fluid.grid, &fluid.f, &fluid.collision);
+            // project u_x on sin(k y) over the first column of y
+            let mut a = 0.0;
+            for (idx, (x, y, z, _)) in fluid.grid.interior().enumerate() {
+                if x == 1 && z == 0 {
+                    a += field[idx].1[0] * (k * fluid.grid.position(x, y, z)[1]).sin();
+                }
+            }
+            2.0 * a / l as f64
+        };
+        let mut t = LocalTransport;
+        for _ in 0..100 {
+            fluid.step(&mut t).unwrap();
+        }
+        let a0 = amplitude(&fluid);
+        let steps = 400;
+        for _ in 0..steps {
+            fluid.step(&mut t).unwrap();
+        }
+        let a1 = amplitude(&fluid);
+        let nu_measured = (a0 / a1).ln() / (k * k * steps as f64);
+        let nu = (tau - 0.5) / 3.0;
+        assert!((nu_measured - nu).abs() < 0.01 * nu, "tau {tau}: nu {nu_measured} vs {nu}");
+    }
+}

@@ -23,7 +23,7 @@ pub enum SolidOperator {
 pub enum Weighting {
     /// Noble & Torczynski (1998), eq. 8: `B = eps (tau - 1/2) / ((1 - eps) + (tau - 1/2))`.
     NobleTorczynski,
-    /// The linear choice `B = eps`.
+    /// The linear choice `B = eps` (the paper's; the default).
     SolidFraction,
 }
 
@@ -54,7 +54,10 @@ pub struct FixParams {
     pub active_torque: [f64; 3],
     /// `solid superposition|nebb`: PSM solid operator. Default superposition.
     pub solid: SolidOperator,
-    /// `weighting nt|eps`: PSM weighting B. Default nt (Noble-Torczynski).
+    /// `weighting eps|nt`: PSM weighting B. Default eps: the paper's own scheme
+    /// (`f_new = (1 - eps) f_fluid + eps f_solid`) and what LAMMPS-LBM-PSM computes. At the
+    /// paper's tau = 0.68 and d = 4 dx it gives the Stokes torque to +5% where the
+    /// Noble-Torczynski weighting gives -31% (tests/psm_sphere.rs).
     pub weighting: Weighting,
     /// `lubrication inner outer`: pairwise lubrication corrections between the inner gap cutoff
     /// and the outer cutoff (lengths, 0 < inner < outer). Default off.
@@ -108,8 +111,8 @@ impl FixParams {
             }
         };
         let weighting = match args.weighting.as_str() {
-            "" | "nt" => Weighting::NobleTorczynski,
-            "eps" => Weighting::SolidFraction,
+            "nt" => Weighting::NobleTorczynski,
+            "" | "eps" => Weighting::SolidFraction,
             other => return Err(format!("fix lb/spinner weighting must be nt or eps, got {other}")),
         };
         let lubrication = if args.has_lubrication {
@@ -216,7 +219,7 @@ mod tests {
         let p = FixParams::from_args(&args()).unwrap();
         assert_eq!(p.nevery, 10);
         assert_eq!(p.solid, SolidOperator::Superposition);
-        assert_eq!(p.weighting, Weighting::NobleTorczynski);
+        assert_eq!(p.weighting, Weighting::SolidFraction);
         assert!((p.kinematic_viscosity() - 0.1).abs() < 1e-15);
     }
 

@@ -222,11 +222,17 @@ void FixLbSpinner::setup(int /*vflag*/)
     box.subhi[k] = domain->subhi[k];
     box.procgrid[k] = comm->procgrid[k];
     box.myloc[k] = comm->myloc[k];
+    box.procneigh[2 * k] = comm->procneigh[k][0];
+    box.procneigh[2 * k + 1] = comm->procneigh[k][1];
   }
+  box.comm_fortran = (int64_t) MPI_Comm_c2f(world);
+  box.nprocs = comm->nprocs;
   box.dt = update->dt;
   if (domain->triclinic)
     error->all(FLERR, std::string("fix lb/spinner requires an orthogonal box"));
 
+  // a setup error may be local to some ranks (their sub-domain): agree on it before erroring
+  std::string message;
   try {
     auto out = impl->solver->setup(box, summary);
     if (comm->me == 0) {
@@ -234,8 +240,9 @@ void FixLbSpinner::setup(int /*vflag*/)
       for (auto &w : out.warnings) error->warning(FLERR, std::string(w));
     }
   } catch (rust::Error &e) {
-    error->all(FLERR, std::string(e.what()));
+    message = e.what();
   }
+  all_ranks_error(message);
 
   // ghosts must cover every sphere that overlaps this rank's nodes or its lubrication partners
   double reach = summary.d_max + (impl->args.has_lubrication ? impl->args.lub_outer : 0.0);
@@ -317,6 +324,25 @@ void FixLbSpinner::couple()
   }
   comm->reverse_comm_fix(this);
   last_coupled = update->ntimestep;
+}
+
+/* ----------------------------------------------------------------------
+   collective error: if any rank has a message, every rank stops with the
+   message of the lowest such rank
+------------------------------------------------------------------------- */
+
+void FixLbSpinner::all_ranks_error(const std::string &message)
+{
+  int mine = message.empty() ? comm->nprocs : comm->me;
+  int first;
+  MPI_Allreduce(&mine, &first, 1, MPI_INT, MPI_MIN, world);
+  if (first == comm->nprocs) return;
+  int length = (comm->me == first) ? (int) message.size() : 0;
+  MPI_Bcast(&length, 1, MPI_INT, first, world);
+  std::string text(length, ' ');
+  if (comm->me == first) text = message;
+  MPI_Bcast(&text[0], length, MPI_CHAR, first, world);
+  error->all(FLERR, text);
 }
 
 /* the stored hydrodynamic loads plus the active torque, on owned group members */

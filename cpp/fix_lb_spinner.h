@@ -15,6 +15,7 @@ FixStyle(lb/spinner,FixLbSpinner);
 #include "fix.h"
 
 #include <memory>
+#include <string>
 
 namespace LAMMPS_NS {
 
@@ -46,6 +47,7 @@ class FixLbSpinner : public Fix {
 
   void couple();
   void apply_loads();
+  void all_ranks_error(const std::string &);
 };
 
 }    // namespace LAMMPS_NS

@@ -41,6 +41,11 @@ pub mod ffi {
         subhi: [f64; 3],
         procgrid: [i32; 3],
         myloc: [i32; 3],
+        /// LAMMPS's `comm->procneigh`: ranks of the minus/plus neighbours along x, y, z.
+        procneigh: [i32; 6],
+        /// `MPI_Comm_c2f(world)`: LAMMPS's communicator, for the fluid's halo exchange.
+        comm_fortran: i64,
+        nprocs: i32,
         dt: f64,
     }
 

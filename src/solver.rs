@@ -3,27 +3,54 @@
 
 use crate::bridge::ffi::{BoxInfo, FixArgs, SetupOutput, SphereSummary};
 use crate::bridge::guard;
-use crate::coupling::{Drag, HydroCoupling, SphereLoads, Spheres};
+use crate::coupling::{Drag, HydroCoupling, LbCoupling, SphereLoads, Spheres};
+use crate::decomposition::{local_grid, LocalTransport, MpiTransport, Subdomain, Transport};
 use crate::params::{FixParams, Model};
 use crate::units::{setup_report, BoxGeometry, LatticeUnits, SphereStats};
+
+enum Hydro {
+    Drag(Drag),
+    Lb(Box<LbCoupling>),
+}
 
 pub struct Solver {
     params: FixParams,
     units: Option<LatticeUnits>,
-    model: Option<Box<dyn HydroCoupling>>,
+    model: Option<Hydro>,
 }
 
 impl Solver {
     pub fn new(args: &FixArgs) -> Result<Solver, String> {
         let params = FixParams::from_args(args)?;
-        if params.model == Model::LatticeBoltzmann {
-            return Err("fix lb/spinner model lb (the lattice-Boltzmann fluid) is not implemented in this version; use model drag".into());
-        }
         Ok(Solver { params, units: None, model: None })
     }
 
     pub fn params(&self) -> &FixParams {
         &self.params
+    }
+
+    fn build_model(&self, geometry: &BoxInfo, units: &LatticeUnits) -> Result<Hydro, String> {
+        Ok(match self.params.model {
+            Model::Drag { gamma, gamma_r } => Hydro::Drag(Drag { gamma, gamma_r }),
+            Model::LatticeBoltzmann => {
+                let sub = Subdomain {
+                    lo: geometry.lo,
+                    hi: geometry.hi,
+                    sublo: geometry.sublo,
+                    subhi: geometry.subhi,
+                    procgrid: geometry.procgrid,
+                };
+                let grid = local_grid(&sub, units.dx, units.nodes)?;
+                let transport: Box<dyn Transport> = if geometry.nprocs == 1 {
+                    Box::new(LocalTransport)
+                } else {
+                    let n = geometry.procneigh;
+                    // SAFETY: the handle is LAMMPS's live world communicator.
+                    Box::new(unsafe { MpiTransport::from_fortran(geometry.comm_fortran, [[n[0], n[1]], [n[2], n[3]]]) })
+                };
+                Hydro::Lb(Box::new(LbCoupling::new(&self.params, *units, geometry.lo, grid, transport)))
+            }
+        })
     }
 
     fn setup_inner(&mut self, geometry: &BoxInfo, summary: &SphereSummary) -> Result<SetupOutput, String> {
@@ -38,11 +65,14 @@ impl Solver {
             omega_max: summary.omega_max,
         };
         let report = setup_report(&self.params, &units, &stats)?;
-        if self.model.is_none() || self.units.map(|u| u.nodes) != Some(units.nodes) {
-            self.model = Some(match self.params.model {
-                Model::Drag { gamma, gamma_r } => Box::new(Drag { gamma, gamma_r }),
-                Model::LatticeBoltzmann => unreachable!("refused in Solver::new"),
-            });
+        let rebuild = match (&self.model, &self.units) {
+            (Some(_), Some(old)) => old.nodes != units.nodes,
+            _ => true,
+        };
+        if rebuild {
+            self.model = Some(self.build_model(geometry, &units)?);
+        } else if let Some(Hydro::Lb(lb)) = &mut self.model {
+            lb.retune(units);
         }
         self.units = Some(units);
         Ok(SetupOutput { table: report.table, warnings: report.warnings })
@@ -67,8 +97,10 @@ impl Solver {
         guard(|| {
             let spheres = Spheres::new(n_owned, x, v, omega, radius, tag)?;
             let mut loads = SphereLoads::new(spheres.len(), force, torque)?;
-            let model = self.model.as_mut().ok_or("fix lb/spinner: couple called before setup")?;
-            model.couple(&spheres, &mut loads)
+            match self.model.as_mut().ok_or("fix lb/spinner: couple called before setup")? {
+                Hydro::Drag(d) => d.couple(&spheres, &mut loads),
+                Hydro::Lb(lb) => lb.couple(&spheres, &mut loads),
+            }
         })
     }
 }

@@ -2,9 +2,11 @@
 //! (and the fluid alone, in tests) runs without LAMMPS.
 
 mod drag;
+mod lb;
 mod spheres;
 
 pub use drag::Drag;
+pub use lb::LbCoupling;
 pub use spheres::{Spheres, SphereLoads};
 
 /// A hydrodynamic model: sphere kinematics in, force and torque on every sphere entry out.

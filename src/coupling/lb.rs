@@ -1,0 +1,84 @@
+//! `model lb`: the lattice-Boltzmann fluid with partially saturated cells, coupled to LAMMPS's
+//! spheres. Per coupling call (one LB step): spheres to lattice units, map, halo exchange and
+//! sweep, momentum exchange back to LAMMPS units.
+
+use super::{HydroCoupling, SphereLoads, Spheres};
+use crate::decomposition::Transport;
+use crate::fluid::{summarize, Collision, FluidSummary, Grid, LbFluid};
+use crate::params::FixParams;
+use crate::psm::{to_lammps_units, LatticeSphere};
+use crate::units::LatticeUnits;
+
+pub struct LbCoupling {
+    pub fluid: LbFluid,
+    units: LatticeUnits,
+    /// Box lower corner (length): the lattice origin.
+    lo: [f64; 3],
+    transport: Box<dyn Transport>,
+    lattice_spheres: Vec<LatticeSphere>,
+    centres: Vec<[f64; 3]>,
+}
+
+impl LbCoupling {
+    pub fn new(params: &FixParams, units: LatticeUnits, lo: [f64; 3], grid: Grid, transport: Box<dyn Transport>) -> LbCoupling {
+        let collision = Collision { tau: units.tau, body_force: [0.0; 3], solid: params.solid, weighting: params.weighting };
+        LbCoupling { fluid: LbFluid::new(grid, collision), units, lo, transport, lattice_spheres: Vec::new(), centres: Vec::new() }
+    }
+
+    /// A new timestep or nevery changes tau; the fluid state carries over.
+    pub fn retune(&mut self, units: LatticeUnits) {
+        self.units = units;
+        self.fluid.collision.tau = units.tau;
+    }
+
+    pub fn units(&self) -> &LatticeUnits {
+        &self.units
+    }
+
+    /// Totals over the whole fluid (all ranks), lattice units.
+    pub fn summary(&self) -> FluidSummary {
+        let local = summarize(&self.fluid.grid, &self.fluid.f, &self.fluid.collision);
+        let mut sums = [local.mass, local.kinetic_energy];
+        self.transport.sum(&mut sums);
+        let mut max = [local.max_speed];
+        self.transport.max(&mut max);
+        FluidSummary { mass: sums[0], kinetic_energy: sums[1], max_speed: max[0] }
+    }
+
+    fn to_lattice(&mut self, spheres: &Spheres) {
+        let (dx, dt) = (self.units.dx, self.units.dt_lb);
+        self.lattice_spheres.clear();
+        self.centres.clear();
+        for j in 0..spheres.len() {
+            let x = spheres.position(j);
+            let v = spheres.velocity(j);
+            let w = spheres.angular_velocity(j);
+            let centre = [0, 1, 2].map(|k| (x[k] - self.lo[k]) / dx);
+            self.lattice_spheres.push(LatticeSphere {
+                centre,
+                radius: spheres.radius[j] / dx,
+                velocity: v.map(|c| c * dt / dx),
+                omega: w.map(|c| c * dt),
+            });
+            self.centres.push(centre);
+        }
+    }
+}
+
+impl HydroCoupling for LbCoupling {
+    fn couple(&mut self, spheres: &Spheres, loads: &mut SphereLoads) -> Result<(), String> {
+        self.to_lattice(spheres);
+        self.fluid.map(&self.lattice_spheres);
+        if self.fluid.steps == 0 {
+            self.fluid.equilibrate_solid_nodes();
+        }
+        self.fluid.step(self.transport.as_mut())?;
+        let momentum = self.fluid.sphere_momentum(&self.centres);
+        for (j, m) in momentum.iter().enumerate() {
+            let (f, t) = to_lammps_units(m, &self.units);
+            loads.force[3 * j..3 * j + 3].copy_from_slice(&f);
+            loads.torque[3 * j..3 * j + 3].copy_from_slice(&t);
+        }
+        Ok(())
+    }
+}

@@ -138,7 +138,7 @@ static lbspinner::FixArgs parse_args(LAMMPS *lmp, Error *error, int narg, char *
 /* ---------------------------------------------------------------------- */
 
 FixLbSpinner::FixLbSpinner(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), hydro(nullptr), last_coupled(-1)
+    Fix(lmp, narg, arg), hydro(nullptr), last_coupled(-1), totals_step(-1)
 {
   if (!atom->sphere_flag)
     error->all(FLERR, std::string("fix lb/spinner requires atom style sphere"));
@@ -154,6 +154,12 @@ FixLbSpinner::FixLbSpinner(LAMMPS *lmp, int narg, char **arg) :
   for (int k = 0; k < 3; k++) active_torque[k] = args.torque[k];
 
   comm_reverse = NLOAD;
+  scalar_flag = 1;
+  vector_flag = 1;
+  size_vector = 9;
+  global_freq = 1;
+  extscalar = 1;
+  extvector = 0;
   grow_arrays(atom->nmax);
   atom->add_callback(Atom::GROW);
   for (int i = 0; i < atom->nmax; i++)
@@ -360,6 +366,44 @@ void FixLbSpinner::apply_loads()
       torque[i][k] += hydro[i][3 + k] + active_torque[k];
     }
   }
+}
+
+/* ----------------------------------------------------------------------
+   thermo output: scalar = fluid kinetic energy; vector = total hydrodynamic
+   force (1-3) and torque (4-6) on the group, fastest fluid speed (7),
+   lattice Mach number of that speed (8), fluid mass (9)
+------------------------------------------------------------------------- */
+
+void FixLbSpinner::update_totals()
+{
+  if (totals_step == update->ntimestep) return;
+  double local[NLOAD] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
+  for (int i = 0; i < atom->nlocal; i++)
+    if (atom->mask[i] & groupbit)
+      for (int k = 0; k < NLOAD; k++) local[k] += hydro[i][k];
+  MPI_Allreduce(local, totals, NLOAD, MPI_DOUBLE, MPI_SUM, world);
+  try {
+    auto fluid = impl->solver->fluid_totals();
+    totals[6] = fluid.max_speed;
+    totals[7] = fluid.mach;
+    totals[8] = fluid.mass;
+    totals[9] = fluid.kinetic_energy;
+  } catch (rust::Error &e) {
+    error->one(FLERR, std::string(e.what()));
+  }
+  totals_step = update->ntimestep;
+}
+
+double FixLbSpinner::compute_scalar()
+{
+  update_totals();
+  return totals[9];
+}
+
+double FixLbSpinner::compute_vector(int n)
+{
+  update_totals();
+  return totals[n];
 }
 
 /* ---------------------------------------------------------------------- */

@@ -35,6 +35,8 @@ class FixLbSpinner : public Fix {
   int pack_reverse_comm(int, int, double *) override;
   void unpack_reverse_comm(int, int *, double *) override;
   double memory_usage() override;
+  double compute_scalar() override;
+  double compute_vector(int) override;
 
  private:
   struct Impl;    // the Rust solver and its buffers, hidden from LAMMPS headers
@@ -44,8 +46,11 @@ class FixLbSpinner : public Fix {
   double active_torque[3];
   double **hydro;           // per-atom hydrodynamic force (0-2) and torque (3-5), LAMMPS units
   bigint last_coupled;      // timestep of the last coupling call
+  bigint totals_step;       // timestep of the cached thermo totals
+  double totals[10];        // force, torque, max speed, Mach, mass, kinetic energy
 
   void couple();
+  void update_totals();
   void apply_loads();
   void all_ranks_error(const std::string &);
 };

@@ -66,6 +66,15 @@ pub mod ffi {
         warnings: Vec<String>,
     }
 
+    /// Totals over the whole fluid, in LAMMPS units (zero for model drag, which has no fluid).
+    #[derive(Clone, Debug, Default)]
+    struct FluidTotals {
+        kinetic_energy: f64,
+        max_speed: f64,
+        mach: f64,
+        mass: f64,
+    }
+
     extern "Rust" {
         type Solver;
 
@@ -89,6 +98,9 @@ pub mod ffi {
             force: &mut [f64],
             torque: &mut [f64],
         ) -> Result<()>;
+
+        /// Fluid totals (collective over the ranks for model lb).
+        fn fluid_totals(self: &Solver) -> Result<FluidTotals>;
     }
 }
 

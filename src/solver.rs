@@ -1,12 +1,12 @@
 //! The solver object behind the bridge: validated parameters, the lattice of the current run
 //! and the hydrodynamic model.
 
-use crate::bridge::ffi::{BoxInfo, FixArgs, SetupOutput, SphereSummary};
+use crate::bridge::ffi::{BoxInfo, FixArgs, FluidTotals, SetupOutput, SphereSummary};
 use crate::bridge::guard;
 use crate::coupling::{Drag, HydroCoupling, LbCoupling, SphereLoads, Spheres};
 use crate::decomposition::{local_grid, LocalTransport, MpiTransport, Subdomain, Transport};
 use crate::params::{FixParams, Model};
-use crate::units::{setup_report, BoxGeometry, LatticeUnits, SphereStats};
+use crate::units::{setup_report, BoxGeometry, LatticeUnits, SphereStats, CS_LATTICE};
 
 enum Hydro {
     Drag(Drag),
@@ -101,6 +101,28 @@ impl Solver {
                 Hydro::Drag(d) => d.couple(&spheres, &mut loads),
                 Hydro::Lb(lb) => lb.couple(&spheres, &mut loads),
             }
+        })
+    }
+}
+
+impl Solver {
+    /// Kinetic energy, fastest speed, lattice Mach number and mass of the fluid, LAMMPS units.
+    pub fn fluid_totals(&self) -> Result<FluidTotals, String> {
+        guard(|| {
+            Ok(match &self.model {
+                Some(Hydro::Lb(lb)) => {
+                    let s = lb.summary();
+                    let u = lb.units();
+                    let mass_unit = u.density * u.dx.powi(3);
+                    FluidTotals {
+                        kinetic_energy: s.kinetic_energy * mass_unit * u.velocity_unit().powi(2),
+                        max_speed: s.max_speed * u.velocity_unit(),
+                        mach: s.max_speed / CS_LATTICE,
+                        mass: s.mass * mass_unit,
+                    }
+                }
+                _ => FluidTotals::default(),
+            })
         })
     }
 }

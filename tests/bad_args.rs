@@ -90,3 +90,17 @@ fn errors_on_two_ranks_do_not_hang() {
     expect_error("unknown", 2, &input_with(&format!("{FIX} foo 1"), &|s| s), "Unknown fix lb/spinner keyword: foo");
     expect_error("whole_dx", 2, &input_with(&FIX.replace("dx 0.25", "dx 0.35"), &|s| s), "whole number of dx along x");
 }
+
+/// model lb: spheres the lattice cannot resolve and processor grids it cannot follow.
+#[test]
+fn lattice_boltzmann_setup_errors() {
+    let lb = "fix hydro all lb/spinner dx 0.25 density 1.0 viscosity 1.0 nevery 10";
+    let small = input_with(lb, &|s| s.replace("set type 1 diameter 1.0", "set type 1 diameter 0.4"));
+    expect_error("small_sphere", 0, &small, "at least 2 dx across: diameter 0.4");
+    let z_split = input_with(lb, &|s| s.replace("region box block", "processors 1 1 2\nregion box block"));
+    expect_error("z_split", 2, &z_split, "cannot split the lattice along z (processor grid 1 1 2)");
+    let uneven = input_with(lb, &|s| {
+        s.replace("region box block 0 6 0 6 0 3", "processors 2 1 1\nregion box block 0 6.25 0 6 0 3")
+    });
+    expect_error("uneven_split", 2, &uneven, "processors 1 2 1");
+}

@@ -1,7 +1,6 @@
 //! Macroscopic fields from the populations: density, velocity (with the Guo half-force shift),
 //! totals over the interior nodes of a rank.
 
-use super::sweep::{gather, source_offsets};
 use super::{Collision, Grid, Populations};
 use crate::lattice::{moments, Q};
 
@@ -20,16 +19,18 @@ pub fn total_mass(grid: &Grid, f: &Populations) -> f64 {
     sum + carry
 }
 
-/// Density and velocity of every interior node as the next sweep will see them (gathered,
-/// pre-collision, with half the body force), in the order of `Grid::interior`.
+/// Density and velocity of every interior node, in the order of `Grid::interior`, from the
+/// stored post-collision populations: `u = (j* - F/2) / rho`, which for Guo forcing is the
+/// velocity of the step just taken. Needs no halo, so it is the same on any number of ranks.
 pub fn velocity_field(grid: &Grid, f: &Populations, collision: &Collision) -> Vec<(f64, [f64; 3])> {
-    let offsets = source_offsets(grid);
     let mut fi = [0.0; Q];
     grid.interior()
-        .map(|(x, y, z, n)| {
-            gather(grid, f, &offsets, x, y, z, n, &mut fi);
+        .map(|(_, _, _, n)| {
+            for (i, v) in fi.iter_mut().enumerate() {
+                *v = f.get(i, n);
+            }
             let (rho, j) = moments(&fi);
-            let u = [0, 1, 2].map(|k| (j[k] + 0.5 * collision.body_force[k]) / rho);
+            let u = [0, 1, 2].map(|k| (j[k] - 0.5 * collision.body_force[k]) / rho);
             (rho, u)
         })
         .collect()
@@ -44,10 +45,9 @@ pub struct FluidSummary {
 }
 
 pub fn summarize(grid: &Grid, f: &Populations, collision: &Collision) -> FluidSummary {
-    let mut s = FluidSummary::default();
+    let mut s = FluidSummary { mass: total_mass(grid, f), ..Default::default() };
     for (rho, u) in velocity_field(grid, f, collision) {
         let u2 = u[0] * u[0] + u[1] * u[1] + u[2] * u[2];
-        s.mass += rho;
         s.kinetic_energy += 0.5 * rho * u2;
         s.max_speed = s.max_speed.max(u2.sqrt());
     }

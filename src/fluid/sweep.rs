@@ -20,7 +20,7 @@ pub struct Collision {
 }
 
 /// Per-direction linear offset of the source node `x - c_i`.
-pub(crate) fn source_offsets(grid: &Grid) -> [isize; Q] {
+fn source_offsets(grid: &Grid) -> [isize; Q] {
     let mut off = [0isize; Q];
     for i in 0..Q {
         off[i] = C[i][0] as isize + C[i][1] as isize * grid.sx() as isize + C[i][2] as isize * grid.sz() as isize;
@@ -31,7 +31,7 @@ pub(crate) fn source_offsets(grid: &Grid) -> [isize; Q] {
 /// Gather the populations streaming into interior node `(x, y, z)` (linear index `n`).
 #[inline(always)]
 #[allow(clippy::too_many_arguments)]
-pub(crate) fn gather(grid: &Grid, src: &Populations, offsets: &[isize; Q], x: usize, y: usize, z: usize, n: usize, f: &mut [f64; Q]) {
+fn gather(grid: &Grid, src: &Populations, offsets: &[isize; Q], x: usize, y: usize, z: usize, n: usize, f: &mut [f64; Q]) {
     let nz = grid.n[2] as isize;
     let data = &src.data;
     let stride = src.n_nodes;

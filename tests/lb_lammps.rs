@@ -1,0 +1,117 @@
+//! The fluid through LAMMPS: a sphere at rest feels no force, a spinner at the wall gives the
+//! paper's torque factor, spheres are carried by their neighbours' flow, and 1 and 2 ranks
+//! (split along x or y) give the same trajectories and fluid mass.
+
+mod common;
+use common::*;
+
+/// Spheres of diameter 1 (density 10) at z = 0.5 in an L x L x 3 box with the paper's lattice:
+/// dx = 0.25, tau = 0.68 (eta = rho = 1, nevery 10, dt = 3.75e-4). Only the fix moves them
+/// (pair_style zero), confined to the plane.
+fn lb_input(l: f64, atoms: &[[f64; 2]], torque: f64, extra: &str, thermo: &str, steps: usize) -> String {
+    let mut s = format!(
+        "units lj\natom_style sphere\natom_modify map array\nboundary p p f\ncomm_modify vel yes cutoff 1.5\n\
+         {extra}\nregion box block 0 {l} 0 {l} 0 3\ncreate_box 1 box\n"
+    );
+    for a in atoms {
+        s.push_str(&format!("create_atoms 1 single {} {} 0.5\n", a[0], a[1]));
+    }
+    s.push_str(&format!(
+        "set type 1 diameter 1.0 density 10.0\npair_style zero 1.0\npair_coeff * *\nfix nve all nve/sphere\n\
+         fix hydro all lb/spinner dx 0.25 density 1.0 viscosity 1.0 nevery 10 torque 0 0 {torque}\n\
+         fix plane all setforce NULL NULL 0.0\ncompute omz all property/atom omegaz\n\
+         {thermo}\nthermo_modify format float %.17g\ntimestep 0.000375\nrun {steps}\n"
+    ));
+    s
+}
+
+#[test]
+fn sphere_at_rest_in_quiescent_fluid_feels_no_force() {
+    let spec = "thermo_style custom step f_hydro[1] f_hydro[2] f_hydro[3] f_hydro[4] f_hydro[5] f_hydro[6] f_hydro[7]\nthermo 50";
+    let input = lb_input(6.0, &[[2.0, 2.0], [4.3, 3.1]], 0.0, "", spec, 500);
+    let run = run_lammps(&scratch("lb_rest"), 0, &input, &[]);
+    assert!(run.ok, "{}", run.text);
+    let rows = thermo(&run.log);
+    assert_eq!(rows.len(), 11);
+    for row in &rows {
+        for v in &row[1..] {
+            assert!(v.abs() < 1e-13, "force, torque or fluid speed {v} at step {}", row[0]);
+        }
+    }
+}
+
+/// Paper Fig. 1e: a spinner resting on the bottom wall, T_a = alpha pi eta d^3 omega with
+/// alpha = 1.31 at 4 nodes per diameter (continuum: 1.20). Within 10% of the paper's value.
+#[test]
+fn spinner_at_the_wall_reaches_the_papers_torque_factor() {
+    let spec = "variable w equal c_omz[1]\nthermo_style custom step v_w\nthermo 1000";
+    let input = lb_input(12.0, &[[6.0, 6.0]], -0.41, "", spec, 8000);
+    let run = run_lammps(&scratch("lb_alpha"), 0, &input, &[]);
+    assert!(run.ok, "{}", run.text);
+    let rows = thermo(&run.log);
+    let (w_end, w_before) = (rows[rows.len() - 1][1], rows[rows.len() - 2][1]);
+    assert!(((w_end - w_before) / w_end).abs() < 1e-3, "not steady: {w_before} -> {w_end}");
+    let alpha = 0.41 / (std::f64::consts::PI * w_end.abs());
+    println!("alpha = {alpha:.4} (paper 1.31, continuum 1.20)");
+    assert!(w_end < 0.0, "the spinner turns with its torque (-z)");
+    assert!((alpha - 1.31).abs() < 0.131, "alpha = {alpha}");
+}
+
+/// Two spinners side by side, nothing but the fluid to move them: each is carried by the
+/// other's rotational flow (u = omega x r), so the pair orbits clockwise: the sphere at larger
+/// x moves to -y, the other to +y.
+#[test]
+fn spheres_are_carried_by_their_neighbours_flow() {
+    let spec = "variable y1 equal y[1]\nvariable y2 equal y[2]\nvariable x1 equal x[1]\nvariable x2 equal x[2]\n\
+                  thermo_style custom step v_x1 v_y1 v_x2 v_y2\nthermo 1000";
+    let input = lb_input(12.0, &[[5.2, 6.0], [6.8, 6.0]], -0.41, "", spec, 6000);
+    let run = run_lammps(&scratch("lb_carried"), 2, &input, &[]);
+    assert!(run.ok, "{}", run.text);
+    let rows = thermo(&run.log);
+    let last = &rows[rows.len() - 1];
+    let (dy1, dy2) = (last[2] - 6.0, last[4] - 6.0);
+    println!("displacements: dy1 = {dy1:.3e}, dy2 = {dy2:.3e}");
+    assert!(dy1 > 1e-3 && dy2 < -1e-3, "sphere 1 should move +y and sphere 2 -y: {dy1}, {dy2}");
+    assert!((dy1 + dy2).abs() < 1e-6 * dy1.abs().max(1e-3) + 1e-9, "the pair is symmetric: {dy1} {dy2}");
+}
+
+/// The same run on 1 rank and on 2 ranks split along x and along y: the same trajectories to
+/// 1e-10 and the same fluid mass (round-off). Spheres sit across the periodic edges and the
+/// sub-domain boundaries.
+#[test]
+fn one_and_two_ranks_agree() {
+    let atoms = [[0.3, 3.0], [2.9, 1.2], [3.1, 4.6], [5.6, 5.7], [4.4, 2.8], [1.5, 5.0]];
+    let mut spec = String::new();
+    let mut cols = String::from("thermo_style custom step f_hydro[9]");
+    for i in 1..=atoms.len() {
+        spec.push_str(&format!("variable x{i} equal x[{i}]\nvariable y{i} equal y[{i}]\nvariable u{i} equal vx[{i}]\nvariable w{i} equal c_omz[{i}]\n"));
+        cols.push_str(&format!(" v_x{i} v_y{i} v_u{i} v_w{i}"));
+    }
+    spec.push_str(&cols);
+    spec.push_str("\nthermo 100");
+    let run_with = |name: &str, np: usize, procs: &str| {
+        let input = lb_input(6.0, &atoms, -0.41, procs, &spec, 600);
+        let run = run_lammps(&scratch(name), np, &input, &[]);
+        assert!(run.ok, "{name}: {}", run.text);
+        thermo(&run.log)
+    };
+    let one = run_with("ranks1", 0, "");
+    let x_split = run_with("ranks2x", 2, "processors 2 1 1");
+    let y_split = run_with("ranks2y", 2, "processors 1 2 1");
+    assert_eq!(one.len(), 7);
+    for other in [&x_split, &y_split] {
+        assert_eq!(one.len(), other.len());
+        for (a, b) in one.iter().zip(other.iter()) {
+            assert_close(a[1], b[1], 1e-13, "fluid mass");
+            for (k, (p, q)) in a[2..].iter().zip(&b[2..]).enumerate() {
+                let scale = if k % 4 < 2 { 1.0 } else { p.abs().max(1e-3) };
+                assert!((p - q).abs() <= 1e-10 * scale, "column {k} at step {}: {p} vs {q}", a[0]);
+            }
+        }
+    }
+    // and something happened: the spheres spun up and moved
+    let (first, last) = (&one[0], &one[one.len() - 1]);
+    assert!(last[5].abs() > 1e-2, "sphere 1 did not spin up");
+    let moved = (last[2] - first[2]).hypot(last[3] - first[3]);
+    assert!(moved > 1e-5, "sphere 1 did not move: {moved}");
+}

@@ -1,0 +1,153 @@
+//! `lb_bench`: the machine's memory copy bandwidth and the LB update rate (MLUPS) of the paper's
+//! 480 x 480 x 12 lattice, without spheres and with 7334 spheres at area fraction 0.4 (d = 4 dx),
+//! and the fraction of the bandwidth limit each reaches. Not a test: run it on a quiet machine.
+//!
+//!   cargo run --release --bin lb_bench [-- --steps N --size NX NY NZ --phi PHI]
+//!
+//! Bytes per update of a two-grid D3Q19 sweep in double precision: 304 (read 19 + write 19
+//! values) or 456 with write-allocate (the written line is read first).
+
+use lbspinner::decomposition::LocalTransport;
+use lbspinner::fluid::{Collision, Grid, LbFluid, ZBoundary};
+use lbspinner::params::{SolidOperator, Weighting};
+use lbspinner::psm::LatticeSphere;
+use std::time::Instant;
+
+/// Best copy bandwidth (bytes read + written per second) over `reps` copies of `n` doubles,
+/// with the current rayon pool.
+fn copy_bandwidth(n: usize, reps: usize, threads: usize) -> f64 {
+    use rayon::prelude::*;
+    let src = vec![1.0f64; n];
+    let mut dst = vec![0.0f64; n];
+    let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build().unwrap();
+    let chunk = n.div_ceil(threads * 8);
+    let mut best = f64::INFINITY;
+    for _ in 0..reps {
+        let t = Instant::now();
+        pool.install(|| {
+            dst.par_chunks_mut(chunk).zip(src.par_chunks(chunk)).for_each(|(d, s)| d.copy_from_slice(s));
+        });
+        best = best.min(t.elapsed().as_secs_f64());
+    }
+    assert!(dst[n / 2] == 1.0);
+    2.0 * (n * 8) as f64 / best
+}
+
+/// Random non-overlapping spheres of radius `r` (lattice units) at z = r above the wall,
+/// area fraction `phi`, by random sequential addition with a cell list.
+fn random_monolayer(nx: usize, ny: usize, r: f64, phi: f64, seed: u64) -> Vec<LatticeSphere> {
+    let area = (nx * ny) as f64;
+    let count = (phi * area / (std::f64::consts::PI * r * r)).round() as usize;
+    let mut state = seed;
+    let mut rand = move || {
+        state ^= state << 13;
+        state ^= state >> 7;
+        state ^= state << 17;
+        (state >> 11) as f64 / (1u64 << 53) as f64
+    };
+    let cell = 2.0 * r;
+    let (cx, cy) = ((nx as f64 / cell) as usize, (ny as f64 / cell) as usize);
+    let mut cells: Vec<Vec<usize>> = vec![Vec::new(); cx * cy];
+    let mut out: Vec<LatticeSphere> = Vec::with_capacity(count);
+    let mut tries = 0usize;
+    while out.len() < count && tries < 200 * count {
+        tries += 1;
+        let p = [rand() * nx as f64, rand() * ny as f64];
+        let (ix, iy) = ((p[0] / cell) as usize % cx, (p[1] / cell) as usize % cy);
+        let mut free = true;
+        'search: for dx in [cx - 1, 0, 1] {
+            for dy in [cy - 1, 0, 1] {
+                for &j in &cells[((ix + dx) % cx) * cy + (iy + dy) % cy] {
+                    let q = out[j].centre;
+                    let mut ddx = (p[0] - q[0]).abs();
+                    let mut ddy = (p[1] - q[1]).abs();
+                    ddx = ddx.min(nx as f64 - ddx);
+                    ddy = ddy.min(ny as f64 - ddy);
+                    if ddx * ddx + ddy * ddy < 4.0 * r * r {
+                        free = false;
+                        break 'search;
+                    }
+                }
+            }
+        }
+        if free {
+            cells[ix * cy + iy].push(out.len());
+            out.push(LatticeSphere { centre: [p[0], p[1], r], radius: r, velocity: [0.0; 3], omega: [0.0, 0.0, -3.75e-4] });
+        }
+    }
+    out
+}
+
+fn main() {
+    let args: Vec<String> = std::env::args().collect();
+    let mut steps = 20usize;
+    let mut size = [480usize, 480, 12];
+    let mut phi = 0.4;
+    let mut i = 1;
+    while i < args.len() {
+        match args[i].as_str() {
+            "--steps" => {
+                steps = args[i + 1].parse().expect("--steps N");
+                i += 2;
+            }
+            "--size" => {
+                for k in 0..3 {
+                    size[k] = args[i + 1 + k].parse().expect("--size NX NY NZ");
+                }
+                i += 4;
+            }
+            "--phi" => {
+                phi = args[i + 1].parse().expect("--phi PHI");
+                i += 2;
+            }
+            other => panic!("unknown option {other}; use --steps N, --size NX NY NZ, --phi PHI"),
+        }
+    }
+    let threads = rayon::current_num_threads();
+    println!("lb_bench: {} x {} x {} nodes, {steps} steps, {threads} threads", size[0], size[1], size[2]);
+
+    let n = 64 << 20; // 512 MiB per array
+    let bw1 = copy_bandwidth(n, 5, 1);
+    let bw = copy_bandwidth(n, 5, threads);
+    println!("memory copy bandwidth: {:.1} GB/s on 1 thread, {:.1} GB/s on {threads}", bw1 / 1e9, bw / 1e9);
+    println!("  bandwidth limit at 304 B/update: {:.1} MLUPS; at 456 B/update: {:.1} MLUPS", bw / 304e6, bw / 456e6);
+
+    let collision = Collision { tau: 0.68, body_force: [0.0; 3], solid: SolidOperator::Superposition, weighting: Weighting::SolidFraction };
+    let grid = Grid::single(size, ZBoundary::Walls { top_velocity: [0.0; 2] });
+    let nodes = grid.n_interior() as f64;
+    let spheres = random_monolayer(size[0], size[1], 2.0, phi, 12345);
+    for (label, with_spheres) in [("fluid only", false), ("with spheres", true)] {
+        let mut fluid = LbFluid::new(grid.clone(), collision);
+        let mut t = LocalTransport;
+        let list: &[LatticeSphere] = if with_spheres { &spheres } else { &[] };
+        let centres: Vec<[f64; 3]> = list.iter().map(|s| s.centre).collect();
+        for _ in 0..2 {
+            fluid.map(list);
+            fluid.step(&mut t).unwrap();
+        }
+        let (mut t_map, mut t_step, mut t_sum) = (0.0, 0.0, 0.0);
+        for _ in 0..steps {
+            let a = Instant::now();
+            fluid.map(list);
+            let b = Instant::now();
+            fluid.step(&mut t).unwrap();
+            let c = Instant::now();
+            let m = fluid.sphere_momentum(&centres);
+            std::hint::black_box(&m);
+            t_map += (b - a).as_secs_f64();
+            t_step += (c - b).as_secs_f64();
+            t_sum += c.elapsed().as_secs_f64();
+        }
+        let total = t_map + t_step + t_sum;
+        let mlups = nodes * steps as f64 / total / 1e6;
+        println!(
+            "{label:>13}: {mlups:6.2} MLUPS ({} spheres, {:.1}% of the 304 B limit, {:.1}% of the 456 B limit); per step: map {:.1} ms, sweep {:.1} ms, forces {:.1} ms",
+            list.len(),
+            100.0 * mlups / (bw / 304e6),
+            100.0 * mlups / (bw / 456e6),
+            1e3 * t_map / steps as f64,
+            1e3 * t_step / steps as f64,
+            1e3 * t_sum / steps as f64
+        );
+    }
+}

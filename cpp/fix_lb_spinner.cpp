@@ -9,7 +9,8 @@
      solid superposition|nebb PSM solid operator (model lb)
      weighting nt|eps         PSM weighting B (model lb)
      lubrication INNER OUTER  pairwise lubrication corrections (gap cutoffs)
-     output N FILE            fluid output every N steps
+     output N PREFIX Z        fluid slice at height Z every N steps (CSV)
+     vtk N PREFIX             full fluid field every N steps (legacy VTK)
      model lb | drag G GR     hydrodynamic model (default lb)
 
    All physics is in Rust; this file splits the arguments, hands owned and
@@ -60,7 +61,7 @@ static lbspinner::FixArgs parse_args(LAMMPS *lmp, Error *error, int narg, char *
   a.has_dx = a.has_density = a.has_viscosity = false;
   a.nevery = 1;
   a.torque = {0.0, 0.0, 0.0};
-  a.has_lubrication = a.has_output = false;
+  a.has_lubrication = a.has_output = a.has_vtk = false;
   a.model = "lb";
 
   auto need = [&](int iarg, int n) {
@@ -112,10 +113,17 @@ static lbspinner::FixArgs parse_args(LAMMPS *lmp, Error *error, int narg, char *
       a.lub_outer = num(iarg + 2);
       iarg += 3;
     } else if (key == "output") {
-      need(iarg, 2);
+      need(iarg, 3);
       a.has_output = true;
       a.output_every = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
       a.output_file = arg[iarg + 2];
+      a.output_z = num(iarg + 3);
+      iarg += 4;
+    } else if (key == "vtk") {
+      need(iarg, 2);
+      a.has_vtk = true;
+      a.vtk_every = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
+      a.vtk_file = arg[iarg + 2];
       iarg += 3;
     } else if (key == "model") {
       need(iarg, 1);
@@ -308,7 +316,7 @@ void FixLbSpinner::couple()
   }
 
   try {
-    m.solver->couple(n_owned, rust::Slice<const double>(m.x.data(), m.x.size()),
+    m.solver->couple(update->ntimestep, n_owned, rust::Slice<const double>(m.x.data(), m.x.size()),
                      rust::Slice<const double>(m.v.data(), m.v.size()),
                      rust::Slice<const double>(m.omega.data(), m.omega.size()),
                      rust::Slice<const double>(m.radius.data(), m.radius.size()),

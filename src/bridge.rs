@@ -26,6 +26,10 @@ pub mod ffi {
         has_output: bool,
         output_every: i32,
         output_file: String,
+        output_z: f64,
+        has_vtk: bool,
+        vtk_every: i32,
+        vtk_file: String,
         model: String,
         drag_gamma: f64,
         drag_gamma_r: f64,
@@ -84,11 +88,13 @@ pub mod ffi {
         /// Derive the lattice for this run and build (or keep) the hydrodynamic model.
         fn setup(self: &mut Solver, geometry: &BoxInfo, summary: &SphereSummary) -> Result<SetupOutput>;
 
-        /// One coupling interval: sphere data of owned (first `n_owned`) and ghost spheres in,
-        /// force and torque per entry out (LAMMPS units, 3 values per sphere).
+        /// One coupling interval at timestep `step`: sphere data of owned (first `n_owned`) and
+        /// ghost spheres in, force and torque per entry out (LAMMPS units, 3 values per sphere);
+        /// fluid output of this step, if due, written by rank 0.
         #[allow(clippy::too_many_arguments)]
         fn couple(
             self: &mut Solver,
+            step: i64,
             n_owned: usize,
             x: &[f64],
             v: &[f64],

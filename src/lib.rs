@@ -10,6 +10,7 @@ pub mod bridge;
 pub mod coupling;
 pub mod decomposition;
 pub mod fluid;
+pub mod io;
 pub mod lattice;
 pub mod psm;
 #[cfg(lbspinner_driver)]

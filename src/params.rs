@@ -62,10 +62,42 @@ pub struct FixParams {
     /// `lubrication inner outer`: pairwise lubrication corrections between the inner gap cutoff
     /// and the outer cutoff (lengths, 0 < inner < outer). Default off.
     pub lubrication: Option<(f64, f64)>,
-    /// `output N file`: fluid output every N steps to `file`. Default off.
-    pub output: Option<(u32, String)>,
+    /// `output N prefix Z`: every N steps, the fluid in the lattice plane nearest height Z
+    /// (velocity, vorticity, solid fraction) to `prefix.<step>.csv`. Default off.
+    pub output: Option<SliceOutput>,
+    /// `vtk N prefix`: every N steps, the whole fluid to `prefix.<step>.vtk` (legacy VTK,
+    /// for ParaView). Default off.
+    pub vtk: Option<VtkOutput>,
     /// `model lb|drag gamma gamma_r`: hydrodynamic model. Default lb.
     pub model: Model,
+}
+
+/// The in-plane fluid slice, every `every` steps.
+#[derive(Clone, Debug, PartialEq)]
+pub struct SliceOutput {
+    pub every: u32,
+    pub prefix: String,
+    /// Height of the plane (length); the nearest lattice plane is written.
+    pub z: f64,
+}
+
+/// The full fluid field as VTK, every `every` steps.
+#[derive(Clone, Debug, PartialEq)]
+pub struct VtkOutput {
+    pub every: u32,
+    pub prefix: String,
+}
+
+fn output_interval(keyword: &str, every: i32, nevery: i32, prefix: &str) -> Result<u32, String> {
+    if every < 1 || every % nevery.max(1) != 0 {
+        return Err(format!(
+            "fix lb/spinner {keyword} interval must be a positive multiple of nevery ({nevery}), got {every}"
+        ));
+    }
+    if prefix.is_empty() {
+        return Err(format!("fix lb/spinner {keyword} needs a file prefix"));
+    }
+    Ok(every as u32)
 }
 
 /// Keywords that are part of the interface but whose physics a later release implements.
@@ -128,16 +160,17 @@ impl FixParams {
             None
         };
         let output = if args.has_output {
-            if args.output_every < 1 {
-                return Err(format!(
-                    "fix lb/spinner output interval must be an integer >= 1, got {}",
-                    args.output_every
-                ));
+            let every = output_interval("output", args.output_every, args.nevery, &args.output_file)?;
+            if !args.output_z.is_finite() {
+                return Err("fix lb/spinner output height Z must be a number".into());
             }
-            if args.output_file.is_empty() {
-                return Err("fix lb/spinner output needs a file name".into());
-            }
-            return Err(format!("fix lb/spinner keyword output {NOT_IMPLEMENTED}"));
+            Some(SliceOutput { every, prefix: args.output_file.clone(), z: args.output_z })
+        } else {
+            None
+        };
+        let vtk = if args.has_vtk {
+            let every = output_interval("vtk", args.vtk_every, args.nevery, &args.vtk_file)?;
+            Some(VtkOutput { every, prefix: args.vtk_file.clone() })
         } else {
             None
         };
@@ -150,7 +183,12 @@ impl FixParams {
             other => return Err(format!("fix lb/spinner model must be lb or drag, got {other}")),
         };
         if let Model::Drag { .. } = model {
-            for (keyword, given) in [("solid", !args.solid.is_empty()), ("weighting", !args.weighting.is_empty())] {
+            for (keyword, given) in [
+                ("solid", !args.solid.is_empty()),
+                ("weighting", !args.weighting.is_empty()),
+                ("output", args.has_output),
+                ("vtk", args.has_vtk),
+            ] {
                 if given {
                     return Err(format!(
                         "fix lb/spinner keyword {keyword} applies to model lb only, not to model drag"
@@ -168,6 +206,7 @@ impl FixParams {
             weighting,
             lubrication,
             output,
+            vtk,
             model,
         })
     }
@@ -208,6 +247,10 @@ mod tests {
             has_output: false,
             output_every: 0,
             output_file: String::new(),
+            output_z: 0.5,
+            has_vtk: false,
+            vtk_every: 0,
+            vtk_file: String::new(),
             model: "lb".into(),
             drag_gamma: 0.0,
             drag_gamma_r: 0.0,
@@ -239,7 +282,9 @@ mod tests {
             (Box::new(|a| a.torque = [0.0, f64::INFINITY, 0.0]), "torque"),
             (Box::new(|a| { a.has_lubrication = true; a.lub_inner = 0.1; a.lub_outer = 0.01 }), "lubrication"),
             (Box::new(|a| { a.has_lubrication = true; a.lub_inner = 0.001; a.lub_outer = 0.25 }), "not implemented"),
-            (Box::new(|a| { a.has_output = true; a.output_every = 10; a.output_file = "x".into() }), "not implemented"),
+            (Box::new(|a| { a.has_output = true; a.output_every = 15; a.output_file = "x".into() }), "multiple of nevery"),
+            (Box::new(|a| { a.has_vtk = true; a.vtk_every = 10; a.vtk_file = String::new() }), "vtk needs a file prefix"),
+            (Box::new(|a| { a.model = "drag".into(); a.has_output = true; a.output_every = 10; a.output_file = "x".into() }), "output applies to model lb only"),
         ];
         for (mutate, word) in cases {
             let mut a = args();

@@ -85,6 +85,7 @@ impl Solver {
     #[allow(clippy::too_many_arguments)]
     pub fn couple(
         &mut self,
+        step: i64,
         n_owned: usize,
         x: &[f64],
         v: &[f64],
@@ -99,7 +100,10 @@ impl Solver {
             let mut loads = SphereLoads::new(spheres.len(), force, torque)?;
             match self.model.as_mut().ok_or("fix lb/spinner: couple called before setup")? {
                 Hydro::Drag(d) => d.couple(&spheres, &mut loads),
-                Hydro::Lb(lb) => lb.couple(&spheres, &mut loads),
+                Hydro::Lb(lb) => {
+                    lb.couple(&spheres, &mut loads)?;
+                    lb.write_outputs(step, &self.params)
+                }
             }
         })
     }

@@ -217,6 +217,7 @@ mod tests {
             weighting: Weighting::NobleTorczynski,
             lubrication: None,
             output: None,
+            vtk: None,
             model: Model::LatticeBoltzmann,
         }
     }

@@ -64,7 +64,10 @@ fn keyword_value_errors() {
 #[test]
 fn unimplemented_keywords_are_refused() {
     fix_case("lubrication", &format!("{FIX} lubrication 0.001 0.25"), "lubrication is part of the fix lb/spinner interface but not implemented");
-    fix_case("output", &format!("{FIX} output 10 fluid.dat"), "output is part of the fix lb/spinner interface but not implemented");
+    fix_case("output_drag", &format!("{FIX} output 10 fluid 0.5"), "output applies to model lb only");
+    fix_case("output_values", &format!("{FIX} output 10 fluid"), "keyword output needs 3 values");
+    fix_case("output_interval", "fix hydro all lb/spinner dx 0.25 density 1 viscosity 1 nevery 4 output 10 fluid 0.5", "positive multiple of nevery (4)");
+    fix_case("vtk_interval", "fix hydro all lb/spinner dx 0.25 density 1 viscosity 1 nevery 4 vtk 0 fluid", "vtk interval");
 }
 
 #[test]

@@ -115,3 +115,39 @@ fn one_and_two_ranks_agree() {
     let moved = (last[2] - first[2]).hypot(last[3] - first[3]);
     assert!(moved > 1e-5, "sphere 1 did not move: {moved}");
 }
+
+/// Fluid output on 2 ranks: the CSV slice through a spinner covers the whole plane, shows the
+/// sphere's cross-section in the solid fraction and a clockwise swirl (torque along -z); the
+/// VTK file has the full lattice.
+#[test]
+fn fluid_slice_and_vtk_output() {
+    let dir = scratch("lb_output");
+    let thermo = "thermo_style custom step f_hydro[7] f_hydro[8]\nthermo 500";
+    let input = lb_input(6.0, &[[3.0, 3.0]], -0.41, "", thermo, 1000)
+        .replace("torque 0 0 -0.41", "torque 0 0 -0.41 output 500 slice 0.4 vtk 1000 field");
+    let run = run_lammps(&dir, 2, &input, &[]);
+    assert!(run.ok, "{}", run.text);
+    let text = std::fs::read_to_string(dir.join("slice.1000.csv")).expect("slice file");
+    let mut lines = text.lines();
+    assert!(lines.next().unwrap().starts_with("# fix lb/spinner fluid slice: step 1000"));
+    assert_eq!(lines.next().unwrap(), "x,y,z,ux,uy,uz,speed,vorticity_z,solid_fraction");
+    let rows: Vec<Vec<f64>> = lines.map(|l| l.split(',').map(|v| v.parse().unwrap()).collect()).collect();
+    assert_eq!(rows.len(), 24 * 24);
+    // plane z = 0.375: cross-section radius sqrt(0.25 - 0.125^2) = 0.484, area 0.736 = 11.8 cells
+    let covered: f64 = rows.iter().map(|r| r[8]).sum();
+    assert!((covered - 11.78).abs() < 0.6, "solid fraction sum {covered}");
+    for r in &rows {
+        assert!((r[2] - 0.375).abs() < 1e-12);
+        let (dx, dy) = (r[0] - 3.0, r[1] - 3.0);
+        let dist = dx.hypot(dy);
+        if r[8] == 0.0 && dist > 0.7 && dist < 1.5 {
+            // clockwise: u . (z x r) < 0
+            let swirl = -dy * r[3] + dx * r[4];
+            assert!(swirl < 0.0, "not clockwise at ({}, {})", r[0], r[1]);
+        }
+    }
+    let vtk = std::fs::read(dir.join("field.1000.vtk")).expect("vtk file");
+    let head = String::from_utf8_lossy(&vtk[..200]);
+    assert!(head.contains("DIMENSIONS 24 24 12") && head.contains("POINT_DATA 6912"), "{head}");
+    assert!(vtk.len() > 6912 * 5 * 4);
+}

@@ -5,6 +5,7 @@
 use super::{HydroCoupling, SphereLoads, Spheres};
 use crate::decomposition::Transport;
 use crate::fluid::{summarize, Collision, FluidSummary, Grid, LbFluid};
+use crate::io::{gather_planes, write_slice_csv, write_vtk};
 use crate::params::FixParams;
 use crate::psm::{to_lammps_units, LatticeSphere};
 use crate::units::LatticeUnits;
@@ -33,6 +34,30 @@ impl LbCoupling {
 
     pub fn units(&self) -> &LatticeUnits {
         &self.units
+    }
+
+    /// Write the slice and VTK outputs due at `step` (collective; rank 0 writes).
+    pub fn write_outputs(&self, step: i64, params: &FixParams) -> Result<(), String> {
+        let time = step as f64 * self.units.dt_lb / params.nevery as f64;
+        let (dx, nz) = (self.units.dx, self.fluid.grid.n[2]);
+        if let Some(out) = &params.output {
+            if step % out.every as i64 == 0 {
+                let k = (((out.z - self.lo[2]) / dx).floor().max(0.0) as usize).min(nz - 1);
+                let planes = gather_planes(&self.fluid, &self.units, self.transport.as_ref(), k, k + 1);
+                if self.transport.rank() == 0 {
+                    write_slice_csv(&format!("{}.{step}.csv", out.prefix), &planes, self.lo, dx, step, time)?;
+                }
+            }
+        }
+        if let Some(out) = &params.vtk {
+            if step % out.every as i64 == 0 {
+                let planes = gather_planes(&self.fluid, &self.units, self.transport.as_ref(), 0, nz);
+                if self.transport.rank() == 0 {
+                    write_vtk(&format!("{}.{step}.vtk", out.prefix), &planes, self.lo, dx, step)?;
+                }
+            }
+        }
+        Ok(())
     }
 
     /// Totals over the whole fluid (all ranks), lattice units.

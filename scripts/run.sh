@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The main job: set-up, build, then a short spinner run at the default small size on 2 ranks.
-# Output goes to out/spinner_small/ (log, particle dump).
+# Output goes to out/spinner_small/ (log, particle dump, fluid slice, snapshot.png).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
@@ -12,4 +12,5 @@ mkdir -p "$out"
 NP=${NP:-2}
 mpirun -np "$NP" --oversubscribe target/release/lmp_spinner \
   -in lammps-inputs/spinner_small.in -log "$out/log.lammps" -var outdir "$out" "$@"
-echo "run.sh: finished; log and dump in $out/"
+${PY:-/usr/bin/python3} lammps-inputs/analysis/snapshot.py "$out"
+echo "run.sh: finished; log, particle dump, fluid slice and snapshot.png in $out/"

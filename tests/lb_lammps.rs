@@ -133,11 +133,12 @@ fn fluid_slice_and_vtk_output() {
     assert_eq!(lines.next().unwrap(), "x,y,z,ux,uy,uz,speed,vorticity_z,solid_fraction");
     let rows: Vec<Vec<f64>> = lines.map(|l| l.split(',').map(|v| v.parse().unwrap()).collect()).collect();
     assert_eq!(rows.len(), 24 * 24);
-    // plane z = 0.375: cross-section radius sqrt(0.25 - 0.125^2) = 0.484, area 0.736 = 11.8 cells
+    // z = 0.4 interpolates planes 0.375 and 0.625 (weights 0.9, 0.1); their cross-sections
+    // have radius 0.484 (11.8 cells) and the sums of eps there match them
     let covered: f64 = rows.iter().map(|r| r[8]).sum();
     assert!((covered - 11.78).abs() < 0.6, "solid fraction sum {covered}");
     for r in &rows {
-        assert!((r[2] - 0.375).abs() < 1e-12);
+        assert!((r[2] - 0.4).abs() < 1e-12);
         let (dx, dy) = (r[0] - 3.0, r[1] - 3.0);
         let dist = dx.hypot(dy);
         if r[8] == 0.0 && dist > 0.7 && dist < 1.5 {

@@ -5,7 +5,7 @@
 use super::{HydroCoupling, SphereLoads, Spheres};
 use crate::decomposition::Transport;
 use crate::fluid::{summarize, Collision, FluidSummary, Grid, LbFluid};
-use crate::io::{gather_planes, write_slice_csv, write_vtk};
+use crate::io::{gather_planes, interpolate_plane, write_slice_csv, write_vtk};
 use crate::params::FixParams;
 use crate::psm::{to_lammps_units, LatticeSphere};
 use crate::units::LatticeUnits;
@@ -42,10 +42,13 @@ impl LbCoupling {
         let (dx, nz) = (self.units.dx, self.fluid.grid.n[2]);
         if let Some(out) = &params.output {
             if step % out.every as i64 == 0 {
-                let k = (((out.z - self.lo[2]) / dx).floor().max(0.0) as usize).min(nz - 1);
-                let planes = gather_planes(&self.fluid, &self.units, self.transport.as_ref(), k, k + 1);
+                // linear interpolation between the two lattice planes around z (nodes at (k + 1/2) dx)
+                let s = ((out.z - self.lo[2]) / dx - 0.5).clamp(0.0, (nz - 1) as f64);
+                let k = (s.floor() as usize).min(nz.saturating_sub(2));
+                let planes = gather_planes(&self.fluid, &self.units, self.transport.as_ref(), k, (k + 2).min(nz));
                 if self.transport.rank() == 0 {
-                    write_slice_csv(&format!("{}.{step}.csv", out.prefix), &planes, self.lo, dx, step, time)?;
+                    let plane = interpolate_plane(&planes, s - k as f64);
+                    write_slice_csv(&format!("{}.{step}.csv", out.prefix), &plane, self.lo, out.z, dx, step, time)?;
                 }
             }
         }

@@ -56,3 +56,23 @@ pub fn gather_planes(fluid: &LbFluid, units: &LatticeUnits, transport: &dyn Tran
     transport.sum(&mut out.solid_fraction);
     out
 }
+
+/// The plane at fraction `t` between the first two planes of `planes` (one plane if only one).
+pub fn interpolate_plane(planes: &GlobalPlanes, t: f64) -> GlobalPlanes {
+    let n = planes.nx * planes.ny;
+    let mix = |a: &[f64], per: usize| -> Vec<f64> {
+        if planes.nz < 2 {
+            return a[..per * n].to_vec();
+        }
+        (0..per * n).map(|i| (1.0 - t) * a[i] + t * a[per * n + i]).collect()
+    };
+    GlobalPlanes {
+        nx: planes.nx,
+        ny: planes.ny,
+        z0: 0,
+        nz: 1,
+        density: mix(&planes.density, 1),
+        velocity: mix(&planes.velocity, 3),
+        solid_fraction: mix(&planes.solid_fraction, 1),
+    }
+}

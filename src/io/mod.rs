@@ -5,6 +5,6 @@ mod gather;
 mod slice;
 mod vtk;
 
-pub use gather::{gather_planes, GlobalPlanes};
+pub use gather::{gather_planes, interpolate_plane, GlobalPlanes};
 pub use slice::{write_slice_csv, SLICE_COLUMNS};
 pub use vtk::write_vtk;

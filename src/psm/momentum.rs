@@ -13,7 +13,8 @@ pub struct SphereMomentum {
 }
 
 /// Sum the per-node momentum exchange of one sweep onto the spheres. `centres[j]` is entry j's
-/// centre in lattice units. Each node contributes `F` and `(x_node - X) x F`.
+/// centre in lattice units. Each node contributes `F` and `(x_node - X) x F`. Runs per sphere
+/// (over its own nodes, in mapping order), so the sums do not depend on the thread count.
 pub fn momentum_exchange(
     grid: &Grid,
     field: &SolidField,
@@ -21,18 +22,22 @@ pub fn momentum_exchange(
     centres: &[[f64; 3]],
     out: &mut [SphereMomentum],
 ) {
-    out.iter_mut().for_each(|m| *m = SphereMomentum::default());
-    for ((cover, &n), p) in field.covers.iter().zip(&field.nodes).zip(exchange) {
-        let x = n % grid.sx();
-        let y = (n / grid.sx()) % (grid.n[1] + 2);
-        let z = n / grid.sz();
-        let pos = grid.position(x, y, z);
-        for s in 0..cover.count {
-            let j = cover.sphere[s] as usize;
-            let c = centres[j];
+    let sum_one = |j: usize, m: &mut SphereMomentum| {
+        *m = SphereMomentum::default();
+        let Some(slots) = field.sphere_slots.get(j) else { return };
+        let c = centres[j];
+        for &(cover, slot) in slots {
+            let (cover, slot) = (cover as usize, slot as usize);
+            if field.covers[cover].sphere[slot] as usize != j {
+                continue; // evicted from a node shared by more than MAX_COVER spheres
+            }
+            let n = field.nodes[cover];
+            let x = n % grid.sx();
+            let y = (n / grid.sx()) % (grid.n[1] + 2);
+            let z = n / grid.sz();
+            let pos = grid.position(x, y, z);
             let r = [pos[0] - c[0], pos[1] - c[1], pos[2] - c[2]];
-            let f = p[s];
-            let m = &mut out[j];
+            let f = exchange[cover][slot];
             for k in 0..3 {
                 m.force[k] += f[k];
             }
@@ -40,7 +45,14 @@ pub fn momentum_exchange(
             m.torque[1] += r[2] * f[0] - r[0] * f[2];
             m.torque[2] += r[0] * f[1] - r[1] * f[0];
         }
+    };
+    #[cfg(feature = "parallel")]
+    {
+        use rayon::prelude::*;
+        out.par_iter_mut().enumerate().for_each(|(j, m)| sum_one(j, m));
     }
+    #[cfg(not(feature = "parallel"))]
+    out.iter_mut().enumerate().for_each(|(j, m)| sum_one(j, m));
 }
 
 /// Lattice force and torque to LAMMPS units: F = F_lat rho dx^4 / dt_LB^2, T = T_lat rho dx^5 / dt_LB^2.

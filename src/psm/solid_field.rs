@@ -25,11 +25,14 @@ pub struct SolidField {
     pub covers: Vec<Cover>,
     /// Node index of each cover.
     pub nodes: Vec<usize>,
+    /// For each sphere entry, the (cover, slot) pairs it occupies: the momentum sums run per
+    /// sphere, in parallel and in a fixed order.
+    pub sphere_slots: Vec<Vec<(u32, u8)>>,
 }
 
 impl SolidField {
     pub fn empty(n_nodes: usize) -> SolidField {
-        SolidField { node_cover: vec![NONE; n_nodes], covers: Vec::new(), nodes: Vec::new() }
+        SolidField { node_cover: vec![NONE; n_nodes], covers: Vec::new(), nodes: Vec::new(), sphere_slots: Vec::new() }
     }
 
     pub fn clear(&mut self) {
@@ -38,6 +41,14 @@ impl SolidField {
         }
         self.covers.clear();
         self.nodes.clear();
+        self.sphere_slots.iter_mut().for_each(Vec::clear);
+    }
+
+    /// Make room for `n` sphere entries.
+    pub fn reserve_spheres(&mut self, n: usize) {
+        if self.sphere_slots.len() < n {
+            self.sphere_slots.resize_with(n, Vec::new);
+        }
     }
 
     #[inline(always)]
@@ -60,12 +71,13 @@ impl SolidField {
             }
         };
         let cover = &mut self.covers[c];
-        if cover.count < MAX_COVER {
+        let slot = if cover.count < MAX_COVER {
             let k = cover.count;
             cover.sphere[k] = sphere;
             cover.eps[k] = eps;
             cover.velocity[k] = velocity;
             cover.count += 1;
+            Some(k)
         } else {
             let (k, smallest) = (0..MAX_COVER)
                 .map(|k| (k, cover.eps[k]))
@@ -74,7 +86,14 @@ impl SolidField {
                 cover.sphere[k] = sphere;
                 cover.eps[k] = eps;
                 cover.velocity[k] = velocity;
+                Some(k)
+            } else {
+                None
             }
+        };
+        if let Some(k) = slot {
+            self.reserve_spheres(sphere as usize + 1);
+            self.sphere_slots[sphere as usize].push((c as u32, k as u8));
         }
     }
 

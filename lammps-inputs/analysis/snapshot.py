@@ -1,0 +1,62 @@
+#!/usr/bin/env python3
+"""Snapshot of a spinner run: the last particle frame of a LAMMPS dump drawn over the fluid
+speed of the last slice at z = 0.5 d (fix lb/spinner output), as PNG.
+
+    snapshot.py OUTDIR        reads OUTDIR/particles.dump and OUTDIR/slice.*.csv,
+                              writes OUTDIR/snapshot.png
+"""
+import glob
+import os
+import sys
+
+import numpy as np
+
+
+def last_frame(path):
+    frames, lines = [], open(path).read().splitlines()
+    i = 0
+    while i < len(lines):
+        if lines[i].startswith("ITEM: TIMESTEP"):
+            step = int(lines[i + 1])
+            n = int(lines[i + 3])
+            box = [list(map(float, lines[i + 5 + k].split()[:2])) for k in range(3)]
+            cols = lines[i + 8].split()[2:]
+            rows = np.array([list(map(float, l.split())) for l in lines[i + 9:i + 9 + n]])
+            frames.append((step, box, cols, rows))
+            i += 9 + n
+        else:
+            i += 1
+    if not frames:
+        raise SystemExit(f"no frames in {path}")
+    return frames[-1]
+
+
+def main(out):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    from matplotlib.collections import PatchCollection
+    from matplotlib.patches import Circle
+
+    step, box, cols, rows = last_frame(os.path.join(out, "particles.dump"))
+    x, y, r = rows[:, cols.index("x")], rows[:, cols.index("y")], rows[:, cols.index("radius")]
+    fig, ax = plt.subplots(figsize=(6, 5.4))
+    slices = sorted(glob.glob(os.path.join(out, "slice.*.csv")), key=lambda f: int(f.split(".")[-2]))
+    if slices:
+        data = np.loadtxt(slices[-1], delimiter=",", comments="#", skiprows=2)
+        nx = len(np.unique(data[:, 0]))
+        ny = len(data) // nx
+        speed = data[:, 6].reshape(ny, nx)
+        im = ax.imshow(speed, origin="lower", extent=[box[0][0], box[0][1], box[1][0], box[1][1]], cmap="viridis")
+        fig.colorbar(im, ax=ax, label="fluid speed at z = 0.5 d")
+    ax.add_collection(PatchCollection([Circle((a, b), c) for a, b, c in zip(x, y, r)],
+                                      facecolor="none", edgecolor="white", linewidth=0.6))
+    ax.set_xlim(*box[0]); ax.set_ylim(*box[1]); ax.set_aspect("equal")
+    ax.set_title(f"{len(x)} spinners, step {step}")
+    fig.tight_layout()
+    fig.savefig(os.path.join(out, "snapshot.png"), dpi=110)
+    print(f"snapshot.py: wrote {os.path.join(out, 'snapshot.png')}")
+
+
+if __name__ == "__main__":
+    main(sys.argv[1] if len(sys.argv) > 1 else ".")

@@ -72,7 +72,14 @@ impl Solver {
         if rebuild {
             self.model = Some(self.build_model(geometry, &units)?);
         } else if let Some(Hydro::Lb(lb)) = &mut self.model {
-            lb.retune(units);
+            let old = lb.units().dt_lb;
+            if (old - units.dt_lb).abs() > 1e-12 * old {
+                return Err(format!(
+                    "fix lb/spinner: the LB time step nevery * dt changed from {old} to {} between runs; \
+                     the fluid state cannot follow (keep the timestep, or unfix and redefine the fix to restart the fluid)",
+                    units.dt_lb
+                ));
+            }
         }
         self.units = Some(units);
         Ok(SetupOutput { table: report.table, warnings: report.warnings })

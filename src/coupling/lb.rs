@@ -26,12 +26,6 @@ impl LbCoupling {
         LbCoupling { fluid: LbFluid::new(grid, collision), units, lo, transport, lattice_spheres: Vec::new(), centres: Vec::new() }
     }
 
-    /// A new timestep or nevery changes tau; the fluid state carries over.
-    pub fn retune(&mut self, units: LatticeUnits) {
-        self.units = units;
-        self.fluid.collision.tau = units.tau;
-    }
-
     pub fn units(&self) -> &LatticeUnits {
         &self.units
     }

@@ -168,8 +168,11 @@ FixLbSpinner::FixLbSpinner(LAMMPS *lmp, int narg, char **arg) :
   global_freq = 1;
   extscalar = 1;
   extvector = 0;
+  restart_global = 1;
+  restart_peratom = 1;
   grow_arrays(atom->nmax);
   atom->add_callback(Atom::GROW);
+  atom->add_callback(Atom::RESTART);
   for (int i = 0; i < atom->nmax; i++)
     for (int k = 0; k < NLOAD; k++) hydro[i][k] = 0.0;
 }
@@ -177,6 +180,7 @@ FixLbSpinner::FixLbSpinner(LAMMPS *lmp, int narg, char **arg) :
 FixLbSpinner::~FixLbSpinner()
 {
   atom->delete_callback(id, Atom::GROW);
+  atom->delete_callback(id, Atom::RESTART);
   memory->destroy(hydro);
 }
 
@@ -453,6 +457,74 @@ int FixLbSpinner::unpack_exchange(int nlocal, double *buf)
 {
   for (int k = 0; k < NLOAD; k++) hydro[nlocal][k] = buf[k];
   return NLOAD;
+}
+
+/* ----------------------------------------------------------------------
+   restart: the fluid (global, written by rank 0 after a collective gather)
+   and the step of the last coupling; per atom, the held loads. A restarted
+   run continues exactly where the written one was.
+------------------------------------------------------------------------- */
+
+void FixLbSpinner::write_restart(FILE *fp)
+{
+  rust::Vec<double> blob;
+  try {
+    blob = impl->solver->restart_blob();
+  } catch (rust::Error &e) {
+    error->one(FLERR, std::string(e.what()));
+  }
+  double bytes = (double) (blob.size() + 2) * sizeof(double);
+  if (bytes > 2147483647.0)
+    error->all(FLERR,
+               "fix lb/spinner: the fluid (" + std::to_string(bytes / 1e9) +
+                   " GB) is too large for a LAMMPS restart file (2 GB at most)");
+  if (comm->me == 0) {
+    double header[2] = {(double) blob.size(), (double) last_coupled};
+    int size = (int) bytes;
+    fwrite(&size, sizeof(int), 1, fp);
+    fwrite(header, sizeof(double), 2, fp);
+    fwrite(blob.data(), sizeof(double), blob.size(), fp);
+  }
+}
+
+void FixLbSpinner::restart(char *buf)
+{
+  auto list = reinterpret_cast<double *>(buf);
+  auto n = (size_t) list[0];
+  last_coupled = (bigint) list[1];
+  std::string message;
+  try {
+    impl->solver->read_restart(rust::Slice<const double>(list + 2, n));
+  } catch (rust::Error &e) {
+    message = e.what();
+  }
+  all_ranks_error(message);
+}
+
+int FixLbSpinner::pack_restart(int i, double *buf)
+{
+  buf[0] = NLOAD + 1;
+  for (int k = 0; k < NLOAD; k++) buf[k + 1] = hydro[i][k];
+  return NLOAD + 1;
+}
+
+void FixLbSpinner::unpack_restart(int nlocal, int nth)
+{
+  double **extra = atom->extra;
+  int m = 0;
+  for (int i = 0; i < nth; i++) m += static_cast<int>(extra[nlocal][m]);
+  m++;
+  for (int k = 0; k < NLOAD; k++) hydro[nlocal][k] = extra[nlocal][m++];
+}
+
+int FixLbSpinner::maxsize_restart()
+{
+  return NLOAD + 1;
+}
+
+int FixLbSpinner::size_restart(int /*nlocal*/)
+{
+  return NLOAD + 1;
 }
 
 double FixLbSpinner::memory_usage()

@@ -105,6 +105,12 @@ pub mod ffi {
             torque: &mut [f64],
         ) -> Result<()>;
 
+        /// The fix's global restart state (collective over the ranks); rank 0 writes it.
+        fn restart_blob(self: &Solver) -> Result<Vec<f64>>;
+
+        /// Take the restart state read back by LAMMPS (every rank gets the whole blob).
+        fn read_restart(self: &mut Solver, blob: &[f64]) -> Result<()>;
+
         /// Fluid totals (collective over the ranks for model lb).
         fn fluid_totals(self: &Solver) -> Result<FluidTotals>;
     }

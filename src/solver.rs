@@ -17,12 +17,17 @@ pub struct Solver {
     params: FixParams,
     units: Option<LatticeUnits>,
     model: Option<Hydro>,
+    /// A fluid read from a restart file, loaded when setup builds the lattice.
+    pending_restart: Option<Vec<f64>>,
 }
+
+/// First value of a restart blob: marks it as this fix's, with the format version.
+const RESTART_MAGIC: f64 = 7_041_979.0 + 0.001;
 
 impl Solver {
     pub fn new(args: &FixArgs) -> Result<Solver, String> {
         let params = FixParams::from_args(args)?;
-        Ok(Solver { params, units: None, model: None })
+        Ok(Solver { params, units: None, model: None, pending_restart: None })
     }
 
     pub fn params(&self) -> &FixParams {
@@ -71,6 +76,12 @@ impl Solver {
         };
         if rebuild {
             self.model = Some(self.build_model(geometry, &units)?);
+            if let Some(blob) = self.pending_restart.take() {
+                match &mut self.model {
+                    Some(Hydro::Lb(lb)) => lb.restore(&blob)?,
+                    _ => return Err("fix lb/spinner: the restart file holds a fluid but this fix has model drag".into()),
+                }
+            }
         } else if let Some(Hydro::Lb(lb)) = &mut self.model {
             let old = lb.units().dt_lb;
             if (old - units.dt_lb).abs() > 1e-12 * old {
@@ -134,6 +145,36 @@ impl Solver {
                 }
                 _ => FluidTotals::default(),
             })
+        })
+    }
+}
+
+impl Solver {
+    /// The fix's global restart state (collective): magic, then the fluid for model lb.
+    pub fn restart_blob(&self) -> Result<Vec<f64>, String> {
+        guard(|| {
+            let mut blob = vec![RESTART_MAGIC, if matches!(self.model, Some(Hydro::Lb(_))) { 1.0 } else { 0.0 }];
+            if let Some(Hydro::Lb(lb)) = &self.model {
+                blob.extend(lb.restart_blob());
+            }
+            Ok(blob)
+        })
+    }
+
+    /// Take the state written by `restart_blob`; the fluid is loaded at the next setup.
+    pub fn read_restart(&mut self, blob: &[f64]) -> Result<(), String> {
+        guard(|| {
+            if blob.len() < 2 || blob[0] != RESTART_MAGIC {
+                return Err("fix lb/spinner: the restart file's data for this fix is not from this version of lb/spinner".into());
+            }
+            let has_fluid = blob[1] == 1.0;
+            match (has_fluid, self.params.model) {
+                (true, Model::LatticeBoltzmann) => self.pending_restart = Some(blob[2..].to_vec()),
+                (false, Model::Drag { .. }) => {}
+                (true, _) => return Err("fix lb/spinner: the restart file holds a fluid but this fix has model drag".into()),
+                (false, _) => return Err("fix lb/spinner: the restart file holds no fluid (it was written with model drag) but this fix has model lb".into()),
+            }
+            Ok(())
         })
     }
 }

@@ -5,6 +5,7 @@
 use super::{HydroCoupling, SphereLoads, Spheres};
 use crate::decomposition::Transport;
 use crate::fluid::{summarize, Collision, FluidSummary, Grid, LbFluid};
+use crate::lattice::Q;
 use crate::io::{gather_planes, interpolate_plane, write_slice_csv, write_vtk};
 use crate::params::FixParams;
 use crate::psm::{to_lammps_units, LatticeSphere};
@@ -54,6 +55,52 @@ impl LbCoupling {
                 }
             }
         }
+        Ok(())
+    }
+
+    /// The fluid of all ranks as one restart blob (collective; every rank gets it): header
+    /// `[nx, ny, nz, steps]`, then the interior populations in global order, population-major,
+    /// then z, y, x.
+    pub fn restart_blob(&self) -> Vec<f64> {
+        let g = &self.fluid.grid;
+        let [nx, ny, nz] = g.global;
+        let n = nx * ny * nz;
+        let mut blob = vec![0.0; 4 + Q * n];
+        blob[..4].copy_from_slice(&[nx as f64, ny as f64, nz as f64, self.fluid.steps as f64]);
+        let body = &mut blob[4..];
+        for (x, y, z, node) in g.interior() {
+            let global = (z * ny + g.offset[1] + y - 1) * nx + g.offset[0] + x - 1;
+            for i in 0..Q {
+                body[i * n + global] = self.fluid.f.get(i, node);
+            }
+        }
+        // every global node belongs to exactly one rank, so the sum assembles the field
+        self.transport.sum(&mut blob[4..]);
+        blob
+    }
+
+    /// Load this rank's part of the fluid from a restart blob written by `restart_blob`.
+    pub fn restore(&mut self, blob: &[f64]) -> Result<(), String> {
+        let g = &self.fluid.grid;
+        let [nx, ny, nz] = g.global;
+        let n = nx * ny * nz;
+        if blob.len() != 4 + Q * n || blob[..3] != [nx as f64, ny as f64, nz as f64] {
+            return Err(format!(
+                "fix lb/spinner: the restart file's fluid ({} x {} x {} nodes) does not fit this lattice ({nx} x {ny} x {nz})",
+                blob.first().copied().unwrap_or(0.0),
+                blob.get(1).copied().unwrap_or(0.0),
+                blob.get(2).copied().unwrap_or(0.0)
+            ));
+        }
+        let body = &blob[4..];
+        let stride = self.fluid.f.n_nodes;
+        for (x, y, z, node) in g.interior() {
+            let global = (z * ny + g.offset[1] + y - 1) * nx + g.offset[0] + x - 1;
+            for i in 0..Q {
+                self.fluid.f.data[i * stride + node] = body[i * n + global];
+            }
+        }
+        self.fluid.steps = blob[3] as u64;
         Ok(())
     }
 

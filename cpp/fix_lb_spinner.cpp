@@ -199,9 +199,10 @@ void FixLbSpinner::init()
                            "add 'comm_modify vel yes' to the input"));
 }
 
-void FixLbSpinner::setup(int /*vflag*/)
+/* global extrema over the group's spheres, for the setup table and checks */
+
+lbspinner::SphereSummary FixLbSpinner::summarize_spheres()
 {
-  // global extrema over the group: for the setup table and the checks in Rust
   int nlocal = atom->nlocal;
   int *mask = atom->mask;
   double local_min[2] = {INFINITY, INFINITY};    // diameter, mass
@@ -230,7 +231,13 @@ void FixLbSpinner::setup(int /*vflag*/)
   summary.d_max = global_max[0];
   summary.speed_max = global_max[1];
   summary.omega_max = global_max[2];
+  return summary;
+}
 
+/* the box, this rank's part of it and its neighbours */
+
+lbspinner::BoxInfo FixLbSpinner::box_info()
+{
   lbspinner::BoxInfo box{};
   for (int k = 0; k < 3; k++) {
     box.lo[k] = domain->boxlo[k];
@@ -246,8 +253,15 @@ void FixLbSpinner::setup(int /*vflag*/)
   box.comm_fortran = (int64_t) MPI_Comm_c2f(world);
   box.nprocs = comm->nprocs;
   box.dt = update->dt;
+  return box;
+}
+
+void FixLbSpinner::setup(int /*vflag*/)
+{
   if (domain->triclinic)
     error->all(FLERR, std::string("fix lb/spinner requires an orthogonal box"));
+  lbspinner::SphereSummary summary = summarize_spheres();
+  lbspinner::BoxInfo box = box_info();
 
   // a setup error may be local to some ranks (their sub-domain): agree on it before erroring
   std::string message;
@@ -264,6 +278,7 @@ void FixLbSpinner::setup(int /*vflag*/)
 
   // ghosts must cover every sphere that overlaps this rank's nodes or its lubrication partners
   double reach = summary.d_max + (impl->args.has_lubrication ? impl->args.lub_outer : 0.0);
+  double total = (double) summary.count;
   double cutghost = std::fmin(comm->cutghost[0], std::fmin(comm->cutghost[1], comm->cutghost[2]));
   if (total > 0 && cutghost < reach)
     error->all(FLERR,

@@ -14,6 +14,11 @@ FixStyle(lb/spinner,FixLbSpinner);
 
 #include "fix.h"
 
+namespace lbspinner {
+struct BoxInfo;
+struct SphereSummary;
+}    // namespace lbspinner
+
 #include <memory>
 #include <string>
 
@@ -48,7 +53,6 @@ class FixLbSpinner : public Fix {
   struct Impl;    // the Rust solver and its buffers, hidden from LAMMPS headers
   std::unique_ptr<Impl> impl;
 
-  int nevery;
   double active_torque[3];
   double **hydro;           // per-atom hydrodynamic force (0-2) and torque (3-5), LAMMPS units
   bigint last_coupled;      // timestep of the last coupling call
@@ -56,6 +60,8 @@ class FixLbSpinner : public Fix {
   double totals[10];        // force, torque, max speed, Mach, mass, kinetic energy
 
   void couple();
+  lbspinner::SphereSummary summarize_spheres();
+  lbspinner::BoxInfo box_info();
   void update_totals();
   void apply_loads();
   void all_ranks_error(const std::string &);

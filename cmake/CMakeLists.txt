@@ -32,7 +32,8 @@ if(NOT LAMMPS_PLUGIN_HEADER)
 endif()
 
 find_program(CARGO cargo REQUIRED)
-set(CARGO_TARGET_DIR ${CMAKE_BINARY_DIR}/cargo)
+set(LBSPINNER_CARGO_TARGET_DIR ${CMAKE_BINARY_DIR}/cargo CACHE PATH "cargo's target directory for the Rust static library")
+set(CARGO_TARGET_DIR ${LBSPINNER_CARGO_TARGET_DIR})
 set(LBSPINNER_STATIC ${CARGO_TARGET_DIR}/release/liblbspinner.a)
 add_custom_command(
   OUTPUT ${LBSPINNER_STATIC}

@@ -50,7 +50,7 @@ mod tests {
                     for j in -reach..=reach {
                         for k in -reach..=reach {
                             let o = [i as f64 - shift[0], j as f64 - shift[1], k as f64 - shift[2]];
-                            volume += solid_fraction(o, r, 8);
+                            volume += solid_fraction(o, r, crate::psm::mapping::SAMPLES);
                         }
                     }
                 }

@@ -27,9 +27,9 @@ impl LatticeSphere {
     }
 }
 
-/// Sub-samples per axis for cells cut by a sphere surface (8^3 = 512 points: the volume of a
-/// d = 4 dx sphere to well under 1%).
-pub const SAMPLES: usize = 8;
+/// Sub-samples per axis for cells cut by a sphere surface: 6^3 = 216 points give the volume of
+/// spheres of d = 4 to 8 dx at any sub-lattice offset to 0.63% at worst (4^3: 1.9%, 8^3: 0.58%).
+pub const SAMPLES: usize = 6;
 
 /// Nodes of one sphere: (node index, eps, u_s).
 fn sphere_nodes(grid: &Grid, s: &LatticeSphere) -> Vec<(usize, f64, [f64; 3])> {

@@ -10,6 +10,8 @@ cargo build --release --bins
 out=out/spinner_small
 mkdir -p "$out"
 NP=${NP:-2}
+# rayon threads per rank: share the cores among the ranks
+export RAYON_NUM_THREADS=${RAYON_NUM_THREADS:-$(( $(nproc) / NP > 0 ? $(nproc) / NP : 1 ))}
 mpirun -np "$NP" --oversubscribe target/release/lmp_spinner \
   -in lammps-inputs/spinner_small.in -log "$out/log.lammps" -var outdir "$out" "$@"
 ${PY:-/usr/bin/python3} lammps-inputs/analysis/snapshot.py "$out"

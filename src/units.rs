@@ -129,6 +129,14 @@ pub fn sig(x: f64, digits: usize) -> String {
     }
 }
 
+/// Worker threads of the LB sweep on this rank.
+fn threads_per_rank() -> usize {
+    #[cfg(feature = "parallel")]
+    return rayon::current_num_threads();
+    #[cfg(not(feature = "parallel"))]
+    return 1;
+}
+
 /// The setup report: a printable table and the warnings it raises.
 #[derive(Debug)]
 pub struct SetupReport {
@@ -171,6 +179,7 @@ pub fn setup_report(params: &FixParams, units: &LatticeUnits, stats: &SphereStat
     row("lattice viscosity nu dt_LB / dx^2", sig(units.nu_lattice, 6));
     row("relaxation time tau", sig(units.tau, 6));
     row("sound speed c_s", sig(units.sound_speed(), 6));
+    row("threads per rank (RAYON_NUM_THREADS)", format!("{}", threads_per_rank()));
     if stats.count > 0 {
         row("spheres in group", format!("{}", stats.count));
         row("nodes per diameter d/dx (smallest sphere)", sig(d / units.dx, 4));

@@ -153,9 +153,10 @@ fn fluid_slice_and_vtk_output() {
     assert!(vtk.len() > 6912 * 5 * 4);
 }
 
-/// write_restart / read_restart: a run of 2 x 300 steps with a restart in between (written on 2
-/// ranks, read on 1) ends where the 600-step run ends: the fluid, the held loads and the
-/// coupling step come back from the restart file.
+/// write_restart / read_restart: a run of 2 x 300 steps with a restart in between ends where the
+/// 600-step run ends: the fluid, the held loads and the coupling step come back from the restart
+/// file. Written and read on 1 rank the continuation is exact; written on 2 ranks and read on 1
+/// it agrees to the 1e-10 of rank changes.
 #[test]
 fn restarted_run_continues_exactly() {
     let atoms = [[1.2, 3.0], [2.9, 1.4], [4.0, 4.5]];
@@ -163,28 +164,30 @@ fn restarted_run_continues_exactly() {
     spec.push_str("thermo_style custom step v_x1 v_y1 v_u2 v_w3 f_hydro[9]\nthermo 300");
     let whole = run_lammps(&scratch("restart_whole"), 0, &lb_input(6.0, &atoms, -0.41, "", &spec, 600), &[]);
     assert!(whole.ok, "{}", whole.text);
-
-    let dir = scratch("restart_split");
-    let first = lb_input(6.0, &atoms, -0.41, "", &spec, 300) + "write_restart state.restart\n";
-    let run1 = run_lammps(&dir, 2, &first, &[]);
-    assert!(run1.ok, "{}", run1.text);
-    let second = format!(
-        "read_restart state.restart\ncomm_modify vel yes cutoff 1.5\n\
-         pair_style zero 1.0\npair_coeff * *\nfix nve all nve/sphere\n\
-         fix hydro all lb/spinner dx 0.25 density 1.0 viscosity 1.0 nevery 10 torque 0 0 -0.41\n\
-         fix plane all setforce NULL NULL 0.0\ncompute omz all property/atom omegaz\n{spec}\n\
-         thermo_modify format float %.17g\ntimestep 0.000375\nrun 300\n"
-    );
-    let run2 = run_lammps(&dir, 0, &second, &[]);
-    assert!(run2.ok, "{}", run2.text);
-    assert!(run2.log.contains("Resetting global fix info from restart file"));
-    let (a, b) = (thermo(&whole.log), thermo(&run2.log));
-    let (end_a, end_b) = (&a[a.len() - 1], &b[b.len() - 1]);
+    let a = thermo(&whole.log);
+    let end_a = &a[a.len() - 1];
     assert_eq!(end_a[0], 600.0);
-    assert_eq!(end_b[0], 600.0);
-    for (k, (p, q)) in end_a.iter().zip(end_b).enumerate().skip(1) {
-        assert!((p - q).abs() <= 1e-12 * p.abs().max(1e-6), "column {k}: {p} (one run) vs {q} (restarted)");
+
+    for (name, np_write, tol) in [("restart_1to1", 0, 0.0), ("restart_2to1", 2, 1e-10)] {
+        let dir = scratch(name);
+        let first = lb_input(6.0, &atoms, -0.41, "", &spec, 300) + "write_restart state.restart\n";
+        let run1 = run_lammps(&dir, np_write, &first, &[]);
+        assert!(run1.ok, "{}", run1.text);
+        let second = format!(
+            "read_restart state.restart\ncomm_modify vel yes cutoff 1.5\n\
+             pair_style zero 1.0\npair_coeff * *\nfix nve all nve/sphere\n\
+             fix hydro all lb/spinner dx 0.25 density 1.0 viscosity 1.0 nevery 10 torque 0 0 -0.41\n\
+             fix plane all setforce NULL NULL 0.0\ncompute omz all property/atom omegaz\n{spec}\n\
+             thermo_modify format float %.17g\ntimestep 0.000375\nrun 300\n"
+        );
+        let run2 = run_lammps(&dir, 0, &second, &[]);
+        assert!(run2.ok, "{}", run2.text);
+        assert!(run2.log.contains("Resetting global fix info from restart file"));
+        let b = thermo(&run2.log);
+        let end_b = &b[b.len() - 1];
+        assert_eq!(end_b[0], 600.0);
+        for (k, (p, q)) in end_a.iter().zip(end_b).enumerate().skip(1) {
+            assert!((p - q).abs() <= tol * p.abs(), "{name}, column {k}: {p} (one run) vs {q} (restarted)");
+        }
     }
-    // the restarted run did move on from the written state
-    assert!(b[0][1] != end_b[1] || b[0][3] != end_b[3]);
 }

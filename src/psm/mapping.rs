@@ -27,9 +27,11 @@ impl LatticeSphere {
     }
 }
 
-/// Sub-samples per axis for cells cut by a sphere surface: 6^3 = 216 points give the volume of
-/// spheres of d = 4 to 8 dx at any sub-lattice offset to 0.63% at worst (4^3: 1.9%, 8^3: 0.58%).
-pub const SAMPLES: usize = 6;
+/// Sub-samples per axis for cells cut by a sphere surface: 8^3 = 512 points give the volume of
+/// spheres of d = 4 to 8 dx at any sub-lattice offset to 0.58% at worst (6^3: 0.63%, 4^3: 1.9%).
+/// The torque is more sensitive than the volume: 6^3 moves the spinner's alpha from 1.260 to
+/// 1.241, so the finer sampling stays until an exact cell-sphere overlap replaces it.
+pub const SAMPLES: usize = 8;
 
 /// Nodes of one sphere: (node index, eps, u_s).
 fn sphere_nodes(grid: &Grid, s: &LatticeSphere) -> Vec<(usize, f64, [f64; 3])> {

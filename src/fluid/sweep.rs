@@ -110,16 +110,25 @@ pub fn stream_collide(
     let forced = collision.body_force != [0.0; 3];
     let (ny, nx) = (grid.n[1], grid.n[0]);
 
-    for_each_row(grid.n[2] * ny, |row| {
+    let nz = grid.n[2];
+    for_each_row(nz * ny, |row| {
         let z = row / ny;
         let y = row % ny + 1;
+        // rows away from the z boundaries stream without any wall or wrap test
+        let bulk = z > 0 && z + 1 < nz;
         let mut f = [0.0; Q];
         let mut feq = [0.0; Q];
         let mut fpost = [0.0; Q];
         let mut source = [0.0; Q];
         for x in 1..=nx {
             let n = grid.index(x, y, z);
-            gather(grid, src, &offsets, x, y, z, n, &mut f);
+            if bulk {
+                for i in 0..Q {
+                    f[i] = src.data[i * stride + (n as isize - offsets[i]) as usize];
+                }
+            } else {
+                gather(grid, src, &offsets, x, y, z, n, &mut f);
+            }
             let (rho, j) = moments(&f);
             let mut u = [j[0] / rho, j[1] / rho, j[2] / rho];
             if forced {

@@ -2,8 +2,9 @@
 
 /// Fraction of the unit cell centred at `offset` (node position minus sphere centre, lattice
 /// units) that lies inside a sphere of radius `radius`. Cells wholly inside or outside are
-/// decided from the distance; cells cut by the surface are sub-sampled with `samples^3`
-/// points (midpoint rule).
+/// decided from the distance; a cell cut by the surface is split into `samples^2` columns along
+/// z, and each column's covered length is exact (the chord of the sphere through the column's
+/// centre line, clipped to the cell): midpoint rule in x and y, exact in z.
 pub fn solid_fraction(offset: [f64; 3], radius: f64, samples: usize) -> f64 {
     const HALF_DIAGONAL: f64 = 0.866_025_403_784_438_6;
     let d2 = offset[0] * offset[0] + offset[1] * offset[1] + offset[2] * offset[2];
@@ -16,34 +17,34 @@ pub fn solid_fraction(offset: [f64; 3], radius: f64, samples: usize) -> f64 {
     }
     let r2 = radius * radius;
     let step = 1.0 / samples as f64;
-    let mut inside = 0usize;
+    let (z_lo, z_hi) = (offset[2] - 0.5, offset[2] + 0.5);
+    let mut covered = 0.0;
     for a in 0..samples {
         let px = offset[0] - 0.5 + (a as f64 + 0.5) * step;
         for b in 0..samples {
             let py = offset[1] - 0.5 + (b as f64 + 0.5) * step;
-            let pxy = px * px + py * py;
-            for c in 0..samples {
-                let pz = offset[2] - 0.5 + (c as f64 + 0.5) * step;
-                if pxy + pz * pz < r2 {
-                    inside += 1;
-                }
+            let h2 = r2 - px * px - py * py;
+            if h2 > 0.0 {
+                let h = h2.sqrt();
+                covered += (h.min(z_hi) - (-h).max(z_lo)).max(0.0);
             }
         }
     }
-    inside as f64 / (samples * samples * samples) as f64
+    covered / (samples * samples) as f64
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
 
-    /// sum of eps dx^3 over the lattice equals the sphere volume pi d^3 / 6 within 1%, for the
-    /// paper's d = 4 dx and larger, at arbitrary sub-lattice offsets of the centre.
+    /// sum of eps dx^3 over the lattice equals the sphere volume pi d^3 / 6 within 1% (the
+    /// requirement; 8 x 8 columns give 0.2% at worst), for the paper's d = 4 dx and larger, at
+    /// arbitrary sub-lattice offsets of the centre.
     #[test]
     fn fractions_add_up_to_the_sphere_volume() {
         for &d in &[4.0f64, 5.3, 8.0] {
             let r = 0.5 * d;
-            for &shift in &[[0.0, 0.0, 0.0], [0.5, 0.5, 0.5], [0.13, 0.71, 0.37]] {
+            for &shift in &[[0.0, 0.0, 0.0], [0.5, 0.5, 0.5], [0.13, 0.71, 0.37], [0.31, 0.07, 0.93]] {
                 let mut volume = 0.0;
                 let reach = (r + 2.0) as i32;
                 for i in -reach..=reach {
@@ -56,7 +57,7 @@ mod tests {
                 }
                 let exact = std::f64::consts::PI * d * d * d / 6.0;
                 let err = (volume - exact).abs() / exact;
-                assert!(err < 0.01, "d = {d}, shift {shift:?}: volume {volume} vs {exact} ({:.3}%)", 100.0 * err);
+                assert!(err < 0.003, "d = {d}, shift {shift:?}: volume {volume} vs {exact} ({:.3}%)", 100.0 * err);
             }
         }
     }

@@ -27,10 +27,9 @@ impl LatticeSphere {
     }
 }
 
-/// Sub-samples per axis for cells cut by a sphere surface: 8^3 = 512 points give the volume of
-/// spheres of d = 4 to 8 dx at any sub-lattice offset to 0.58% at worst (6^3: 0.63%, 4^3: 1.9%).
-/// The torque is more sensitive than the volume: 6^3 moves the spinner's alpha from 1.260 to
-/// 1.241, so the finer sampling stays until an exact cell-sphere overlap replaces it.
+/// Columns per axis in a cell cut by a sphere surface (see `solid_fraction`): 8 x 8 give the
+/// volume of spheres of d = 4 to 8 dx to 0.2% at worst, and the spinner's alpha within 0.1% of
+/// 16 x 16 columns.
 pub const SAMPLES: usize = 8;
 
 /// Nodes of one sphere: (node index, eps, u_s).

@@ -60,6 +60,12 @@ impl Grid {
         (z * (self.n[1] + 2) + y) * (self.n[0] + 2) + x
     }
 
+    /// (x, y, z) of linear index `n` (halo counting).
+    #[inline(always)]
+    pub fn coords(&self, n: usize) -> (usize, usize, usize) {
+        (n % self.sx(), (n / self.sx()) % (self.n[1] + 2), n / self.sz())
+    }
+
     /// Position of node (x, y, z) (halo counting) in lattice units from the global origin.
     #[inline(always)]
     pub fn position(&self, x: usize, y: usize, z: usize) -> [f64; 3] {

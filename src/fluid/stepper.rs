@@ -36,10 +36,12 @@ impl LbFluid {
     /// (start-up: the fluid inside a sphere moves with it).
     pub fn equilibrate_solid_nodes(&mut self) {
         for (cover, &n) in self.solids.covers.iter().zip(&self.solids.nodes) {
+            let (x, y, z) = self.grid.coords(n);
+            let solid = self.solids.solid_velocities(cover, self.grid.position(x, y, z));
             let mut u = [0.0; 3];
             for s in 0..cover.count {
                 for k in 0..3 {
-                    u[k] += cover.eps[s] * cover.velocity[s][k];
+                    u[k] += cover.eps[s] * solid[s][k];
                 }
             }
             self.f.set_equilibrium(n, 1.0, u);

@@ -152,6 +152,8 @@ pub fn stream_collide(
                 }
                 Some(c) => {
                     let mut momentum = [[0.0; 3]; MAX_COVER];
+                    let cover = &solids.covers[c];
+                    let solid_velocity = solids.solid_velocities(cover, grid.position(x, y, z));
                     let b_n = psm_collide(
                         collision.solid,
                         collision.weighting,
@@ -159,7 +161,8 @@ pub fn stream_collide(
                         &f,
                         rho,
                         &feq,
-                        &solids.covers[c],
+                        cover,
+                        &solid_velocity,
                         &mut fpost,
                         &mut momentum,
                     );

@@ -1,5 +1,6 @@
 //! Mapping spheres onto the lattice: for each sphere, the nodes of this rank's interior it
-//! covers, with solid fraction and solid velocity. A pass of its own, before the sweep.
+//! covers, with its solid fraction. A pass of its own, before the sweep; the solid velocity of
+//! a node is computed from the sphere where the sweep needs it.
 
 use super::{solid_fraction, SolidField};
 use crate::fluid::Grid;
@@ -32,8 +33,8 @@ impl LatticeSphere {
 /// 16 x 16 columns.
 pub const SAMPLES: usize = 8;
 
-/// Nodes of one sphere: (node index, eps, u_s).
-fn sphere_nodes(grid: &Grid, s: &LatticeSphere) -> Vec<(usize, f64, [f64; 3])> {
+/// Nodes of one sphere: (node index, eps).
+fn sphere_nodes(grid: &Grid, s: &LatticeSphere) -> Vec<(usize, f64)> {
     let mut out = Vec::new();
     // local node x (halo counting) has global centre offset + x - 1/2
     let range = |k: usize, lo_local: usize, hi_local: usize| {
@@ -58,7 +59,7 @@ fn sphere_nodes(grid: &Grid, s: &LatticeSphere) -> Vec<(usize, f64, [f64; 3])> {
                 let r = [p[0] - s.centre[0], p[1] - s.centre[1], p[2] - s.centre[2]];
                 let eps = solid_fraction(r, s.radius, SAMPLES);
                 if eps > 0.0 {
-                    out.push((grid.index(x, y, z), eps, s.surface_velocity(r)));
+                    out.push((grid.index(x, y, z), eps));
                 }
             }
         }
@@ -70,18 +71,20 @@ fn sphere_nodes(grid: &Grid, s: &LatticeSphere) -> Vec<(usize, f64, [f64; 3])> {
 pub fn map_spheres(grid: &Grid, spheres: &[LatticeSphere], field: &mut SolidField) {
     field.clear();
     #[cfg(feature = "parallel")]
-    let per_sphere: Vec<Vec<(usize, f64, [f64; 3])>> = {
+    let per_sphere: Vec<Vec<(usize, f64)>> = {
         use rayon::prelude::*;
         spheres.par_iter().map(|s| sphere_nodes(grid, s)).collect()
     };
     #[cfg(not(feature = "parallel"))]
-    let per_sphere: Vec<Vec<(usize, f64, [f64; 3])>> = spheres.iter().map(|s| sphere_nodes(grid, s)).collect();
+    let per_sphere: Vec<Vec<(usize, f64)>> = spheres.iter().map(|s| sphere_nodes(grid, s)).collect();
     for (j, nodes) in per_sphere.into_iter().enumerate() {
-        for (n, eps, u) in nodes {
-            field.add(n, j as u32, eps, u);
+        for (n, eps) in nodes {
+            field.add(n, j as u32, eps);
         }
     }
     field.cap_fractions();
+    field.spheres.clear();
+    field.spheres.extend_from_slice(spheres);
 }
 
 #[cfg(test)]
@@ -100,11 +103,9 @@ mod tests {
         assert!((volume - exact).abs() < 0.01 * exact, "{volume} vs {exact}");
         // a node on the +x side of the centre moves with v + omega x r: u_y = -0.002 * r_x
         for (c, &n) in field.covers.iter().zip(&field.nodes) {
-            let x = n % grid.sx();
-            let y = (n / grid.sx()) % (grid.n[1] + 2);
-            let z = n / grid.sz();
+            let (x, y, z) = grid.coords(n);
             let p = grid.position(x, y, z);
-            let u = c.velocity[0];
+            let u = field.solid_velocities(c, p)[0];
             assert!((u[0] - (0.01 + 0.002 * (p[1] - 8.1))).abs() < 1e-15);
             assert!((u[1] - (-0.002 * (p[0] - 7.3))).abs() < 1e-15);
         }

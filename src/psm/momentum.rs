@@ -31,10 +31,7 @@ pub fn momentum_exchange(
             if field.covers[cover].sphere[slot] as usize != j {
                 continue; // evicted from a node shared by more than MAX_COVER spheres
             }
-            let n = field.nodes[cover];
-            let x = n % grid.sx();
-            let y = (n / grid.sx()) % (grid.n[1] + 2);
-            let z = n / grid.sz();
+            let (x, y, z) = grid.coords(field.nodes[cover]);
             let pos = grid.position(x, y, z);
             let r = [pos[0] - c[0], pos[1] - c[1], pos[2] - c[2]];
             let f = exchange[cover][slot];
@@ -72,7 +69,7 @@ mod tests {
         let grid = Grid::single([8, 8, 8], ZBoundary::Periodic);
         let mut field = SolidField::empty(grid.n_nodes());
         let n = grid.index(3, 2, 1); // position (2.5, 1.5, 1.5)
-        field.add(n, 0, 1.0, [0.0; 3]);
+        field.add(n, 0, 1.0);
         let exchange = vec![[[0.0, 2.0, 0.0], [0.0; 3], [0.0; 3], [0.0; 3]]];
         let mut out = [SphereMomentum::default()];
         momentum_exchange(&grid, &field, &exchange, &[[1.5, 1.5, 1.5]], &mut out);

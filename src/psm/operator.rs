@@ -39,7 +39,8 @@ fn solid_operator(op: SolidOperator, omega: f64, f: &[f64; Q], feq_u: &[f64; Q],
     }
 }
 
-/// Collide one covered node. Writes the post-collision populations to `fpost`, the momentum
+/// Collide one covered node whose spheres move at `solid_velocity` there. Writes the
+/// post-collision populations to `fpost`, the momentum
 /// given to each covering sphere to `momentum` (lattice units), and returns B_n.
 #[allow(clippy::too_many_arguments)]
 #[inline]
@@ -51,6 +52,7 @@ pub fn psm_collide(
     rho: f64,
     feq_u: &[f64; Q],
     cover: &Cover,
+    solid_velocity: &[[f64; 3]; MAX_COVER],
     fpost: &mut [f64; Q],
     momentum: &mut [[f64; 3]; MAX_COVER],
 ) -> f64 {
@@ -67,7 +69,7 @@ pub fn psm_collide(
     let mut feq_s = [0.0; Q];
     let mut omega_s = [0.0; Q];
     for s in 0..cover.count {
-        equilibrium(rho, cover.velocity[s], &mut feq_s);
+        equilibrium(rho, solid_velocity[s], &mut feq_s);
         solid_operator(op, omega, f, feq_u, &feq_s, &mut omega_s);
         let mut p = [0.0; 3];
         for i in 0..Q {
@@ -126,14 +128,13 @@ mod tests {
             count: 2,
             sphere: [0, 1, 0, 0],
             eps: [0.6, 0.3, 0.0, 0.0],
-            velocity: [[0.01, 0.0, 0.0], [0.0, -0.02, 0.0], [0.0; 3], [0.0; 3]],
-            ..Default::default()
         };
+        let velocity = [[0.01, 0.0, 0.0], [0.0, -0.02, 0.0], [0.0; 3], [0.0; 3]];
         for op in [SolidOperator::Superposition, SolidOperator::NonEquilibriumBounceBack] {
             for kind in [Weighting::NobleTorczynski, Weighting::SolidFraction] {
                 let mut fpost = [0.0; Q];
                 let mut m = [[0.0; 3]; MAX_COVER];
-                let b_n = psm_collide(op, kind, 0.68, &f, rho, &feq_u, &cover, &mut fpost, &mut m);
+                let b_n = psm_collide(op, kind, 0.68, &f, rho, &feq_u, &cover, &velocity, &mut fpost, &mut m);
                 assert!(b_n > 0.0 && b_n <= 0.9 + 1e-15);
                 let (m0, p0) = moments(&f);
                 let (m1, p1) = moments(&fpost);

@@ -1,6 +1,8 @@
 //! The solid field of one LB step: for every node covered by spheres, which spheres, their
 //! solid fractions and solid velocities. Uncovered nodes take the plain BGK path.
 
+use super::LatticeSphere;
+
 /// At most this many spheres share one node; more (a rare triple junction) keep the largest.
 pub const MAX_COVER: usize = 4;
 
@@ -12,8 +14,6 @@ pub struct Cover {
     pub sphere: [u32; MAX_COVER],
     /// Solid fraction eps_s of each sphere in this node; the sum is at most 1.
     pub eps: [f64; MAX_COVER],
-    /// Solid velocity u_s = v + omega x (x_node - X) of each sphere (lattice units).
-    pub velocity: [[f64; 3]; MAX_COVER],
 }
 
 const NONE: u32 = u32::MAX;
@@ -28,11 +28,19 @@ pub struct SolidField {
     /// For each sphere entry, the (cover, slot) pairs it occupies: the momentum sums run per
     /// sphere, in parallel and in a fixed order.
     pub sphere_slots: Vec<Vec<(u32, u8)>>,
+    /// The mapped spheres; the solid velocity of a node is computed from them where needed.
+    pub spheres: Vec<LatticeSphere>,
 }
 
 impl SolidField {
     pub fn empty(n_nodes: usize) -> SolidField {
-        SolidField { node_cover: vec![NONE; n_nodes], covers: Vec::new(), nodes: Vec::new(), sphere_slots: Vec::new() }
+        SolidField {
+            node_cover: vec![NONE; n_nodes],
+            covers: Vec::new(),
+            nodes: Vec::new(),
+            sphere_slots: Vec::new(),
+            spheres: Vec::new(),
+        }
     }
 
     pub fn clear(&mut self) {
@@ -59,8 +67,21 @@ impl SolidField {
         }
     }
 
-    /// Add sphere `sphere` with fraction `eps` and solid velocity `velocity` to node `node`.
-    pub fn add(&mut self, node: usize, sphere: u32, eps: f64, velocity: [f64; 3]) {
+    /// Solid velocities u_s = v + omega x (x_node - X) of the spheres of `cover` at the node
+    /// at `position` (lattice units).
+    #[inline(always)]
+    pub fn solid_velocities(&self, cover: &Cover, position: [f64; 3]) -> [[f64; 3]; MAX_COVER] {
+        let mut u = [[0.0; 3]; MAX_COVER];
+        for s in 0..cover.count {
+            let sphere = &self.spheres[cover.sphere[s] as usize];
+            let c = sphere.centre;
+            u[s] = sphere.surface_velocity([position[0] - c[0], position[1] - c[1], position[2] - c[2]]);
+        }
+        u
+    }
+
+    /// Add sphere `sphere` with fraction `eps` to node `node`.
+    pub fn add(&mut self, node: usize, sphere: u32, eps: f64) {
         let c = match self.cover_of(node) {
             Some(c) => c,
             None => {
@@ -75,7 +96,6 @@ impl SolidField {
             let k = cover.count;
             cover.sphere[k] = sphere;
             cover.eps[k] = eps;
-            cover.velocity[k] = velocity;
             cover.count += 1;
             Some(k)
         } else {
@@ -85,7 +105,6 @@ impl SolidField {
             if eps > smallest {
                 cover.sphere[k] = sphere;
                 cover.eps[k] = eps;
-                cover.velocity[k] = velocity;
                 Some(k)
             } else {
                 None

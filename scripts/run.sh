@@ -2,11 +2,7 @@
 # The main job: set-up, build, then a short spinner run at the default small size on 2 ranks.
 # Output goes to out/spinner_small/ (log, particle dump, fluid slice, snapshot.png).
 set -euo pipefail
-cd "$(dirname "$0")/.."
-bash scripts/setup.sh
-export PATH="$HOME/.cargo/bin:$PATH"
-export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
-cargo build --release --bins
+source "$(dirname "$0")/prepare.sh"
 out=out/spinner_small
 mkdir -p "$out"
 NP=${NP:-2}

@@ -167,7 +167,8 @@ FixLbSpinner::FixLbSpinner(LAMMPS *lmp, int narg, char **arg) :
   size_vector = 9;
   global_freq = 1;
   extscalar = 1;
-  extvector = 0;
+  extvector = -1;    // totals are extensive, the fastest speed and its Mach number are not
+  extlist = new int[9]{1, 1, 1, 1, 1, 1, 0, 0, 1};
   restart_global = 1;
   restart_peratom = 1;
   grow_arrays(atom->nmax);
@@ -182,6 +183,7 @@ FixLbSpinner::~FixLbSpinner()
   atom->delete_callback(id, Atom::GROW);
   atom->delete_callback(id, Atom::RESTART);
   memory->destroy(hydro);
+  delete[] extlist;
 }
 
 int FixLbSpinner::setmask()

@@ -1,10 +1,15 @@
 //! lbspinner: a D3Q19 lattice-Boltzmann fluid with partially saturated cells, coupled to
 //! LAMMPS spheres through `fix lb/spinner`.
 //!
-//! Layout: `params` (the one parameter struct), `units` (lattice units and the setup table),
-//! `coupling` (the model trait and the sphere data), `solver` (the object behind the bridge),
-//! `bridge` (the cxx bridge), `lammps_sys` (bindgen over LAMMPS's C library header, for the
-//! `lmp_spinner` driver).
+//! Layout, one module per concern: `lattice` (D3Q19 tables), `fluid` (grid, populations, the
+//! stream-collide sweep, fields), `psm` (solid fraction, mapping, solid operators, momentum
+//! exchange), `decomposition` (ranks and halo exchange), `io` (slices, VTK), `coupling` (the
+//! model trait, the LB and drag models), `params` (the one parameter struct), `units` (lattice
+//! units and the setup table), `solver` and `bridge` (the object behind the cxx bridge), and
+//! `lammps_sys` (bindgen over LAMMPS's C library header, for the `lmp_spinner` driver).
+
+// The kernels index several per-direction arrays in lock step; index loops say that best.
+#![allow(clippy::needless_range_loop)]
 
 pub mod bridge;
 pub mod coupling;

@@ -114,7 +114,7 @@ impl LbCoupling {
         FluidSummary { mass: sums[0], kinetic_energy: sums[1], max_speed: max[0] }
     }
 
-    fn to_lattice(&mut self, spheres: &Spheres) {
+    fn load_spheres(&mut self, spheres: &Spheres) {
         let (dx, dt) = (self.units.dx, self.units.dt_lb);
         self.lattice_spheres.clear();
         self.centres.clear();
@@ -136,7 +136,7 @@ impl LbCoupling {
 
 impl HydroCoupling for LbCoupling {
     fn couple(&mut self, spheres: &Spheres, loads: &mut SphereLoads) -> Result<(), String> {
-        self.to_lattice(spheres);
+        self.load_spheres(spheres);
         self.fluid.map(&self.lattice_spheres);
         if self.fluid.steps == 0 {
             self.fluid.equilibrate_solid_nodes();

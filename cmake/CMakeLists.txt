@@ -35,15 +35,15 @@ find_program(CARGO cargo REQUIRED)
 set(LBSPINNER_CARGO_TARGET_DIR ${CMAKE_BINARY_DIR}/cargo CACHE PATH "cargo's target directory for the Rust static library")
 set(CARGO_TARGET_DIR ${LBSPINNER_CARGO_TARGET_DIR})
 set(LBSPINNER_STATIC ${CARGO_TARGET_DIR}/release/liblbspinner.a)
-add_custom_command(
-  OUTPUT ${LBSPINNER_STATIC}
+# cargo runs on every build and decides itself what is out of date (the bridge header too)
+add_custom_target(lbspinner_rust ALL
   COMMAND ${CMAKE_COMMAND} -E env LBSPINNER_BRIDGE_ONLY=1 CARGO_TARGET_DIR=${CARGO_TARGET_DIR}
           ${CARGO} rustc --release --lib --crate-type staticlib
           --manifest-path ${LBSPINNER_ROOT}/Cargo.toml
+  BYPRODUCTS ${LBSPINNER_STATIC}
   WORKING_DIRECTORY ${LBSPINNER_ROOT}
   COMMENT "Building the lbspinner Rust solver (static library)"
   VERBATIM)
-add_custom_target(lbspinner_rust DEPENDS ${LBSPINNER_STATIC})
 
 add_library(lbspinnerplugin MODULE
   ${LBSPINNER_ROOT}/cpp/lbspinner_plugin.cpp

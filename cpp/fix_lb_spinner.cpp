@@ -8,7 +8,7 @@
      torque Tx Ty Tz          active torque on every sphere of the group, every step
      solid superposition|nebb PSM solid operator (model lb)
      weighting nt|eps         PSM weighting B (model lb)
-     lubrication INNER OUTER  pairwise lubrication corrections (gap cutoffs)
+     lubrication INNER OUTER  pairwise lubrication corrections (gap cutoffs), every step
      output N PREFIX Z        fluid slice at height Z every N steps (CSV)
      vtk N PREFIX             full fluid field every N steps (legacy VTK)
      model lb | drag G GR     hydrodynamic model (default lb)
@@ -49,6 +49,7 @@ struct FixLbSpinner::Impl {
   lbspinner::FixArgs args;
   // packed sphere data of one coupling call: owned group members, then ghosts
   std::vector<int> index;
+  size_t n_owned = 0;
   std::vector<double> x, v, omega, radius, force, torque;
   std::vector<int64_t> tag;
 };
@@ -146,7 +147,8 @@ static lbspinner::FixArgs parse_args(LAMMPS *lmp, Error *error, int narg, char *
 /* ---------------------------------------------------------------------- */
 
 FixLbSpinner::FixLbSpinner(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), hydro(nullptr), last_coupled(-1), totals_step(-1)
+    Fix(lmp, narg, arg), hydro(nullptr), lub(nullptr), reverse_target(nullptr), last_coupled(-1),
+    totals_step(-1)
 {
   if (!atom->sphere_flag)
     error->all(FLERR, std::string("fix lb/spinner requires atom style sphere"));
@@ -183,6 +185,7 @@ FixLbSpinner::~FixLbSpinner()
   atom->delete_callback(id, Atom::GROW);
   atom->delete_callback(id, Atom::RESTART);
   memory->destroy(hydro);
+  memory->destroy(lub);
   delete[] extlist;
 }
 
@@ -290,12 +293,14 @@ void FixLbSpinner::setup(int /*vflag*/)
 
   if (last_coupled != update->ntimestep) couple();
   apply_loads();
+  if (impl->args.has_lubrication) lubricate();
 }
 
 void FixLbSpinner::post_force(int /*vflag*/)
 {
   if (update->ntimestep % nevery == 0 && last_coupled != update->ntimestep) couple();
   apply_loads();
+  if (impl->args.has_lubrication) lubricate();
 }
 
 /* ----------------------------------------------------------------------
@@ -303,7 +308,7 @@ void FixLbSpinner::post_force(int /*vflag*/)
    scatter loads onto atoms and sum ghost contributions onto their owners
 ------------------------------------------------------------------------- */
 
-void FixLbSpinner::couple()
+void FixLbSpinner::pack_spheres()
 {
   int nlocal = atom->nlocal;
   int nall = nlocal + atom->nghost;
@@ -314,9 +319,9 @@ void FixLbSpinner::couple()
   for (int i = 0; i < nall; i++)
     if (mask[i] & groupbit) m.index.push_back(i);
   size_t n = m.index.size();
-  size_t n_owned = 0;
+  m.n_owned = 0;
   for (int i : m.index)
-    if (i < nlocal) n_owned++;
+    if (i < nlocal) m.n_owned++;
 
   m.x.resize(3 * n);
   m.v.resize(3 * n);
@@ -335,6 +340,32 @@ void FixLbSpinner::couple()
     m.radius[j] = atom->radius[i];
     m.tag[j] = atom->tag[i];
   }
+}
+
+/* the Rust loads of the packed spheres onto per-atom array `loads`, ghosts summed onto owners */
+
+void FixLbSpinner::scatter_loads(double **loads)
+{
+  Impl &m = *impl;
+  int nall = atom->nlocal + atom->nghost;
+  for (int i = 0; i < nall; i++)
+    for (int k = 0; k < NLOAD; k++) loads[i][k] = 0.0;
+  for (size_t j = 0; j < m.index.size(); j++) {
+    int i = m.index[j];
+    for (int k = 0; k < 3; k++) {
+      loads[i][k] = m.force[3 * j + k];
+      loads[i][3 + k] = m.torque[3 * j + k];
+    }
+  }
+  reverse_target = loads;
+  comm->reverse_comm_fix(this);
+}
+
+void FixLbSpinner::couple()
+{
+  pack_spheres();
+  Impl &m = *impl;
+  size_t n_owned = m.n_owned;
 
   try {
     m.solver->couple(update->ntimestep, n_owned, rust::Slice<const double>(m.x.data(), m.x.size()),
@@ -348,17 +379,38 @@ void FixLbSpinner::couple()
     error->one(FLERR, std::string(e.what()));
   }
 
-  for (int i = 0; i < nall; i++)
-    for (int k = 0; k < NLOAD; k++) hydro[i][k] = 0.0;
-  for (size_t j = 0; j < n; j++) {
-    int i = m.index[j];
+  scatter_loads(hydro);
+  last_coupled = update->ntimestep;
+}
+
+/* lubrication corrections of this step, every step (they are stiff) */
+
+void FixLbSpinner::lubricate()
+{
+  pack_spheres();
+  Impl &m = *impl;
+  try {
+    m.solver->lubricate(m.n_owned, rust::Slice<const double>(m.x.data(), m.x.size()),
+                        rust::Slice<const double>(m.v.data(), m.v.size()),
+                        rust::Slice<const double>(m.omega.data(), m.omega.size()),
+                        rust::Slice<const double>(m.radius.data(), m.radius.size()),
+                        rust::Slice<const int64_t>(m.tag.data(), m.tag.size()),
+                        rust::Slice<double>(m.force.data(), m.force.size()),
+                        rust::Slice<double>(m.torque.data(), m.torque.size()));
+  } catch (rust::Error &e) {
+    error->one(FLERR, std::string(e.what()));
+  }
+  scatter_loads(lub);
+  double **f = atom->f;
+  double **torque = atom->torque;
+  int *mask = atom->mask;
+  for (int i = 0; i < atom->nlocal; i++) {
+    if (!(mask[i] & groupbit)) continue;
     for (int k = 0; k < 3; k++) {
-      hydro[i][k] = m.force[3 * j + k];
-      hydro[i][3 + k] = m.torque[3 * j + k];
+      f[i][k] += lub[i][k];
+      torque[i][k] += lub[i][3 + k];
     }
   }
-  comm->reverse_comm_fix(this);
-  last_coupled = update->ntimestep;
 }
 
 /* ----------------------------------------------------------------------
@@ -441,7 +493,7 @@ int FixLbSpinner::pack_reverse_comm(int n, int first, double *buf)
 {
   int m = 0;
   for (int i = first; i < first + n; i++)
-    for (int k = 0; k < NLOAD; k++) buf[m++] = hydro[i][k];
+    for (int k = 0; k < NLOAD; k++) buf[m++] = reverse_target[i][k];
   return m;
 }
 
@@ -449,7 +501,7 @@ void FixLbSpinner::unpack_reverse_comm(int n, int *list, double *buf)
 {
   int m = 0;
   for (int i = 0; i < n; i++)
-    for (int k = 0; k < NLOAD; k++) hydro[list[i]][k] += buf[m++];
+    for (int k = 0; k < NLOAD; k++) reverse_target[list[i]][k] += buf[m++];
 }
 
 /* ---------------------------------------------------------------------- */
@@ -457,6 +509,7 @@ void FixLbSpinner::unpack_reverse_comm(int n, int *list, double *buf)
 void FixLbSpinner::grow_arrays(int nmax)
 {
   memory->grow(hydro, nmax, NLOAD, "lb/spinner:hydro");
+  memory->grow(lub, nmax, NLOAD, "lb/spinner:lubrication");
 }
 
 void FixLbSpinner::copy_arrays(int i, int j, int /*delflag*/)
@@ -546,5 +599,5 @@ int FixLbSpinner::size_restart(int /*nlocal*/)
 
 double FixLbSpinner::memory_usage()
 {
-  return (double) atom->nmax * NLOAD * sizeof(double);
+  return 2.0 * atom->nmax * NLOAD * sizeof(double);
 }

@@ -55,11 +55,16 @@ class FixLbSpinner : public Fix {
 
   double active_torque[3];
   double **hydro;           // per-atom hydrodynamic force (0-2) and torque (3-5), LAMMPS units
+  double **lub;             // per-atom lubrication force and torque of the current step
+  double **reverse_target;  // the array the reverse communication sums into
   bigint last_coupled;      // timestep of the last coupling call
   bigint totals_step;       // timestep of the cached thermo totals
   double totals[10];        // force, torque, max speed, Mach, mass, kinetic energy
 
   void couple();
+  void lubricate();
+  void pack_spheres();
+  void scatter_loads(double **);
   lbspinner::SphereSummary summarize_spheres();
   lbspinner::BoxInfo box_info();
   void update_totals();

@@ -105,6 +105,21 @@ pub mod ffi {
             torque: &mut [f64],
         ) -> Result<()>;
 
+        /// Lubrication corrections of this step: sphere data as for `couple`, the pair loads
+        /// added into `force` and `torque` (zeroed first), each pair once over all ranks.
+        #[allow(clippy::too_many_arguments)]
+        fn lubricate(
+            self: &Solver,
+            n_owned: usize,
+            x: &[f64],
+            v: &[f64],
+            omega: &[f64],
+            radius: &[f64],
+            tag: &[i64],
+            force: &mut [f64],
+            torque: &mut [f64],
+        ) -> Result<()>;
+
         /// The fix's global restart state (collective over the ranks); rank 0 writes it.
         fn restart_blob(self: &Solver) -> Result<Vec<f64>>;
 

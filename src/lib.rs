@@ -17,6 +17,7 @@ pub mod decomposition;
 pub mod fluid;
 pub mod io;
 pub mod lattice;
+pub mod lubrication;
 pub mod psm;
 #[cfg(lbspinner_driver)]
 pub mod lammps_sys;

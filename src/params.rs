@@ -6,6 +6,7 @@
 //! are allowed lives here, so the messages are the same from every caller and testable in Rust.
 
 use crate::bridge::ffi::FixArgs;
+use crate::lubrication::LubricationCutoffs;
 
 /// Which solid collision operator a partially saturated node uses.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -59,9 +60,10 @@ pub struct FixParams {
     /// paper's tau = 0.68 and d = 4 dx it gives the Stokes torque to +5% where the
     /// Noble-Torczynski weighting gives -31% (tests/psm_sphere.rs).
     pub weighting: Weighting,
-    /// `lubrication inner outer`: pairwise lubrication corrections between the inner gap cutoff
-    /// and the outer cutoff (lengths, 0 < inner < outer). Default off.
-    pub lubrication: Option<(f64, f64)>,
+    /// `lubrication inner outer`: pairwise lubrication corrections for surface gaps below the
+    /// outer cutoff, the gap held at the inner cutoff below it (lengths, 0 < inner < outer; the
+    /// paper: inner 1e-3 d, outer dx). Equal spheres only. Default off.
+    pub lubrication: Option<LubricationCutoffs>,
     /// `output N prefix Z`: every N steps, the fluid in the lattice plane nearest height Z
     /// (velocity, vorticity, solid fraction) to `prefix.<step>.csv`. Default off.
     pub output: Option<SliceOutput>,
@@ -99,10 +101,6 @@ fn output_interval(keyword: &str, every: i32, nevery: i32, prefix: &str) -> Resu
     }
     Ok(every as u32)
 }
-
-/// Keywords that are part of the interface but whose physics a later release implements.
-/// Refused with a message that says so, never accepted and ignored.
-const NOT_IMPLEMENTED: &str = "is part of the fix lb/spinner interface but not implemented in this version";
 
 fn positive(name: &str, value: f64) -> Result<f64, String> {
     if value.is_finite() && value > 0.0 {
@@ -155,7 +153,7 @@ impl FixParams {
                     "fix lb/spinner lubrication inner cutoff ({inner}) must be smaller than the outer cutoff ({outer})"
                 ));
             }
-            return Err(format!("fix lb/spinner keyword lubrication {NOT_IMPLEMENTED}"));
+            Some(LubricationCutoffs { inner, outer })
         } else {
             None
         };
@@ -267,6 +265,16 @@ mod tests {
     }
 
     #[test]
+    fn lubrication_cutoffs() {
+        let mut a = args();
+        a.has_lubrication = true;
+        a.lub_inner = 0.001;
+        a.lub_outer = 0.25;
+        let p = FixParams::from_args(&a).unwrap();
+        assert_eq!(p.lubrication, Some(LubricationCutoffs { inner: 0.001, outer: 0.25 }));
+    }
+
+    #[test]
     fn errors_name_the_keyword() {
         let cases: Vec<(Box<dyn Fn(&mut FixArgs)>, &str)> = vec![
             (Box::new(|a| a.dx = -1.0), "dx"),
@@ -281,7 +289,6 @@ mod tests {
             (Box::new(|a| { a.model = "drag".into(); a.drag_gamma = -1.0 }), "gamma"),
             (Box::new(|a| a.torque = [0.0, f64::INFINITY, 0.0]), "torque"),
             (Box::new(|a| { a.has_lubrication = true; a.lub_inner = 0.1; a.lub_outer = 0.01 }), "lubrication"),
-            (Box::new(|a| { a.has_lubrication = true; a.lub_inner = 0.001; a.lub_outer = 0.25 }), "not implemented"),
             (Box::new(|a| { a.has_output = true; a.output_every = 15; a.output_file = "x".into() }), "multiple of nevery"),
             (Box::new(|a| { a.has_vtk = true; a.vtk_every = 10; a.vtk_file = String::new() }), "vtk needs a file prefix"),
             (Box::new(|a| { a.model = "drag".into(); a.has_output = true; a.output_every = 10; a.output_file = "x".into() }), "output applies to model lb only"),

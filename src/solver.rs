@@ -178,3 +178,26 @@ impl Solver {
         })
     }
 }
+
+impl Solver {
+    /// Lubrication corrections of one DEM step (see `crate::lubrication`).
+    #[allow(clippy::too_many_arguments)]
+    pub fn lubricate(
+        &self,
+        n_owned: usize,
+        x: &[f64],
+        v: &[f64],
+        omega: &[f64],
+        radius: &[f64],
+        tag: &[i64],
+        force: &mut [f64],
+        torque: &mut [f64],
+    ) -> Result<(), String> {
+        guard(|| {
+            let cut = self.params.lubrication.ok_or("fix lb/spinner: lubrication is off")?;
+            let spheres = Spheres::new(n_owned, x, v, omega, radius, tag)?;
+            let mut loads = SphereLoads::new(spheres.len(), force, torque)?;
+            crate::lubrication::lubricate(&spheres, self.params.viscosity, cut, &mut loads)
+        })
+    }
+}

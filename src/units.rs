@@ -158,6 +158,12 @@ pub fn setup_report(params: &FixParams, units: &LatticeUnits, stats: &SphereStat
             2.0 * params.dx
         ));
     }
+    if params.lubrication.is_some() && stats.count > 0 && (stats.d_max - stats.d_min) > 1e-9 * stats.d_max {
+        return Err(format!(
+            "fix lb/spinner lubrication supports equal spheres only: diameters range from {} to {}",
+            stats.d_min, stats.d_max
+        ));
+    }
     let eta = params.viscosity;
     let rho = params.density;
     let torque = params.active_torque.iter().map(|t| t * t).sum::<f64>().sqrt();

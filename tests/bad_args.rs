@@ -62,8 +62,9 @@ fn keyword_value_errors() {
 }
 
 #[test]
-fn unimplemented_keywords_are_refused() {
-    fix_case("lubrication", &format!("{FIX} lubrication 0.001 0.25"), "lubrication is part of the fix lb/spinner interface but not implemented");
+fn output_and_lubrication_keywords() {
+    fix_case("lub_values", &format!("{FIX} lubrication 0.001"), "keyword lubrication needs 2 values");
+    fix_case("lub_negative", &format!("{FIX} lubrication -0.001 0.25"), "lubrication inner cutoff must be a positive number");
     fix_case("output_drag", &format!("{FIX} output 10 fluid 0.5"), "output applies to model lb only");
     fix_case("output_values", &format!("{FIX} output 10 fluid"), "keyword output needs 3 values");
     fix_case("output_interval", "fix hydro all lb/spinner dx 0.25 density 1 viscosity 1 nevery 4 output 10 fluid 0.5", "positive multiple of nevery (4)");

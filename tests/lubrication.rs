@@ -1,0 +1,114 @@
+//! Lubrication corrections through LAMMPS (no fluid: model drag 0 0, so the only load is the
+//! correction): the normal, sliding and rotation modes at known gaps against the formulas of
+//! PHYSICS.md, for pairs inside a rank, across the periodic boundary and across the rank
+//! boundary, on 1 and 2 ranks, with Newton's third law exact.
+
+mod common;
+use common::*;
+use std::f64::consts::PI;
+
+const ETA: f64 = 2.0;
+const A: f64 = 0.5;
+const H_C: f64 = 0.25;
+const H_IN: f64 = 1e-3;
+
+/// Pairs along x at y = 2, 5, 8, 11: (x of sphere 1, gap, velocities and spins set on them).
+struct Pair {
+    x1: f64,
+    y: f64,
+    gap: f64,
+    set1: &'static str,
+    set2: &'static str,
+}
+
+fn pairs() -> Vec<Pair> {
+    vec![
+        // normal approach inside the box
+        Pair { x1: 2.0, y: 2.0, gap: 0.01, set1: "vx 0.3", set2: "vx -0.1" },
+        // sliding along y, straddling the rank boundary at x = 6
+        Pair { x1: 4.99, y: 5.0, gap: 0.02, set1: "vy 0.2", set2: "vy 0.0" },
+        // sphere 1 spinning about z, straddling the periodic boundary at x = 0 = 12
+        Pair { x1: 11.3, y: 8.0, gap: 0.05, set1: "omega 0 0 0.4", set2: "omega 0 0 0" },
+        // normal approach below the inner cutoff (gap held at 1e-3)
+        Pair { x1: 8.0, y: 11.0, gap: 0.0002, set1: "vx 0.05", set2: "vx -0.05" },
+    ]
+}
+
+fn input(processors: &str) -> String {
+    let mut s = format!(
+        "units lj\natom_style sphere\natom_modify map array\nboundary p p f\ncomm_modify vel yes cutoff 1.5\n\
+         {processors}\nregion box block 0 12 0 12 0 3\ncreate_box 1 box\n"
+    );
+    for p in pairs() {
+        let x2 = (p.x1 + 2.0 * A + p.gap) % 12.0;
+        s.push_str(&format!("create_atoms 1 single {} {} 1.5\ncreate_atoms 1 single {x2} {} 1.5\n", p.x1, p.y, p.y));
+    }
+    s.push_str("set type 1 diameter 1.0 density 1.0\nvelocity all set 0 0 0\n");
+    for (k, p) in pairs().iter().enumerate() {
+        s.push_str(&format!("set atom {} {}\nset atom {} {}\n", 2 * k + 1, p.set1, 2 * k + 2, p.set2));
+    }
+    s.push_str(&format!(
+        "pair_style zero 1.0\npair_coeff * *\nfix nve all nve/sphere\n\
+         fix hydro all lb/spinner dx 0.25 density 1.0 viscosity {ETA} model drag 0 0 lubrication {H_IN} {H_C}\n\
+         compute t all property/atom tqx tqy tqz\n"
+    ));
+    let mut cols = String::from("thermo_style custom step");
+    for i in 1..=8 {
+        s.push_str(&format!(
+            "variable fx{i} equal fx[{i}]\nvariable fy{i} equal fy[{i}]\nvariable tz{i} equal c_t[{i}][3]\n"
+        ));
+        cols.push_str(&format!(" v_fx{i} v_fy{i} v_tz{i}"));
+    }
+    s.push_str(&cols);
+    s.push_str("\nthermo_modify format float %.17g\nrun 0\n");
+    s
+}
+
+fn loads(np: usize) -> Vec<f64> {
+    let procs = if np == 2 { "processors 2 1 1" } else { "" };
+    let run = run_lammps(&scratch(&format!("lubrication{np}")), np, &input(procs), &[]);
+    assert!(run.ok, "{}", run.text);
+    let rows = thermo(&run.log);
+    rows[0][1..].to_vec()
+}
+
+#[test]
+fn modes_match_the_formulas_on_one_and_two_ranks() {
+    let one = loads(0);
+    let get = |v: &[f64], atom: usize, what: usize| v[3 * (atom - 1) + what];
+    let (fx, fy, tz) = (0, 1, 2);
+    // normal squeeze, gap 0.01, U1 - U2 = 0.4 along n = +x
+    let squeeze = |h: f64, du: f64| -1.5 * PI * ETA * A * A * (1.0 / h - 1.0 / H_C) * du;
+    assert_close(get(&one, 1, fx), squeeze(0.01, 0.4), 1e-9, "normal force on 1");
+    assert_eq!(get(&one, 2, fx), -get(&one, 1, fx), "Newton's third law");
+    // sliding, gap 0.02: F = -pi eta a L dU, T = -pi eta a^2 L (n x dU)_z on both
+    let l = (H_C / 0.02f64).ln();
+    assert_close(get(&one, 3, fy), -PI * ETA * A * l * 0.2, 1e-9, "sliding force");
+    assert_eq!(get(&one, 4, fy), -get(&one, 3, fy));
+    assert_close(get(&one, 3, tz), -PI * ETA * A * A * l * 0.2, 1e-9, "sliding torque on 1");
+    assert_close(get(&one, 4, tz), -PI * ETA * A * A * l * 0.2, 1e-9, "sliding torque on 2");
+    // rotation of sphere 1 about z at 0.4, gap 0.05, across the periodic boundary
+    let l = (H_C / 0.05f64).ln();
+    assert_close(get(&one, 5, fy), -PI * ETA * A * A * l * 0.4, 1e-9, "force from rotation");
+    assert_eq!(get(&one, 6, fy), -get(&one, 5, fy));
+    assert_close(get(&one, 5, tz), -1.6 * PI * ETA * A.powi(3) * l * 0.4, 1e-9, "rotation torque on 1");
+    assert_close(get(&one, 6, tz), -1.6 * PI * ETA * A.powi(3) * l * 0.1, 1e-9, "rotation torque on 2");
+    // below the inner cutoff the gap is held at it
+    assert_close(get(&one, 7, fx), squeeze(H_IN, 0.1), 1e-9, "held below the inner cutoff");
+    // two ranks: the same loads (pairs 2 and 3 cross the rank boundary), Newton still exact
+    let two = loads(2);
+    for (k, (a, b)) in one.iter().zip(&two).enumerate() {
+        assert_close(*a, *b, 1e-12, &format!("column {k}, 1 vs 2 ranks"));
+    }
+    assert_eq!(get(&two, 4, fy), -get(&two, 3, fy));
+    assert_eq!(get(&two, 6, fy), -get(&two, 5, fy));
+}
+
+#[test]
+fn unequal_spheres_are_refused() {
+    let input = input("").replace("set type 1 diameter 1.0 density 1.0", "set type 1 diameter 1.0 density 1.0\nset atom 3 diameter 1.2");
+    let run = run_lammps(&scratch("lubrication_unequal"), 0, &input, &[]);
+    assert!(!run.ok);
+    let error = run.text.lines().find(|l| l.contains("ERROR")).unwrap_or("");
+    assert!(error.contains("lubrication supports equal spheres only"), "{error}");
+}

@@ -10,10 +10,9 @@ const LAMMPS_INCLUDE: &str = "/usr/include/lammps";
 fn mpi_include_dirs() -> Vec<String> {
     let out = Command::new("mpicxx").arg("--showme:incdirs").output();
     match out {
-        Ok(o) if o.status.success() => String::from_utf8_lossy(&o.stdout)
-            .split_whitespace()
-            .map(str::to_string)
-            .collect(),
+        Ok(o) if o.status.success() => {
+            String::from_utf8_lossy(&o.stdout).split_whitespace().map(str::to_string).collect()
+        }
         _ => vec!["/usr/lib/x86_64-linux-gnu/openmpi/include".into()],
     }
 }
@@ -69,7 +68,9 @@ fn main() {
 
     println!("cargo:rustc-link-lib=dylib=lammps");
     println!("cargo:rustc-link-lib=dylib=mpi_cxx");
-    for f in ["src/bridge.rs", "cpp/fix_lb_spinner.cpp", "cpp/fix_lb_spinner.h", "cpp/driver.cpp", "cpp/compat/fmt/format.h"] {
+    for f in
+        ["src/bridge.rs", "cpp/fix_lb_spinner.cpp", "cpp/fix_lb_spinner.h", "cpp/driver.cpp", "cpp/compat/fmt/format.h"]
+    {
         println!("cargo:rerun-if-changed={f}");
     }
     println!("cargo:rerun-if-env-changed=LAMMPS_INCLUDE_DIR");

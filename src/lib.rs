@@ -16,11 +16,11 @@ pub mod coupling;
 pub mod decomposition;
 pub mod fluid;
 pub mod io;
-pub mod lattice;
-pub mod lubrication;
-pub mod psm;
 #[cfg(lbspinner_driver)]
 pub mod lammps_sys;
+pub mod lattice;
+pub mod lubrication;
 pub mod params;
+pub mod psm;
 pub mod solver;
 pub mod units;

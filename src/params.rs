@@ -134,11 +134,7 @@ impl FixParams {
         let solid = match args.solid.as_str() {
             "" | "superposition" => SolidOperator::Superposition,
             "nebb" => SolidOperator::NonEquilibriumBounceBack,
-            other => {
-                return Err(format!(
-                    "fix lb/spinner solid must be superposition or nebb, got {other}"
-                ))
-            }
+            other => return Err(format!("fix lb/spinner solid must be superposition or nebb, got {other}")),
         };
         let weighting = match args.weighting.as_str() {
             "nt" => Weighting::NobleTorczynski,
@@ -285,13 +281,54 @@ mod tests {
             (Box::new(|a| a.solid = "foo".into()), "solid"),
             (Box::new(|a| a.weighting = "foo".into()), "weighting"),
             (Box::new(|a| a.model = "foo".into()), "model"),
-            (Box::new(|a| { a.model = "drag".into(); a.solid = "nebb".into() }), "solid"),
-            (Box::new(|a| { a.model = "drag".into(); a.drag_gamma = -1.0 }), "gamma"),
+            (
+                Box::new(|a| {
+                    a.model = "drag".into();
+                    a.solid = "nebb".into()
+                }),
+                "solid",
+            ),
+            (
+                Box::new(|a| {
+                    a.model = "drag".into();
+                    a.drag_gamma = -1.0
+                }),
+                "gamma",
+            ),
             (Box::new(|a| a.torque = [0.0, f64::INFINITY, 0.0]), "torque"),
-            (Box::new(|a| { a.has_lubrication = true; a.lub_inner = 0.1; a.lub_outer = 0.01 }), "lubrication"),
-            (Box::new(|a| { a.has_output = true; a.output_every = 15; a.output_file = "x".into() }), "multiple of nevery"),
-            (Box::new(|a| { a.has_vtk = true; a.vtk_every = 10; a.vtk_file = String::new() }), "vtk needs a file prefix"),
-            (Box::new(|a| { a.model = "drag".into(); a.has_output = true; a.output_every = 10; a.output_file = "x".into() }), "output applies to model lb only"),
+            (
+                Box::new(|a| {
+                    a.has_lubrication = true;
+                    a.lub_inner = 0.1;
+                    a.lub_outer = 0.01
+                }),
+                "lubrication",
+            ),
+            (
+                Box::new(|a| {
+                    a.has_output = true;
+                    a.output_every = 15;
+                    a.output_file = "x".into()
+                }),
+                "multiple of nevery",
+            ),
+            (
+                Box::new(|a| {
+                    a.has_vtk = true;
+                    a.vtk_every = 10;
+                    a.vtk_file = String::new()
+                }),
+                "vtk needs a file prefix",
+            ),
+            (
+                Box::new(|a| {
+                    a.model = "drag".into();
+                    a.has_output = true;
+                    a.output_every = 10;
+                    a.output_file = "x".into()
+                }),
+                "output applies to model lb only",
+            ),
         ];
         for (mutate, word) in cases {
             let mut a = args();

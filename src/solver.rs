@@ -30,10 +30,6 @@ impl Solver {
         Ok(Solver { params, units: None, model: None, pending_restart: None })
     }
 
-    pub fn params(&self) -> &FixParams {
-        &self.params
-    }
-
     fn build_model(&self, geometry: &BoxInfo, units: &LatticeUnits) -> Result<Hydro, String> {
         Ok(match self.params.model {
             Model::Drag { gamma, gamma_r } => Hydro::Drag(Drag { gamma, gamma_r }),
@@ -79,7 +75,9 @@ impl Solver {
             if let Some(blob) = self.pending_restart.take() {
                 match &mut self.model {
                     Some(Hydro::Lb(lb)) => lb.restore(&blob)?,
-                    _ => return Err("fix lb/spinner: the restart file holds a fluid but this fix has model drag".into()),
+                    _ => {
+                        return Err("fix lb/spinner: the restart file holds a fluid but this fix has model drag".into())
+                    }
                 }
             }
         } else if let Some(Hydro::Lb(lb)) = &mut self.model {
@@ -125,9 +123,7 @@ impl Solver {
             }
         })
     }
-}
 
-impl Solver {
     /// Kinetic energy, fastest speed, lattice Mach number and mass of the fluid, LAMMPS units.
     pub fn fluid_totals(&self) -> Result<FluidTotals, String> {
         guard(|| {
@@ -147,9 +143,7 @@ impl Solver {
             })
         })
     }
-}
 
-impl Solver {
     /// The fix's global restart state (collective): magic, then the fluid for model lb.
     pub fn restart_blob(&self) -> Result<Vec<f64>, String> {
         guard(|| {
@@ -165,7 +159,10 @@ impl Solver {
     pub fn read_restart(&mut self, blob: &[f64]) -> Result<(), String> {
         guard(|| {
             if blob.len() < 2 || blob[0] != RESTART_MAGIC {
-                return Err("fix lb/spinner: the restart file's data for this fix is not from this version of lb/spinner".into());
+                return Err(
+                    "fix lb/spinner: the restart file's data for this fix is not from this version of lb/spinner"
+                        .into(),
+                );
             }
             let has_fluid = blob[1] == 1.0;
             match (has_fluid, self.params.model) {
@@ -177,9 +174,7 @@ impl Solver {
             Ok(())
         })
     }
-}
 
-impl Solver {
     /// Lubrication corrections of one DEM step (see `crate::lubrication`).
     #[allow(clippy::too_many_arguments)]
     pub fn lubricate(

@@ -47,7 +47,13 @@ fn active_torque_spins_up_as_torque_over_inertia() {
     let inertia = 0.4 * mass * 0.25;
     for row in &rows {
         let expected = row[0] * 0.001 * -0.7 / inertia;
-        assert!((row[3] - expected).abs() <= 1e-12 * expected.abs().max(1e-12), "step {}: {} vs {}", row[0], row[3], expected);
+        assert!(
+            (row[3] - expected).abs() <= 1e-12 * expected.abs().max(1e-12),
+            "step {}: {} vs {}",
+            row[0],
+            row[3],
+            expected
+        );
     }
     assert!(rows[25][3] < -0.3, "the sphere did not spin up");
 }

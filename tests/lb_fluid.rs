@@ -25,7 +25,11 @@ fn run_steady(fluid: &mut LbFluid, check: usize, max_steps: usize, tol: f64) {
         }
         let now = velocity_field(&fluid.grid, &fluid.f, &fluid.collision);
         let scale = now.iter().map(|(_, u)| u[0].abs().max(u[1].abs())).fold(1e-300, f64::max);
-        let change = now.iter().zip(&last).map(|(a, b)| (a.1[0] - b.1[0]).abs().max((a.1[1] - b.1[1]).abs())).fold(0.0, f64::max);
+        let change = now
+            .iter()
+            .zip(&last)
+            .map(|(a, b)| (a.1[0] - b.1[0]).abs().max((a.1[1] - b.1[1]).abs()))
+            .fold(0.0, f64::max);
         last = now;
         if change < tol * scale {
             return;
@@ -54,7 +58,12 @@ fn mass_is_conserved_with_walls_and_moving_spheres() {
             // two spinning, moving spheres crossing the periodic x boundary
             let shift = 0.05 * step as f64;
             let spheres = [
-                LatticeSphere { centre: [(20.0 + shift) % 24.0, 6.0, 2.0], radius: 2.0, velocity: [0.05, 0.0, 0.0], omega: [0.0, 0.0, -0.01] },
+                LatticeSphere {
+                    centre: [(20.0 + shift) % 24.0, 6.0, 2.0],
+                    radius: 2.0,
+                    velocity: [0.05, 0.0, 0.0],
+                    omega: [0.0, 0.0, -0.01],
+                },
                 LatticeSphere { centre: [8.0, 13.5, 2.0], radius: 2.0, velocity: [0.0; 3], omega: [0.0, 0.0, 0.01] },
             ];
             fluid.map(&spheres);

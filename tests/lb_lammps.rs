@@ -160,7 +160,9 @@ fn fluid_slice_and_vtk_output() {
 #[test]
 fn restarted_run_continues_exactly() {
     let atoms = [[1.2, 3.0], [2.9, 1.4], [4.0, 4.5]];
-    let mut spec = String::from("variable x1 equal x[1]\nvariable y1 equal y[1]\nvariable u2 equal vy[2]\nvariable w3 equal c_omz[3]\n");
+    let mut spec = String::from(
+        "variable x1 equal x[1]\nvariable y1 equal y[1]\nvariable u2 equal vy[2]\nvariable w3 equal c_omz[3]\n",
+    );
     spec.push_str("thermo_style custom step v_x1 v_y1 v_u2 v_w3 f_hydro[9]\nthermo 300");
     let whole = run_lammps(&scratch("restart_whole"), 0, &lb_input(6.0, &atoms, -0.41, "", &spec, 600), &[]);
     assert!(whole.ok, "{}", whole.text);

@@ -106,7 +106,8 @@ fn modes_match_the_formulas_on_one_and_two_ranks() {
 
 #[test]
 fn unequal_spheres_are_refused() {
-    let input = input("").replace("set type 1 diameter 1.0 density 1.0", "set type 1 diameter 1.0 density 1.0\nset atom 3 diameter 1.2");
+    let input = input("")
+        .replace("set type 1 diameter 1.0 density 1.0", "set type 1 diameter 1.0 density 1.0\nset atom 3 diameter 1.2");
     let run = run_lammps(&scratch("lubrication_unequal"), 0, &input, &[]);
     assert!(!run.ok);
     let error = run.text.lines().find(|l| l.contains("ERROR")).unwrap_or("");

@@ -79,7 +79,11 @@ fn torque_error(d: usize, solid: SolidOperator, weighting: Weighting) -> f64 {
     let phi = PI / 6.0 * 0.25f64.powi(3);
     let expect = -8.0 * PI * nu * a.powi(3) * w / (1.0 - phi - 1.95708 * phi.powf(10.0 / 3.0));
     let err = (torque[2] - expect) / expect;
-    println!("torque d = {d} {solid:?} {weighting:?}: T = {:.5e} vs Hofmann {expect:.5e} ({:+.1}%)", torque[2], 100.0 * err);
+    println!(
+        "torque d = {d} {solid:?} {weighting:?}: T = {:.5e} vs Hofmann {expect:.5e} ({:+.1}%)",
+        torque[2],
+        100.0 * err
+    );
     err
 }
 

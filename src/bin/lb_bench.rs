@@ -72,7 +72,12 @@ fn random_monolayer(nx: usize, ny: usize, r: f64, phi: f64, seed: u64) -> Vec<La
         }
         if free {
             cells[ix * cy + iy].push(out.len());
-            out.push(LatticeSphere { centre: [p[0], p[1], r], radius: r, velocity: [0.0; 3], omega: [0.0, 0.0, -3.75e-4] });
+            out.push(LatticeSphere {
+                centre: [p[0], p[1], r],
+                radius: r,
+                velocity: [0.0; 3],
+                omega: [0.0, 0.0, -3.75e-4],
+            });
         }
     }
     out
@@ -112,7 +117,12 @@ fn main() {
     println!("memory copy bandwidth: {:.1} GB/s on 1 thread, {:.1} GB/s on {threads}", bw1 / 1e9, bw / 1e9);
     println!("  bandwidth limit at 304 B/update: {:.1} MLUPS; at 456 B/update: {:.1} MLUPS", bw / 304e6, bw / 456e6);
 
-    let collision = Collision { tau: 0.68, body_force: [0.0; 3], solid: SolidOperator::Superposition, weighting: Weighting::SolidFraction };
+    let collision = Collision {
+        tau: 0.68,
+        body_force: [0.0; 3],
+        solid: SolidOperator::Superposition,
+        weighting: Weighting::SolidFraction,
+    };
     let grid = Grid::single(size, ZBoundary::Walls { top_velocity: [0.0; 2] });
     let nodes = grid.n_interior() as f64;
     let spheres = random_monolayer(size[0], size[1], 2.0, phi, 12345);

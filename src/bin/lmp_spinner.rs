@@ -20,21 +20,15 @@ fn main() {
     };
     let world = universe.world();
 
-    let args: Vec<CString> = std::env::args()
-        .map(|a| CString::new(a).unwrap_or_else(|_| CString::new("?").unwrap()))
-        .collect();
+    let args: Vec<CString> =
+        std::env::args().map(|a| CString::new(a).unwrap_or_else(|_| CString::new("?").unwrap())).collect();
     let mut argv: Vec<*mut c_char> = args.iter().map(|a| a.as_ptr() as *mut c_char).collect();
     argv.push(std::ptr::null_mut());
 
     // SAFETY: argv holds argc valid NUL-terminated strings that outlive the LAMMPS instance;
     // the communicator is MPI_COMM_WORLD of the initialised universe.
     let code = unsafe {
-        let lmp = lammps_sys::lammps_open(
-            args.len() as c_int,
-            argv.as_mut_ptr(),
-            world.as_raw(),
-            std::ptr::null_mut(),
-        );
+        let lmp = lammps_sys::lammps_open(args.len() as c_int, argv.as_mut_ptr(), world.as_raw(), std::ptr::null_mut());
         if lmp.is_null() {
             1
         } else {

@@ -5,8 +5,8 @@
 use super::{HydroCoupling, SphereLoads, Spheres};
 use crate::decomposition::Transport;
 use crate::fluid::{summarize, Collision, FluidSummary, Grid, LbFluid};
-use crate::lattice::Q;
 use crate::io::{gather_planes, interpolate_plane, write_slice_csv, write_vtk};
+use crate::lattice::Q;
 use crate::params::FixParams;
 use crate::psm::{to_lammps_units, LatticeSphere};
 use crate::units::LatticeUnits;
@@ -22,9 +22,23 @@ pub struct LbCoupling {
 }
 
 impl LbCoupling {
-    pub fn new(params: &FixParams, units: LatticeUnits, lo: [f64; 3], grid: Grid, transport: Box<dyn Transport>) -> LbCoupling {
-        let collision = Collision { tau: units.tau, body_force: [0.0; 3], solid: params.solid, weighting: params.weighting };
-        LbCoupling { fluid: LbFluid::new(grid, collision), units, lo, transport, lattice_spheres: Vec::new(), centres: Vec::new() }
+    pub fn new(
+        params: &FixParams,
+        units: LatticeUnits,
+        lo: [f64; 3],
+        grid: Grid,
+        transport: Box<dyn Transport>,
+    ) -> LbCoupling {
+        let collision =
+            Collision { tau: units.tau, body_force: [0.0; 3], solid: params.solid, weighting: params.weighting };
+        LbCoupling {
+            fluid: LbFluid::new(grid, collision),
+            units,
+            lo,
+            transport,
+            lattice_spheres: Vec::new(),
+            centres: Vec::new(),
+        }
     }
 
     pub fn units(&self) -> &LatticeUnits {

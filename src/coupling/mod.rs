@@ -7,7 +7,7 @@ mod spheres;
 
 pub use drag::Drag;
 pub use lb::LbCoupling;
-pub use spheres::{Spheres, SphereLoads};
+pub use spheres::{SphereLoads, Spheres};
 
 /// A hydrodynamic model: sphere kinematics in, force and torque on every sphere entry out.
 pub trait HydroCoupling: Send {

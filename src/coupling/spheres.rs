@@ -27,7 +27,8 @@ impl<'a> Spheres<'a> {
         tag: &'a [i64],
     ) -> Result<Spheres<'a>, String> {
         let n = radius.len();
-        for (name, len, per) in [("x", x.len(), 3), ("v", v.len(), 3), ("omega", omega.len(), 3), ("tag", tag.len(), 1)] {
+        for (name, len, per) in [("x", x.len(), 3), ("v", v.len(), 3), ("omega", omega.len(), 3), ("tag", tag.len(), 1)]
+        {
             if len != per * n {
                 return Err(format!("sphere array {name} has {len} values, expected {} for {n} spheres", per * n));
             }

@@ -29,7 +29,10 @@ pub fn local_grid(sub: &Subdomain, dx: f64, nodes: [usize; 3]) -> Result<Grid, S
     let suggestion = || {
         let options = working_grids(nodes, nprocs);
         if options.is_empty() {
-            format!("no split of {nprocs} ranks fits the {} x {} lattice; use a rank count that divides it", nodes[0], nodes[1])
+            format!(
+                "no split of {nprocs} ranks fits the {} x {} lattice; use a rank count that divides it",
+                nodes[0], nodes[1]
+            )
         } else {
             format!("use e.g. '{}'", options[0])
         }
@@ -76,7 +79,13 @@ mod tests {
 
     #[test]
     fn splits_like_lammps_and_refuses_bad_grids() {
-        let sub = Subdomain { lo: [0.0; 3], hi: [6.0, 6.0, 3.0], sublo: [3.0, 0.0, 0.0], subhi: [6.0, 6.0, 3.0], procgrid: [2, 1, 1] };
+        let sub = Subdomain {
+            lo: [0.0; 3],
+            hi: [6.0, 6.0, 3.0],
+            sublo: [3.0, 0.0, 0.0],
+            subhi: [6.0, 6.0, 3.0],
+            procgrid: [2, 1, 1],
+        };
         let g = local_grid(&sub, 0.25, [24, 24, 12]).unwrap();
         assert_eq!((g.n, g.offset), ([12, 24, 12], [12, 0, 0]));
         let odd = Subdomain { hi: [6.25, 6.0, 3.0], sublo: [3.125, 0.0, 0.0], subhi: [6.25, 6.0, 3.0], ..sub };

@@ -69,11 +69,7 @@ impl Grid {
     /// Position of node (x, y, z) (halo counting) in lattice units from the global origin.
     #[inline(always)]
     pub fn position(&self, x: usize, y: usize, z: usize) -> [f64; 3] {
-        [
-            (self.offset[0] + x) as f64 - 0.5,
-            (self.offset[1] + y) as f64 - 0.5,
-            (self.offset[2] + z) as f64 + 0.5,
-        ]
+        [(self.offset[0] + x) as f64 - 0.5, (self.offset[1] + y) as f64 - 0.5, (self.offset[2] + z) as f64 + 0.5]
     }
 
     /// Iterate the interior nodes as (x, y, z, index).

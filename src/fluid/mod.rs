@@ -9,7 +9,7 @@ mod shared;
 mod stepper;
 mod sweep;
 
-pub use fields::{total_mass, velocity_field, FluidSummary, summarize};
+pub use fields::{summarize, total_mass, velocity_field, FluidSummary};
 pub use grid::{Grid, ZBoundary};
 pub use populations::Populations;
 pub use stepper::LbFluid;

@@ -31,7 +31,16 @@ fn source_offsets(grid: &Grid) -> [isize; Q] {
 /// Gather the populations streaming into interior node `(x, y, z)` (linear index `n`).
 #[inline(always)]
 #[allow(clippy::too_many_arguments)]
-fn gather(grid: &Grid, src: &Populations, offsets: &[isize; Q], x: usize, y: usize, z: usize, n: usize, f: &mut [f64; Q]) {
+fn gather(
+    grid: &Grid,
+    src: &Populations,
+    offsets: &[isize; Q],
+    x: usize,
+    y: usize,
+    z: usize,
+    n: usize,
+    f: &mut [f64; Q],
+) {
     let nz = grid.n[2] as isize;
     let data = &src.data;
     let stride = src.n_nodes;

@@ -26,7 +26,13 @@ impl GlobalPlanes {
 }
 
 /// Collect planes `z0..z1` from every rank (a sum over ranks of their own nodes; collective).
-pub fn gather_planes(fluid: &LbFluid, units: &LatticeUnits, transport: &dyn Transport, z0: usize, z1: usize) -> GlobalPlanes {
+pub fn gather_planes(
+    fluid: &LbFluid,
+    units: &LatticeUnits,
+    transport: &dyn Transport,
+    z0: usize,
+    z1: usize,
+) -> GlobalPlanes {
     let grid = &fluid.grid;
     let (nx, ny, nz) = (grid.global[0], grid.global[1], z1 - z0);
     let mut out = GlobalPlanes {

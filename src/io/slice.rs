@@ -12,8 +12,17 @@ use std::io::Write;
 pub const SLICE_COLUMNS: &str = "x y z ux uy uz speed vorticity_z solid_fraction";
 
 /// Write the first plane of `planes`, taken at height `z`, to `path`.
-pub fn write_slice_csv(path: &str, planes: &GlobalPlanes, lo: [f64; 3], z: f64, dx: f64, step: i64, time: f64) -> Result<(), String> {
-    let file = std::fs::File::create(path).map_err(|e| format!("fix lb/spinner cannot open output file {path}: {e}"))?;
+pub fn write_slice_csv(
+    path: &str,
+    planes: &GlobalPlanes,
+    lo: [f64; 3],
+    z: f64,
+    dx: f64,
+    step: i64,
+    time: f64,
+) -> Result<(), String> {
+    let file =
+        std::fs::File::create(path).map_err(|e| format!("fix lb/spinner cannot open output file {path}: {e}"))?;
     let mut w = std::io::BufWriter::new(file);
     let (nx, ny, k) = (planes.nx, planes.ny, planes.z0);
     let u = |x: usize, y: usize, c: usize| planes.velocity[3 * planes.index(x, y, k) + c];

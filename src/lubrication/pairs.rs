@@ -41,7 +41,8 @@ pub fn lubricate(spheres: &Spheres, eta: f64, cut: LubricationCutoffs, loads: &m
         }
     }
     let dims: [usize; 3] = [0, 1, 2].map(|k| (((hi[k] - lo[k]) / cell).floor() as usize + 1).max(1));
-    let cell_of = |x: [f64; 3]| -> [usize; 3] { [0, 1, 2].map(|k| (((x[k] - lo[k]) / cell) as usize).min(dims[k] - 1)) };
+    let cell_of =
+        |x: [f64; 3]| -> [usize; 3] { [0, 1, 2].map(|k| (((x[k] - lo[k]) / cell) as usize).min(dims[k] - 1)) };
     let flat = |c: [usize; 3]| (c[2] * dims[1] + c[1]) * dims[0] + c[0];
     // head of each cell's list, next entry in the same cell
     let mut head = vec![usize::MAX; dims[0] * dims[1] * dims[2]];
@@ -75,7 +76,14 @@ pub fn lubricate(spheres: &Spheres, eta: f64, cut: LubricationCutoffs, loads: &m
     Ok(())
 }
 
-fn add_pair(spheres: &Spheres, i: usize, j: usize, eta: f64, cut: LubricationCutoffs, loads: &mut SphereLoads) -> Result<(), String> {
+fn add_pair(
+    spheres: &Spheres,
+    i: usize,
+    j: usize,
+    eta: f64,
+    cut: LubricationCutoffs,
+    loads: &mut SphereLoads,
+) -> Result<(), String> {
     let (ai, aj) = (spheres.radius[i], spheres.radius[j]);
     if (ai - aj).abs() > 1e-9 * ai.max(aj) {
         return Err(format!(

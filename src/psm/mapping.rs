@@ -95,7 +95,12 @@ mod tests {
     #[test]
     fn mapped_volume_is_the_sphere_volume_and_velocity_rigid() {
         let grid = Grid::single([16, 16, 12], ZBoundary::Walls { top_velocity: [0.0; 2] });
-        let s = LatticeSphere { centre: [7.3, 8.1, 2.0], radius: 2.0, velocity: [0.01, 0.0, 0.0], omega: [0.0, 0.0, -0.002] };
+        let s = LatticeSphere {
+            centre: [7.3, 8.1, 2.0],
+            radius: 2.0,
+            velocity: [0.01, 0.0, 0.0],
+            omega: [0.0, 0.0, -0.002],
+        };
         let mut field = SolidField::empty(grid.n_nodes());
         map_spheres(&grid, &[s], &mut field);
         let volume: f64 = field.nodes.iter().map(|&n| field.fraction(n)).sum();

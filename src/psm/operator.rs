@@ -124,11 +124,7 @@ mod tests {
     #[test]
     fn covered_node_conserves_mass_and_momentum_with_its_spheres() {
         let (f, rho, _, feq_u) = state();
-        let cover = Cover {
-            count: 2,
-            sphere: [0, 1, 0, 0],
-            eps: [0.6, 0.3, 0.0, 0.0],
-        };
+        let cover = Cover { count: 2, sphere: [0, 1, 0, 0], eps: [0.6, 0.3, 0.0, 0.0] };
         let velocity = [[0.01, 0.0, 0.0], [0.0, -0.02, 0.0], [0.0; 3], [0.0; 3]];
         for op in [SolidOperator::Superposition, SolidOperator::NonEquilibriumBounceBack] {
             for kind in [Weighting::NobleTorczynski, Weighting::SolidFraction] {

@@ -99,9 +99,10 @@ impl SolidField {
             cover.count += 1;
             Some(k)
         } else {
-            let (k, smallest) = (0..MAX_COVER)
-                .map(|k| (k, cover.eps[k]))
-                .fold((0, f64::INFINITY), |a, b| if b.1 < a.1 { b } else { a });
+            let (k, smallest) =
+                (0..MAX_COVER)
+                    .map(|k| (k, cover.eps[k]))
+                    .fold((0, f64::INFINITY), |a, b| if b.1 < a.1 { b } else { a });
             if eps > smallest {
                 cover.sphere[k] = sphere;
                 cover.eps[k] = eps;

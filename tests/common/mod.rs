@@ -47,12 +47,7 @@ pub fn run_lammps(dir: &PathBuf, np: usize, input: &str, flags: &[&str]) -> Run 
         .args(flags);
     let out: Output = cmd.output().expect("failed to start lmp_spinner");
     let log = std::fs::read_to_string(dir.join("log.test")).unwrap_or_default();
-    let text = format!(
-        "{}\n{}\n{}",
-        String::from_utf8_lossy(&out.stdout),
-        String::from_utf8_lossy(&out.stderr),
-        log
-    );
+    let text = format!("{}\n{}\n{}", String::from_utf8_lossy(&out.stdout), String::from_utf8_lossy(&out.stderr), log);
     let stdout = String::from_utf8_lossy(&out.stdout).into_owned();
     Run { ok: out.status.success(), code: out.status.code(), text, stdout, log }
 }

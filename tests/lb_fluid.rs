@@ -148,3 +148,33 @@ fn shear_wave_decay_gives_the_viscosity() {
         assert!((nu_measured - nu).abs() < 0.01 * nu, "tau {tau}: nu {nu_measured} vs {nu}");
     }
 }
+
+/// The sweep, the mapping and the momentum sums give bitwise the same fluid and loads on any
+/// number of threads (each node, each sphere is computed by one thread, in a fixed order).
+#[cfg(feature = "parallel")]
+#[test]
+fn threads_do_not_change_the_results() {
+    let run = |threads: usize| {
+        let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build().unwrap();
+        pool.install(|| {
+            let grid = Grid::single([24, 20, 12], walls([0.0, 0.0]));
+            let mut fluid = LbFluid::new(grid, collision(0.68, [0.0; 3]));
+            let spheres = [
+                LatticeSphere { centre: [6.0, 6.0, 2.0], radius: 2.0, velocity: [0.01, 0.0, 0.0], omega: [0.0, 0.0, -0.01] },
+                LatticeSphere { centre: [10.1, 6.5, 2.0], radius: 2.0, velocity: [0.0; 3], omega: [0.0, 0.0, 0.01] },
+            ];
+            let mut t = LocalTransport;
+            for _ in 0..50 {
+                fluid.map(&spheres);
+                fluid.step(&mut t).unwrap();
+            }
+            let loads = fluid.sphere_momentum(&[spheres[0].centre, spheres[1].centre]);
+            (fluid.f.data.clone(), loads)
+        })
+    };
+    let (f1, l1) = run(1);
+    let (f2, l2) = run(2);
+    assert!(f1 == f2, "populations differ between 1 and 2 threads");
+    assert_eq!(l1, l2);
+    assert!(l1[0].torque[2] != 0.0);
+}

@@ -52,6 +52,18 @@ struct FixLbSpinner::Impl {
   size_t n_owned = 0;
   std::vector<double> x, v, omega, radius, force, torque;
   std::vector<int64_t> tag;
+
+  // call(n_owned, x, v, omega, radius, tag, force, torque) with the packed data as Rust slices
+  template <typename Call> void with_slices(Call call)
+  {
+    call(n_owned, rust::Slice<const double>(x.data(), x.size()),
+         rust::Slice<const double>(v.data(), v.size()),
+         rust::Slice<const double>(omega.data(), omega.size()),
+         rust::Slice<const double>(radius.data(), radius.size()),
+         rust::Slice<const int64_t>(tag.data(), tag.size()),
+         rust::Slice<double>(force.data(), force.size()),
+         rust::Slice<double>(torque.data(), torque.size()));
+  }
 };
 
 /* ---------------------------------------------------------------------- */
@@ -365,16 +377,9 @@ void FixLbSpinner::couple()
 {
   pack_spheres();
   Impl &m = *impl;
-  size_t n_owned = m.n_owned;
-
+  bigint step = update->ntimestep;
   try {
-    m.solver->couple(update->ntimestep, n_owned, rust::Slice<const double>(m.x.data(), m.x.size()),
-                     rust::Slice<const double>(m.v.data(), m.v.size()),
-                     rust::Slice<const double>(m.omega.data(), m.omega.size()),
-                     rust::Slice<const double>(m.radius.data(), m.radius.size()),
-                     rust::Slice<const int64_t>(m.tag.data(), m.tag.size()),
-                     rust::Slice<double>(m.force.data(), m.force.size()),
-                     rust::Slice<double>(m.torque.data(), m.torque.size()));
+    m.with_slices([&](auto... data) { m.solver->couple(step, data...); });
   } catch (rust::Error &e) {
     error->one(FLERR, std::string(e.what()));
   }
@@ -390,13 +395,7 @@ void FixLbSpinner::lubricate()
   pack_spheres();
   Impl &m = *impl;
   try {
-    m.solver->lubricate(m.n_owned, rust::Slice<const double>(m.x.data(), m.x.size()),
-                        rust::Slice<const double>(m.v.data(), m.v.size()),
-                        rust::Slice<const double>(m.omega.data(), m.omega.size()),
-                        rust::Slice<const double>(m.radius.data(), m.radius.size()),
-                        rust::Slice<const int64_t>(m.tag.data(), m.tag.size()),
-                        rust::Slice<double>(m.force.data(), m.force.size()),
-                        rust::Slice<double>(m.torque.data(), m.torque.size()));
+    m.with_slices([&](auto... data) { m.solver->lubricate(data...); });
   } catch (rust::Error &e) {
     error->one(FLERR, std::string(e.what()));
   }

@@ -160,7 +160,12 @@ fn threads_do_not_change_the_results() {
             let grid = Grid::single([24, 20, 12], walls([0.0, 0.0]));
             let mut fluid = LbFluid::new(grid, collision(0.68, [0.0; 3]));
             let spheres = [
-                LatticeSphere { centre: [6.0, 6.0, 2.0], radius: 2.0, velocity: [0.01, 0.0, 0.0], omega: [0.0, 0.0, -0.01] },
+                LatticeSphere {
+                    centre: [6.0, 6.0, 2.0],
+                    radius: 2.0,
+                    velocity: [0.01, 0.0, 0.0],
+                    omega: [0.0, 0.0, -0.01],
+                },
                 LatticeSphere { centre: [10.1, 6.5, 2.0], radius: 2.0, velocity: [0.0; 3], omega: [0.0, 0.0, 0.01] },
             ];
             let mut t = LocalTransport;

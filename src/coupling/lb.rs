@@ -83,7 +83,8 @@ impl LbCoupling {
         blob[..4].copy_from_slice(&[nx as f64, ny as f64, nz as f64, self.fluid.steps as f64]);
         let body = &mut blob[4..];
         for (x, y, z, node) in g.interior() {
-            let global = (z * ny + g.offset[1] + y - 1) * nx + g.offset[0] + x - 1;
+            let (gx, gy) = g.global_xy(x, y);
+            let global = (z * ny + gy) * nx + gx;
             for i in 0..Q {
                 body[i * n + global] = self.fluid.f.get(i, node);
             }
@@ -109,7 +110,8 @@ impl LbCoupling {
         let body = &blob[4..];
         let stride = self.fluid.f.n_nodes;
         for (x, y, z, node) in g.interior() {
-            let global = (z * ny + g.offset[1] + y - 1) * nx + g.offset[0] + x - 1;
+            let (gx, gy) = g.global_xy(x, y);
+            let global = (z * ny + gy) * nx + gx;
             for i in 0..Q {
                 self.fluid.f.data[i * stride + node] = body[i * n + global];
             }

@@ -66,6 +66,12 @@ impl Grid {
         (n % self.sx(), (n / self.sx()) % (self.n[1] + 2), n / self.sz())
     }
 
+    /// Global (x, y) lattice indices of local node (x, y) (halo counting).
+    #[inline(always)]
+    pub fn global_xy(&self, x: usize, y: usize) -> (usize, usize) {
+        (self.offset[0] + x - 1, self.offset[1] + y - 1)
+    }
+
     /// Position of node (x, y, z) (halo counting) in lattice units from the global origin.
     #[inline(always)]
     pub fn position(&self, x: usize, y: usize, z: usize) -> [f64; 3] {

@@ -50,7 +50,8 @@ pub fn gather_planes(
         if z < z0 || z >= z1 {
             continue;
         }
-        let g = out.index(grid.offset[0] + x - 1, grid.offset[1] + y - 1, z);
+        let (gx, gy) = grid.global_xy(x, y);
+        let g = out.index(gx, gy, z);
         out.density[g] = rho * units.density;
         for k in 0..3 {
             out.velocity[3 * g + k] = u[k] * vu;

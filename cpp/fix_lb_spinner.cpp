@@ -53,16 +53,17 @@ struct FixLbSpinner::Impl {
   std::vector<double> x, v, omega, radius, force, torque;
   std::vector<int64_t> tag;
 
-  // call(n_owned, x, v, omega, radius, tag, force, torque) with the packed data as Rust slices
-  template <typename Call> void with_slices(Call call)
+  // the packed data as the bridge's view (valid until the buffers are resized)
+  lbspinner::SphereData view()
   {
-    call(n_owned, rust::Slice<const double>(x.data(), x.size()),
-         rust::Slice<const double>(v.data(), v.size()),
-         rust::Slice<const double>(omega.data(), omega.size()),
-         rust::Slice<const double>(radius.data(), radius.size()),
-         rust::Slice<const int64_t>(tag.data(), tag.size()),
-         rust::Slice<double>(force.data(), force.size()),
-         rust::Slice<double>(torque.data(), torque.size()));
+    return lbspinner::SphereData{n_owned,
+                                 rust::Slice<const double>(x.data(), x.size()),
+                                 rust::Slice<const double>(v.data(), v.size()),
+                                 rust::Slice<const double>(omega.data(), omega.size()),
+                                 rust::Slice<const double>(radius.data(), radius.size()),
+                                 rust::Slice<const int64_t>(tag.data(), tag.size()),
+                                 rust::Slice<double>(force.data(), force.size()),
+                                 rust::Slice<double>(torque.data(), torque.size())};
   }
 };
 
@@ -379,7 +380,7 @@ void FixLbSpinner::couple()
   Impl &m = *impl;
   bigint step = update->ntimestep;
   try {
-    m.with_slices([&](auto... data) { m.solver->couple(step, data...); });
+    m.solver->couple(step, m.view());
   } catch (rust::Error &e) {
     error->one(FLERR, std::string(e.what()));
   }
@@ -395,7 +396,7 @@ void FixLbSpinner::lubricate()
   pack_spheres();
   Impl &m = *impl;
   try {
-    m.with_slices([&](auto... data) { m.solver->lubricate(data...); });
+    m.solver->lubricate(m.view());
   } catch (rust::Error &e) {
     error->one(FLERR, std::string(e.what()));
   }

@@ -64,6 +64,19 @@ pub mod ffi {
         omega_max: f64,
     }
 
+    /// The spheres one rank sees, owned (the first `n_owned`) then ghosts, as flat arrays in
+    /// LAMMPS units: 3 values per sphere for x, v, omega and the loads filled in by Rust.
+    struct SphereData<'a> {
+        n_owned: usize,
+        x: &'a [f64],
+        v: &'a [f64],
+        omega: &'a [f64],
+        radius: &'a [f64],
+        tag: &'a [i64],
+        force: &'a mut [f64],
+        torque: &'a mut [f64],
+    }
+
     /// What setup has to say: the table (printed on rank 0) and warnings.
     struct SetupOutput {
         table: String,
@@ -88,37 +101,13 @@ pub mod ffi {
         /// Derive the lattice for this run and build (or keep) the hydrodynamic model.
         fn setup(self: &mut Solver, geometry: &BoxInfo, summary: &SphereSummary) -> Result<SetupOutput>;
 
-        /// One coupling interval at timestep `step`: sphere data of owned (first `n_owned`) and
-        /// ghost spheres in, force and torque per entry out (LAMMPS units, 3 values per sphere);
-        /// fluid output of this step, if due, written by rank 0.
-        #[allow(clippy::too_many_arguments)]
-        fn couple(
-            self: &mut Solver,
-            step: i64,
-            n_owned: usize,
-            x: &[f64],
-            v: &[f64],
-            omega: &[f64],
-            radius: &[f64],
-            tag: &[i64],
-            force: &mut [f64],
-            torque: &mut [f64],
-        ) -> Result<()>;
+        /// One coupling interval at timestep `step`: the spheres' kinematics in, force and
+        /// torque per entry out; fluid output of this step, if due, written by rank 0.
+        fn couple(self: &mut Solver, step: i64, spheres: SphereData) -> Result<()>;
 
-        /// Lubrication corrections of this step: sphere data as for `couple`, the pair loads
-        /// added into `force` and `torque` (zeroed first), each pair once over all ranks.
-        #[allow(clippy::too_many_arguments)]
-        fn lubricate(
-            self: &Solver,
-            n_owned: usize,
-            x: &[f64],
-            v: &[f64],
-            omega: &[f64],
-            radius: &[f64],
-            tag: &[i64],
-            force: &mut [f64],
-            torque: &mut [f64],
-        ) -> Result<()>;
+        /// Lubrication corrections of this step: the pair loads into `force` and `torque`
+        /// (zeroed first), each pair once over all ranks.
+        fn lubricate(self: &Solver, spheres: SphereData) -> Result<()>;
 
         /// The fix's global restart state (collective over the ranks); rank 0 writes it.
         fn restart_blob(self: &Solver) -> Result<Vec<f64>>;

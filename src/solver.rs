@@ -1,7 +1,7 @@
 //! The solver object behind the bridge: validated parameters, the lattice of the current run
 //! and the hydrodynamic model.
 
-use crate::bridge::ffi::{BoxInfo, FixArgs, FluidTotals, SetupOutput, SphereSummary};
+use crate::bridge::ffi::{BoxInfo, FixArgs, FluidTotals, SetupOutput, SphereData, SphereSummary};
 use crate::bridge::guard;
 use crate::coupling::{Drag, HydroCoupling, LbCoupling, SphereLoads, Spheres};
 use crate::decomposition::{local_grid, LocalTransport, MpiTransport, Subdomain, Transport};
@@ -98,22 +98,9 @@ impl Solver {
         guard(|| self.setup_inner(geometry, summary))
     }
 
-    #[allow(clippy::too_many_arguments)]
-    pub fn couple(
-        &mut self,
-        step: i64,
-        n_owned: usize,
-        x: &[f64],
-        v: &[f64],
-        omega: &[f64],
-        radius: &[f64],
-        tag: &[i64],
-        force: &mut [f64],
-        torque: &mut [f64],
-    ) -> Result<(), String> {
+    pub fn couple(&mut self, step: i64, data: SphereData) -> Result<(), String> {
         guard(|| {
-            let spheres = Spheres::new(n_owned, x, v, omega, radius, tag)?;
-            let mut loads = SphereLoads::new(spheres.len(), force, torque)?;
+            let (spheres, mut loads) = unpack(data)?;
             match self.model.as_mut().ok_or("fix lb/spinner: couple called before setup")? {
                 Hydro::Drag(d) => d.couple(&spheres, &mut loads),
                 Hydro::Lb(lb) => {
@@ -176,23 +163,18 @@ impl Solver {
     }
 
     /// Lubrication corrections of one DEM step (see `crate::lubrication`).
-    #[allow(clippy::too_many_arguments)]
-    pub fn lubricate(
-        &self,
-        n_owned: usize,
-        x: &[f64],
-        v: &[f64],
-        omega: &[f64],
-        radius: &[f64],
-        tag: &[i64],
-        force: &mut [f64],
-        torque: &mut [f64],
-    ) -> Result<(), String> {
+    pub fn lubricate(&self, data: SphereData) -> Result<(), String> {
         guard(|| {
             let cut = self.params.lubrication.ok_or("fix lb/spinner: lubrication is off")?;
-            let spheres = Spheres::new(n_owned, x, v, omega, radius, tag)?;
-            let mut loads = SphereLoads::new(spheres.len(), force, torque)?;
+            let (spheres, mut loads) = unpack(data)?;
             crate::lubrication::lubricate(&spheres, self.params.viscosity, cut, &mut loads)
         })
     }
+}
+
+/// The bridge's sphere arrays as checked views: kinematics and the loads to fill.
+fn unpack(data: SphereData<'_>) -> Result<(Spheres<'_>, SphereLoads<'_>), String> {
+    let spheres = Spheres::new(data.n_owned, data.x, data.v, data.omega, data.radius, data.tag)?;
+    let loads = SphereLoads::new(spheres.len(), data.force, data.torque)?;
+    Ok((spheres, loads))
 }

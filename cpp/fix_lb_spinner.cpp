@@ -3,19 +3,13 @@
 
    Syntax:
      fix ID group-ID lb/spinner dx D density RHO viscosity ETA keyword values ...
-   keywords (see README.md for units and defaults):
-     nevery N                 LB update every N steps (default 1)
-     torque Tx Ty Tz          active torque on every sphere of the group, every step
-     solid superposition|nebb PSM solid operator (model lb)
-     weighting nt|eps         PSM weighting B (model lb)
-     lubrication INNER OUTER  pairwise lubrication corrections (gap cutoffs), every step
-     output N PREFIX Z        fluid slice at height Z every N steps (CSV)
-     vtk N PREFIX             full fluid field every N steps (legacy VTK)
-     model lb | drag G GR     hydrodynamic model (default lb)
+   keywords, their units, ranges and defaults: src/params.rs and README.md.
 
-   All physics is in Rust; this file splits the arguments, hands owned and
-   ghost sphere data to Rust every nevery steps, sums ghost loads onto their
-   owners (reverse communication) and applies the stored loads every step.
+   All physics, and the parsing and validation of every keyword, is in Rust
+   (src/params.rs); this file hands the argument words and the owned and ghost
+   sphere data to Rust, sums ghost loads onto their owners (reverse
+   communication), applies the stored loads every step and turns Rust errors
+   into LAMMPS errors.
 ------------------------------------------------------------------------- */
 
 #include "fix_lb_spinner.h"
@@ -25,12 +19,14 @@
 #include "domain.h"
 #include "error.h"
 #include "memory.h"
+#include "modify.h"
 #include "update.h"
 #include "utils.h"
 
 #include "lbspinner/src/bridge.rs.h"
 #include "rust/cxx.h"
 
+#include <array>
 #include <cmath>
 #include <cstring>
 #include <string>
@@ -44,9 +40,9 @@ constexpr int NLOAD = 6;    // force xyz, torque xyz
 }
 
 struct FixLbSpinner::Impl {
-  explicit Impl(rust::Box<lbspinner::Solver> s) : solver(std::move(s)) {}
-  rust::Box<lbspinner::Solver> solver;
-  lbspinner::FixArgs args;
+  explicit Impl(rust::Box<lbspinner::FixSolver> s) : solver(std::move(s)), interface(solver->interface()) {}
+  rust::Box<lbspinner::FixSolver> solver;
+  lbspinner::FixInterface interface;
   // packed sphere data of one coupling call: owned group members, then ghosts
   std::vector<int> index;
   size_t n_owned = 0;
@@ -69,112 +65,23 @@ struct FixLbSpinner::Impl {
 
 /* ---------------------------------------------------------------------- */
 
-static lbspinner::FixArgs parse_args(LAMMPS *lmp, Error *error, int narg, char **arg)
-{
-  lbspinner::FixArgs a{};
-  a.has_dx = a.has_density = a.has_viscosity = false;
-  a.nevery = 1;
-  a.torque = {0.0, 0.0, 0.0};
-  a.has_lubrication = a.has_output = a.has_vtk = false;
-  a.model = "lb";
-
-  auto need = [&](int iarg, int n) {
-    if (iarg + n >= narg)
-      error->all(FLERR,
-                 std::string("Illegal fix lb/spinner command: keyword ") + arg[iarg] + " needs " +
-                     std::to_string(n) + (n == 1 ? " value" : " values"));
-  };
-  auto num = [&](int i) { return utils::numeric(FLERR, arg[i], false, lmp); };
-
-  int iarg = 3;
-  while (iarg < narg) {
-    const std::string key = arg[iarg];
-    if (key == "dx") {
-      need(iarg, 1);
-      a.has_dx = true;
-      a.dx = num(iarg + 1);
-      iarg += 2;
-    } else if (key == "density") {
-      need(iarg, 1);
-      a.has_density = true;
-      a.density = num(iarg + 1);
-      iarg += 2;
-    } else if (key == "viscosity") {
-      need(iarg, 1);
-      a.has_viscosity = true;
-      a.viscosity = num(iarg + 1);
-      iarg += 2;
-    } else if (key == "nevery") {
-      need(iarg, 1);
-      a.nevery = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
-      iarg += 2;
-    } else if (key == "torque") {
-      need(iarg, 3);
-      for (int k = 0; k < 3; k++) a.torque[k] = num(iarg + 1 + k);
-      iarg += 4;
-    } else if (key == "solid") {
-      need(iarg, 1);
-      a.solid = arg[iarg + 1];
-      iarg += 2;
-    } else if (key == "weighting") {
-      need(iarg, 1);
-      a.weighting = arg[iarg + 1];
-      iarg += 2;
-    } else if (key == "lubrication") {
-      need(iarg, 2);
-      a.has_lubrication = true;
-      a.lub_inner = num(iarg + 1);
-      a.lub_outer = num(iarg + 2);
-      iarg += 3;
-    } else if (key == "output") {
-      need(iarg, 3);
-      a.has_output = true;
-      a.output_every = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
-      a.output_file = arg[iarg + 2];
-      a.output_z = num(iarg + 3);
-      iarg += 4;
-    } else if (key == "vtk") {
-      need(iarg, 2);
-      a.has_vtk = true;
-      a.vtk_every = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
-      a.vtk_file = arg[iarg + 2];
-      iarg += 3;
-    } else if (key == "model") {
-      need(iarg, 1);
-      a.model = arg[iarg + 1];
-      if (a.model == "drag") {
-        need(iarg, 3);
-        a.drag_gamma = num(iarg + 2);
-        a.drag_gamma_r = num(iarg + 3);
-        iarg += 4;
-      } else {
-        iarg += 2;
-      }
-    } else {
-      error->all(FLERR, std::string("Unknown fix lb/spinner keyword: ") + key);
-    }
-  }
-  return a;
-}
-
-/* ---------------------------------------------------------------------- */
-
 FixLbSpinner::FixLbSpinner(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), hydro(nullptr), lub(nullptr), reverse_target(nullptr), last_coupled(-1),
-    totals_step(-1)
+    Fix(lmp, narg, arg), hydro(nullptr), lub(nullptr), reverse_target(nullptr), totals_step(-1)
 {
   if (!atom->sphere_flag)
     error->all(FLERR, std::string("fix lb/spinner requires atom style sphere"));
 
-  lbspinner::FixArgs args = parse_args(lmp, error, narg, arg);
+  // the keywords are Rust's to parse (src/params.rs): hand over the words after the style
+  rust::Vec<rust::String> words;
+  for (int i = 3; i < narg; i++) words.push_back(rust::String(arg[i]));
   try {
-    impl = std::make_unique<Impl>(lbspinner::new_solver(args));
+    impl = std::make_unique<Impl>(lbspinner::new_solver(rust::Slice<const rust::String>(words.data(), words.size())));
   } catch (rust::Error &e) {
     error->all(FLERR, std::string(e.what()));
   }
-  impl->args = args;
-  nevery = args.nevery;
-  for (int k = 0; k < 3; k++) active_torque[k] = args.torque[k];
+  const lbspinner::FixInterface &interface = impl->interface;
+  nevery = interface.nevery;
+  for (int k = 0; k < 3; k++) active_torque[k] = interface.active_torque[k];
 
   comm_reverse = NLOAD;
   scalar_flag = 1;
@@ -182,8 +89,9 @@ FixLbSpinner::FixLbSpinner(LAMMPS *lmp, int narg, char **arg) :
   size_vector = 9;
   global_freq = 1;
   extscalar = 1;
-  extvector = -1;    // totals are extensive, the fastest speed and its Mach number are not
-  extlist = new int[9]{1, 1, 1, 1, 1, 1, 0, 0, 1};
+  extvector = -1;    // per entry, from Rust: totals are extensive, the fastest speed is not
+  extlist = new int[9];
+  for (int k = 0; k < 9; k++) extlist[k] = interface.thermo_extensive[k];
   restart_global = 1;
   restart_peratom = 1;
   grow_arrays(atom->nmax);
@@ -207,10 +115,26 @@ int FixLbSpinner::setmask()
   return POST_FORCE;
 }
 
+/* the LB time step is nevery * dt: a timestep that changes during a run would change tau */
+
+void FixLbSpinner::reset_dt()
+{
+  error->all(FLERR,
+             std::string("fix lb/spinner cannot follow a timestep that changes during a run "
+                         "(fix dt/reset): the LB time step nevery * dt sets tau"));
+}
+
 /* ---------------------------------------------------------------------- */
 
 void FixLbSpinner::init()
 {
+  int count = 0;
+  for (int i = 0; i < modify->nfix; i++)
+    if (strcmp(modify->fix[i]->style, style) == 0) count++;
+  if (count > 1)
+    error->all(FLERR,
+               std::string("Only one fix lb/spinner may be defined: each one is a fluid of its own and "
+                           "would add its loads to the same spheres"));
   if (!comm->ghost_velocity)
     error->all(FLERR,
                std::string("fix lb/spinner requires ghost atoms with velocities: "
@@ -264,20 +188,19 @@ lbspinner::BoxInfo FixLbSpinner::box_info()
     box.sublo[k] = domain->sublo[k];
     box.subhi[k] = domain->subhi[k];
     box.procgrid[k] = comm->procgrid[k];
-    box.myloc[k] = comm->myloc[k];
     box.procneigh[2 * k] = comm->procneigh[k][0];
     box.procneigh[2 * k + 1] = comm->procneigh[k][1];
   }
+  box.triclinic = domain->triclinic != 0;
   box.comm_fortran = (int64_t) MPI_Comm_c2f(world);
   box.nprocs = comm->nprocs;
   box.dt = update->dt;
+  box.cutghost = std::fmin(comm->cutghost[0], std::fmin(comm->cutghost[1], comm->cutghost[2]));
   return box;
 }
 
 void FixLbSpinner::setup(int /*vflag*/)
 {
-  if (domain->triclinic)
-    error->all(FLERR, std::string("fix lb/spinner requires an orthogonal box"));
   lbspinner::SphereSummary summary = summarize_spheres();
   lbspinner::BoxInfo box = box_info();
 
@@ -294,26 +217,16 @@ void FixLbSpinner::setup(int /*vflag*/)
   }
   all_ranks_error(message);
 
-  // ghosts must cover every sphere that overlaps this rank's nodes or its lubrication partners
-  double reach = summary.d_max + (impl->args.has_lubrication ? impl->args.lub_outer : 0.0);
-  double total = (double) summary.count;
-  double cutghost = std::fmin(comm->cutghost[0], std::fmin(comm->cutghost[1], comm->cutghost[2]));
-  if (total > 0 && cutghost < reach)
-    error->all(FLERR,
-               "fix lb/spinner needs ghost atoms out to one diameter plus the lubrication cutoff (" +
-                   std::to_string(reach) + "), but the ghost cutoff is " + std::to_string(cutghost) +
-                   ": add 'comm_modify cutoff " + std::to_string(reach) + "' (or larger)");
-
-  if (last_coupled != update->ntimestep) couple();
+  if (impl->solver->coupling_due(update->ntimestep, true)) couple();
   apply_loads();
-  if (impl->args.has_lubrication) lubricate();
+  if (impl->interface.lubrication) lubricate();
 }
 
 void FixLbSpinner::post_force(int /*vflag*/)
 {
-  if (update->ntimestep % nevery == 0 && last_coupled != update->ntimestep) couple();
+  if (impl->solver->coupling_due(update->ntimestep, false)) couple();
   apply_loads();
-  if (impl->args.has_lubrication) lubricate();
+  if (impl->interface.lubrication) lubricate();
 }
 
 /* ----------------------------------------------------------------------
@@ -378,15 +291,20 @@ void FixLbSpinner::couple()
 {
   pack_spheres();
   Impl &m = *impl;
-  bigint step = update->ntimestep;
+  std::array<double, 3> lo, hi;
+  for (int k = 0; k < 3; k++) {
+    lo[k] = domain->boxlo[k];
+    hi[k] = domain->boxhi[k];
+  }
   try {
-    m.solver->couple(step, m.view());
+    auto out = m.solver->couple(update->ntimestep, lo, hi, m.view());
+    // a fault every rank found at once (unstable fluid, NaN load, moving box): stop together
+    if (!out.stop.empty()) error->all(FLERR, std::string(out.stop));
+    for (auto &w : out.warnings) error->warning(FLERR, std::string(w));
   } catch (rust::Error &e) {
     error->one(FLERR, std::string(e.what()));
   }
-
   scatter_loads(hydro);
-  last_coupled = update->ntimestep;
 }
 
 /* lubrication corrections of this step, every step (they are stiff) */
@@ -537,34 +455,34 @@ int FixLbSpinner::unpack_exchange(int nlocal, double *buf)
 
 void FixLbSpinner::write_restart(FILE *fp)
 {
-  rust::Vec<double> blob;
+  Impl &m = *impl;
   try {
-    blob = impl->solver->restart_blob();
+    auto header = m.solver->restart_header();
+    if (comm->me == 0) {
+      int size = header.bytes;
+      fwrite(&size, sizeof(int), 1, fp);
+      fwrite(header.values.data(), sizeof(double), header.values.size(), fp);
+    }
+    size_t chunks = m.solver->restart_chunks();
+    for (size_t c = 0; c < chunks; c++) {
+      auto part = m.solver->restart_chunk(c);    // collective; only rank 0's holds values
+      if (comm->me == 0) fwrite(part.data(), sizeof(double), part.size(), fp);
+    }
   } catch (rust::Error &e) {
     error->one(FLERR, std::string(e.what()));
-  }
-  double bytes = (double) (blob.size() + 2) * sizeof(double);
-  if (bytes > 2147483647.0)
-    error->all(FLERR,
-               "fix lb/spinner: the fluid (" + std::to_string(bytes / 1e9) +
-                   " GB) is too large for a LAMMPS restart file (2 GB at most)");
-  if (comm->me == 0) {
-    double header[2] = {(double) blob.size(), (double) last_coupled};
-    int size = (int) bytes;
-    fwrite(&size, sizeof(int), 1, fp);
-    fwrite(header, sizeof(double), 2, fp);
-    fwrite(blob.data(), sizeof(double), blob.size(), fp);
   }
 }
 
 void FixLbSpinner::restart(char *buf)
 {
-  auto list = reinterpret_cast<double *>(buf);
-  auto n = (size_t) list[0];
-  last_coupled = (bigint) list[1];
+  auto record = reinterpret_cast<const double *>(buf);
+  lbspinner::BoxInfo box = box_info();
   std::string message;
   try {
-    impl->solver->read_restart(rust::Slice<const double>(list + 2, n));
+    // the header is checked against this fix and the box before its length is trusted
+    size_t head = lbspinner::restart_header_length();
+    size_t n = impl->solver->restart_length(box, rust::Slice<const double>(record, head));
+    impl->solver->read_restart(box, rust::Slice<const double>(record, n));
   } catch (rust::Error &e) {
     message = e.what();
   }
@@ -599,5 +517,5 @@ int FixLbSpinner::size_restart(int /*nlocal*/)
 
 double FixLbSpinner::memory_usage()
 {
-  return 2.0 * atom->nmax * NLOAD * sizeof(double);
+  return 2.0 * atom->nmax * NLOAD * sizeof(double) + impl->solver->memory_bytes();
 }

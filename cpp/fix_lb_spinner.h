@@ -32,6 +32,7 @@ class FixLbSpinner : public Fix {
   void init() override;
   void setup(int) override;
   void post_force(int) override;
+  void reset_dt() override;
 
   void grow_arrays(int) override;
   void copy_arrays(int, int, int) override;
@@ -57,7 +58,6 @@ class FixLbSpinner : public Fix {
   double **hydro;           // per-atom hydrodynamic force (0-2) and torque (3-5), LAMMPS units
   double **lub;             // per-atom lubrication force and torque of the current step
   double **reverse_target;  // the array the reverse communication sums into
-  bigint last_coupled;      // timestep of the last coupling call
   bigint totals_step;       // timestep of the cached thermo totals
   double totals[10];        // force, torque, max speed, Mach, mass, kinetic energy
 

@@ -1,38 +1,29 @@
-//! The one cxx bridge between the C++ fix (`cpp/fix_lb_spinner.cpp`) and the Rust solver.
-//! Every Rust function returns `Result`; the shim turns an `Err` into a LAMMPS error, and a
-//! panic is caught here and returned as an error, so nothing unwinds across the boundary.
+//! The one cxx bridge between the C++ fix (`cpp/fix_lb_spinner.cpp`) and the Rust solver, and
+//! the only module that sees the shared structs: each call converts them into the crate's own
+//! types here. Every function returns `Result`; the shim turns an `Err` into a LAMMPS error, and
+//! a panic is caught here and returned as an error, so nothing unwinds across the boundary.
 
-use crate::solver::Solver;
+use crate::coupling::{SphereLoads, Spheres};
+use crate::decomposition::Subdomain;
+use crate::error::{Error, Result};
+use crate::params::FixParams;
+use crate::setup::BoxChecks;
+use crate::solver::{RunContext, Solver};
+use crate::units::{BoxGeometry, SphereStats};
 
 #[cxx::bridge(namespace = "lbspinner")]
 pub mod ffi {
-    /// The fix's arguments as the shim split them; ranges are checked in `FixParams::from_args`.
-    /// A `has_*` flag says whether the keyword was given; an empty string means "not given".
+    /// What the shim needs to know of the parsed keywords.
     #[derive(Clone, Debug)]
-    struct FixArgs {
-        has_dx: bool,
-        dx: f64,
-        has_density: bool,
-        density: f64,
-        has_viscosity: bool,
-        viscosity: f64,
+    struct FixInterface {
+        /// LB update interval (LAMMPS's `Fix::nevery`).
         nevery: i32,
-        torque: [f64; 3],
-        solid: String,
-        weighting: String,
-        has_lubrication: bool,
-        lub_inner: f64,
-        lub_outer: f64,
-        has_output: bool,
-        output_every: i32,
-        output_file: String,
-        output_z: f64,
-        has_vtk: bool,
-        vtk_every: i32,
-        vtk_file: String,
-        model: String,
-        drag_gamma: f64,
-        drag_gamma_r: f64,
+        /// Active torque added to every sphere of the group, every step.
+        active_torque: [f64; 3],
+        /// Whether lubrication corrections run every step.
+        lubrication: bool,
+        /// LAMMPS's `extlist` of the thermo vector: 1 for extensive entries.
+        thermo_extensive: [i32; 9],
     }
 
     /// The box and this rank's part of it, from LAMMPS's Domain and Comm.
@@ -41,16 +32,18 @@ pub mod ffi {
         lo: [f64; 3],
         hi: [f64; 3],
         periodic: [bool; 3],
+        triclinic: bool,
         sublo: [f64; 3],
         subhi: [f64; 3],
         procgrid: [i32; 3],
-        myloc: [i32; 3],
         /// LAMMPS's `comm->procneigh`: ranks of the minus/plus neighbours along x, y, z.
         procneigh: [i32; 6],
         /// `MPI_Comm_c2f(world)`: LAMMPS's communicator, for the fluid's halo exchange.
         comm_fortran: i64,
         nprocs: i32,
         dt: f64,
+        /// The smallest of `comm->cutghost`.
+        cutghost: f64,
     }
 
     /// Extrema over the group's spheres, reduced over all ranks.
@@ -83,6 +76,19 @@ pub mod ffi {
         warnings: Vec<String>,
     }
 
+    /// The outcome of one coupling call: warnings to print, and, when non-empty, a fault that
+    /// every rank found at once (`stop`), to end the run on all ranks together.
+    struct CoupleOutput {
+        warnings: Vec<String>,
+        stop: String,
+    }
+
+    /// The fix's restart record header and the record's size in bytes.
+    struct RestartHeader {
+        values: Vec<f64>,
+        bytes: i32,
+    }
+
     /// Totals over the whole fluid, in LAMMPS units (zero for model drag, which has no fluid).
     #[derive(Clone, Debug, Default)]
     struct FluidTotals {
@@ -93,39 +99,64 @@ pub mod ffi {
     }
 
     extern "Rust" {
-        type Solver;
+        type FixSolver;
 
-        /// Validate the fix arguments and make a solver.
-        fn new_solver(args: &FixArgs) -> Result<Box<Solver>>;
+        /// Parse and validate the fix's arguments (the words after the style name).
+        fn new_solver(args: &[String]) -> Result<Box<FixSolver>>;
 
-        /// Derive the lattice for this run and build (or keep) the hydrodynamic model.
-        fn setup(self: &mut Solver, geometry: &BoxInfo, summary: &SphereSummary) -> Result<SetupOutput>;
+        /// The parsed keywords the shim acts on.
+        fn interface(self: &FixSolver) -> FixInterface;
 
-        /// One coupling interval at timestep `step`: the spheres' kinematics in, force and
-        /// torque per entry out; fluid output of this step, if due, written by rank 0.
-        fn couple(self: &mut Solver, step: i64, spheres: SphereData) -> Result<()>;
+        /// Check the run, derive the lattice and build (or keep) the hydrodynamic model.
+        fn setup(self: &mut FixSolver, geometry: &BoxInfo, summary: &SphereSummary) -> Result<SetupOutput>;
+
+        /// Whether to couple at `step` (in a setup or in a step).
+        fn coupling_due(self: &FixSolver, step: i64, in_setup: bool) -> bool;
+
+        /// One coupling interval at `step`: the spheres' kinematics in, force and torque per
+        /// entry out; fluid output of this step, if due, written by rank 0.
+        fn couple(
+            self: &mut FixSolver,
+            step: i64,
+            box_lo: [f64; 3],
+            box_hi: [f64; 3],
+            spheres: SphereData,
+        ) -> Result<CoupleOutput>;
 
         /// Lubrication corrections of this step: the pair loads into `force` and `torque`
         /// (zeroed first), each pair once over all ranks.
-        fn lubricate(self: &Solver, spheres: SphereData) -> Result<()>;
+        fn lubricate(self: &FixSolver, spheres: SphereData) -> Result<()>;
 
-        /// The fix's global restart state (collective over the ranks); rank 0 writes it.
-        fn restart_blob(self: &Solver) -> Result<Vec<f64>>;
+        /// The restart record: header, then `restart_chunks` chunks (collective; rank 0 writes).
+        fn restart_header(self: &mut FixSolver) -> Result<RestartHeader>;
+        fn restart_chunks(self: &FixSolver) -> usize;
+        fn restart_chunk(self: &mut FixSolver, chunk: usize) -> Result<Vec<f64>>;
 
-        /// Take the restart state read back by LAMMPS (every rank gets the whole blob).
-        fn read_restart(self: &mut Solver, blob: &[f64]) -> Result<()>;
+        /// Check the header of a record read back (`head`: its first values) and return the
+        /// record's length in values.
+        fn restart_length(self: &FixSolver, geometry: &BoxInfo, head: &[f64]) -> Result<usize>;
+
+        /// Take the whole record read back by LAMMPS (every rank gets all of it).
+        fn read_restart(self: &mut FixSolver, geometry: &BoxInfo, record: &[f64]) -> Result<()>;
+
+        /// The length of the header `restart_length` needs.
+        fn restart_header_length() -> usize;
 
         /// Fluid totals (collective over the ranks for model lb).
-        fn fluid_totals(self: &Solver) -> Result<FluidTotals>;
+        fn fluid_totals(self: &FixSolver) -> Result<FluidTotals>;
+
+        /// Bytes of the fluid on this rank.
+        fn memory_bytes(self: &FixSolver) -> f64;
     }
 }
 
-fn new_solver(args: &ffi::FixArgs) -> Result<Box<Solver>, String> {
-    guard(|| Solver::new(args).map(Box::new))
-}
+use ffi::*;
 
-/// Run `f`, turning a panic into an error message so it cannot cross into C++.
-pub(crate) fn guard<T>(f: impl FnOnce() -> Result<T, String>) -> Result<T, String> {
+/// The solver as the shim holds it.
+pub struct FixSolver(Solver);
+
+/// Run `f`, turning a panic into an error so it cannot cross into C++.
+fn guard<T>(f: impl FnOnce() -> Result<T>) -> Result<T> {
     match std::panic::catch_unwind(std::panic::AssertUnwindSafe(f)) {
         Ok(result) => result,
         Err(payload) => {
@@ -134,7 +165,122 @@ pub(crate) fn guard<T>(f: impl FnOnce() -> Result<T, String>) -> Result<T, Strin
                 .map(|s| s.to_string())
                 .or_else(|| payload.downcast_ref::<String>().cloned())
                 .unwrap_or_else(|| "unknown panic".into());
-            Err(format!("fix lb/spinner internal error (please report): {what}"))
+            Err(Error::Internal(what))
         }
+    }
+}
+
+fn new_solver(args: &[String]) -> Result<Box<FixSolver>> {
+    guard(|| Ok(Box::new(FixSolver(Solver::new(FixParams::parse(args)?)))))
+}
+
+fn restart_header_length() -> usize {
+    crate::io::restart::HEADER_LEN
+}
+
+fn run_context(b: &BoxInfo) -> RunContext {
+    RunContext {
+        geometry: BoxGeometry { lo: b.lo, hi: b.hi, periodic: b.periodic },
+        subdomain: Subdomain { lo: b.lo, hi: b.hi, sublo: b.sublo, subhi: b.subhi, procgrid: b.procgrid },
+        checks: BoxChecks { lo: b.lo, hi: b.hi, triclinic: b.triclinic, cutghost: b.cutghost },
+        procneigh: b.procneigh,
+        comm_fortran: b.comm_fortran,
+        nprocs: b.nprocs,
+        dt: b.dt,
+    }
+}
+
+fn sphere_stats(s: &SphereSummary) -> SphereStats {
+    SphereStats {
+        count: s.count,
+        d_min: s.d_min,
+        d_max: s.d_max,
+        m_min: s.m_min,
+        speed_max: s.speed_max,
+        omega_max: s.omega_max,
+    }
+}
+
+/// The bridge's sphere arrays as checked views: kinematics and the loads to fill.
+fn unpack(data: SphereData<'_>) -> Result<(Spheres<'_>, SphereLoads<'_>)> {
+    let spheres = Spheres::new(data.n_owned, data.x, data.v, data.omega, data.radius, data.tag)?;
+    let loads = SphereLoads::new(spheres.len(), data.force, data.torque)?;
+    Ok((spheres, loads))
+}
+
+impl FixSolver {
+    fn interface(&self) -> FixInterface {
+        let p = self.0.params();
+        // force xyz and torque xyz (summed over spheres), fastest speed, its Mach number, mass
+        let thermo_extensive = [1, 1, 1, 1, 1, 1, 0, 0, 1];
+        FixInterface {
+            nevery: p.nevery as i32,
+            active_torque: p.active_torque,
+            lubrication: p.lubrication.is_some(),
+            thermo_extensive,
+        }
+    }
+
+    fn setup(&mut self, geometry: &BoxInfo, summary: &SphereSummary) -> Result<SetupOutput> {
+        guard(|| {
+            let report = self.0.setup(&run_context(geometry), &sphere_stats(summary))?;
+            Ok(SetupOutput { table: report.table, warnings: report.warnings })
+        })
+    }
+
+    fn coupling_due(&self, step: i64, in_setup: bool) -> bool {
+        self.0.coupling_due(step, in_setup)
+    }
+
+    fn couple(&mut self, step: i64, box_lo: [f64; 3], box_hi: [f64; 3], data: SphereData) -> Result<CoupleOutput> {
+        guard(|| {
+            let (spheres, mut loads) = unpack(data)?;
+            match self.0.couple(step, (box_lo, box_hi), &spheres, &mut loads) {
+                Ok(warnings) => Ok(CoupleOutput { warnings, stop: String::new() }),
+                Err(e @ Error::Run(_)) => Ok(CoupleOutput { warnings: Vec::new(), stop: e.to_string() }),
+                Err(e) => Err(e),
+            }
+        })
+    }
+
+    fn lubricate(&self, data: SphereData) -> Result<()> {
+        guard(|| {
+            let (spheres, mut loads) = unpack(data)?;
+            self.0.lubricate(&spheres, &mut loads)
+        })
+    }
+
+    fn restart_header(&mut self) -> Result<RestartHeader> {
+        guard(|| {
+            let header = self.0.restart_header()?;
+            Ok(RestartHeader { values: header.encode().to_vec(), bytes: header.bytes()? as i32 })
+        })
+    }
+
+    fn restart_chunks(&self) -> usize {
+        self.0.restart_chunks()
+    }
+
+    fn restart_chunk(&mut self, chunk: usize) -> Result<Vec<f64>> {
+        guard(|| self.0.restart_chunk(chunk))
+    }
+
+    fn restart_length(&self, geometry: &BoxInfo, head: &[f64]) -> Result<usize> {
+        guard(|| self.0.restart_length(&run_context(geometry), head))
+    }
+
+    fn read_restart(&mut self, geometry: &BoxInfo, record: &[f64]) -> Result<()> {
+        guard(|| self.0.read_restart(&run_context(geometry), record))
+    }
+
+    fn fluid_totals(&self) -> Result<FluidTotals> {
+        guard(|| {
+            let (kinetic_energy, max_speed, mach, mass) = self.0.fluid_totals();
+            Ok(FluidTotals { kinetic_energy, max_speed, mach, mass })
+        })
+    }
+
+    fn memory_bytes(&self) -> f64 {
+        self.0.memory_bytes() as f64
     }
 }

@@ -1,32 +1,14 @@
-//! The one parameter struct of `fix lb/spinner`: every keyword, its unit, range and default,
-//! validated in one place.
+//! The one parameter struct of `fix lb/spinner`: every keyword, its unit, range and default
+//! (`impl Default`), parsed and validated in one place from the fix's argument tail.
 //!
-//! The C++ shim only splits the argument list into keywords and numbers (LAMMPS's
-//! `utils::numeric` gives LAMMPS's own error for a non-number); everything about which values
-//! are allowed lives here, so the messages are the same from every caller and testable in Rust.
+//! The C++ shim hands over the words after `fix ID group lb/spinner` unchanged; every message
+//! about a keyword or value comes from here, names the keyword and shows the value as typed.
 
-use crate::bridge::ffi::FixArgs;
+use crate::error::{Error, Result};
+use crate::fix_error;
 use crate::lubrication::LubricationCutoffs;
-
-/// Which solid collision operator a partially saturated node uses.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum SolidOperator {
-    /// Superposition operator (the paper's; Owen, Leonardi & Feng 2011, eq. 30 with
-    /// `Omega^s_i = f^eq_i(rho,u_s) - f_i + (1 - 1/tau)(f_i - f^eq_i(rho,u))`).
-    Superposition,
-    /// Original non-equilibrium bounce-back operator of Noble & Torczynski (1998), eq. 9:
-    /// `Omega^s_i = f_{-i} - f^eq_{-i}(rho,u) + f^eq_i(rho,u_s) - f_i`.
-    NonEquilibriumBounceBack,
-}
-
-/// The weighting `B(eps, tau)` of the solid operator in a partially saturated node.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Weighting {
-    /// Noble & Torczynski (1998), eq. 8: `B = eps (tau - 1/2) / ((1 - eps) + (tau - 1/2))`.
-    NobleTorczynski,
-    /// The linear choice `B = eps` (the paper's; the default).
-    SolidFraction,
-}
+use crate::psm::{SolidOperator, Weighting};
+use std::collections::HashSet;
 
 /// How the spheres' hydrodynamic force and torque are computed.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -48,10 +30,11 @@ pub struct FixParams {
     pub density: f64,
     /// `viscosity`: dynamic viscosity eta (mass/(length time)). Required, > 0.
     pub viscosity: f64,
-    /// `nevery`: one LB update every `nevery` DEM steps (dt_LB = nevery dt). Default 1, >= 1.
+    /// `nevery`: one LB update every `nevery` DEM steps (dt_LB = nevery dt). Default 1,
+    /// 1 to 2^31 - 1 (LAMMPS's `Fix::nevery` is an int).
     pub nevery: u32,
     /// `torque Tx Ty Tz`: active torque on every sphere of the group, every step (torque).
-    /// Default 0 0 0; any finite values.
+    /// Default 0 0 0; finite values.
     pub active_torque: [f64; 3],
     /// `solid superposition|nebb`: PSM solid operator. Default superposition.
     pub solid: SolidOperator,
@@ -64,14 +47,38 @@ pub struct FixParams {
     /// outer cutoff, the gap held at the inner cutoff below it (lengths, 0 < inner < outer; the
     /// paper: inner 1e-3 d, outer dx). Equal spheres only. Default off.
     pub lubrication: Option<LubricationCutoffs>,
-    /// `output N prefix Z`: every N steps, the fluid in the lattice plane nearest height Z
-    /// (velocity, vorticity, solid fraction) to `prefix.<step>.csv`. Default off.
+    /// `output N prefix Z`: every N steps (a multiple of nevery), the fluid at height Z (inside
+    /// the box) to `prefix.<step>.csv`. Default off.
     pub output: Option<SliceOutput>,
-    /// `vtk N prefix`: every N steps, the whole fluid to `prefix.<step>.vtk` (legacy VTK,
-    /// for ParaView). Default off.
+    /// `vtk N prefix`: every N steps (a multiple of nevery), the whole fluid to
+    /// `prefix.<step>.vtk` (legacy VTK, for ParaView). Default off.
     pub vtk: Option<VtkOutput>,
+    /// `stiffness K`: the pair style's contact stiffness (force/length), > 0. Used for the
+    /// contact time sqrt(m/K) in the setup table and the timescale checks there. Default unset.
+    pub stiffness: Option<f64>,
     /// `model lb|drag gamma gamma_r`: hydrodynamic model. Default lb.
     pub model: Model,
+}
+
+impl Default for FixParams {
+    /// The defaults of every optional keyword; `dx`, `density` and `viscosity` have none (the
+    /// parser requires them) and are NaN here.
+    fn default() -> FixParams {
+        FixParams {
+            dx: f64::NAN,
+            density: f64::NAN,
+            viscosity: f64::NAN,
+            nevery: 1,
+            active_torque: [0.0; 3],
+            solid: SolidOperator::Superposition,
+            weighting: Weighting::SolidFraction,
+            lubrication: None,
+            output: None,
+            vtk: None,
+            stiffness: None,
+            model: Model::LatticeBoltzmann,
+        }
+    }
 }
 
 /// The in-plane fluid slice, every `every` steps.
@@ -79,7 +86,7 @@ pub struct FixParams {
 pub struct SliceOutput {
     pub every: u32,
     pub prefix: String,
-    /// Height of the plane (length); the nearest lattice plane is written.
+    /// Height of the slice (length), interpolated between the two lattice planes around it.
     pub z: f64,
 }
 
@@ -90,132 +97,185 @@ pub struct VtkOutput {
     pub prefix: String,
 }
 
-fn output_interval(keyword: &str, every: i32, nevery: i32, prefix: &str) -> Result<u32, String> {
-    if every < 1 || every % nevery.max(1) != 0 {
-        return Err(format!(
-            "fix lb/spinner {keyword} interval must be a positive multiple of nevery ({nevery}), got {every}"
-        ));
+/// The keywords and the number of values each takes (`model` takes 1, or 3 for drag).
+const KEYWORDS: &[(&str, usize)] = &[
+    ("dx", 1),
+    ("density", 1),
+    ("viscosity", 1),
+    ("nevery", 1),
+    ("torque", 3),
+    ("solid", 1),
+    ("weighting", 1),
+    ("lubrication", 2),
+    ("output", 3),
+    ("vtk", 2),
+    ("stiffness", 1),
+    ("model", 1),
+];
+
+/// A real number as typed, finite.
+fn number(what: &str, text: &str) -> Result<f64> {
+    match text.parse::<f64>() {
+        Ok(v) if v.is_finite() => Ok(v),
+        Ok(_) => Err(fix_error!("{what} must be a finite number, got {text}")),
+        Err(_) => Err(fix_error!("{what}: expected a number, got '{text}'")),
     }
-    if prefix.is_empty() {
-        return Err(format!("fix lb/spinner {keyword} needs a file prefix"));
-    }
-    Ok(every as u32)
 }
 
-fn positive(name: &str, value: f64) -> Result<f64, String> {
-    if value.is_finite() && value > 0.0 {
-        Ok(value)
+fn positive(what: &str, text: &str) -> Result<f64> {
+    let v = number(what, text)?;
+    if v > 0.0 {
+        Ok(v)
     } else {
-        Err(format!("fix lb/spinner {name} must be a positive number, got {value}"))
+        Err(fix_error!("{what} must be a positive number, got {text}"))
     }
+}
+
+fn non_negative(what: &str, text: &str) -> Result<f64> {
+    let v = number(what, text)?;
+    if v >= 0.0 {
+        Ok(v)
+    } else {
+        Err(fix_error!("{what} must be a number >= 0, got {text}"))
+    }
+}
+
+/// An integer from 1 to 2^31 - 1 (a LAMMPS int), as typed.
+fn count(what: &str, text: &str) -> Result<u32> {
+    let max = i32::MAX as i64;
+    match text.parse::<i64>() {
+        Ok(v) if (1..=max).contains(&v) => Ok(v as u32),
+        _ if text.parse::<f64>().is_ok() || text.trim_start_matches('-').chars().all(|c| c.is_ascii_digit()) => {
+            Err(fix_error!("{what} must be an integer from 1 to {max}, got {text}"))
+        }
+        _ => Err(fix_error!("{what}: expected an integer, got '{text}'")),
+    }
+}
+
+fn output_interval(keyword: &str, text: &str, nevery: u32) -> Result<u32> {
+    let every = count(&format!("{keyword} interval"), text)?;
+    if every % nevery != 0 {
+        return Err(fix_error!("{keyword} interval must be a positive multiple of nevery ({nevery}), got {text}"));
+    }
+    Ok(every)
 }
 
 impl FixParams {
-    /// Check the raw keyword values the shim parsed and build the parameter struct.
-    pub fn from_args(args: &FixArgs) -> Result<FixParams, String> {
-        if !args.has_dx {
-            return Err("fix lb/spinner requires keyword dx (lattice spacing)".into());
-        }
-        if !args.has_density {
-            return Err("fix lb/spinner requires keyword density (fluid mass density)".into());
-        }
-        if !args.has_viscosity {
-            return Err("fix lb/spinner requires keyword viscosity (dynamic viscosity)".into());
-        }
-        let dx = positive("dx", args.dx)?;
-        let density = positive("density", args.density)?;
-        let viscosity = positive("viscosity", args.viscosity)?;
-        if args.nevery < 1 {
-            return Err(format!("fix lb/spinner nevery must be an integer >= 1, got {}", args.nevery));
-        }
-        if args.torque.iter().any(|t| !t.is_finite()) {
-            return Err("fix lb/spinner torque components must be finite numbers".into());
-        }
-        let solid = match args.solid.as_str() {
-            "" | "superposition" => SolidOperator::Superposition,
-            "nebb" => SolidOperator::NonEquilibriumBounceBack,
-            other => return Err(format!("fix lb/spinner solid must be superposition or nebb, got {other}")),
-        };
-        let weighting = match args.weighting.as_str() {
-            "nt" => Weighting::NobleTorczynski,
-            "" | "eps" => Weighting::SolidFraction,
-            other => return Err(format!("fix lb/spinner weighting must be nt or eps, got {other}")),
-        };
-        let lubrication = if args.has_lubrication {
-            let inner = positive("lubrication inner cutoff", args.lub_inner)?;
-            let outer = positive("lubrication outer cutoff", args.lub_outer)?;
-            if inner >= outer {
-                return Err(format!(
-                    "fix lb/spinner lubrication inner cutoff ({inner}) must be smaller than the outer cutoff ({outer})"
-                ));
+    /// Parse the fix's arguments after `fix ID group-ID lb/spinner`.
+    pub fn parse<S: AsRef<str>>(args: &[S]) -> Result<FixParams> {
+        let words: Vec<&str> = args.iter().map(|s| s.as_ref()).collect();
+        // pass 1: split into keywords and their values, refuse unknown, short and repeated ones
+        let mut given: Vec<(&str, &[&str])> = Vec::new();
+        let mut seen = HashSet::new();
+        let mut i = 0;
+        while i < words.len() {
+            let key = words[i];
+            let Some(&(_, mut n)) = KEYWORDS.iter().find(|(k, _)| *k == key) else {
+                return Err(Error::UnknownKeyword(key.to_string()));
+            };
+            if key == "model" && words.get(i + 1) == Some(&"drag") {
+                n = 3;
             }
-            Some(LubricationCutoffs { inner, outer })
-        } else {
-            None
-        };
-        let output = if args.has_output {
-            let every = output_interval("output", args.output_every, args.nevery, &args.output_file)?;
-            if !args.output_z.is_finite() {
-                return Err("fix lb/spinner output height Z must be a number".into());
+            if i + n >= words.len() {
+                let plural = if n == 1 { "value" } else { "values" };
+                return Err(Error::Syntax(format!("keyword {key} needs {n} {plural}")));
             }
-            Some(SliceOutput { every, prefix: args.output_file.clone(), z: args.output_z })
-        } else {
-            None
-        };
-        let vtk = if args.has_vtk {
-            let every = output_interval("vtk", args.vtk_every, args.nevery, &args.vtk_file)?;
-            Some(VtkOutput { every, prefix: args.vtk_file.clone() })
-        } else {
-            None
-        };
-        let model = match args.model.as_str() {
-            "lb" => Model::LatticeBoltzmann,
-            "drag" => Model::Drag {
-                gamma: non_negative("model drag gamma", args.drag_gamma)?,
-                gamma_r: non_negative("model drag gamma_r", args.drag_gamma_r)?,
-            },
-            other => return Err(format!("fix lb/spinner model must be lb or drag, got {other}")),
-        };
-        if let Model::Drag { .. } = model {
-            for (keyword, given) in [
-                ("solid", !args.solid.is_empty()),
-                ("weighting", !args.weighting.is_empty()),
-                ("output", args.has_output),
-                ("vtk", args.has_vtk),
-            ] {
-                if given {
-                    return Err(format!(
-                        "fix lb/spinner keyword {keyword} applies to model lb only, not to model drag"
-                    ));
+            if !seen.insert(key) {
+                return Err(Error::Syntax(format!("keyword {key} is given twice")));
+            }
+            given.push((key, &words[i + 1..i + 1 + n]));
+            i += n + 1;
+        }
+        for (key, what) in
+            [("dx", "lattice spacing"), ("density", "fluid mass density"), ("viscosity", "dynamic viscosity")]
+        {
+            if !seen.contains(key) {
+                return Err(fix_error!("requires keyword {key} ({what})"));
+            }
+        }
+        // pass 2: values; nevery first, since output intervals are checked against it
+        let mut p = FixParams::default();
+        if let Some((_, v)) = given.iter().find(|(k, _)| *k == "nevery") {
+            p.nevery = count("nevery", v[0])?;
+        }
+        for &(key, v) in &given {
+            match key {
+                "dx" => p.dx = positive("dx", v[0])?,
+                "density" => p.density = positive("density", v[0])?,
+                "viscosity" => p.viscosity = positive("viscosity", v[0])?,
+                "nevery" => {}
+                "torque" => {
+                    for k in 0..3 {
+                        p.active_torque[k] = number("torque", v[k])?;
+                    }
+                }
+                "solid" => {
+                    p.solid = match v[0] {
+                        "superposition" => SolidOperator::Superposition,
+                        "nebb" => SolidOperator::NonEquilibriumBounceBack,
+                        other => return Err(fix_error!("solid must be superposition or nebb, got {other}")),
+                    }
+                }
+                "weighting" => {
+                    p.weighting = match v[0] {
+                        "eps" => Weighting::SolidFraction,
+                        "nt" => Weighting::NobleTorczynski,
+                        other => return Err(fix_error!("weighting must be nt or eps, got {other}")),
+                    }
+                }
+                "lubrication" => {
+                    let inner = positive("lubrication inner cutoff", v[0])?;
+                    let outer = positive("lubrication outer cutoff", v[1])?;
+                    if inner >= outer {
+                        return Err(fix_error!(
+                            "lubrication inner cutoff ({}) must be smaller than the outer cutoff ({})",
+                            v[0],
+                            v[1]
+                        ));
+                    }
+                    p.lubrication = Some(LubricationCutoffs { inner, outer });
+                }
+                "output" => {
+                    let every = output_interval("output", v[0], p.nevery)?;
+                    let z = number("output height Z", v[2])?;
+                    p.output = Some(SliceOutput { every, prefix: v[1].to_string(), z });
+                }
+                "vtk" => {
+                    let every = output_interval("vtk", v[0], p.nevery)?;
+                    p.vtk = Some(VtkOutput { every, prefix: v[1].to_string() });
+                }
+                "stiffness" => p.stiffness = Some(positive("stiffness", v[0])?),
+                "model" => {
+                    p.model = match v[0] {
+                        "lb" => Model::LatticeBoltzmann,
+                        "drag" => Model::Drag {
+                            gamma: non_negative("model drag gamma", v[1])?,
+                            gamma_r: non_negative("model drag gamma_r", v[2])?,
+                        },
+                        other => return Err(fix_error!("model must be lb or drag, got {other}")),
+                    }
+                }
+                _ => unreachable!("keyword {key} is in KEYWORDS"),
+            }
+        }
+        if let Model::Drag { .. } = p.model {
+            for keyword in ["solid", "weighting", "output", "vtk"] {
+                if seen.contains(keyword) {
+                    return Err(fix_error!("keyword {keyword} applies to model lb only, not to model drag"));
                 }
             }
         }
-        Ok(FixParams {
-            dx,
-            density,
-            viscosity,
-            nevery: args.nevery as u32,
-            active_torque: args.torque,
-            solid,
-            weighting,
-            lubrication,
-            output,
-            vtk,
-            model,
-        })
+        Ok(p)
     }
 
     /// Kinematic viscosity nu = eta / rho (length^2/time).
     pub fn kinematic_viscosity(&self) -> f64 {
         self.viscosity / self.density
     }
-}
 
-fn non_negative(name: &str, value: f64) -> Result<f64, String> {
-    if value.is_finite() && value >= 0.0 {
-        Ok(value)
-    } else {
-        Err(format!("fix lb/spinner {name} must be a number >= 0, got {value}"))
+    /// Whether the fix runs a fluid (model lb).
+    pub fn has_fluid(&self) -> bool {
+        self.model == Model::LatticeBoltzmann
     }
 }
 
@@ -223,118 +283,61 @@ fn non_negative(name: &str, value: f64) -> Result<f64, String> {
 mod tests {
     use super::*;
 
-    pub(crate) fn args() -> FixArgs {
-        FixArgs {
-            has_dx: true,
-            dx: 0.25,
-            has_density: true,
-            density: 1.0,
-            has_viscosity: true,
-            viscosity: 0.1,
-            nevery: 10,
-            torque: [0.0, 0.0, -1.0],
-            solid: String::new(),
-            weighting: String::new(),
-            has_lubrication: false,
-            lub_inner: 0.0,
-            lub_outer: 0.0,
-            has_output: false,
-            output_every: 0,
-            output_file: String::new(),
-            output_z: 0.5,
-            has_vtk: false,
-            vtk_every: 0,
-            vtk_file: String::new(),
-            model: "lb".into(),
-            drag_gamma: 0.0,
-            drag_gamma_r: 0.0,
-        }
+    const BASE: &str = "dx 0.25 density 1.0 viscosity 0.1 nevery 10 torque 0 0 -1";
+
+    fn parse(text: &str) -> Result<FixParams> {
+        FixParams::parse(&text.split_whitespace().collect::<Vec<_>>())
     }
 
     #[test]
-    fn defaults_validate() {
-        let p = FixParams::from_args(&args()).unwrap();
+    fn defaults_and_values() {
+        let p = parse(BASE).unwrap();
         assert_eq!(p.nevery, 10);
+        assert_eq!(p.active_torque, [0.0, 0.0, -1.0]);
         assert_eq!(p.solid, SolidOperator::Superposition);
         assert_eq!(p.weighting, Weighting::SolidFraction);
+        assert_eq!(p.model, Model::LatticeBoltzmann);
         assert!((p.kinematic_viscosity() - 0.1).abs() < 1e-15);
-    }
-
-    #[test]
-    fn lubrication_cutoffs() {
-        let mut a = args();
-        a.has_lubrication = true;
-        a.lub_inner = 0.001;
-        a.lub_outer = 0.25;
-        let p = FixParams::from_args(&a).unwrap();
+        let p = parse(&format!("{BASE} lubrication 0.001 0.25 output 20 out/slice 0.5 stiffness 1e4")).unwrap();
         assert_eq!(p.lubrication, Some(LubricationCutoffs { inner: 0.001, outer: 0.25 }));
+        assert_eq!(p.output, Some(SliceOutput { every: 20, prefix: "out/slice".into(), z: 0.5 }));
+        assert_eq!(p.stiffness, Some(1e4));
+        let p = parse("dx 0.25 density 1 viscosity 1 model drag 2 0.5").unwrap();
+        assert_eq!(p.model, Model::Drag { gamma: 2.0, gamma_r: 0.5 });
     }
 
     #[test]
     fn errors_name_the_keyword() {
-        let cases: Vec<(Box<dyn Fn(&mut FixArgs)>, &str)> = vec![
-            (Box::new(|a| a.dx = -1.0), "dx"),
-            (Box::new(|a| a.has_dx = false), "dx"),
-            (Box::new(|a| a.viscosity = 0.0), "viscosity"),
-            (Box::new(|a| a.density = f64::NAN), "density"),
-            (Box::new(|a| a.nevery = 0), "nevery"),
-            (Box::new(|a| a.solid = "foo".into()), "solid"),
-            (Box::new(|a| a.weighting = "foo".into()), "weighting"),
-            (Box::new(|a| a.model = "foo".into()), "model"),
-            (
-                Box::new(|a| {
-                    a.model = "drag".into();
-                    a.solid = "nebb".into()
-                }),
-                "solid",
-            ),
-            (
-                Box::new(|a| {
-                    a.model = "drag".into();
-                    a.drag_gamma = -1.0
-                }),
-                "gamma",
-            ),
-            (Box::new(|a| a.torque = [0.0, f64::INFINITY, 0.0]), "torque"),
-            (
-                Box::new(|a| {
-                    a.has_lubrication = true;
-                    a.lub_inner = 0.1;
-                    a.lub_outer = 0.01
-                }),
-                "lubrication",
-            ),
-            (
-                Box::new(|a| {
-                    a.has_output = true;
-                    a.output_every = 15;
-                    a.output_file = "x".into()
-                }),
-                "multiple of nevery",
-            ),
-            (
-                Box::new(|a| {
-                    a.has_vtk = true;
-                    a.vtk_every = 10;
-                    a.vtk_file = String::new()
-                }),
-                "vtk needs a file prefix",
-            ),
-            (
-                Box::new(|a| {
-                    a.model = "drag".into();
-                    a.has_output = true;
-                    a.output_every = 10;
-                    a.output_file = "x".into()
-                }),
-                "output applies to model lb only",
-            ),
+        let cases = [
+            ("dx -1 density 1 viscosity 1", "dx must be a positive number, got -1"),
+            ("density 1 viscosity 1", "requires keyword dx"),
+            ("dx abc density 1 viscosity 1", "dx: expected a number, got 'abc'"),
+            ("dx 1e999 density 1 viscosity 1", "dx must be a finite number, got 1e999"),
+            ("dx nan density 1 viscosity 1", "dx must be a finite number"),
+            (&format!("{BASE} foo 1"), "Unknown fix lb/spinner keyword: foo"),
+            (&format!("{BASE} nevery 2"), "keyword nevery is given twice"),
+            ("dx 0.25 density 1 viscosity 1 nevery 0", "nevery must be an integer from 1 to 2147483647, got 0"),
+            ("dx 0.25 density 1 viscosity 1 nevery 4294967297", "got 4294967297"),
+            ("dx 0.25 density 1 viscosity 1 nevery 1000000000000", "got 1000000000000"),
+            ("dx 0.25 density 1 viscosity 1 nevery 2.5", "nevery must be an integer"),
+            ("dx 0.25 density 1 viscosity 1 nevery x", "nevery: expected an integer, got 'x'"),
+            (&format!("{BASE} solid foo"), "solid must be superposition or nebb"),
+            (&format!("{BASE} weighting foo"), "weighting must be nt or eps"),
+            (&format!("{BASE} model foo"), "model must be lb or drag"),
+            (&format!("{BASE} model drag -1 0"), "model drag gamma must be a number >= 0"),
+            (&format!("{BASE} model drag 1 0 solid nebb"), "solid applies to model lb only"),
+            ("dx 0.25 density 1 viscosity 1 torque 0 inf 0", "torque must be a finite number"),
+            (&format!("{BASE} lubrication 0.1 0.01"), "lubrication inner cutoff (0.1) must be smaller"),
+            (&format!("{BASE} output 15 x 0.5"), "positive multiple of nevery (10), got 15"),
+            (&format!("{BASE} vtk 0 x"), "vtk interval must be an integer"),
+            (&format!("{BASE} model drag 1 0 output 10 x 0.5"), "output applies to model lb only"),
+            ("dx 0.25 density 1 viscosity 1 torque 0 1", "keyword torque needs 3 values"),
+            (&format!("{BASE} model drag 1"), "keyword model needs 3 values"),
+            (&format!("{BASE} stiffness -3"), "stiffness must be a positive number"),
         ];
-        for (mutate, word) in cases {
-            let mut a = args();
-            mutate(&mut a);
-            let err = FixParams::from_args(&a).unwrap_err();
-            assert!(err.contains(word), "error '{err}' should name '{word}'");
+        for (args, needle) in cases {
+            let err = parse(args).unwrap_err().to_string();
+            assert!(err.contains(needle), "'{args}': error '{err}' should contain '{needle}'");
         }
     }
 }

@@ -1,12 +1,30 @@
-//! The solver object behind the bridge: validated parameters, the lattice of the current run
-//! and the hydrodynamic model.
+//! The solver behind the fix: validated parameters, the lattice of the current run, the
+//! hydrodynamic model, when to couple, and the restart record. It knows nothing of the bridge;
+//! `bridge.rs` converts the shim's structs into the types used here.
 
-use crate::bridge::ffi::{BoxInfo, FixArgs, FluidTotals, SetupOutput, SphereData, SphereSummary};
-use crate::bridge::guard;
 use crate::coupling::{Drag, HydroCoupling, LbCoupling, SphereLoads, Spheres};
 use crate::decomposition::{local_grid, LocalTransport, MpiTransport, Subdomain, Transport};
+use crate::error::{g, Error, Result};
+use crate::fix_error;
+use crate::io::restart::{Checksum, RecordHeader, HEADER_LEN};
 use crate::params::{FixParams, Model};
-use crate::units::{setup_report, BoxGeometry, LatticeUnits, SphereStats, CS_LATTICE};
+use crate::setup::{admit, setup_report, BoxChecks, SetupReport};
+use crate::units::{BoxGeometry, LatticeUnits, SphereStats};
+
+/// The box, this rank's part of it and what MPI needs, at setup (or at a restart read).
+#[derive(Clone, Copy, Debug)]
+pub struct RunContext {
+    pub geometry: BoxGeometry,
+    pub subdomain: Subdomain,
+    pub checks: BoxChecks,
+    /// LAMMPS's `comm->procneigh`: ranks of the minus/plus neighbours along x, y, z.
+    pub procneigh: [i32; 6],
+    /// `MPI_Comm_c2f(world)`: LAMMPS's communicator, for the fluid's halo exchange.
+    pub comm_fortran: i64,
+    pub nprocs: i32,
+    /// The DEM timestep.
+    pub dt: f64,
+}
 
 enum Hydro {
     Drag(Drag),
@@ -15,166 +33,272 @@ enum Hydro {
 
 pub struct Solver {
     params: FixParams,
-    units: Option<LatticeUnits>,
     model: Option<Hydro>,
-    /// A fluid read from a restart file, loaded when setup builds the lattice.
-    pending_restart: Option<Vec<f64>>,
+    /// The box the model was built for; a different box is refused, never followed silently.
+    built_box: Option<BoxGeometry>,
+    /// Timestep of the last coupling call, carried through restarts.
+    last_coupled: Option<i64>,
+    /// A sphere overlapping a wall is reported once.
+    warned_wall: bool,
+    /// Checksum of a restart record being written, chunk by chunk.
+    restart_sum: Checksum,
 }
 
-/// First value of a restart blob: marks it as this fix's, with the format version.
-const RESTART_MAGIC: f64 = 7_041_979.0 + 0.001;
-
 impl Solver {
-    pub fn new(args: &FixArgs) -> Result<Solver, String> {
-        let params = FixParams::from_args(args)?;
-        Ok(Solver { params, units: None, model: None, pending_restart: None })
+    pub fn new(params: FixParams) -> Solver {
+        Solver {
+            params,
+            model: None,
+            built_box: None,
+            last_coupled: None,
+            warned_wall: false,
+            restart_sum: Checksum::default(),
+        }
     }
 
-    fn build_model(&self, geometry: &BoxInfo, units: &LatticeUnits) -> Result<Hydro, String> {
+    pub fn params(&self) -> &FixParams {
+        &self.params
+    }
+
+    fn build_model(&self, run: &RunContext, units: &LatticeUnits) -> Result<Hydro> {
         Ok(match self.params.model {
             Model::Drag { gamma, gamma_r } => Hydro::Drag(Drag { gamma, gamma_r }),
             Model::LatticeBoltzmann => {
-                let sub = Subdomain {
-                    lo: geometry.lo,
-                    hi: geometry.hi,
-                    sublo: geometry.sublo,
-                    subhi: geometry.subhi,
-                    procgrid: geometry.procgrid,
-                };
-                let grid = local_grid(&sub, units.dx, units.nodes)?;
-                let transport: Box<dyn Transport> = if geometry.nprocs == 1 {
+                let grid = local_grid(&run.subdomain, units.dx, units.nodes)?;
+                let transport: Box<dyn Transport> = if run.nprocs == 1 {
                     Box::new(LocalTransport)
                 } else {
-                    let n = geometry.procneigh;
+                    let n = run.procneigh;
                     // SAFETY: the handle is LAMMPS's live world communicator.
-                    Box::new(unsafe { MpiTransport::from_fortran(geometry.comm_fortran, [[n[0], n[1]], [n[2], n[3]]]) })
+                    Box::new(unsafe { MpiTransport::from_fortran(run.comm_fortran, [[n[0], n[1]], [n[2], n[3]]]) })
                 };
-                Hydro::Lb(Box::new(LbCoupling::new(&self.params, *units, geometry.lo, grid, transport)))
+                Hydro::Lb(Box::new(LbCoupling::new(&self.params, *units, run.geometry.lo, grid, transport)))
             }
         })
     }
 
-    fn setup_inner(&mut self, geometry: &BoxInfo, summary: &SphereSummary) -> Result<SetupOutput, String> {
-        let box_geometry = BoxGeometry { lo: geometry.lo, hi: geometry.hi, periodic: geometry.periodic };
-        let units = LatticeUnits::new(&self.params, geometry.dt, &box_geometry)?;
-        let stats = SphereStats {
-            count: summary.count,
-            d_min: summary.d_min,
-            d_max: summary.d_max,
-            m_min: summary.m_min,
-            speed_max: summary.speed_max,
-            omega_max: summary.omega_max,
-        };
-        let report = setup_report(&self.params, &units, &stats)?;
-        let rebuild = match (&self.model, &self.units) {
-            (Some(_), Some(old)) => old.nodes != units.nodes,
-            _ => true,
-        };
-        if rebuild {
-            self.model = Some(self.build_model(geometry, &units)?);
-            if let Some(blob) = self.pending_restart.take() {
-                match &mut self.model {
-                    Some(Hydro::Lb(lb)) => lb.restore(&blob)?,
-                    _ => {
-                        return Err("fix lb/spinner: the restart file holds a fluid but this fix has model drag".into())
+    /// Check the run, build the model on the first setup, refuse what it cannot follow on later
+    /// ones (a new box, a new LB time step), and report the dimensionless groups.
+    pub fn setup(&mut self, run: &RunContext, stats: &SphereStats) -> Result<SetupReport> {
+        admit(&self.params, stats, &run.checks)?;
+        let units = LatticeUnits::new(&self.params, run.dt, &run.geometry)?;
+        let report = setup_report(&self.params, &units, stats);
+        match (&self.model, &self.built_box) {
+            (Some(model), Some(old)) => {
+                if old.lo != run.geometry.lo || old.hi != run.geometry.hi {
+                    return Err(fix_error!(
+                        "cannot follow a box that changed between runs (change_box, fix deform, ...): the fluid was \
+                         built for {} and the box is now {}; unfix lb/spinner and define it again for a new fluid",
+                        box_text(old),
+                        box_text(&run.geometry)
+                    ));
+                }
+                if let Hydro::Lb(lb) = model {
+                    let old = lb.units().dt_lb;
+                    if (old - units.dt_lb).abs() > 1e-12 * old {
+                        return Err(fix_error!(
+                            "LB time step nevery * dt changed from {} to {}; the fluid state cannot follow \
+                             (keep nevery and the timestep, or unfix and define the fix again to start a new fluid)",
+                            g(old),
+                            g(units.dt_lb)
+                        ));
                     }
                 }
             }
-        } else if let Some(Hydro::Lb(lb)) = &mut self.model {
-            let old = lb.units().dt_lb;
-            if (old - units.dt_lb).abs() > 1e-12 * old {
-                return Err(format!(
-                    "fix lb/spinner: the LB time step nevery * dt changed from {old} to {} between runs; \
-                     the fluid state cannot follow (keep the timestep, or unfix and redefine the fix to restart the fluid)",
-                    units.dt_lb
-                ));
+            _ => {
+                self.model = Some(self.build_model(run, &units)?);
+                self.built_box = Some(run.geometry);
             }
         }
-        self.units = Some(units);
-        Ok(SetupOutput { table: report.table, warnings: report.warnings })
+        Ok(report)
     }
 
-    pub fn setup(&mut self, geometry: &BoxInfo, summary: &SphereSummary) -> Result<SetupOutput, String> {
-        guard(|| self.setup_inner(geometry, summary))
+    /// Whether the fix couples at `step`: every nevery steps, once; at a setup only when it
+    /// never has (the held loads of the last coupling stay valid across runs and restarts, so
+    /// `run 5` sixty times takes the same LB steps as `run 300`).
+    pub fn coupling_due(&self, step: i64, in_setup: bool) -> bool {
+        match self.last_coupled {
+            None => true,
+            Some(last) => !in_setup && step % self.params.nevery as i64 == 0 && last != step,
+        }
     }
 
-    pub fn couple(&mut self, step: i64, data: SphereData) -> Result<(), String> {
-        guard(|| {
-            let (spheres, mut loads) = unpack(data)?;
-            match self.model.as_mut().ok_or("fix lb/spinner: couple called before setup")? {
-                Hydro::Drag(d) => d.couple(&spheres, &mut loads),
-                Hydro::Lb(lb) => {
-                    lb.couple(&spheres, &mut loads)?;
-                    lb.write_outputs(step, &self.params)
-                }
-            }
-        })
-    }
-
-    /// Kinetic energy, fastest speed, lattice Mach number and mass of the fluid, LAMMPS units.
-    pub fn fluid_totals(&self) -> Result<FluidTotals, String> {
-        guard(|| {
-            Ok(match &self.model {
-                Some(Hydro::Lb(lb)) => {
-                    let s = lb.summary();
-                    let u = lb.units();
-                    let mass_unit = u.density * u.dx.powi(3);
-                    FluidTotals {
-                        kinetic_energy: s.kinetic_energy * mass_unit * u.velocity_unit().powi(2),
-                        max_speed: s.max_speed * u.velocity_unit(),
-                        mach: s.max_speed / CS_LATTICE,
-                        mass: s.mass * mass_unit,
+    /// One coupling interval at `step`: kinematics in, loads out. `box_now` is the box at this
+    /// step: a box that moved during the run is refused. Returns warnings for rank 0 to print.
+    pub fn couple(
+        &mut self,
+        step: i64,
+        box_now: ([f64; 3], [f64; 3]),
+        spheres: &Spheres,
+        loads: &mut SphereLoads,
+    ) -> Result<Vec<String>> {
+        let built = self.built_box.ok_or_else(|| Error::Internal("couple called before setup".into()))?;
+        if built.lo != box_now.0 || built.hi != box_now.1 {
+            let now = BoxGeometry { lo: box_now.0, hi: box_now.1, periodic: built.periodic };
+            return Err(Error::Run(format!(
+                "cannot follow a box that changes during a run (fix deform, fix box/relax, ...): at step {step} \
+                 the box is {}, the fluid was built for {}",
+                box_text(&now),
+                box_text(&built)
+            )));
+        }
+        let mut warnings = Vec::new();
+        let model = self.model.as_mut().ok_or_else(|| Error::Internal("couple called before setup".into()))?;
+        match model {
+            Hydro::Drag(d) => d.couple(step, spheres, loads)?,
+            Hydro::Lb(lb) => {
+                if !self.warned_wall {
+                    if let Some(w) = wall_overlap(spheres, &built) {
+                        warnings.push(w);
+                        self.warned_wall = true;
                     }
                 }
-                _ => FluidTotals::default(),
-            })
-        })
-    }
-
-    /// The fix's global restart state (collective): magic, then the fluid for model lb.
-    pub fn restart_blob(&self) -> Result<Vec<f64>, String> {
-        guard(|| {
-            let mut blob = vec![RESTART_MAGIC, if matches!(self.model, Some(Hydro::Lb(_))) { 1.0 } else { 0.0 }];
-            if let Some(Hydro::Lb(lb)) = &self.model {
-                blob.extend(lb.restart_blob());
+                lb.couple(step, spheres, loads)?;
+                lb.write_outputs(step, &self.params)?;
             }
-            Ok(blob)
-        })
-    }
-
-    /// Take the state written by `restart_blob`; the fluid is loaded at the next setup.
-    pub fn read_restart(&mut self, blob: &[f64]) -> Result<(), String> {
-        guard(|| {
-            if blob.len() < 2 || blob[0] != RESTART_MAGIC {
-                return Err(
-                    "fix lb/spinner: the restart file's data for this fix is not from this version of lb/spinner"
-                        .into(),
-                );
-            }
-            let has_fluid = blob[1] == 1.0;
-            match (has_fluid, self.params.model) {
-                (true, Model::LatticeBoltzmann) => self.pending_restart = Some(blob[2..].to_vec()),
-                (false, Model::Drag { .. }) => {}
-                (true, _) => return Err("fix lb/spinner: the restart file holds a fluid but this fix has model drag".into()),
-                (false, _) => return Err("fix lb/spinner: the restart file holds no fluid (it was written with model drag) but this fix has model lb".into()),
-            }
-            Ok(())
-        })
+        }
+        self.last_coupled = Some(step);
+        Ok(warnings)
     }
 
     /// Lubrication corrections of one DEM step (see `crate::lubrication`).
-    pub fn lubricate(&self, data: SphereData) -> Result<(), String> {
-        guard(|| {
-            let cut = self.params.lubrication.ok_or("fix lb/spinner: lubrication is off")?;
-            let (spheres, mut loads) = unpack(data)?;
-            crate::lubrication::lubricate(&spheres, self.params.viscosity, cut, &mut loads)
-        })
+    pub fn lubricate(&self, spheres: &Spheres, loads: &mut SphereLoads) -> Result<()> {
+        let cut = self.params.lubrication.ok_or_else(|| Error::Internal("lubrication is off".into()))?;
+        crate::lubrication::lubricate(spheres, self.params.viscosity, cut, loads)
+    }
+
+    /// Kinetic energy, fastest speed, its lattice Mach number and mass of the fluid, LAMMPS
+    /// units (collective for model lb; zeros for model drag, which has no fluid).
+    pub fn fluid_totals(&self) -> (f64, f64, f64, f64) {
+        match &self.model {
+            Some(Hydro::Lb(lb)) => lb.units().totals_to_lammps(&lb.summary()),
+            _ => (0.0, 0.0, 0.0, 0.0),
+        }
+    }
+
+    /// Bytes of the fluid on this rank.
+    pub fn memory_bytes(&self) -> usize {
+        match &self.model {
+            Some(Hydro::Lb(lb)) => lb.memory_bytes(),
+            _ => 0,
+        }
+    }
+
+    /// The restart record's header; starts the record's checksum.
+    pub fn restart_header(&mut self) -> Result<RecordHeader> {
+        self.restart_sum = Checksum::default();
+        let header = match &self.model {
+            Some(Hydro::Lb(lb)) => lb.restart_header(self.last_coupled),
+            _ => RecordHeader {
+                has_fluid: false,
+                last_coupled: self.last_coupled,
+                dt_lb: 1.0,
+                nodes: [0; 3],
+                lb_steps: 0,
+            },
+        };
+        header.bytes()?;
+        Ok(header)
+    }
+
+    /// Chunk `c` of the record after the header (collective): planes 0..nz of the fluid, then
+    /// the checksum. Empty on ranks other than 0.
+    pub fn restart_chunk(&mut self, c: usize) -> Result<Vec<f64>> {
+        let Some(Hydro::Lb(lb)) = &self.model else {
+            return Err(Error::Internal("restart chunk of a fix without fluid".into()));
+        };
+        let nz = lb.fluid.grid.global[2];
+        if c < nz {
+            let plane = lb.restart_plane(c).unwrap_or_default();
+            self.restart_sum.add(&plane);
+            Ok(plane)
+        } else {
+            Ok(self.restart_sum.encode().to_vec())
+        }
+    }
+
+    /// Number of chunks after the header: the planes and the checksum (0 without fluid).
+    pub fn restart_chunks(&self) -> usize {
+        match &self.model {
+            Some(Hydro::Lb(lb)) => lb.fluid.grid.global[2] + 1,
+            _ => 0,
+        }
+    }
+
+    /// Read a restart record's header, refuse it unless it fits this fix and the box read from
+    /// the same file, and return the record's full length (values) for the shim to hand over.
+    pub fn restart_length(&self, run: &RunContext, head: &[f64]) -> Result<usize> {
+        let nodes = LatticeUnits::new(&self.params, run.dt, &run.geometry)?.nodes;
+        let header = RecordHeader::decode(head, nodes)?;
+        match (header.has_fluid, self.params.has_fluid()) {
+            (true, false) => {
+                return Err(fix_error!("restart: the restart file holds a fluid but this fix has model drag"))
+            }
+            // written before the fix ever ran: nothing to load
+            (false, true) if header.last_coupled.is_some() => {
+                return Err(fix_error!(
+                "restart: the restart file holds no fluid (it was written with model drag) but this fix has model lb"
+            ))
+            }
+            _ => {}
+        }
+        Ok(header.total())
+    }
+
+    /// Take a whole restart record (checked again, with its checksum): build the model for the
+    /// box read from the file and load this rank's part of the fluid.
+    pub fn read_restart(&mut self, run: &RunContext, record: &[f64]) -> Result<()> {
+        let total = self.restart_length(run, record)?;
+        let units = LatticeUnits::new(&self.params, run.dt, &run.geometry)?;
+        let header = RecordHeader::decode(&record[..HEADER_LEN], units.nodes)?;
+        if record.len() != total {
+            return Err(Error::Internal(format!("restart record of {} values, expected {total}", record.len())));
+        }
+        self.last_coupled = header.last_coupled;
+        if !header.has_fluid {
+            return Ok(());
+        }
+        if (header.dt_lb - units.dt_lb).abs() > 1e-12 * header.dt_lb {
+            return Err(fix_error!(
+                "restart: the fluid was written with an LB time step of {} but this fix has nevery * dt = {} \
+                 ({} x {}): keep nevery and the timestep of the run that wrote it",
+                g(header.dt_lb),
+                g(units.dt_lb),
+                self.params.nevery,
+                g(run.dt)
+            ));
+        }
+        let mut model = self.build_model(run, &units)?;
+        if let Hydro::Lb(lb) = &mut model {
+            lb.restore(&header, record)?;
+        }
+        self.model = Some(model);
+        self.built_box = Some(run.geometry);
+        Ok(())
     }
 }
 
-/// The bridge's sphere arrays as checked views: kinematics and the loads to fill.
-fn unpack(data: SphereData<'_>) -> Result<(Spheres<'_>, SphereLoads<'_>), String> {
-    let spheres = Spheres::new(data.n_owned, data.x, data.v, data.omega, data.radius, data.tag)?;
-    let loads = SphereLoads::new(spheres.len(), data.force, data.torque)?;
-    Ok((spheres, loads))
+fn box_text(b: &BoxGeometry) -> String {
+    format!("({}, {}, {}) to ({}, {}, {})", g(b.lo[0]), g(b.lo[1]), g(b.lo[2]), g(b.hi[0]), g(b.hi[1]), g(b.hi[2]))
+}
+
+/// The first owned sphere that reaches through a wall, as a warning.
+fn wall_overlap(spheres: &Spheres, b: &BoxGeometry) -> Option<String> {
+    (0..spheres.n_owned).find_map(|j| {
+        let (z, r) = (spheres.position(j)[2], spheres.radius[j]);
+        let wall = if z - r < b.lo[2] {
+            format!("zlo = {}", g(b.lo[2]))
+        } else if z + r > b.hi[2] {
+            format!("zhi = {}", g(b.hi[2]))
+        } else {
+            return None;
+        };
+        Some(format!(
+            "fix lb/spinner: sphere {} overlaps the wall at {wall} (centre z = {}, radius {}): the fluid beyond the \
+             wall is not modelled and its hydrodynamic load is wrong (reported once)",
+            spheres.tag[j],
+            g(z),
+            g(r)
+        ))
+    })
 }

@@ -1,11 +1,14 @@
-//! Units: the map between the LAMMPS unit system of the input and lattice units, the grid size
-//! of the box, and the table of dimensionless groups the fix prints at setup (DESIGN section 3).
+//! Units: the map between the LAMMPS unit system of the input and lattice units, and the grid
+//! size of the box (DESIGN section 3). Every conversion between the two lives here.
 //!
 //! Lattice units: length dx, time dt_LB = nevery dt, mass rho dx^3. So a physical velocity is
 //! `u_lat * dx / dt_LB`, a force `F_lat * rho dx^4 / dt_LB^2` and a torque that times dx.
 
+use crate::error::{g, Result};
+use crate::fix_error;
+use crate::fluid::FluidSummary;
 use crate::params::FixParams;
-use std::f64::consts::PI;
+use crate::psm::{LatticeSphere, SphereMomentum};
 
 /// Lattice sound speed in lattice units, c_s = 1/sqrt(3).
 pub const CS_LATTICE: f64 = 0.577_350_269_189_625_8;
@@ -47,36 +50,40 @@ pub struct LatticeUnits {
 }
 
 /// Whole number of `dx` in `length`, or an error naming the axis.
-fn whole_cells(axis: &str, length: f64, dx: f64) -> Result<usize, String> {
+fn whole_cells(axis: &str, length: f64, dx: f64) -> Result<usize> {
     let cells = length / dx;
     let rounded = cells.round();
     if rounded < 1.0 || (cells - rounded).abs() > 1e-6 * rounded.max(1.0) {
-        return Err(format!(
-            "fix lb/spinner needs a box that is a whole number of dx along {axis}: \
-             L{axis} = {length} is {cells} times dx = {dx}"
+        return Err(fix_error!(
+            "needs a box that is a whole number of dx along {axis}: L{axis} = {} is {} times dx = {}",
+            g(length),
+            g(cells),
+            g(dx)
         ));
+    }
+    if rounded > (1u64 << 31) as f64 {
+        return Err(fix_error!("lattice of {} nodes along {axis} is too large", g(rounded)));
     }
     Ok(rounded as usize)
 }
 
 impl LatticeUnits {
     /// Derive the lattice of a run and refuse the impossible ones.
-    pub fn new(params: &FixParams, dt: f64, geometry: &BoxGeometry) -> Result<LatticeUnits, String> {
+    pub fn new(params: &FixParams, dt: f64, geometry: &BoxGeometry) -> Result<LatticeUnits> {
         if !(dt.is_finite() && dt > 0.0) {
-            return Err(format!("fix lb/spinner needs a positive timestep, got {dt}"));
+            return Err(fix_error!("needs a positive timestep, got {}", g(dt)));
         }
         for (axis, &periodic) in ["x", "y"].iter().zip(&geometry.periodic[..2]) {
             if !periodic {
-                return Err(format!(
-                    "fix lb/spinner needs a periodic box along {axis} (boundary p); the fluid is periodic in x and y"
+                return Err(fix_error!(
+                    "needs a periodic box along {axis} (boundary p); the fluid is periodic in x and y"
                 ));
             }
         }
         if geometry.periodic[2] {
-            return Err(
-                "fix lb/spinner puts no-slip walls at zlo and zhi: the box must be non-periodic along z (boundary f, m or s)"
-                    .into(),
-            );
+            return Err(fix_error!(
+                "puts no-slip walls at zlo and zhi: the box must be non-periodic along z (boundary f, m or s)"
+            ));
         }
         let dx = params.dx;
         let mut nodes = [0usize; 3];
@@ -86,9 +93,10 @@ impl LatticeUnits {
         let dt_lb = params.nevery as f64 * dt;
         let nu_lattice = params.kinematic_viscosity() * dt_lb / (dx * dx);
         let tau = 0.5 + 3.0 * nu_lattice;
-        if !(tau > 0.5) || !tau.is_finite() {
-            return Err(format!(
-                "fix lb/spinner relaxation time tau = {tau} must be > 0.5 (tau = 1/2 + 3 (viscosity/density) nevery dt / dx^2)"
+        if tau.is_nan() || tau <= 0.5 || !tau.is_finite() {
+            return Err(fix_error!(
+                "relaxation time tau = {} must be > 0.5 (tau = 1/2 + 3 (viscosity/density) nevery dt / dx^2)",
+                g(tau)
             ));
         }
         Ok(LatticeUnits { dx, dt_lb, nu_lattice, tau, density: params.density, nodes })
@@ -113,128 +121,40 @@ impl LatticeUnits {
     pub fn sound_speed(&self) -> f64 {
         CS_LATTICE * self.velocity_unit()
     }
-}
 
-/// `x` with `digits` significant digits, in plain or exponent notation as C's `%g` chooses.
-pub fn sig(x: f64, digits: usize) -> String {
-    if x == 0.0 || !x.is_finite() {
-        return format!("{x}");
+    /// A sphere in LAMMPS units (centre, radius, velocity, angular velocity) in lattice units,
+    /// its centre measured from the box corner `lo`.
+    pub fn sphere_to_lattice(&self, lo: [f64; 3], x: [f64; 3], radius: f64, v: [f64; 3], w: [f64; 3]) -> LatticeSphere {
+        let (dx, dt) = (self.dx, self.dt_lb);
+        LatticeSphere {
+            centre: [0, 1, 2].map(|k| (x[k] - lo[k]) / dx),
+            radius: radius / dx,
+            velocity: v.map(|c| c * dt / dx),
+            omega: w.map(|c| c * dt),
+        }
     }
-    let exponent = x.abs().log10().floor() as i32;
-    if exponent < -4 || exponent >= digits as i32 {
-        format!("{:.*e}", digits.saturating_sub(1), x)
-    } else {
-        let decimals = (digits as i32 - 1 - exponent).max(0) as usize;
-        format!("{:.*}", decimals, x)
-    }
-}
 
-/// Worker threads of the LB sweep on this rank.
-fn threads_per_rank() -> usize {
-    #[cfg(feature = "parallel")]
-    return rayon::current_num_threads();
-    #[cfg(not(feature = "parallel"))]
-    return 1;
-}
+    /// Lattice force and torque to LAMMPS units: F = F_lat rho dx^4 / dt_LB^2, T = T_lat rho dx^5 / dt_LB^2.
+    /// The lattice values are already the load *on the sphere* (see `psm_collide`): no sign flip.
+    pub fn loads_to_lammps(&self, m: &SphereMomentum) -> ([f64; 3], [f64; 3]) {
+        let (fu, tu) = (self.force_unit(), self.torque_unit());
+        (m.force.map(|f| f * fu), m.torque.map(|t| t * tu))
+    }
 
-/// The setup report: a printable table and the warnings it raises.
-#[derive(Debug)]
-pub struct SetupReport {
-    pub table: String,
-    pub warnings: Vec<String>,
-}
-
-/// Refuse spheres the lattice cannot represent and build the table of dimensionless groups.
-///
-/// `alpha` in the expected spinning rate `|T_a| / (alpha pi eta d^3)` is the paper's wall
-/// factor 1.31; it only sets the Mach and Reynolds estimates before anything spins.
-pub fn setup_report(params: &FixParams, units: &LatticeUnits, stats: &SphereStats) -> Result<SetupReport, String> {
-    const ALPHA_WALL: f64 = 1.31;
-    let mut warnings = Vec::new();
-    if stats.count > 0 && params.model == crate::params::Model::LatticeBoltzmann && stats.d_min < 2.0 * params.dx {
-        return Err(format!(
-            "fix lb/spinner needs spheres of at least 2 dx across: diameter {} < 2 dx = {}",
-            stats.d_min,
-            2.0 * params.dx
-        ));
+    /// Fluid totals in LAMMPS units: (kinetic energy, fastest speed, its lattice Mach number, mass).
+    pub fn totals_to_lammps(&self, s: &FluidSummary) -> (f64, f64, f64, f64) {
+        let mass_unit = self.density * self.dx.powi(3);
+        let vu = self.velocity_unit();
+        (s.kinetic_energy * mass_unit * vu * vu, s.max_speed * vu, s.max_speed / CS_LATTICE, s.mass * mass_unit)
     }
-    if params.lubrication.is_some() && stats.count > 0 && (stats.d_max - stats.d_min) > 1e-9 * stats.d_max {
-        return Err(format!(
-            "fix lb/spinner lubrication supports equal spheres only: diameters range from {} to {}",
-            stats.d_min, stats.d_max
-        ));
-    }
-    let eta = params.viscosity;
-    let rho = params.density;
-    let torque = params.active_torque.iter().map(|t| t * t).sum::<f64>().sqrt();
-    let (d, m) = (stats.d_min, stats.m_min);
-    let omega_active = if stats.count > 0 { torque / (ALPHA_WALL * PI * eta * d.powi(3)) } else { 0.0 };
-    let omega = stats.omega_max.max(omega_active);
-    let surface_speed = stats.speed_max + omega * 0.5 * stats.d_max;
-    let mach = surface_speed / units.sound_speed();
-    let reynolds = omega * rho * d * d / eta;
-    let damping_time = m / (3.0 * PI * eta * d);
-    let stokes = damping_time * omega;
-    let sound_crossing = d / units.sound_speed();
-
-    let mut t = String::new();
-    let mut row = |name: &str, value: String| t.push_str(&format!("  {name:<44} {value}\n"));
-    row("lattice nodes (x y z)", format!("{} {} {}", units.nodes[0], units.nodes[1], units.nodes[2]));
-    row("lattice spacing dx", sig(units.dx, 6));
-    row("LB time step dt_LB = nevery dt", sig(units.dt_lb, 6));
-    row("lattice viscosity nu dt_LB / dx^2", sig(units.nu_lattice, 6));
-    row("relaxation time tau", sig(units.tau, 6));
-    row("sound speed c_s", sig(units.sound_speed(), 6));
-    row("threads per rank (RAYON_NUM_THREADS)", format!("{}", threads_per_rank()));
-    if stats.count > 0 {
-        row("spheres in group", format!("{}", stats.count));
-        row("nodes per diameter d/dx (smallest sphere)", sig(d / units.dx, 4));
-        row("spin rate estimate omega (max of now, T/(1.31 pi eta d^3))", sig(omega, 6));
-        row("Mach number of fastest surface u/c_s", sig(mach, 4));
-        row("Reynolds number omega rho d^2 / eta", sig(reynolds, 4));
-        row("Stokes number omega m / (3 pi eta d)", sig(stokes, 4));
-        row("damping time m / (3 pi eta d)", sig(damping_time, 6));
-        row("contact time sqrt(m/k)", "set by the pair style: keep it above the damping time".into());
-        row("sound-crossing time d / c_s", sig(sound_crossing, 6));
-    }
-    let table = format!("fix lb/spinner lattice and dimensionless groups:\n{t}");
-    if mach > 0.1 {
-        warnings.push(format!(
-            "fix lb/spinner: lattice Mach number {} > 0.1; compressibility errors grow (reduce nevery or dt)",
-            sig(mach, 3)
-        ));
-    }
-    if units.tau > 2.0 {
-        warnings.push(format!(
-            "fix lb/spinner: tau = {} > 2; half-way bounce-back walls lose accuracy (increase dx or reduce nevery)",
-            sig(units.tau, 3)
-        ));
-    }
-    if units.tau < 0.55 {
-        warnings.push(format!("fix lb/spinner: tau = {} is close to 1/2; BGK may be unstable", sig(units.tau, 4)));
-    }
-    Ok(SetupReport { table, warnings })
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::params::{FixParams, Model, SolidOperator, Weighting};
 
     fn params() -> FixParams {
-        FixParams {
-            dx: 0.25,
-            density: 1.0,
-            viscosity: 1.0,
-            nevery: 10,
-            active_torque: [0.0, 0.0, -1.0],
-            solid: SolidOperator::Superposition,
-            weighting: Weighting::NobleTorczynski,
-            lubrication: None,
-            output: None,
-            vtk: None,
-            model: Model::LatticeBoltzmann,
-        }
+        FixParams { dx: 0.25, density: 1.0, viscosity: 1.0, nevery: 10, ..FixParams::default() }
     }
 
     fn geometry(lx: f64) -> BoxGeometry {
@@ -254,29 +174,32 @@ mod tests {
     }
 
     #[test]
-    fn refuses_bad_boxes() {
-        let err = LatticeUnits::new(&params(), 1e-3, &geometry(6.1)).unwrap_err();
-        assert!(err.contains("along x") && err.contains("6.1"), "{err}");
-        let mut g = geometry(6.0);
-        g.periodic[1] = false;
-        assert!(LatticeUnits::new(&params(), 1e-3, &g).unwrap_err().contains("periodic box along y"));
-        let mut g = geometry(6.0);
-        g.periodic[2] = true;
-        assert!(LatticeUnits::new(&params(), 1e-3, &g).unwrap_err().contains("non-periodic along z"));
-        let mut p = params();
-        p.viscosity = 1e-30;
-        assert!(LatticeUnits::new(&p, 1e-3, &geometry(6.0)).unwrap_err().contains("tau"));
+    fn lever_arm_units_and_sphere_conversion() {
+        let units = LatticeUnits { dx: 0.5, dt_lb: 0.1, nu_lattice: 0.1, tau: 0.8, density: 2.0, nodes: [8; 3] };
+        let m = SphereMomentum { force: [0.0, 2.0, 0.0], torque: [0.0, 0.0, 2.0] };
+        let (f, t) = units.loads_to_lammps(&m);
+        // rho dx^4 / dt^2 = 2 * 0.0625 / 0.01 = 12.5
+        assert!((f[1] - 25.0).abs() < 1e-12);
+        assert!((t[2] - 12.5).abs() < 1e-12);
+        let s = units.sphere_to_lattice([1.0, 0.0, 0.0], [2.0, 1.0, 0.5], 0.5, [1.0, 0.0, 0.0], [0.0, 0.0, 3.0]);
+        assert_eq!(s.centre, [2.0, 2.0, 1.0]);
+        assert_eq!(s.radius, 1.0);
+        assert!((s.velocity[0] - 0.2).abs() < 1e-15 && (s.omega[2] - 0.3).abs() < 1e-15);
     }
 
     #[test]
-    fn refuses_small_spheres_and_warns_on_mach() {
-        let p = params();
-        let u = LatticeUnits::new(&p, 6e-4, &geometry(6.0)).unwrap();
-        let small = SphereStats { count: 1, d_min: 0.4, d_max: 1.0, m_min: 1.0, speed_max: 0.0, omega_max: 0.0 };
-        assert!(setup_report(&p, &u, &small).unwrap_err().contains("diameter 0.4"));
-        let fast = SphereStats { count: 1, d_min: 1.0, d_max: 1.0, m_min: 1.0, speed_max: 100.0, omega_max: 0.0 };
-        let report = setup_report(&p, &u, &fast).unwrap();
-        assert!(report.warnings.iter().any(|w| w.contains("Mach")));
-        assert!(report.table.contains("relaxation time tau"));
+    fn refuses_bad_boxes() {
+        let err = LatticeUnits::new(&params(), 1e-3, &geometry(6.1)).unwrap_err().to_string();
+        assert!(err.contains("along x") && err.contains("6.1"), "{err}");
+        let mut g = geometry(6.0);
+        g.periodic[1] = false;
+        assert!(LatticeUnits::new(&params(), 1e-3, &g).unwrap_err().to_string().contains("periodic box along y"));
+        let mut g = geometry(6.0);
+        g.periodic[2] = true;
+        assert!(LatticeUnits::new(&params(), 1e-3, &g).unwrap_err().to_string().contains("non-periodic along z"));
+        let mut p = params();
+        p.viscosity = 1e-30;
+        assert!(LatticeUnits::new(&p, 1e-3, &geometry(6.0)).unwrap_err().to_string().contains("tau"));
+        assert!(LatticeUnits::new(&params(), 1e-3, &geometry(1e300)).unwrap_err().to_string().contains("too large"));
     }
 }

@@ -66,7 +66,7 @@ fn keyword_value_errors() {
     fix_case("dx", &FIX.replace("dx 0.25", "dx -0.25"), "dx must be a positive number");
     fix_case("density", &FIX.replace("density 1.0", "density 0"), "density must be a positive number");
     fix_case("viscosity", &FIX.replace("viscosity 1.0", "viscosity -1"), "viscosity must be a positive number");
-    fix_case("nevery", &FIX.replace("nevery 2", "nevery 0"), "nevery must be an integer >= 1");
+    fix_case("nevery", &FIX.replace("nevery 2", "nevery 0"), "nevery must be an integer from 1 to 2147483647, got 0");
     fix_case("model", &FIX.replace("model drag 1 0.1", "model foo"), "model must be lb or drag");
     fix_case("gamma", &FIX.replace("drag 1 0.1", "drag -1 0.1"), "model drag gamma");
     fix_case(

@@ -2,9 +2,10 @@
 //! Poiseuille and Couette flow between the walls, and the decay of a shear wave.
 
 use lbspinner::decomposition::LocalTransport;
-use lbspinner::fluid::{total_mass, velocity_field, Collision, Grid, LbFluid, ZBoundary};
-use lbspinner::params::{SolidOperator, Weighting};
+use lbspinner::fluid::{total_mass, velocity_field, Collision, LbFluid};
+use lbspinner::lattice::{Grid, ZBoundary};
 use lbspinner::psm::LatticeSphere;
+use lbspinner::psm::{SolidOperator, Weighting};
 
 fn collision(tau: f64, body_force: [f64; 3]) -> Collision {
     Collision { tau, body_force, solid: SolidOperator::Superposition, weighting: Weighting::NobleTorczynski }

@@ -3,9 +3,10 @@
 //! order 10% (the paper's resolution), smaller at d = 8; both are printed.
 
 use lbspinner::decomposition::LocalTransport;
-use lbspinner::fluid::{velocity_field, Collision, Grid, LbFluid, ZBoundary};
-use lbspinner::params::{SolidOperator, Weighting};
+use lbspinner::fluid::{velocity_field, Collision, LbFluid};
+use lbspinner::lattice::{Grid, ZBoundary};
 use lbspinner::psm::LatticeSphere;
+use lbspinner::psm::{SolidOperator, Weighting};
 use std::f64::consts::PI;
 
 /// The paper's relaxation time.

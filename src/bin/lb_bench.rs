@@ -8,9 +8,10 @@
 //! values) or 456 with write-allocate (the written line is read first).
 
 use lbspinner::decomposition::LocalTransport;
-use lbspinner::fluid::{Collision, Grid, LbFluid, ZBoundary};
-use lbspinner::params::{SolidOperator, Weighting};
+use lbspinner::fluid::{Collision, LbFluid};
+use lbspinner::lattice::{Grid, ZBoundary};
 use lbspinner::psm::LatticeSphere;
+use lbspinner::psm::{SolidOperator, Weighting};
 use std::time::Instant;
 
 /// Best copy bandwidth (bytes read + written per second) over `reps` copies of `n` doubles,
@@ -83,31 +84,44 @@ fn random_monolayer(nx: usize, ny: usize, r: f64, phi: f64, seed: u64) -> Vec<La
     out
 }
 
-fn main() {
-    let args: Vec<String> = std::env::args().collect();
-    let mut steps = 20usize;
-    let mut size = [480usize, 480, 12];
-    let mut phi = 0.4;
-    let mut i = 1;
-    while i < args.len() {
-        match args[i].as_str() {
-            "--steps" => {
-                steps = args[i + 1].parse().expect("--steps N");
-                i += 2;
-            }
-            "--size" => {
+/// Command-line options: `--steps N`, `--size NX NY NZ`, `--phi PHI`.
+struct Options {
+    steps: usize,
+    size: [usize; 3],
+    phi: f64,
+}
+
+const USAGE: &str = "usage: lb_bench [--steps N] [--size NX NY NZ] [--phi PHI]\n\
+                     defaults: 20 steps on the paper's 480 x 480 x 12 lattice, spheres of d = 4 dx at phi = 0.4";
+
+fn options() -> Result<Options, lexopt::Error> {
+    use lexopt::prelude::*;
+    let mut o = Options { steps: 20, size: [480, 480, 12], phi: 0.4 };
+    let mut parser = lexopt::Parser::from_env();
+    while let Some(arg) = parser.next()? {
+        match arg {
+            Long("steps") => o.steps = parser.value()?.parse()?,
+            Long("size") => {
                 for k in 0..3 {
-                    size[k] = args[i + 1 + k].parse().expect("--size NX NY NZ");
+                    o.size[k] = parser.value()?.parse()?;
                 }
-                i += 4;
             }
-            "--phi" => {
-                phi = args[i + 1].parse().expect("--phi PHI");
-                i += 2;
+            Long("phi") => o.phi = parser.value()?.parse()?,
+            Long("help") | Short('h') => {
+                println!("{USAGE}");
+                std::process::exit(0);
             }
-            other => panic!("unknown option {other}; use --steps N, --size NX NY NZ, --phi PHI"),
+            _ => return Err(arg.unexpected()),
         }
     }
+    Ok(o)
+}
+
+fn main() {
+    let Options { steps, size, phi } = options().unwrap_or_else(|e| {
+        eprintln!("lb_bench: {e}\n{USAGE}");
+        std::process::exit(2);
+    });
     let threads = rayon::current_num_threads();
     println!("lb_bench: {} x {} x {} nodes, {steps} steps, {threads} threads", size[0], size[1], size[2]);
 

@@ -2,6 +2,8 @@
 //! `F = -gamma v` and `T = -gamma_r omega`. It exercises the whole LAMMPS <-> Rust data path
 //! with an answer known in closed form.
 
+use crate::error::Result;
+
 use super::{HydroCoupling, SphereLoads, Spheres};
 
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -13,7 +15,7 @@ pub struct Drag {
 }
 
 impl HydroCoupling for Drag {
-    fn couple(&mut self, spheres: &Spheres, loads: &mut SphereLoads) -> Result<(), String> {
+    fn couple(&mut self, _step: i64, spheres: &Spheres, loads: &mut SphereLoads) -> Result<()> {
         // Ghost entries get nothing: each owner computes its own sphere's drag exactly once.
         for i in 0..spheres.n_owned {
             let v = spheres.velocity(i);
@@ -41,7 +43,7 @@ mod tests {
         let s = Spheres::new(1, &x, &v, &w, &r, &tag).unwrap();
         let (mut f, mut t) = ([7.0; 6], [7.0; 6]);
         let mut loads = SphereLoads::new(2, &mut f, &mut t).unwrap();
-        Drag { gamma: 2.0, gamma_r: 0.5 }.couple(&s, &mut loads).unwrap();
+        Drag { gamma: 2.0, gamma_r: 0.5 }.couple(0, &s, &mut loads).unwrap();
         assert_eq!(f, [-2.0, 4.0, -1.0, 0.0, 0.0, 0.0]);
         assert_eq!(t, [0.0, 0.0, -1.5, 0.0, 0.0, 0.0]);
     }
@@ -49,6 +51,6 @@ mod tests {
     #[test]
     fn mismatched_arrays_are_an_error() {
         let err = Spheres::new(1, &[0.0; 3], &[0.0; 2], &[0.0; 3], &[0.5], &[1]).unwrap_err();
-        assert!(err.contains("array v"), "{err}");
+        assert!(err.to_string().contains("array v"), "{err}");
     }
 }

@@ -1,15 +1,18 @@
 //! `model lb`: the lattice-Boltzmann fluid with partially saturated cells, coupled to LAMMPS's
 //! spheres. Per coupling call (one LB step): spheres to lattice units, map, halo exchange and
-//! sweep, momentum exchange back to LAMMPS units.
+//! sweep, momentum exchange back to LAMMPS units, then one collective check that the step is
+//! sound (the fluid stable, every load finite) so that all ranks stop together if it is not.
 
 use super::{HydroCoupling, SphereLoads, Spheres};
 use crate::decomposition::Transport;
-use crate::fluid::{summarize, Collision, FluidSummary, Grid, LbFluid};
+use crate::error::{g, Error, Result};
+use crate::fluid::{summarize, Collision, FluidSummary, LbFluid, Unstable, MAX_LATTICE_MACH};
+use crate::io::restart::{check_fluid, fluid_values, RecordHeader, HEADER_LEN};
 use crate::io::{gather_planes, interpolate_plane, write_slice_csv, write_vtk};
-use crate::lattice::Q;
+use crate::lattice::{Grid, Q};
 use crate::params::FixParams;
-use crate::psm::{to_lammps_units, LatticeSphere};
-use crate::units::LatticeUnits;
+use crate::psm::LatticeSphere;
+use crate::units::{LatticeUnits, CS_LATTICE};
 
 pub struct LbCoupling {
     pub fluid: LbFluid,
@@ -45,8 +48,13 @@ impl LbCoupling {
         &self.units
     }
 
+    /// Bytes of the fluid on this rank.
+    pub fn memory_bytes(&self) -> usize {
+        self.fluid.memory_bytes()
+    }
+
     /// Write the slice and VTK outputs due at `step` (collective; rank 0 writes).
-    pub fn write_outputs(&self, step: i64, params: &FixParams) -> Result<(), String> {
+    pub fn write_outputs(&self, step: i64, params: &FixParams) -> Result<()> {
         let time = step as f64 * self.units.dt_lb / params.nevery as f64;
         let (dx, nz) = (self.units.dx, self.fluid.grid.n[2]);
         if let Some(out) = &params.output {
@@ -55,7 +63,7 @@ impl LbCoupling {
                 let s = ((out.z - self.lo[2]) / dx - 0.5).clamp(0.0, (nz - 1) as f64);
                 let k = (s.floor() as usize).min(nz.saturating_sub(2));
                 let planes = gather_planes(&self.fluid, &self.units, self.transport.as_ref(), k, (k + 2).min(nz));
-                if self.transport.rank() == 0 {
+                if let Some(planes) = planes {
                     let plane = interpolate_plane(&planes, s - k as f64);
                     write_slice_csv(&format!("{}.{step}.csv", out.prefix), &plane, self.lo, out.z, dx, step, time)?;
                 }
@@ -63,8 +71,7 @@ impl LbCoupling {
         }
         if let Some(out) = &params.vtk {
             if step % out.every as i64 == 0 {
-                let planes = gather_planes(&self.fluid, &self.units, self.transport.as_ref(), 0, nz);
-                if self.transport.rank() == 0 {
+                if let Some(planes) = gather_planes(&self.fluid, &self.units, self.transport.as_ref(), 0, nz) {
                     write_vtk(&format!("{}.{step}.vtk", out.prefix), &planes, self.lo, dx, step)?;
                 }
             }
@@ -72,51 +79,52 @@ impl LbCoupling {
         Ok(())
     }
 
-    /// The fluid of all ranks as one restart blob (collective; every rank gets it): header
-    /// `[nx, ny, nz, steps]`, then the interior populations in global order, population-major,
-    /// then z, y, x.
-    pub fn restart_blob(&self) -> Vec<f64> {
-        let g = &self.fluid.grid;
-        let [nx, ny, nz] = g.global;
-        let n = nx * ny * nz;
-        let mut blob = vec![0.0; 4 + Q * n];
-        blob[..4].copy_from_slice(&[nx as f64, ny as f64, nz as f64, self.fluid.steps as f64]);
-        let body = &mut blob[4..];
-        for (x, y, z, node) in g.interior() {
-            let (gx, gy) = g.global_xy(x, y);
-            let global = (z * ny + gy) * nx + gx;
-            for i in 0..Q {
-                body[i * n + global] = self.fluid.f.get(i, node);
-            }
+    /// The restart header of this fluid (see `io::restart`).
+    pub fn restart_header(&self, last_coupled: Option<i64>) -> RecordHeader {
+        RecordHeader {
+            has_fluid: true,
+            last_coupled,
+            dt_lb: self.units.dt_lb,
+            nodes: self.fluid.grid.global,
+            lb_steps: self.fluid.steps,
         }
-        // every global node belongs to exactly one rank, so the sum assembles the field
-        self.transport.sum(&mut blob[4..]);
-        blob
     }
 
-    /// Load this rank's part of the fluid from a restart blob written by `restart_blob`.
-    pub fn restore(&mut self, blob: &[f64]) -> Result<(), String> {
+    /// The populations of global plane `z`, direction by direction, x fastest, on rank 0
+    /// (collective; `None` on the other ranks). One plane at a time keeps a restart write
+    /// near each rank's own sub-grid in memory.
+    pub fn restart_plane(&self, z: usize) -> Option<Vec<f64>> {
         let g = &self.fluid.grid;
-        let [nx, ny, nz] = g.global;
-        let n = nx * ny * nz;
-        if blob.len() != 4 + Q * n || blob[..3] != [nx as f64, ny as f64, nz as f64] {
-            return Err(format!(
-                "fix lb/spinner: the restart file's fluid ({} x {} x {} nodes) does not fit this lattice ({nx} x {ny} x {nz})",
-                blob.first().copied().unwrap_or(0.0),
-                blob.get(1).copied().unwrap_or(0.0),
-                blob.get(2).copied().unwrap_or(0.0)
-            ));
+        let (nx, ny) = (g.global[0], g.global[1]);
+        let mut plane = vec![0.0; Q * nx * ny];
+        for y in 1..=g.n[1] {
+            for x in 1..=g.n[0] {
+                let (gx, gy) = g.global_xy(x, y);
+                let node = g.index(x, y, z);
+                for i in 0..Q {
+                    plane[(i * ny + gy) * nx + gx] = self.fluid.f.get(i, node);
+                }
+            }
         }
-        let body = &blob[4..];
+        self.transport.sum_to_root(&mut plane);
+        (self.transport.rank() == 0).then_some(plane)
+    }
+
+    /// Load this rank's part of the fluid from a whole restart record (checked here first).
+    pub fn restore(&mut self, header: &RecordHeader, record: &[f64]) -> Result<()> {
+        check_fluid(header, record)?;
+        let g = &self.fluid.grid;
+        let [nx, ny, _] = g.global;
+        debug_assert_eq!(record.len(), HEADER_LEN + fluid_values(g.global) + 2);
+        let body = &record[HEADER_LEN..];
         let stride = self.fluid.f.n_nodes;
         for (x, y, z, node) in g.interior() {
             let (gx, gy) = g.global_xy(x, y);
-            let global = (z * ny + gy) * nx + gx;
             for i in 0..Q {
-                self.fluid.f.data[i * stride + node] = body[i * n + global];
+                self.fluid.f.data[i * stride + node] = body[((z * Q + i) * ny + gy) * nx + gx];
             }
         }
-        self.fluid.steps = blob[3] as u64;
+        self.fluid.steps = header.lb_steps;
         Ok(())
     }
 
@@ -131,39 +139,124 @@ impl LbCoupling {
     }
 
     fn load_spheres(&mut self, spheres: &Spheres) {
-        let (dx, dt) = (self.units.dx, self.units.dt_lb);
         self.lattice_spheres.clear();
         self.centres.clear();
         for j in 0..spheres.len() {
-            let x = spheres.position(j);
-            let v = spheres.velocity(j);
-            let w = spheres.angular_velocity(j);
-            let centre = [0, 1, 2].map(|k| (x[k] - self.lo[k]) / dx);
-            self.lattice_spheres.push(LatticeSphere {
-                centre,
-                radius: spheres.radius[j] / dx,
-                velocity: v.map(|c| c * dt / dx),
-                omega: w.map(|c| c * dt),
-            });
-            self.centres.push(centre);
+            let s = self.units.sphere_to_lattice(
+                self.lo,
+                spheres.position(j),
+                spheres.radius[j],
+                spheres.velocity(j),
+                spheres.angular_velocity(j),
+            );
+            self.centres.push(s.centre);
+            self.lattice_spheres.push(s);
         }
+    }
+
+    /// What is wrong with this rank's step, if anything: an unstable node, or a sphere entry
+    /// whose load is not finite.
+    fn fault(&self, step: i64, unstable: Option<Unstable>, spheres: &Spheres, loads: &SphereLoads) -> Option<String> {
+        if let Some(u) = unstable {
+            let [i, j, k] = u.node;
+            let dx = self.units.dx;
+            return Some(format!(
+                "fluid is unstable at step {step}: node (i, j, k) = ({i}, {j}, {k}) at (x, y, z) = ({}, {}, {}) has \
+                 lattice density {} and speed {} (Mach {}; the limit is {MAX_LATTICE_MACH}): \
+                 reduce the timestep, nevery or the forcing",
+                g(self.lo[0] + (i as f64 + 0.5) * dx),
+                g(self.lo[1] + (j as f64 + 0.5) * dx),
+                g(self.lo[2] + (k as f64 + 0.5) * dx),
+                g(u.density),
+                g(u.speed),
+                g(u.speed / CS_LATTICE),
+            ));
+        }
+        let bad = (0..spheres.len()).find(|&j| {
+            loads.force[3 * j..3 * j + 3].iter().chain(&loads.torque[3 * j..3 * j + 3]).any(|v| !v.is_finite())
+        })?;
+        let f = &loads.force[3 * bad..3 * bad + 3];
+        let t = &loads.torque[3 * bad..3 * bad + 3];
+        Some(format!(
+            "hydrodynamic load on sphere {} is not finite at step {step}: force ({}, {}, {}), torque ({}, {}, {})",
+            spheres.tag[bad],
+            g(f[0]),
+            g(f[1]),
+            g(f[2]),
+            g(t[0]),
+            g(t[1]),
+            g(t[2])
+        ))
     }
 }
 
 impl HydroCoupling for LbCoupling {
-    fn couple(&mut self, spheres: &Spheres, loads: &mut SphereLoads) -> Result<(), String> {
+    fn couple(&mut self, step: i64, spheres: &Spheres, loads: &mut SphereLoads) -> Result<()> {
         self.load_spheres(spheres);
         self.fluid.map(&self.lattice_spheres);
         if self.fluid.steps == 0 {
             self.fluid.equilibrate_solid_nodes();
         }
-        self.fluid.step(self.transport.as_mut())?;
+        let unstable = self.fluid.step(self.transport.as_mut())?;
         let momentum = self.fluid.sphere_momentum(&self.centres);
         for (j, m) in momentum.iter().enumerate() {
-            let (f, t) = to_lammps_units(m, &self.units);
+            let (f, t) = self.units.loads_to_lammps(m);
             loads.force[3 * j..3 * j + 3].copy_from_slice(&f);
             loads.torque[3 * j..3 * j + 3].copy_from_slice(&t);
         }
-        Ok(())
+        let local = self.fault(step, unstable, spheres, loads);
+        match self.transport.agree_on_fault(local) {
+            Some(message) => Err(Error::Run(message)),
+            None => Ok(()),
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::decomposition::LocalTransport;
+    use crate::lattice::ZBoundary;
+
+    fn coupling() -> LbCoupling {
+        let params = FixParams { dx: 0.25, density: 1.0, viscosity: 1.0, nevery: 10, ..FixParams::default() };
+        let units =
+            LatticeUnits { dx: 0.25, dt_lb: 3.75e-3, nu_lattice: 0.06, tau: 0.68, density: 1.0, nodes: [12; 3] };
+        let grid = Grid::single([12, 12, 12], ZBoundary::Walls { top_velocity: [0.0; 2] });
+        LbCoupling::new(&params, units, [0.0; 3], grid, Box::new(LocalTransport))
+    }
+
+    fn couple(lb: &mut LbCoupling, v: [f64; 3]) -> Result<()> {
+        let (x, w, r, tag) = ([1.5, 1.5, 1.5], [0.0; 3], [0.5], [7i64]);
+        let spheres = Spheres::new(1, &x, &v, &w, &r, &tag).unwrap();
+        let (mut f, mut t) = ([0.0; 3], [0.0; 3]);
+        let mut loads = SphereLoads::new(1, &mut f, &mut t).unwrap();
+        lb.couple(40, &spheres, &mut loads)
+    }
+
+    #[test]
+    fn a_load_that_is_not_finite_names_the_sphere_and_step() {
+        let mut lb = coupling();
+        couple(&mut lb, [0.0; 3]).unwrap();
+        let err = couple(&mut lb, [f64::NAN, 0.0, 0.0]).unwrap_err();
+        assert!(matches!(err, Error::Run(_)), "{err:?}");
+        assert!(err.to_string().contains("hydrodynamic load on sphere 7 is not finite at step 40"), "{err}");
+    }
+
+    #[test]
+    fn an_unstable_node_is_located() {
+        let mut lb = coupling();
+        couple(&mut lb, [0.0; 3]).unwrap();
+        let g = &lb.fluid.grid;
+        let node = g.index(10, 4, 9); // global (9, 3, 9), far from the sphere
+        let n = lb.fluid.f.n_nodes;
+        for i in 0..Q {
+            lb.fluid.f.data[i * n + node] = f64::NAN;
+        }
+        let err = couple(&mut lb, [0.0; 3]).unwrap_err().to_string();
+        // the first node in sweep order (rows z, y; then x) that pulls from the NaN node
+        // (local 10, 4, 9) is local (10, 3, 8), through c = (0, -1, -1): global (9, 2, 8)
+        assert!(err.contains("fluid is unstable at step 40: node (i, j, k) = (9, 2, 8)"), "{err}");
+        assert!(err.contains("NaN"), "{err}");
     }
 }

@@ -1,5 +1,7 @@
 //! The sphere data handed across the bridge: flat `[x0 y0 z0 x1 ...]` arrays, owned spheres first.
 
+use crate::error::{Error, Result};
+
 /// Kinematics of the spheres one rank sees: `n_owned` owned spheres, then ghosts.
 #[derive(Clone, Copy, Debug)]
 pub struct Spheres<'a> {
@@ -25,16 +27,19 @@ impl<'a> Spheres<'a> {
         omega: &'a [f64],
         radius: &'a [f64],
         tag: &'a [i64],
-    ) -> Result<Spheres<'a>, String> {
+    ) -> Result<Spheres<'a>> {
         let n = radius.len();
         for (name, len, per) in [("x", x.len(), 3), ("v", v.len(), 3), ("omega", omega.len(), 3), ("tag", tag.len(), 1)]
         {
             if len != per * n {
-                return Err(format!("sphere array {name} has {len} values, expected {} for {n} spheres", per * n));
+                return Err(Error::Internal(format!(
+                    "sphere array {name} has {len} values, expected {} for {n} spheres",
+                    per * n
+                )));
             }
         }
         if n_owned > n {
-            return Err(format!("{n_owned} owned spheres but only {n} entries"));
+            return Err(Error::Internal(format!("{n_owned} owned spheres but only {n} entries")));
         }
         Ok(Spheres { n_owned, x, v, omega, radius, tag })
     }
@@ -69,14 +74,14 @@ pub struct SphereLoads<'a> {
 }
 
 impl<'a> SphereLoads<'a> {
-    pub fn new(n: usize, force: &'a mut [f64], torque: &'a mut [f64]) -> Result<SphereLoads<'a>, String> {
+    pub fn new(n: usize, force: &'a mut [f64], torque: &'a mut [f64]) -> Result<SphereLoads<'a>> {
         if force.len() != 3 * n || torque.len() != 3 * n {
-            return Err(format!(
+            return Err(Error::Internal(format!(
                 "force/torque arrays have {}/{} values, expected {} for {n} spheres",
                 force.len(),
                 torque.len(),
                 3 * n
-            ));
+            )));
         }
         force.fill(0.0);
         torque.fill(0.0);

@@ -3,8 +3,10 @@
 //! those with c = +1 along the axis from the last interior layer to the plus neighbour's first
 //! halo layer, and those with c = -1 the other way.
 
+use crate::error::Result;
+
 use super::Transport;
-use crate::fluid::{Grid, Populations};
+use crate::lattice::{Grid, Populations};
 use crate::lattice::{C, Q};
 
 fn crossing(axis: usize, sign: i32) -> Vec<usize> {
@@ -29,7 +31,7 @@ fn layer_nodes(grid: &Grid, axis: usize, layer: usize) -> Vec<usize> {
 }
 
 /// Fill the halo of `f` from the neighbouring sub-grids (or this one, periodically).
-pub fn exchange_halo(grid: &Grid, f: &mut Populations, transport: &mut dyn Transport) -> Result<(), String> {
+pub fn exchange_halo(grid: &Grid, f: &mut Populations, transport: &mut dyn Transport) -> Result<()> {
     let stride = f.n_nodes;
     for axis in 0..2 {
         let last = grid.n[axis];

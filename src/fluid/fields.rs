@@ -1,8 +1,9 @@
 //! Macroscopic fields from the populations: density, velocity (with the Guo half-force shift),
 //! totals over the interior nodes of a rank.
 
-use super::{Collision, Grid, Populations};
+use super::Collision;
 use crate::lattice::{moments, Q};
+use crate::lattice::{Grid, Populations};
 
 /// Total mass of the interior nodes (lattice units), summed with Neumaier's compensation so
 /// that conservation can be checked to round-off of the dynamics, not of the sum.

@@ -1,8 +1,11 @@
 //! One LB fluid with its solid field: the stages of an LB step (halo exchange, sweep, momentum
 //! sums) around the pure kernels.
 
-use super::{stream_collide, Collision, Grid, Populations};
+use crate::error::Result;
+
+use super::{stream_collide, Collision, Unstable};
 use crate::decomposition::{exchange_halo, Transport};
+use crate::lattice::{Grid, Populations};
 use crate::psm::{map_spheres, momentum_exchange, LatticeSphere, SolidField, SphereMomentum, MAX_COVER};
 
 pub struct LbFluid {
@@ -48,15 +51,25 @@ impl LbFluid {
         }
     }
 
-    /// One LB step: halo exchange, then stream and collide every interior node.
-    pub fn step(&mut self, transport: &mut dyn Transport) -> Result<(), String> {
+    /// One LB step: halo exchange, then stream and collide every interior node. Returns the
+    /// first node of this rank the sweep found unstable, if any (the step is taken anyway).
+    pub fn step(&mut self, transport: &mut dyn Transport) -> Result<Option<Unstable>> {
         exchange_halo(&self.grid, &mut self.f, transport)?;
         self.exchange.clear();
         self.exchange.resize(self.solids.covers.len(), [[0.0; 3]; MAX_COVER]);
-        stream_collide(&self.grid, &self.collision, &self.f, &mut self.scratch, &self.solids, &mut self.exchange);
+        let unstable =
+            stream_collide(&self.grid, &self.collision, &self.f, &mut self.scratch, &self.solids, &mut self.exchange);
         std::mem::swap(&mut self.f, &mut self.scratch);
         self.steps += 1;
-        Ok(())
+        Ok(unstable)
+    }
+
+    /// Bytes held on this rank: two population grids, the solid field and the exchange.
+    pub fn memory_bytes(&self) -> usize {
+        let populations = (self.f.data.len() + self.scratch.data.len()) * std::mem::size_of::<f64>();
+        let covers = self.solids.covers.capacity() * std::mem::size_of::<crate::psm::Cover>();
+        let nodes = self.grid.n_nodes() * std::mem::size_of::<u32>();
+        populations + covers + nodes + self.exchange.capacity() * std::mem::size_of::<[[f64; 3]; MAX_COVER]>()
     }
 
     /// Force and torque (lattice units) of the last step on each mapped sphere entry.

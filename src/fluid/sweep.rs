@@ -3,10 +3,29 @@
 //! post-collision populations. Walls at z are half-way bounce-back inside the gather.
 
 use super::shared::SharedMut;
-use super::{Grid, Populations, ZBoundary};
-use crate::lattice::{equilibrium, moments, C, OPPOSITE, Q, W};
-use crate::params::{SolidOperator, Weighting};
-use crate::psm::{psm_collide, SolidField, MAX_COVER};
+use crate::lattice::{equilibrium, moments, C, CS2, OPPOSITE, Q, W};
+use crate::lattice::{Grid, Populations, ZBoundary};
+use crate::psm::{psm_collide, SolidField, SolidOperator, Weighting, MAX_COVER};
+
+/// Fastest lattice speed a node may have before the sweep reports it unstable: Mach 0.5
+/// (`|u| / c_s`). Spinner runs stay below Mach 0.02; past 0.5 BGK is meaningless.
+pub const MAX_LATTICE_MACH: f64 = 0.5;
+
+/// A node the sweep found unstable: NaN, a density that is not positive, or a speed past
+/// `MAX_LATTICE_MACH`, from the populations streamed into it (lattice units).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Unstable {
+    /// Global lattice indices (i, j, k) of the node.
+    pub node: [usize; 3],
+    pub density: f64,
+    pub speed: f64,
+}
+
+/// A positive density and a squared speed within the limit; false for NaN in either.
+#[inline(always)]
+fn is_sound(rho: f64, u2: f64, max_u2: f64) -> bool {
+    rho > 0.0 && u2 <= max_u2
+}
 
 /// Collision parameters of one sweep (lattice units).
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -99,7 +118,8 @@ fn for_each_row(rows: usize, body: impl Fn(usize)) {
 
 /// One LB step of every interior node: `src` (post-collision, halo filled) -> `dst`.
 /// For each covered node, the momentum exchange on each covering sphere (lattice units,
-/// `-B_s sum_i c_i Omega^s_i`) is written to `exchange[cover]`.
+/// `-B_s sum_i c_i Omega^s_i`) is written to `exchange[cover]`. Returns the first unstable
+/// node (see `Unstable`), if any; the check costs two comparisons per node.
 pub fn stream_collide(
     grid: &Grid,
     collision: &Collision,
@@ -107,7 +127,7 @@ pub fn stream_collide(
     dst: &mut Populations,
     solids: &SolidField,
     exchange: &mut [[[f64; 3]; MAX_COVER]],
-) {
+) -> Option<Unstable> {
     assert_eq!(src.n_nodes, grid.n_nodes());
     assert_eq!(dst.n_nodes, grid.n_nodes());
     assert_eq!(exchange.len(), solids.covers.len());
@@ -120,6 +140,9 @@ pub fn stream_collide(
     let (ny, nx) = (grid.n[1], grid.n[0]);
 
     let nz = grid.n[2];
+    let max_u2 = (MAX_LATTICE_MACH * MAX_LATTICE_MACH) * CS2;
+    let mut row_flags = vec![false; nz * ny];
+    let flags = SharedMut::new(&mut row_flags);
     for_each_row(nz * ny, |row| {
         let z = row / ny;
         let y = row % ny + 1;
@@ -129,6 +152,7 @@ pub fn stream_collide(
         let mut feq = [0.0; Q];
         let mut fpost = [0.0; Q];
         let mut source = [0.0; Q];
+        let mut unstable = false;
         for x in 1..=nx {
             let n = grid.index(x, y, z);
             if bulk {
@@ -146,6 +170,8 @@ pub fn stream_collide(
                 }
                 guo_source(collision.tau, collision.body_force, u, &mut source);
             }
+            // NaN fails both comparisons
+            unstable |= !is_sound(rho, u[0] * u[0] + u[1] * u[1] + u[2] * u[2], max_u2);
             equilibrium(rho, u, &mut feq);
             let cover = solids.cover_of(n);
             match cover {
@@ -189,5 +215,37 @@ pub fn stream_collide(
                 unsafe { out.write(i * stride + n, fpost[i]) };
             }
         }
+        // SAFETY: each row writes its own flag.
+        unsafe { flags.write(row, unstable) };
     });
+    let row = row_flags.iter().position(|&bad| bad)?;
+    Some(locate_unstable(grid, collision, src, &offsets, row, max_u2))
+}
+
+/// The first unstable node of `row` (rare: only when the sweep flagged the row).
+fn locate_unstable(
+    grid: &Grid,
+    collision: &Collision,
+    src: &Populations,
+    offsets: &[isize; Q],
+    row: usize,
+    max_u2: f64,
+) -> Unstable {
+    let (z, y) = (row / grid.n[1], row % grid.n[1] + 1);
+    let mut f = [0.0; Q];
+    let mut first = None;
+    for x in 1..=grid.n[0] {
+        let n = grid.index(x, y, z);
+        gather(grid, src, offsets, x, y, z, n, &mut f);
+        let (rho, j) = moments(&f);
+        let u = [0, 1, 2].map(|k| (j[k] + 0.5 * collision.body_force[k]) / rho);
+        let u2 = u[0] * u[0] + u[1] * u[1] + u[2] * u[2];
+        let (gx, gy) = grid.global_xy(x, y);
+        let here = Unstable { node: [gx, gy, grid.offset[2] + z], density: rho, speed: u2.sqrt() };
+        first.get_or_insert(here);
+        if !is_sound(rho, u2, max_u2) {
+            return here;
+        }
+    }
+    first.expect("a row has nodes")
 }

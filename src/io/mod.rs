@@ -1,7 +1,8 @@
-//! Fluid output, a stage around the kernels: gather the fields of all ranks, then rank 0 writes
-//! the in-plane slice (CSV) or the whole field (legacy VTK).
+//! Fluid output, a stage around the kernels: gather the fields of all ranks onto rank 0, which
+//! writes the in-plane slice (CSV), the whole field (legacy VTK) or the restart record.
 
 mod gather;
+pub mod restart;
 mod slice;
 mod vtk;
 

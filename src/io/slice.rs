@@ -6,6 +6,8 @@
 //! Lines starting with `#` are comments (step, time, lattice size); the second line names the
 //! columns.
 
+use crate::error::Result;
+
 use super::GlobalPlanes;
 use std::io::Write;
 
@@ -20,13 +22,12 @@ pub fn write_slice_csv(
     dx: f64,
     step: i64,
     time: f64,
-) -> Result<(), String> {
-    let file =
-        std::fs::File::create(path).map_err(|e| format!("fix lb/spinner cannot open output file {path}: {e}"))?;
+) -> Result<()> {
+    let file = std::fs::File::create(path).map_err(|e| crate::fix_error!("cannot open output file {path}: {e}"))?;
     let mut w = std::io::BufWriter::new(file);
     let (nx, ny, k) = (planes.nx, planes.ny, planes.z0);
     let u = |x: usize, y: usize, c: usize| planes.velocity[3 * planes.index(x, y, k) + c];
-    let io_err = |e: std::io::Error| format!("fix lb/spinner error writing {path}: {e}");
+    let io_err = |e: std::io::Error| crate::fix_error!("error writing {path}: {e}");
     writeln!(w, "# fix lb/spinner fluid slice: step {step} time {time} nodes {nx} {ny} dx {dx}").map_err(io_err)?;
     writeln!(w, "{}", SLICE_COLUMNS.replace(' ', ",")).map_err(io_err)?;
     for y in 0..ny {

@@ -1,5 +1,10 @@
-//! The D3Q19 lattice model.
+//! The D3Q19 lattice model and the lattice data every stage shares: the local grid with its
+//! halo and the populations stored on it.
 
 mod d3q19;
+mod grid;
+mod populations;
 
 pub use d3q19::{equilibrium, moments, C, CS2, OPPOSITE, Q, W};
+pub use grid::{Grid, ZBoundary};
+pub use populations::Populations;

@@ -32,18 +32,11 @@ pub struct PairLoad {
     pub torque2: [f64; 3],
 }
 
-fn dot(a: [f64; 3], b: [f64; 3]) -> f64 {
-    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
-}
-
-fn cross(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
-    [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]]
-}
+type V3 = nalgebra::Vector3<f64>;
 
 /// The component of `v` perpendicular to the unit vector `n`.
-fn perp(v: [f64; 3], n: [f64; 3]) -> [f64; 3] {
-    let p = dot(v, n);
-    [v[0] - p * n[0], v[1] - p * n[1], v[2] - p * n[2]]
+fn perp(v: V3, n: V3) -> V3 {
+    v - n * v.dot(&n)
 }
 
 /// Lubrication between two spheres of radius `a`, centres `x1`, `x2`, velocities `u1`, `u2`,
@@ -61,35 +54,26 @@ pub fn pair_lubrication(
     eta: f64,
     cut: LubricationCutoffs,
 ) -> Option<PairLoad> {
-    let r = [x2[0] - x1[0], x2[1] - x1[1], x2[2] - x1[2]];
-    let dist = dot(r, r).sqrt();
+    let (x1, x2, u1, u2, w1, w2) = (V3::from(x1), V3::from(x2), V3::from(u1), V3::from(u2), V3::from(w1), V3::from(w2));
+    let r = x2 - x1;
+    let dist = r.norm();
     let gap = dist - 2.0 * a;
     if gap >= cut.outer || dist == 0.0 {
         return None;
     }
     let h = gap.max(cut.inner);
-    let n = [r[0] / dist, r[1] / dist, r[2] / dist];
+    let n = r / dist;
     let log = (cut.outer / h).ln();
-    let du = [u1[0] - u2[0], u1[1] - u2[1], u1[2] - u2[2]];
-    let ws = [w1[0] + w2[0], w1[1] + w2[1], w1[2] + w2[2]];
+    let du = u1 - u2;
+    let ws = w1 + w2;
 
-    let squeeze = -1.5 * PI * eta * a * a * (1.0 / h - 1.0 / cut.outer) * dot(du, n);
-    let slide = perp(du, n);
-    let roll = cross(n, ws);
-    let mut force = [0.0; 3];
-    for k in 0..3 {
-        force[k] = squeeze * n[k] - PI * eta * a * log * slide[k] + PI * eta * a * a * log * roll[k];
-    }
-    let slide_torque = cross(n, du).map(|t| -PI * eta * a * a * log * t);
+    let squeeze = -1.5 * PI * eta * a * a * (1.0 / h - 1.0 / cut.outer) * du.dot(&n);
+    let force = n * squeeze - perp(du, n) * (PI * eta * a * log) + n.cross(&ws) * (PI * eta * a * a * log);
+    let slide_torque = n.cross(&du) * (-PI * eta * a * a * log);
     let rot = -1.6 * PI * eta * a * a * a * log;
-    let spin1 = perp([w1[0] + 0.25 * w2[0], w1[1] + 0.25 * w2[1], w1[2] + 0.25 * w2[2]], n);
-    let spin2 = perp([w2[0] + 0.25 * w1[0], w2[1] + 0.25 * w1[1], w2[2] + 0.25 * w1[2]], n);
-    let mut torque1 = [0.0; 3];
-    let mut torque2 = [0.0; 3];
-    for k in 0..3 {
-        torque1[k] = slide_torque[k] + rot * spin1[k];
-        torque2[k] = slide_torque[k] + rot * spin2[k];
-    }
+    let torque1 = slide_torque + perp(w1 + w2 * 0.25, n) * rot;
+    let torque2 = slide_torque + perp(w2 + w1 * 0.25, n) * rot;
+    let (force, torque1, torque2) = (force.into(), torque1.into(), torque2.into());
     Some(PairLoad { force, torque1, torque2 })
 }
 
@@ -176,15 +160,15 @@ mod tests {
             assert!((p.torque1[k] - q.torque2[k]).abs() < 1e-12);
             assert!((p.torque2[k] - q.torque1[k]).abs() < 1e-12);
         }
-        let r = [x2[0] - x1[0], x2[1] - x1[1], x2[2] - x1[2]];
-        let dist = dot(r, r).sqrt();
+        let r = V3::from(x2) - V3::from(x1);
+        let dist = r.norm();
         let gap = dist - 2.0 * A;
-        let n = r.map(|c| c / dist);
+        let n = r / dist;
         let log = (0.25 / gap).ln();
-        let du = [u1[0] - u2[0], u1[1] - u2[1], u1[2] - u2[2]];
-        let ws = perp([w1[0] + w2[0], w1[1] + w2[1], w1[2] + w2[2]], n);
-        let lever = cross(r.map(|c| -c), p.force);
-        let nxdu = cross(n, du);
+        let du = V3::from(u1) - V3::from(u2);
+        let ws = perp(V3::from(w1) + V3::from(w2), n);
+        let lever = (-r).cross(&V3::from(p.force));
+        let nxdu = n.cross(&du);
         for k in 0..3 {
             let total = p.torque1[k] + p.torque2[k] + lever[k];
             let remainder = gap * PI * ETA * A * log * (nxdu[k] + A * ws[k]);

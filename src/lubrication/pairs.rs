@@ -2,6 +2,8 @@
 //! computed once over all ranks (the fix's reverse communication brings the share of a ghost
 //! entry to its owner, so Newton's third law holds exactly).
 
+use crate::error::Result;
+
 use super::{pair_lubrication, LubricationCutoffs};
 use crate::coupling::{SphereLoads, Spheres};
 
@@ -24,7 +26,7 @@ fn computes_pair(spheres: &Spheres, i: usize, j: usize) -> bool {
 
 /// Add the lubrication corrections of every pair of `spheres` (equal radii) closer than the
 /// outer cutoff to `loads`, in a fluid of dynamic viscosity `eta`.
-pub fn lubricate(spheres: &Spheres, eta: f64, cut: LubricationCutoffs, loads: &mut SphereLoads) -> Result<(), String> {
+pub fn lubricate(spheres: &Spheres, eta: f64, cut: LubricationCutoffs, loads: &mut SphereLoads) -> Result<()> {
     let n = spheres.len();
     if n < 2 {
         return Ok(());
@@ -83,12 +85,13 @@ fn add_pair(
     eta: f64,
     cut: LubricationCutoffs,
     loads: &mut SphereLoads,
-) -> Result<(), String> {
+) -> Result<()> {
     let (ai, aj) = (spheres.radius[i], spheres.radius[j]);
     if (ai - aj).abs() > 1e-9 * ai.max(aj) {
-        return Err(format!(
-            "fix lb/spinner lubrication supports equal spheres only: spheres {} and {} have radii {ai} and {aj}",
-            spheres.tag[i], spheres.tag[j]
+        return Err(crate::fix_error!(
+            "lubrication supports equal spheres only: spheres {} and {} have radii {ai} and {aj}",
+            spheres.tag[i],
+            spheres.tag[j]
         ));
     }
     let load = pair_lubrication(
@@ -150,7 +153,8 @@ mod tests {
         let s = Spheres::new(2, &x, &[0.0; 6], &[0.0; 6], &[0.5, 0.6], &[1, 2]).unwrap();
         let (mut f, mut t) = ([0.0; 6], [0.0; 6]);
         let mut loads = SphereLoads::new(2, &mut f, &mut t).unwrap();
-        let err = lubricate(&s, 1.0, LubricationCutoffs { inner: 1e-3, outer: 0.25 }, &mut loads).unwrap_err();
+        let err =
+            lubricate(&s, 1.0, LubricationCutoffs { inner: 1e-3, outer: 0.25 }, &mut loads).unwrap_err().to_string();
         assert!(err.contains("equal spheres only") && err.contains("0.6"), "{err}");
     }
 }

@@ -3,7 +3,8 @@
 //! a node is computed from the sphere where the sweep needs it.
 
 use super::{solid_fraction, SolidField};
-use crate::fluid::Grid;
+use crate::lattice::Grid;
+use nalgebra::Vector3;
 
 /// A sphere in lattice units: position from the global lattice origin (box lo), velocity in
 /// dx per LB step, angular velocity in radians per LB step.
@@ -19,12 +20,8 @@ impl LatticeSphere {
     /// Solid velocity u_s = v + omega x r at offset r from the centre.
     #[inline(always)]
     pub fn surface_velocity(&self, r: [f64; 3]) -> [f64; 3] {
-        let w = self.omega;
-        [
-            self.velocity[0] + w[1] * r[2] - w[2] * r[1],
-            self.velocity[1] + w[2] * r[0] - w[0] * r[2],
-            self.velocity[2] + w[0] * r[1] - w[1] * r[0],
-        ]
+        let (v, w, r) = (Vector3::from(self.velocity), Vector3::from(self.omega), Vector3::from(r));
+        (v + w.cross(&r)).into()
     }
 }
 
@@ -90,7 +87,7 @@ pub fn map_spheres(grid: &Grid, spheres: &[LatticeSphere], field: &mut SolidFiel
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::fluid::ZBoundary;
+    use crate::lattice::ZBoundary;
 
     #[test]
     fn mapped_volume_is_the_sphere_volume_and_velocity_rigid() {

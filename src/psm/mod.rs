@@ -6,10 +6,12 @@ mod fraction;
 mod mapping;
 mod momentum;
 mod operator;
+mod scheme;
 mod solid_field;
 
 pub use fraction::solid_fraction;
 pub use mapping::{map_spheres, LatticeSphere};
-pub use momentum::{momentum_exchange, to_lammps_units, SphereMomentum};
+pub use momentum::{momentum_exchange, SphereMomentum};
 pub use operator::{psm_collide, weighting};
+pub use scheme::{SolidOperator, Weighting};
 pub use solid_field::{Cover, SolidField, MAX_COVER};

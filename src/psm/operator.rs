@@ -5,8 +5,8 @@
 //! with the solid operator chosen by [`SolidOperator`] and the weighting by [`Weighting`].
 //! The momentum the node gives sphere s is `-B_s sum_i c_i Omega^s_i`.
 
+use super::{SolidOperator, Weighting};
 use crate::lattice::{equilibrium, C, OPPOSITE, Q};
-use crate::params::{SolidOperator, Weighting};
 use crate::psm::{Cover, MAX_COVER};
 
 /// Weighting B(eps, tau): Noble & Torczynski (1998) eq. 8

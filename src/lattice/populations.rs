@@ -1,7 +1,6 @@
 //! Populations f_i of every node, structure of arrays: plane `i` holds f_i of all nodes.
 
-use super::Grid;
-use crate::lattice::{equilibrium, Q};
+use super::{equilibrium, Grid, Q};
 
 #[derive(Clone, Debug)]
 pub struct Populations {

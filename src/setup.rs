@@ -1,0 +1,201 @@
+//! What the fix checks and prints at setup: the spheres and the box it admits, and the table of
+//! dimensionless groups (DESIGN section 3) with the warnings it raises.
+
+use crate::error::{g, sig, Result};
+use crate::fix_error;
+use crate::params::{FixParams, Model};
+use crate::units::{LatticeUnits, SphereStats};
+use std::f64::consts::PI;
+
+/// The box and the ghost reach of this rank, as far as the checks need them.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct BoxChecks {
+    pub lo: [f64; 3],
+    pub hi: [f64; 3],
+    pub triclinic: bool,
+    /// LAMMPS's ghost cutoff (the smallest of `comm->cutghost`).
+    pub cutghost: f64,
+}
+
+/// The reach ghosts must have: one diameter (a ghost's nodes) plus the lubrication cutoff.
+pub fn ghost_reach(params: &FixParams, stats: &SphereStats) -> f64 {
+    stats.d_max + params.lubrication.map_or(0.0, |c| c.outer)
+}
+
+/// Refuse what the lattice and the ranks cannot represent.
+pub fn admit(params: &FixParams, stats: &SphereStats, run: &BoxChecks) -> Result<()> {
+    if run.triclinic {
+        return Err(fix_error!("requires an orthogonal box"));
+    }
+    if stats.count > 0 && params.model == Model::LatticeBoltzmann && stats.d_min < 2.0 * params.dx {
+        return Err(fix_error!(
+            "needs spheres of at least 2 dx across: diameter {} < 2 dx = {}",
+            g(stats.d_min),
+            g(2.0 * params.dx)
+        ));
+    }
+    if params.lubrication.is_some() && stats.count > 0 && (stats.d_max - stats.d_min) > 1e-9 * stats.d_max {
+        return Err(fix_error!(
+            "lubrication supports equal spheres only: diameters range from {} to {}",
+            g(stats.d_min),
+            g(stats.d_max)
+        ));
+    }
+    let reach = ghost_reach(params, stats);
+    if stats.count > 0 && run.cutghost < reach {
+        return Err(fix_error!(
+            "needs ghost atoms out to one diameter plus the lubrication cutoff ({}), but the ghost cutoff is {}: \
+             add 'comm_modify cutoff {}' (or larger)",
+            g(reach),
+            g(run.cutghost),
+            g(reach)
+        ));
+    }
+    if let Some(out) = &params.output {
+        if !(out.z >= run.lo[2] && out.z <= run.hi[2]) {
+            return Err(fix_error!(
+                "output height Z = {} is outside the box (zlo {} to zhi {})",
+                g(out.z),
+                g(run.lo[2]),
+                g(run.hi[2])
+            ));
+        }
+    }
+    Ok(())
+}
+
+/// Worker threads of the LB sweep on this rank.
+fn threads_per_rank() -> usize {
+    #[cfg(feature = "parallel")]
+    return rayon::current_num_threads();
+    #[cfg(not(feature = "parallel"))]
+    return 1;
+}
+
+/// The setup report: a printable table and the warnings it raises.
+#[derive(Debug)]
+pub struct SetupReport {
+    pub table: String,
+    pub warnings: Vec<String>,
+}
+
+/// The table of dimensionless groups, and warnings for the values that spoil a run.
+///
+/// `alpha` in the expected spinning rate `|T_a| / (alpha pi eta d^3)` is the paper's wall
+/// factor 1.31; it only sets the Mach and Reynolds estimates before anything spins.
+pub fn setup_report(params: &FixParams, units: &LatticeUnits, stats: &SphereStats) -> SetupReport {
+    const ALPHA_WALL: f64 = 1.31;
+    let mut warnings = Vec::new();
+    let eta = params.viscosity;
+    let rho = params.density;
+    let torque = params.active_torque.iter().map(|t| t * t).sum::<f64>().sqrt();
+    let (d, m) = (stats.d_min, stats.m_min);
+    let omega_active = if stats.count > 0 { torque / (ALPHA_WALL * PI * eta * d.powi(3)) } else { 0.0 };
+    let omega = stats.omega_max.max(omega_active);
+    let surface_speed = stats.speed_max + omega * 0.5 * stats.d_max;
+    let mach = surface_speed / units.sound_speed();
+    let reynolds = omega * rho * d * d / eta;
+    let damping_time = m / (3.0 * PI * eta * d);
+    let stokes = damping_time * omega;
+    let sound_crossing = d / units.sound_speed();
+
+    let mut t = String::new();
+    let mut row = |name: &str, value: String| t.push_str(&format!("  {name:<52} {value}\n"));
+    row("lattice nodes (x y z)", format!("{} {} {}", units.nodes[0], units.nodes[1], units.nodes[2]));
+    row("lattice spacing dx", sig(units.dx, 6));
+    row("LB time step dt_LB = nevery dt", sig(units.dt_lb, 6));
+    row("lattice viscosity nu dt_LB / dx^2", sig(units.nu_lattice, 6));
+    row("relaxation time tau", sig(units.tau, 6));
+    row("sound speed c_s", sig(units.sound_speed(), 6));
+    row("threads per rank (RAYON_NUM_THREADS)", format!("{}", threads_per_rank()));
+    if stats.count > 0 {
+        row("spheres in group", format!("{}", stats.count));
+        row("nodes per diameter d/dx (smallest sphere)", sig(d / units.dx, 4));
+        row("spin rate estimate omega (max of now, T/(1.31 pi eta d^3))", sig(omega, 6));
+        row("Mach number of fastest surface u/c_s", sig(mach, 4));
+        row("Reynolds number omega rho d^2 / eta", sig(reynolds, 4));
+        row("Stokes number omega m / (3 pi eta d)", sig(stokes, 4));
+        row("damping time m / (3 pi eta d)", sig(damping_time, 6));
+        row("sound-crossing time d / c_s", sig(sound_crossing, 6));
+        match params.stiffness {
+            Some(k) => {
+                let contact = (m / k).sqrt();
+                row("contact time sqrt(m/k) (keyword stiffness)", sig(contact, 6));
+                let yes = |c: bool| if c { "yes" } else { "no (relaxed)" }.to_string();
+                row("  damping time < contact time", yes(damping_time < contact));
+                row("  both >= 10 d/c_s", yes(damping_time.min(contact) >= 10.0 * sound_crossing));
+                if omega > 0.0 {
+                    row("  1/omega longer than both", yes(1.0 / omega > damping_time.max(contact)));
+                }
+            }
+            None => row("contact time sqrt(m/k)", "unknown: give the pair stiffness with keyword stiffness".into()),
+        }
+    }
+    let table = format!("fix lb/spinner lattice and dimensionless groups:\n{t}");
+    if mach > 0.1 {
+        warnings.push(format!(
+            "fix lb/spinner: lattice Mach number {} > 0.1; compressibility errors grow (reduce nevery or dt)",
+            sig(mach, 3)
+        ));
+    }
+    if units.tau > 2.0 {
+        warnings.push(format!(
+            "fix lb/spinner: tau = {} > 2; half-way bounce-back walls lose accuracy (increase dx or reduce nevery)",
+            sig(units.tau, 3)
+        ));
+    }
+    if units.tau < 0.55 {
+        warnings.push(format!("fix lb/spinner: tau = {} is close to 1/2; BGK may be unstable", sig(units.tau, 4)));
+    }
+    SetupReport { table, warnings }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::units::BoxGeometry;
+
+    fn params() -> FixParams {
+        FixParams { dx: 0.25, density: 1.0, viscosity: 1.0, nevery: 10, ..FixParams::default() }
+    }
+
+    fn run() -> BoxChecks {
+        BoxChecks { lo: [0.0; 3], hi: [6.0, 6.0, 3.0], triclinic: false, cutghost: 1.5 }
+    }
+
+    fn units() -> LatticeUnits {
+        let geometry = BoxGeometry { lo: [0.0; 3], hi: [6.0, 6.0, 3.0], periodic: [true, true, false] };
+        LatticeUnits::new(&params(), 6e-4, &geometry).unwrap()
+    }
+
+    fn stats(d_min: f64, speed: f64) -> SphereStats {
+        SphereStats { count: 1, d_min, d_max: 1.0, m_min: 1.0, speed_max: speed, omega_max: 0.0 }
+    }
+
+    #[test]
+    fn refuses_small_spheres_short_ghosts_and_slices_outside() {
+        let err = |p: &FixParams, s: &SphereStats, r: &BoxChecks| admit(p, s, r).unwrap_err().to_string();
+        assert!(err(&params(), &stats(0.4, 0.0), &run()).contains("diameter 0.4"));
+        let short = BoxChecks { cutghost: 0.9, ..run() };
+        assert!(err(&params(), &stats(1.0, 0.0), &short).contains("comm_modify cutoff 1"));
+        let mut p = params();
+        p.output = Some(crate::params::SliceOutput { every: 10, prefix: "s".into(), z: 5.0 });
+        assert!(err(&p, &stats(1.0, 0.0), &run()).contains("output height Z = 5 is outside the box"));
+        let tri = BoxChecks { triclinic: true, ..run() };
+        assert!(err(&params(), &stats(1.0, 0.0), &tri).contains("orthogonal"));
+        assert!(admit(&params(), &stats(1.0, 0.0), &run()).is_ok());
+    }
+
+    #[test]
+    fn table_and_warnings() {
+        let report = setup_report(&params(), &units(), &stats(1.0, 100.0));
+        assert!(report.warnings.iter().any(|w| w.contains("Mach")));
+        assert!(report.table.contains("relaxation time tau"));
+        assert!(report.table.contains("give the pair stiffness"));
+        let mut p = params();
+        p.stiffness = Some(100.0);
+        let report = setup_report(&p, &units(), &stats(1.0, 0.0));
+        let row = report.table.lines().find(|l| l.contains("contact time sqrt(m/k) (keyword stiffness)")).unwrap();
+        assert!(row.ends_with(" 0.100000"), "{row}");
+    }
+}

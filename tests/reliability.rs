@@ -1,0 +1,257 @@
+//! Runs that must stop with a clear error, or be made right (issue "Reliability"): run splits,
+//! restarts that do not fit or are corrupt, boxes and timesteps that change, a second fix, an
+//! unstable fluid (on 1 and 2 ranks, all ranks stopping together), spheres through a wall, and
+//! the memory a restart write takes per rank.
+
+mod common;
+use common::*;
+use std::process::Command;
+
+/// Spheres of diameter 1 (density 10) at z = 0.5 in an L x L x 3 box with the paper's lattice
+/// (dx = 0.25, tau = 0.68), moved only by the fix; `fix_extra` is appended to the fix line.
+fn lb_input(l: f64, atoms: &[[f64; 3]], fix_extra: &str, body: &str) -> String {
+    let mut s = format!(
+        "units lj\natom_style sphere\natom_modify map array\nboundary p p f\ncomm_modify vel yes cutoff 1.5\n\
+         region box block 0 {l} 0 {l} 0 3\ncreate_box 1 box\n"
+    );
+    for a in atoms {
+        s.push_str(&format!("create_atoms 1 single {} {} {}\n", a[0], a[1], a[2]));
+    }
+    s.push_str(&format!(
+        "set type 1 diameter 1.0 density 10.0\npair_style zero 1.0\npair_coeff * *\nfix nve all nve/sphere\n\
+         fix hydro all lb/spinner dx 0.25 density 1.0 viscosity 1.0 nevery 10 torque 0 0 -0.41 {fix_extra}\n\
+         fix plane all setforce NULL NULL 0.0\ncompute omz all property/atom omegaz\n\
+         variable x1 equal x[1]\nvariable u2 equal vy[2]\nvariable w1 equal c_omz[1]\n\
+         thermo_style custom step v_x1 v_u2 v_w1 f_hydro[1] f_hydro[9]\nthermo_modify format float %.17g\n\
+         timestep 0.000375\n{body}\n"
+    ));
+    s
+}
+
+const TWO: [[f64; 3]; 2] = [[1.2, 3.0, 0.5], [4.1, 1.9, 0.5]];
+
+fn fails_with(name: &str, np: usize, input: &str, needle: &str) -> Run {
+    let run = run_lammps(&scratch(name), np, input, &[]);
+    assert!(!run.ok, "{name}: the run should fail\n{}", run.text);
+    assert!(run.code.is_some(), "{name}: killed by a signal\n{}", run.text);
+    let line = run.text.lines().find(|l| l.contains("ERROR")).unwrap_or("");
+    assert!(line.contains(needle), "{name}: the error should contain '{needle}', got '{line}'\n{}", run.text);
+    run
+}
+
+/// `run 5` sixty times takes exactly the LB steps of `run 300`: the same trajectory, bitwise.
+#[test]
+fn sixty_short_runs_equal_one_long_run() {
+    let whole = run_lammps(&scratch("split_whole"), 0, &lb_input(6.0, &TWO, "", "thermo 300\nrun 300"), &[]);
+    assert!(whole.ok, "{}", whole.text);
+    let split = run_lammps(
+        &scratch("split_sixty"),
+        0,
+        &lb_input(6.0, &TWO, "", "thermo 5\nrun 5 every 5 NULL\nrun 295 every 5 NULL"),
+        &[],
+    );
+    // `run N every M NULL` runs N steps as N/M runs of M steps, each with its own setup
+    assert!(split.ok, "{}", split.text);
+    let a = thermo(&whole.log);
+    let b = thermo(&split.log);
+    let (end_a, end_b) = (a.last().unwrap(), b.last().unwrap());
+    assert_eq!(end_a[0], 300.0);
+    assert_eq!(end_b[0], 300.0);
+    assert_eq!(split.log.matches("Loop time of").count(), 60, "{}", split.log);
+    assert_eq!(end_a, end_b, "run 300 vs 60 x run 5");
+}
+
+#[test]
+fn a_second_fix_and_duplicate_or_overflowing_keywords_are_refused() {
+    let two = lb_input(6.0, &TWO, "", "fix hydro2 all lb/spinner dx 0.25 density 1 viscosity 1\nrun 10");
+    fails_with("two_fixes", 0, &two, "Only one fix lb/spinner");
+    fails_with("duplicate", 0, &lb_input(6.0, &TWO, "nevery 5", "run 10"), "keyword nevery is given twice");
+    let wrap = lb_input(6.0, &TWO, "", "run 10").replace("nevery 10", "nevery 4294967297");
+    fails_with("nevery_wrap", 0, &wrap, "nevery must be an integer from 1 to 2147483647, got 4294967297");
+    let huge = lb_input(6.0, &TWO, "", "run 10").replace("dx 0.25", "dx 1e300");
+    fails_with("huge_dx", 0, &huge, "2 dx = 2e+300");
+    fails_with("slice_outside", 0, &lb_input(6.0, &TWO, "output 10 s 5.0", "run 10"), "output height Z = 5 is outside");
+}
+
+#[test]
+fn boxes_and_timesteps_that_change_are_refused() {
+    let between = lb_input(6.0, &TWO, "", "run 10\nchange_box all x final 0 6.5\nrun 10");
+    fails_with("change_box", 0, &between, "box that changed between runs");
+    let during = lb_input(6.0, &TWO, "", "fix grow all deform 1 x final 0 6.5\nrun 20");
+    fails_with("deform", 0, &during, "box that changes during a run");
+    let dt =
+        lb_input(6.0, &TWO, "", "fix adapt all dt/reset 1 1e-5 1e-3 0.001 units box\nvelocity all set 1 0 0\nrun 20");
+    fails_with("dt_reset", 0, &dt, "timestep that changes during a run");
+    let timestep = lb_input(6.0, &TWO, "", "run 10\ntimestep 0.0005\nrun 10");
+    fails_with("timestep", 0, &timestep, "LB time step nevery * dt changed");
+}
+
+/// A spinner driven far past what the lattice can carry: every rank stops at the same step
+/// with the node and its value, on 1 rank and on 2 (no hang).
+#[test]
+fn an_unstable_fluid_stops_every_rank_with_the_node() {
+    let input = lb_input(6.0, &TWO, "", "thermo 100\nrun 4000").replace("torque 0 0 -0.41", "torque 0 0 -2e5");
+    let one = fails_with("unstable_1", 0, &input, "fluid is unstable at step");
+    let two = fails_with("unstable_2", 2, &input, "fluid is unstable at step");
+    for run in [&one, &two] {
+        let line = run.text.lines().find(|l| l.contains("ERROR")).unwrap();
+        assert!(line.contains("node (i, j, k) = (") && line.contains("Mach"), "{line}");
+        assert!(!line.contains("on proc"), "all ranks stop together (error->all): {line}");
+    }
+    let step = |run: &Run| {
+        let line = run.text.lines().find(|l| l.contains("ERROR")).unwrap().to_string();
+        line.split("at step ").nth(1).unwrap().split(':').next().unwrap().to_string()
+    };
+    assert_eq!(step(&one), step(&two), "1 and 2 ranks stop at the same step");
+}
+
+#[test]
+fn a_sphere_through_a_wall_is_reported_once() {
+    let run = run_lammps(&scratch("wall"), 0, &lb_input(6.0, &[[1.2, 3.0, 0.3], [4.0, 2.0, 0.5]], "", "run 30"), &[]);
+    assert!(run.ok, "{}", run.text);
+    let warnings: Vec<&str> = run.stdout.lines().filter(|l| l.contains("overlaps the wall")).collect();
+    assert_eq!(warnings.len(), 1, "{}", run.stdout);
+    assert!(
+        warnings[0].contains("sphere 1 overlaps the wall at zlo = 0 (centre z = 0.3, radius 0.5)"),
+        "{}",
+        warnings[0]
+    );
+}
+
+#[test]
+fn memory_usage_includes_the_fluid() {
+    let mbytes = |run: &Run| -> f64 {
+        let line = run.log.lines().find(|l| l.contains("Per MPI rank memory allocation")).unwrap();
+        line.split('=').nth(1).unwrap().split_whitespace().next().unwrap().parse().unwrap()
+    };
+    let lb = run_lammps(&scratch("memory_lb"), 0, &lb_input(6.0, &TWO, "", "run 10"), &[]);
+    let drag = lb_input(6.0, &TWO, "model drag 1 1", "run 10");
+    let drag = run_lammps(&scratch("memory_drag"), 0, &drag, &[]);
+    assert!(lb.ok && drag.ok, "{}\n{}", lb.text, drag.text);
+    // two population grids of 26 x 26 x 12 nodes (halo included), 19 doubles each
+    let fluid = 2.0 * 19.0 * 8.0 * (26.0 * 26.0 * 12.0) / 1048576.0;
+    let extra = mbytes(&lb) - mbytes(&drag);
+    assert!(extra >= fluid && extra < 1.5 * fluid, "memory of lb - drag = {extra} MB, fluid {fluid} MB");
+}
+
+/// Write a restart of the two-sphere run, then read it back with `edit` applied to the file's
+/// bytes; returns the second run.
+fn read_back(name: &str, edit: &dyn Fn(&mut Vec<u8>, usize)) -> Run {
+    let dir = scratch(name);
+    let first = lb_input(6.0, &TWO, "", "run 20\nwrite_restart state.restart");
+    let run1 = run_lammps(&dir, 0, &first, &[]);
+    assert!(run1.ok, "{}", run1.text);
+    let path = dir.join("state.restart");
+    let mut bytes = std::fs::read(&path).unwrap();
+    let magic = 7_041_979.002f64.to_le_bytes();
+    let at = bytes.windows(8).position(|w| w == magic).expect("the fix's record in the restart file");
+    edit(&mut bytes, at);
+    std::fs::write(&path, &bytes).unwrap();
+    let second = "read_restart state.restart\ncomm_modify vel yes cutoff 1.5\npair_style zero 1.0\npair_coeff * *\n\
+                  fix nve all nve/sphere\n\
+                  fix hydro all lb/spinner dx 0.25 density 1.0 viscosity 1.0 nevery 10 torque 0 0 -0.41\n\
+                  timestep 0.000375\nrun 10\n";
+    run_lammps(&dir, 0, second, &[])
+}
+
+fn put(bytes: &mut [u8], at: usize, value: f64) {
+    bytes[at..at + 8].copy_from_slice(&value.to_le_bytes());
+}
+
+#[test]
+fn restarts_that_do_not_fit_or_are_corrupt_are_refused() {
+    let intact = read_back("restart_intact", &|_, _| {});
+    assert!(intact.ok, "{}", intact.text);
+    type Edit = Box<dyn Fn(&mut Vec<u8>, usize)>;
+    let cases: Vec<(&str, Edit, &str)> = vec![
+        ("count", Box::new(|b, at| put(b, at + 3 * 8, 12345.0)), "record length 12345"),
+        ("negative", Box::new(|b, at| put(b, at + 3 * 8, -8.0)), "record length = -8"),
+        ("lattice", Box::new(|b, at| put(b, at + 6 * 8, 1e9)), "does not fit this lattice"),
+        (
+            "random",
+            Box::new(|b, at| {
+                let mut state = 0x2545_f491_4f6c_dd1du64;
+                for byte in &mut b[at + 8..at + 80] {
+                    state ^= state << 13;
+                    state ^= state >> 7;
+                    state ^= state << 17;
+                    *byte = state as u8;
+                }
+            }),
+            "restart",
+        ),
+        ("nan", Box::new(|b, at| put(b, at + 500 * 8, f64::NAN)), "population that is NaN"),
+        (
+            "bit_flip",
+            Box::new(|b, at| {
+                b[at + 900 * 8] ^= 1;
+            }),
+            "fails its checksum",
+        ),
+        (
+            "truncated",
+            Box::new(|b, at| {
+                b.truncate(at + 2000 * 8);
+            }),
+            "",
+        ),
+    ];
+    for (name, edit, needle) in cases {
+        let run = read_back(&format!("restart_{name}"), edit.as_ref());
+        assert!(!run.ok, "{name}: the run should fail\n{}", run.text);
+        assert!(run.code.is_some(), "{name}: killed by a signal\n{}", run.text);
+        assert!(!run.text.contains("panicked"), "{name}: a Rust panic\n{}", run.text);
+        let line = run.text.lines().find(|l| l.contains("ERROR")).unwrap_or("");
+        assert!(!line.is_empty() && line.contains(needle), "{name}: '{line}' should contain '{needle}'\n{}", run.text);
+    }
+    // the LB time step must be the one the fluid was written with
+    let dir = scratch("restart_other_dt");
+    let run1 = run_lammps(&dir, 0, &lb_input(6.0, &TWO, "", "run 20\nwrite_restart state.restart"), &[]);
+    assert!(run1.ok, "{}", run1.text);
+    let second = "read_restart state.restart\ncomm_modify vel yes cutoff 1.5\npair_style zero 1.0\npair_coeff * *\n\
+                  fix nve all nve/sphere\n\
+                  fix hydro all lb/spinner dx 0.25 density 1.0 viscosity 1.0 nevery 5 torque 0 0 -0.41\nrun 10\n";
+    let run2 = run_lammps(&dir, 0, second, &[]);
+    assert!(!run2.ok && run2.text.contains("written with an LB time step of 0.00375"), "{}", run2.text);
+}
+
+/// Peak resident memory of each rank of `input` on 2 ranks (kB), from getrusage of a wrapper.
+fn peak_rss_per_rank(name: &str, input: &str) -> Vec<u64> {
+    let dir = scratch(name);
+    std::fs::write(dir.join("in.test"), input).unwrap();
+    let wrapper = "import resource, subprocess, sys\n\
+                   code = subprocess.run(sys.argv[1:]).returncode\n\
+                   print('MAXRSS', resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss, file=sys.stderr)\n\
+                   sys.exit(code)\n";
+    let out = Command::new("mpirun")
+        .args(["-np", "2", "--oversubscribe", "/usr/bin/python3", "-c", wrapper, lmp(), "-in", "in.test"])
+        .args(["-log", "log.test", "-screen", "none"])
+        .current_dir(&dir)
+        .env("OMPI_ALLOW_RUN_AS_ROOT", "1")
+        .env("OMPI_ALLOW_RUN_AS_ROOT_CONFIRM", "1")
+        .env("RAYON_NUM_THREADS", "1")
+        .output()
+        .unwrap();
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(out.status.success(), "{stderr}");
+    stderr.lines().filter_map(|l| l.strip_prefix("MAXRSS ")).map(|v| v.trim().parse().unwrap()).collect()
+}
+
+/// A restart write gathers the fluid plane by plane onto rank 0: no rank holds the global
+/// lattice, so its peak memory grows by far less than the global populations.
+#[test]
+fn a_restart_write_keeps_each_rank_near_its_own_sub_grid() {
+    let l = 48.0; // 192 x 192 x 12 nodes: 67 MB of populations in all
+    let global_kb = 19.0 * 8.0 * 192.0 * 192.0 * 12.0 / 1024.0;
+    let plain = peak_rss_per_rank("rss_plain", &lb_input(l, &TWO, "", "run 20"));
+    let write = peak_rss_per_rank("rss_write", &lb_input(l, &TWO, "", "run 20\nwrite_restart state.restart"));
+    assert_eq!(plain.len(), 2);
+    assert_eq!(write.len(), 2);
+    for (a, b) in plain.iter().zip(&write) {
+        let extra = *b as f64 - *a as f64;
+        assert!(
+            extra < 0.25 * global_kb,
+            "a restart write grew a rank by {extra} kB; the global populations are {global_kb} kB"
+        );
+    }
+}

@@ -19,9 +19,11 @@
 #include "domain.h"
 #include "error.h"
 #include "memory.h"
+#include "input.h"
 #include "modify.h"
 #include "update.h"
 #include "utils.h"
+#include "variable.h"
 
 #include "lbspinner/src/bridge.rs.h"
 #include "rust/cxx.h"
@@ -36,7 +38,10 @@ using namespace LAMMPS_NS;
 using namespace FixConst;
 
 namespace {
-constexpr int NLOAD = 6;    // force xyz, torque xyz
+constexpr int NLOAD = 6;         // force xyz, torque xyz
+constexpr int HYDRO = 0;         // columns of `loads`: the held hydrodynamic force and torque,
+constexpr int LUB = NLOAD;       // then the lubrication force and torque of this step
+constexpr int NCOL = 2 * NLOAD;
 }
 
 struct FixLbSpinner::Impl {
@@ -66,7 +71,7 @@ struct FixLbSpinner::Impl {
 /* ---------------------------------------------------------------------- */
 
 FixLbSpinner::FixLbSpinner(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), hydro(nullptr), lub(nullptr), reverse_target(nullptr), totals_step(-1)
+    Fix(lmp, narg, arg), torque_atom(nullptr), loads(nullptr), reverse_column(HYDRO), totals_step(-1)
 {
   if (!atom->sphere_flag)
     error->all(FLERR, std::string("fix lb/spinner requires atom style sphere"));
@@ -81,7 +86,13 @@ FixLbSpinner::FixLbSpinner(LAMMPS *lmp, int narg, char **arg) :
   }
   const lbspinner::FixInterface &interface = impl->interface;
   nevery = interface.nevery;
-  for (int k = 0; k < 3; k++) active_torque[k] = interface.active_torque[k];
+  for (int k = 0; k < 3; k++) {
+    active_torque[k] = interface.active_torque[k];
+    torque_var[k] = std::string(interface.torque_variables[k]);
+    torque_var_index[k] = -1;
+  }
+  if (interface.peratom_columns != NCOL)
+    error->all(FLERR, std::string("fix lb/spinner internal error: per-atom columns of shim and solver differ"));
 
   comm_reverse = NLOAD;
   scalar_flag = 1;
@@ -92,21 +103,24 @@ FixLbSpinner::FixLbSpinner(LAMMPS *lmp, int narg, char **arg) :
   extvector = -1;    // per entry, from Rust: totals are extensive, the fastest speed is not
   extlist = new int[9];
   for (int k = 0; k < 9; k++) extlist[k] = interface.thermo_extensive[k];
+  peratom_flag = 1;
+  size_peratom_cols = NCOL;
+  peratom_freq = 1;
   restart_global = 1;
   restart_peratom = 1;
   grow_arrays(atom->nmax);
   atom->add_callback(Atom::GROW);
   atom->add_callback(Atom::RESTART);
   for (int i = 0; i < atom->nmax; i++)
-    for (int k = 0; k < NLOAD; k++) hydro[i][k] = 0.0;
+    for (int k = 0; k < NCOL; k++) loads[i][k] = 0.0;
 }
 
 FixLbSpinner::~FixLbSpinner()
 {
   atom->delete_callback(id, Atom::GROW);
   atom->delete_callback(id, Atom::RESTART);
-  memory->destroy(hydro);
-  memory->destroy(lub);
+  memory->destroy(loads);
+  memory->destroy(torque_atom);
   delete[] extlist;
 }
 
@@ -135,6 +149,14 @@ void FixLbSpinner::init()
     error->all(FLERR,
                std::string("Only one fix lb/spinner may be defined: each one is a fluid of its own and "
                            "would add its loads to the same spheres"));
+  for (int k = 0; k < 3; k++) {
+    if (torque_var[k].empty()) continue;
+    torque_var_index[k] = input->variable->find(torque_var[k].c_str());
+    if (torque_var_index[k] < 0)
+      error->all(FLERR, "Variable " + torque_var[k] + " for fix lb/spinner torque does not exist");
+    if (!input->variable->equalstyle(torque_var_index[k]) && !input->variable->atomstyle(torque_var_index[k]))
+      error->all(FLERR, "Variable " + torque_var[k] + " for fix lb/spinner torque is not equal- or atom-style");
+  }
   if (!comm->ghost_velocity)
     error->all(FLERR,
                std::string("fix lb/spinner requires ghost atoms with velocities: "
@@ -148,7 +170,8 @@ lbspinner::SphereSummary FixLbSpinner::summarize_spheres()
   int nlocal = atom->nlocal;
   int *mask = atom->mask;
   double local_min[2] = {INFINITY, INFINITY};    // diameter, mass
-  double local_max[3] = {0.0, 0.0, 0.0};         // diameter, speed, spin
+  double local_max[4] = {0.0, 0.0, 0.0, 0.0};    // diameter, speed, spin, active torque
+  evaluate_torques();
   double count = 0;
   for (int i = 0; i < nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
@@ -159,11 +182,14 @@ lbspinner::SphereSummary FixLbSpinner::summarize_spheres()
     local_max[0] = std::fmax(local_max[0], d);
     local_max[1] = std::fmax(local_max[1], std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]));
     local_max[2] = std::fmax(local_max[2], std::sqrt(w[0] * w[0] + w[1] * w[1] + w[2] * w[2]));
+    double t[3];
+    active_torque_of(i, t);
+    local_max[3] = std::fmax(local_max[3], std::sqrt(t[0] * t[0] + t[1] * t[1] + t[2] * t[2]));
     count += 1.0;
   }
-  double global_min[2], global_max[3], total;
+  double global_min[2], global_max[4], total;
   MPI_Allreduce(local_min, global_min, 2, MPI_DOUBLE, MPI_MIN, world);
-  MPI_Allreduce(local_max, global_max, 3, MPI_DOUBLE, MPI_MAX, world);
+  MPI_Allreduce(local_max, global_max, 4, MPI_DOUBLE, MPI_MAX, world);
   MPI_Allreduce(&count, &total, 1, MPI_DOUBLE, MPI_SUM, world);
 
   lbspinner::SphereSummary summary{};
@@ -173,6 +199,7 @@ lbspinner::SphereSummary FixLbSpinner::summarize_spheres()
   summary.d_max = global_max[0];
   summary.speed_max = global_max[1];
   summary.omega_max = global_max[2];
+  summary.torque_max = global_max[3];
   return summary;
 }
 
@@ -268,22 +295,23 @@ void FixLbSpinner::pack_spheres()
   }
 }
 
-/* the Rust loads of the packed spheres onto per-atom array `loads`, ghosts summed onto owners */
+/* the Rust loads of the packed spheres into columns column..column+5 of `loads`, ghosts summed
+   onto their owners */
 
-void FixLbSpinner::scatter_loads(double **loads)
+void FixLbSpinner::scatter_loads(int column)
 {
   Impl &m = *impl;
   int nall = atom->nlocal + atom->nghost;
   for (int i = 0; i < nall; i++)
-    for (int k = 0; k < NLOAD; k++) loads[i][k] = 0.0;
+    for (int k = 0; k < NLOAD; k++) loads[i][column + k] = 0.0;
   for (size_t j = 0; j < m.index.size(); j++) {
     int i = m.index[j];
     for (int k = 0; k < 3; k++) {
-      loads[i][k] = m.force[3 * j + k];
-      loads[i][3 + k] = m.torque[3 * j + k];
+      loads[i][column + k] = m.force[3 * j + k];
+      loads[i][column + 3 + k] = m.torque[3 * j + k];
     }
   }
-  reverse_target = loads;
+  reverse_column = column;
   comm->reverse_comm_fix(this);
 }
 
@@ -304,7 +332,7 @@ void FixLbSpinner::couple()
   } catch (rust::Error &e) {
     error->one(FLERR, std::string(e.what()));
   }
-  scatter_loads(hydro);
+  scatter_loads(HYDRO);
 }
 
 /* lubrication corrections of this step, every step (they are stiff) */
@@ -318,15 +346,15 @@ void FixLbSpinner::lubricate()
   } catch (rust::Error &e) {
     error->one(FLERR, std::string(e.what()));
   }
-  scatter_loads(lub);
+  scatter_loads(LUB);
   double **f = atom->f;
   double **torque = atom->torque;
   int *mask = atom->mask;
   for (int i = 0; i < atom->nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
     for (int k = 0; k < 3; k++) {
-      f[i][k] += lub[i][k];
-      torque[i][k] += lub[i][3 + k];
+      f[i][k] += loads[i][LUB + k];
+      torque[i][k] += loads[i][LUB + 3 + k];
     }
   }
 }
@@ -350,19 +378,59 @@ void FixLbSpinner::all_ranks_error(const std::string &message)
   error->all(FLERR, text);
 }
 
-/* the stored hydrodynamic loads plus the active torque, on owned group members */
+/* the active torques of this step: variables, where the torque keyword names them, evaluated
+   as fix addforce does */
+
+void FixLbSpinner::evaluate_torques()
+{
+  bool atom_style = false;
+  for (int k = 0; k < 3; k++)
+    if (torque_var_index[k] >= 0 && input->variable->atomstyle(torque_var_index[k])) atom_style = true;
+  if (atom_style && atom->nmax > maxtorque) {
+    maxtorque = atom->nmax;
+    memory->destroy(torque_atom);
+    memory->create(torque_atom, maxtorque, 3, "lb/spinner:torque_atom");
+  }
+  bool any = false;
+  for (int k = 0; k < 3; k++) any = any || torque_var_index[k] >= 0;
+  if (!any) return;
+  modify->clearstep_compute();
+  for (int k = 0; k < 3; k++) {
+    int ivar = torque_var_index[k];
+    if (ivar < 0) continue;
+    if (input->variable->equalstyle(ivar))
+      active_torque[k] = input->variable->compute_equal(ivar);
+    else
+      input->variable->compute_atom(ivar, igroup, &torque_atom[0][k], 3, 0);
+  }
+  modify->addstep_compute(update->ntimestep + 1);
+}
+
+void FixLbSpinner::active_torque_of(int i, double *t) const
+{
+  for (int k = 0; k < 3; k++) {
+    int ivar = torque_var_index[k];
+    bool per_atom = ivar >= 0 && torque_atom && input->variable->atomstyle(ivar);
+    t[k] = per_atom ? torque_atom[i][k] : active_torque[k];
+  }
+}
+
+/* the held hydrodynamic loads plus the active torque, on owned group members */
 
 void FixLbSpinner::apply_loads()
 {
+  evaluate_torques();
   double **f = atom->f;
   double **torque = atom->torque;
   int *mask = atom->mask;
   int nlocal = atom->nlocal;
+  double t[3];
   for (int i = 0; i < nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
+    active_torque_of(i, t);
     for (int k = 0; k < 3; k++) {
-      f[i][k] += hydro[i][k];
-      torque[i][k] += hydro[i][3 + k] + active_torque[k];
+      f[i][k] += loads[i][HYDRO + k];
+      torque[i][k] += loads[i][HYDRO + 3 + k] + t[k];
     }
   }
 }
@@ -379,7 +447,7 @@ void FixLbSpinner::update_totals()
   double local[NLOAD] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
   for (int i = 0; i < atom->nlocal; i++)
     if (atom->mask[i] & groupbit)
-      for (int k = 0; k < NLOAD; k++) local[k] += hydro[i][k];
+      for (int k = 0; k < NLOAD; k++) local[k] += loads[i][HYDRO + k];
   MPI_Allreduce(local, totals, NLOAD, MPI_DOUBLE, MPI_SUM, world);
   try {
     auto fluid = impl->solver->fluid_totals();
@@ -411,7 +479,7 @@ int FixLbSpinner::pack_reverse_comm(int n, int first, double *buf)
 {
   int m = 0;
   for (int i = first; i < first + n; i++)
-    for (int k = 0; k < NLOAD; k++) buf[m++] = reverse_target[i][k];
+    for (int k = 0; k < NLOAD; k++) buf[m++] = loads[i][reverse_column + k];
   return m;
 }
 
@@ -419,32 +487,32 @@ void FixLbSpinner::unpack_reverse_comm(int n, int *list, double *buf)
 {
   int m = 0;
   for (int i = 0; i < n; i++)
-    for (int k = 0; k < NLOAD; k++) reverse_target[list[i]][k] += buf[m++];
+    for (int k = 0; k < NLOAD; k++) loads[list[i]][reverse_column + k] += buf[m++];
 }
 
 /* ---------------------------------------------------------------------- */
 
 void FixLbSpinner::grow_arrays(int nmax)
 {
-  memory->grow(hydro, nmax, NLOAD, "lb/spinner:hydro");
-  memory->grow(lub, nmax, NLOAD, "lb/spinner:lubrication");
+  memory->grow(loads, nmax, NCOL, "lb/spinner:loads");
+  array_atom = loads;
 }
 
 void FixLbSpinner::copy_arrays(int i, int j, int /*delflag*/)
 {
-  for (int k = 0; k < NLOAD; k++) hydro[j][k] = hydro[i][k];
+  for (int k = 0; k < NCOL; k++) loads[j][k] = loads[i][k];
 }
 
 int FixLbSpinner::pack_exchange(int i, double *buf)
 {
-  for (int k = 0; k < NLOAD; k++) buf[k] = hydro[i][k];
-  return NLOAD;
+  for (int k = 0; k < NCOL; k++) buf[k] = loads[i][k];
+  return NCOL;
 }
 
 int FixLbSpinner::unpack_exchange(int nlocal, double *buf)
 {
-  for (int k = 0; k < NLOAD; k++) hydro[nlocal][k] = buf[k];
-  return NLOAD;
+  for (int k = 0; k < NCOL; k++) loads[nlocal][k] = buf[k];
+  return NCOL;
 }
 
 /* ----------------------------------------------------------------------
@@ -492,7 +560,7 @@ void FixLbSpinner::restart(char *buf)
 int FixLbSpinner::pack_restart(int i, double *buf)
 {
   buf[0] = NLOAD + 1;
-  for (int k = 0; k < NLOAD; k++) buf[k + 1] = hydro[i][k];
+  for (int k = 0; k < NLOAD; k++) buf[k + 1] = loads[i][HYDRO + k];
   return NLOAD + 1;
 }
 
@@ -502,7 +570,8 @@ void FixLbSpinner::unpack_restart(int nlocal, int nth)
   int m = 0;
   for (int i = 0; i < nth; i++) m += static_cast<int>(extra[nlocal][m]);
   m++;
-  for (int k = 0; k < NLOAD; k++) hydro[nlocal][k] = extra[nlocal][m++];
+  for (int k = 0; k < NLOAD; k++) loads[nlocal][HYDRO + k] = extra[nlocal][m++];
+  for (int k = 0; k < NLOAD; k++) loads[nlocal][LUB + k] = 0.0;    // recomputed at setup
 }
 
 int FixLbSpinner::maxsize_restart()
@@ -517,5 +586,6 @@ int FixLbSpinner::size_restart(int /*nlocal*/)
 
 double FixLbSpinner::memory_usage()
 {
-  return 2.0 * atom->nmax * NLOAD * sizeof(double) + impl->solver->memory_bytes();
+  double torques = torque_atom ? 3.0 * maxtorque * sizeof(double) : 0.0;
+  return (double) atom->nmax * NCOL * sizeof(double) + torques + impl->solver->memory_bytes();
 }

@@ -54,17 +54,23 @@ class FixLbSpinner : public Fix {
   struct Impl;    // the Rust solver and its buffers, hidden from LAMMPS headers
   std::unique_ptr<Impl> impl;
 
-  double active_torque[3];
-  double **hydro;           // per-atom hydrodynamic force (0-2) and torque (3-5), LAMMPS units
-  double **lub;             // per-atom lubrication force and torque of the current step
-  double **reverse_target;  // the array the reverse communication sums into
+  double active_torque[3];        // constant components of the torque keyword
+  std::string torque_var[3];      // components given as v_name: the variable's name
+  int torque_var_index[3];        // and its index (-1: constant)
+  double **torque_atom;           // atom-style torque components of this step
+  int maxtorque = 0;
+  double **loads;                 // per atom (array_atom): hydrodynamic force, torque (held),
+                                  // lubrication force, torque (this step), LAMMPS units
+  int reverse_column;             // first column the reverse communication sums into
   bigint totals_step;       // timestep of the cached thermo totals
   double totals[10];        // force, torque, max speed, Mach, mass, kinetic energy
 
   void couple();
   void lubricate();
   void pack_spheres();
-  void scatter_loads(double **);
+  void scatter_loads(int);
+  void evaluate_torques();
+  void active_torque_of(int, double *) const;
   lbspinner::SphereSummary summarize_spheres();
   lbspinner::BoxInfo box_info();
   void update_totals();

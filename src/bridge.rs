@@ -20,10 +20,15 @@ pub mod ffi {
         nevery: i32,
         /// Active torque added to every sphere of the group, every step.
         active_torque: [f64; 3],
+        /// Per component, the equal- or atom-style variable that gives it instead ("": none).
+        torque_variables: Vec<String>,
         /// Whether lubrication corrections run every step.
         lubrication: bool,
         /// LAMMPS's `extlist` of the thermo vector: 1 for extensive entries.
         thermo_extensive: [i32; 9],
+        /// Columns of the per-atom array: hydrodynamic force and torque (held from the last LB
+        /// update), lubrication force and torque (this step).
+        peratom_columns: i32,
     }
 
     /// The box and this rank's part of it, from LAMMPS's Domain and Comm.
@@ -55,6 +60,8 @@ pub mod ffi {
         m_min: f64,
         speed_max: f64,
         omega_max: f64,
+        /// Largest |active torque| on a sphere of the group.
+        torque_max: f64,
     }
 
     /// The spheres one rank sees, owned (the first `n_owned`) then ghosts, as flat arrays in
@@ -198,6 +205,7 @@ fn sphere_stats(s: &SphereSummary) -> SphereStats {
         m_min: s.m_min,
         speed_max: s.speed_max,
         omega_max: s.omega_max,
+        torque_max: s.torque_max,
     }
 }
 
@@ -216,8 +224,10 @@ impl FixSolver {
         FixInterface {
             nevery: p.nevery as i32,
             active_torque: p.active_torque,
+            torque_variables: p.torque_variables.iter().map(|v| v.clone().unwrap_or_default()).collect(),
             lubrication: p.lubrication.is_some(),
             thermo_extensive,
+            peratom_columns: 12,
         }
     }
 

@@ -34,8 +34,12 @@ pub struct FixParams {
     /// 1 to 2^31 - 1 (LAMMPS's `Fix::nevery` is an int).
     pub nevery: u32,
     /// `torque Tx Ty Tz`: active torque on every sphere of the group, every step (torque).
-    /// Default 0 0 0; finite values.
+    /// Default 0 0 0; finite values, or per component `v_name`, an equal- or atom-style
+    /// variable the shim evaluates every step (per-type or per-atom torques, e.g. a mixture of
+    /// counter-rotating spinners); such a component reads 0 here.
     pub active_torque: [f64; 3],
+    /// The variable names of the `torque` components given as `v_name` (without `v_`).
+    pub torque_variables: [Option<String>; 3],
     /// `solid superposition|nebb`: PSM solid operator. Default superposition.
     pub solid: SolidOperator,
     /// `weighting eps|nt`: PSM weighting B. Default eps: the paper's own scheme
@@ -70,6 +74,7 @@ impl Default for FixParams {
             viscosity: f64::NAN,
             nevery: 1,
             active_torque: [0.0; 3],
+            torque_variables: [None, None, None],
             solid: SolidOperator::Superposition,
             weighting: Weighting::SolidFraction,
             lubrication: None,
@@ -206,7 +211,11 @@ impl FixParams {
                 "nevery" => {}
                 "torque" => {
                     for k in 0..3 {
-                        p.active_torque[k] = number("torque", v[k])?;
+                        match v[k].strip_prefix("v_") {
+                            Some("") => return Err(fix_error!("torque: variable name missing after v_")),
+                            Some(name) => p.torque_variables[k] = Some(name.to_string()),
+                            None => p.active_torque[k] = number("torque", v[k])?,
+                        }
                     }
                 }
                 "solid" => {
@@ -302,6 +311,9 @@ mod tests {
         assert_eq!(p.lubrication, Some(LubricationCutoffs { inner: 0.001, outer: 0.25 }));
         assert_eq!(p.output, Some(SliceOutput { every: 20, prefix: "out/slice".into(), z: 0.5 }));
         assert_eq!(p.stiffness, Some(1e4));
+        let p = parse("dx 0.25 density 1 viscosity 1 torque 0 0.5 v_tz").unwrap();
+        assert_eq!(p.active_torque, [0.0, 0.5, 0.0]);
+        assert_eq!(p.torque_variables, [None, None, Some("tz".to_string())]);
         let p = parse("dx 0.25 density 1 viscosity 1 model drag 2 0.5").unwrap();
         assert_eq!(p.model, Model::Drag { gamma: 2.0, gamma_r: 0.5 });
     }
@@ -332,6 +344,7 @@ mod tests {
             (&format!("{BASE} vtk 0 x"), "vtk interval must be an integer"),
             (&format!("{BASE} model drag 1 0 output 10 x 0.5"), "output applies to model lb only"),
             ("dx 0.25 density 1 viscosity 1 torque 0 1", "keyword torque needs 3 values"),
+            ("dx 0.25 density 1 viscosity 1 torque 0 0 v_", "variable name missing"),
             (&format!("{BASE} model drag 1"), "keyword model needs 3 values"),
             (&format!("{BASE} stiffness -3"), "stiffness must be a positive number"),
         ];

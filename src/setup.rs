@@ -88,7 +88,7 @@ pub fn setup_report(params: &FixParams, units: &LatticeUnits, stats: &SphereStat
     let mut warnings = Vec::new();
     let eta = params.viscosity;
     let rho = params.density;
-    let torque = params.active_torque.iter().map(|t| t * t).sum::<f64>().sqrt();
+    let torque = stats.torque_max;
     let (d, m) = (stats.d_min, stats.m_min);
     let omega_active = if stats.count > 0 { torque / (ALPHA_WALL * PI * eta * d.powi(3)) } else { 0.0 };
     let omega = stats.omega_max.max(omega_active);
@@ -169,7 +169,7 @@ mod tests {
     }
 
     fn stats(d_min: f64, speed: f64) -> SphereStats {
-        SphereStats { count: 1, d_min, d_max: 1.0, m_min: 1.0, speed_max: speed, omega_max: 0.0 }
+        SphereStats { count: 1, d_min, d_max: 1.0, m_min: 1.0, speed_max: speed, omega_max: 0.0, torque_max: 1.0 }
     }
 
     #[test]

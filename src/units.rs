@@ -30,6 +30,8 @@ pub struct SphereStats {
     pub m_min: f64,
     pub speed_max: f64,
     pub omega_max: f64,
+    /// Largest active torque on a sphere (torque), as the shim evaluated it.
+    pub torque_max: f64,
 }
 
 /// Derived lattice quantities of one run.

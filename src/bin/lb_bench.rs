@@ -140,6 +140,24 @@ fn main() {
     let grid = Grid::single(size, ZBoundary::Walls { top_velocity: [0.0; 2] });
     let nodes = grid.n_interior() as f64;
     let spheres = random_monolayer(size[0], size[1], 2.0, phi, 12345);
+    // the node-by-node reference sweep (the row kernel must beat it)
+    {
+        let mut fluid = LbFluid::new(grid.clone(), collision);
+        let mut other = fluid.f.clone();
+        let solids = lbspinner::psm::SolidField::empty(grid.n_nodes());
+        let mut exchange = Vec::new();
+        let a = Instant::now();
+        for _ in 0..steps {
+            lbspinner::fluid::stream_collide_by_nodes(&grid, &collision, &fluid.f, &mut other, &solids, &mut exchange);
+            std::mem::swap(&mut fluid.f, &mut other);
+        }
+        let mlups = nodes * steps as f64 / a.elapsed().as_secs_f64() / 1e6;
+        println!(
+            "{:>13}: {mlups:6.2} MLUPS ({:.1}% of the 304 B limit), sweep only",
+            "node by node",
+            100.0 * mlups / (bw / 304e6)
+        );
+    }
     for (label, with_spheres) in [("fluid only", false), ("with spheres", true)] {
         let mut fluid = LbFluid::new(grid.clone(), collision);
         let mut t = LocalTransport;

@@ -3,10 +3,11 @@
 //! and the macroscopic fields.
 
 mod fields;
+mod row;
 mod shared;
 mod stepper;
 mod sweep;
 
 pub use fields::{summarize, total_mass, velocity_field, FluidSummary};
 pub use stepper::LbFluid;
-pub use sweep::{stream_collide, Collision, Unstable, MAX_LATTICE_MACH};
+pub use sweep::{stream_collide, stream_collide_by_nodes, Collision, Unstable, MAX_LATTICE_MACH};

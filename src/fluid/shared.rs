@@ -23,3 +23,16 @@ impl<T> SharedMut<T> {
         self.ptr.add(i).write(value);
     }
 }
+
+impl<T> SharedMut<T> {
+    /// `len` elements from `start` as a mutable slice.
+    ///
+    /// # Safety
+    /// No other thread may access these indices while the slice lives.
+    #[inline(always)]
+    #[allow(clippy::mut_from_ref)]
+    pub unsafe fn slice_mut(&self, start: usize, len: usize) -> &mut [T] {
+        debug_assert!(start + len <= self.len);
+        std::slice::from_raw_parts_mut(self.ptr.add(start), len)
+    }
+}

@@ -2,6 +2,7 @@
 //! `x - c_i` (post-collision values of the last step, halo included), collides and stores its
 //! post-collision populations. Walls at z are half-way bounce-back inside the gather.
 
+use super::row::{row_kernel, RowScratch};
 use super::shared::SharedMut;
 use crate::lattice::{equilibrium, moments, C, CS2, OPPOSITE, Q, W};
 use crate::lattice::{Grid, Populations, ZBoundary};
@@ -105,21 +106,128 @@ fn guo_source(tau: f64, force: [f64; 3], u: [f64; 3], s: &mut [f64; Q]) {
     }
 }
 
+/// Run `body(scratch, row)` for every row, in parallel, each thread with its own scratch.
 #[cfg(feature = "parallel")]
-fn for_each_row(rows: usize, body: impl Fn(usize) + Sync + Send) {
+fn for_each_row<S: Send>(rows: usize, init: impl Fn() -> S + Sync + Send, body: impl Fn(&mut S, usize) + Sync + Send) {
     use rayon::prelude::*;
-    (0..rows).into_par_iter().for_each(body);
+    (0..rows).into_par_iter().for_each_init(init, body);
 }
 
 #[cfg(not(feature = "parallel"))]
-fn for_each_row(rows: usize, body: impl Fn(usize)) {
-    (0..rows).for_each(body);
+fn for_each_row<S>(rows: usize, init: impl Fn() -> S, body: impl Fn(&mut S, usize)) {
+    let mut scratch = init();
+    (0..rows).for_each(|row| body(&mut scratch, row));
+}
+
+/// What every row of one sweep shares.
+pub(super) struct Sweep<'a> {
+    pub grid: &'a Grid,
+    pub collision: &'a Collision,
+    pub src: &'a Populations,
+    pub solids: &'a SolidField,
+    pub offsets: [isize; Q],
+    pub out: SharedMut<f64>,
+    pub exchange: SharedMut<[[f64; 3]; MAX_COVER]>,
+    pub max_u2: f64,
+}
+
+impl Sweep<'_> {
+    /// Collide node `n` at (x, y, z) from its streamed-in populations `f` and store the result
+    /// (and, for a covered node, its momentum exchange). Returns whether the node is sound.
+    #[inline(always)]
+    pub fn collide_node(&self, x: usize, y: usize, z: usize, n: usize, f: &[f64; Q]) -> bool {
+        let collision = self.collision;
+        let forced = collision.body_force != [0.0; 3];
+        let omega = 1.0 / collision.tau;
+        let mut feq = [0.0; Q];
+        let mut fpost = [0.0; Q];
+        let mut source = [0.0; Q];
+        let (rho, j) = moments(f);
+        let mut u = [j[0] / rho, j[1] / rho, j[2] / rho];
+        if forced {
+            for k in 0..3 {
+                u[k] += 0.5 * collision.body_force[k] / rho;
+            }
+            guo_source(collision.tau, collision.body_force, u, &mut source);
+        }
+        let sound = is_sound(rho, u[0] * u[0] + u[1] * u[1] + u[2] * u[2], self.max_u2);
+        equilibrium(rho, u, &mut feq);
+        match self.solids.cover_of(n) {
+            None => {
+                for i in 0..Q {
+                    fpost[i] = f[i] - omega * (f[i] - feq[i]);
+                }
+                if forced {
+                    for i in 0..Q {
+                        fpost[i] += source[i];
+                    }
+                }
+            }
+            Some(c) => {
+                let mut momentum = [[0.0; 3]; MAX_COVER];
+                let cover = &self.solids.covers[c];
+                let solid_velocity = self.solids.solid_velocities(cover, self.grid.position(x, y, z));
+                let b_n = psm_collide(
+                    collision.solid,
+                    collision.weighting,
+                    collision.tau,
+                    f,
+                    rho,
+                    &feq,
+                    cover,
+                    &solid_velocity,
+                    &mut fpost,
+                    &mut momentum,
+                );
+                if forced {
+                    for i in 0..Q {
+                        fpost[i] += (1.0 - b_n) * source[i];
+                    }
+                }
+                // SAFETY: cover c belongs to node n alone, and node n to one row alone.
+                unsafe { self.exchange.write(c, momentum) };
+            }
+        }
+        let stride = self.src.n_nodes;
+        for i in 0..Q {
+            // SAFETY: node n is written by its row only.
+            unsafe { self.out.write(i * stride + n, fpost[i]) };
+        }
+        sound
+    }
+
+    /// One row, node by node (forcing, periodic z): returns whether every node is sound.
+    fn scalar_row(&self, y: usize, z: usize) -> bool {
+        let grid = self.grid;
+        let stride = self.src.n_nodes;
+        // rows away from the z boundaries stream without any wall or wrap test
+        let bulk = z > 0 && z + 1 < grid.n[2];
+        let mut f = [0.0; Q];
+        let mut sound = true;
+        for x in 1..=grid.n[0] {
+            let n = grid.index(x, y, z);
+            if bulk {
+                for i in 0..Q {
+                    f[i] = self.src.data[i * stride + (n as isize - self.offsets[i]) as usize];
+                }
+            } else {
+                gather(grid, self.src, &self.offsets, x, y, z, n, &mut f);
+            }
+            sound &= self.collide_node(x, y, z, n, &f);
+        }
+        sound
+    }
 }
 
 /// One LB step of every interior node: `src` (post-collision, halo filled) -> `dst`.
 /// For each covered node, the momentum exchange on each covering sphere (lattice units,
 /// `-B_s sum_i c_i Omega^s_i`) is written to `exchange[cover]`. Returns the first unstable
 /// node (see `Unstable`), if any; the check costs two comparisons per node.
+///
+/// Rows between walls without forcing (every fix run) take the row kernel of `row.rs`, which
+/// computes the fluid nodes of a row with loops over x that vectorise, in the same arithmetic
+/// order as `collide_node`, so the result is the same to the bit; covered nodes and the other
+/// cases go node by node.
 pub fn stream_collide(
     grid: &Grid,
     collision: &Collision,
@@ -128,96 +236,60 @@ pub fn stream_collide(
     solids: &SolidField,
     exchange: &mut [[[f64; 3]; MAX_COVER]],
 ) -> Option<Unstable> {
+    let by_rows = collision.body_force == [0.0; 3] && matches!(grid.z_boundary, ZBoundary::Walls { .. });
+    sweep_rows(grid, collision, src, dst, solids, exchange, by_rows)
+}
+
+/// `stream_collide` node by node everywhere: the reference the row kernel is checked against
+/// (tests, `lb_bench`).
+pub fn stream_collide_by_nodes(
+    grid: &Grid,
+    collision: &Collision,
+    src: &Populations,
+    dst: &mut Populations,
+    solids: &SolidField,
+    exchange: &mut [[[f64; 3]; MAX_COVER]],
+) -> Option<Unstable> {
+    sweep_rows(grid, collision, src, dst, solids, exchange, false)
+}
+
+fn sweep_rows(
+    grid: &Grid,
+    collision: &Collision,
+    src: &Populations,
+    dst: &mut Populations,
+    solids: &SolidField,
+    exchange: &mut [[[f64; 3]; MAX_COVER]],
+    by_rows: bool,
+) -> Option<Unstable> {
     assert_eq!(src.n_nodes, grid.n_nodes());
     assert_eq!(dst.n_nodes, grid.n_nodes());
     assert_eq!(exchange.len(), solids.covers.len());
     let offsets = source_offsets(grid);
-    let stride = dst.n_nodes;
-    let out = SharedMut::new(&mut dst.data);
-    let exch = SharedMut::new(exchange);
-    let omega = 1.0 / collision.tau;
-    let forced = collision.body_force != [0.0; 3];
-    let (ny, nx) = (grid.n[1], grid.n[0]);
-
-    let nz = grid.n[2];
     let max_u2 = (MAX_LATTICE_MACH * MAX_LATTICE_MACH) * CS2;
+    let sweep = Sweep {
+        grid,
+        collision,
+        src,
+        solids,
+        offsets,
+        out: SharedMut::new(&mut dst.data),
+        exchange: SharedMut::new(exchange),
+        max_u2,
+    };
+    let (ny, nz) = (grid.n[1], grid.n[2]);
     let mut row_flags = vec![false; nz * ny];
     let flags = SharedMut::new(&mut row_flags);
-    for_each_row(nz * ny, |row| {
-        let z = row / ny;
-        let y = row % ny + 1;
-        // rows away from the z boundaries stream without any wall or wrap test
-        let bulk = z > 0 && z + 1 < nz;
-        let mut f = [0.0; Q];
-        let mut feq = [0.0; Q];
-        let mut fpost = [0.0; Q];
-        let mut source = [0.0; Q];
-        let mut unstable = false;
-        for x in 1..=nx {
-            let n = grid.index(x, y, z);
-            if bulk {
-                for i in 0..Q {
-                    f[i] = src.data[i * stride + (n as isize - offsets[i]) as usize];
-                }
-            } else {
-                gather(grid, src, &offsets, x, y, z, n, &mut f);
-            }
-            let (rho, j) = moments(&f);
-            let mut u = [j[0] / rho, j[1] / rho, j[2] / rho];
-            if forced {
-                for k in 0..3 {
-                    u[k] += 0.5 * collision.body_force[k] / rho;
-                }
-                guo_source(collision.tau, collision.body_force, u, &mut source);
-            }
-            // NaN fails both comparisons
-            unstable |= !is_sound(rho, u[0] * u[0] + u[1] * u[1] + u[2] * u[2], max_u2);
-            equilibrium(rho, u, &mut feq);
-            let cover = solids.cover_of(n);
-            match cover {
-                None => {
-                    for i in 0..Q {
-                        fpost[i] = f[i] - omega * (f[i] - feq[i]);
-                    }
-                    if forced {
-                        for i in 0..Q {
-                            fpost[i] += source[i];
-                        }
-                    }
-                }
-                Some(c) => {
-                    let mut momentum = [[0.0; 3]; MAX_COVER];
-                    let cover = &solids.covers[c];
-                    let solid_velocity = solids.solid_velocities(cover, grid.position(x, y, z));
-                    let b_n = psm_collide(
-                        collision.solid,
-                        collision.weighting,
-                        collision.tau,
-                        &f,
-                        rho,
-                        &feq,
-                        cover,
-                        &solid_velocity,
-                        &mut fpost,
-                        &mut momentum,
-                    );
-                    if forced {
-                        for i in 0..Q {
-                            fpost[i] += (1.0 - b_n) * source[i];
-                        }
-                    }
-                    // SAFETY: cover c belongs to node n alone, and node n to this row alone.
-                    unsafe { exch.write(c, momentum) };
-                }
-            }
-            for i in 0..Q {
-                // SAFETY: node n is written by this row only.
-                unsafe { out.write(i * stride + n, fpost[i]) };
-            }
-        }
-        // SAFETY: each row writes its own flag.
-        unsafe { flags.write(row, unstable) };
-    });
+    for_each_row(
+        nz * ny,
+        || RowScratch::new(grid.n[0]),
+        |scratch, row| {
+            let (z, y) = (row / ny, row % ny + 1);
+            let sound = if by_rows { row_kernel(&sweep, y, z, scratch) } else { sweep.scalar_row(y, z) };
+            // SAFETY: each row writes its own flag.
+            unsafe { flags.write(row, !sound) };
+        },
+    );
     let row = row_flags.iter().position(|&bad| bad)?;
     Some(locate_unstable(grid, collision, src, &offsets, row, max_u2))
 }

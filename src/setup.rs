@@ -72,6 +72,23 @@ fn threads_per_rank() -> usize {
     return 1;
 }
 
+/// Cores this process may run on (its CPU affinity: `mpirun` binds each rank to one core when
+/// there are at most two ranks).
+fn cores_allowed() -> usize {
+    std::thread::available_parallelism().map_or(1, |n| n.get())
+}
+
+/// A warning when the threads of this rank outnumber the cores it may use.
+pub fn thread_warning(threads: usize, cores: usize) -> Option<String> {
+    (threads > cores).then(|| {
+        format!(
+            "fix lb/spinner: {threads} threads per rank (RAYON_NUM_THREADS) but this rank may run on {cores} core(s) \
+             only (CPU affinity: mpirun binds ranks to cores); the threads share them and run slower. \
+             Use 'mpirun --bind-to none' or '--map-by slot:PE={threads}', or RAYON_NUM_THREADS={cores}"
+        )
+    })
+}
+
 /// The setup report: a printable table and the warnings it raises.
 #[derive(Debug)]
 pub struct SetupReport {
@@ -107,7 +124,9 @@ pub fn setup_report(params: &FixParams, units: &LatticeUnits, stats: &SphereStat
     row("lattice viscosity nu dt_LB / dx^2", sig(units.nu_lattice, 6));
     row("relaxation time tau", sig(units.tau, 6));
     row("sound speed c_s", sig(units.sound_speed(), 6));
-    row("threads per rank (RAYON_NUM_THREADS)", format!("{}", threads_per_rank()));
+    let (threads, cores) = (threads_per_rank(), cores_allowed());
+    row("threads per rank (RAYON_NUM_THREADS), cores allowed", format!("{threads}, {cores}"));
+    warnings.extend(thread_warning(threads, cores));
     if stats.count > 0 {
         row("spheres in group", format!("{}", stats.count));
         row("nodes per diameter d/dx (smallest sphere)", sig(d / units.dx, 4));
@@ -184,6 +203,13 @@ mod tests {
         let tri = BoxChecks { triclinic: true, ..run() };
         assert!(err(&params(), &stats(1.0, 0.0), &tri).contains("orthogonal"));
         assert!(admit(&params(), &stats(1.0, 0.0), &run()).is_ok());
+    }
+
+    #[test]
+    fn more_threads_than_cores_is_warned() {
+        assert!(thread_warning(2, 2).is_none());
+        let w = thread_warning(2, 1).unwrap();
+        assert!(w.contains("2 threads per rank") && w.contains("1 core(s)") && w.contains("--bind-to none"), "{w}");
     }
 
     #[test]

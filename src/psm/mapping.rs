@@ -2,7 +2,8 @@
 //! covers, with its solid fraction. A pass of its own, before the sweep; the solid velocity of
 //! a node is computed from the sphere where the sweep needs it.
 
-use super::{solid_fraction, SolidField};
+use super::fraction::{column_chords, cut_fraction, whole_cell};
+use super::SolidField;
 use crate::lattice::Grid;
 use nalgebra::Vector3;
 
@@ -49,18 +50,30 @@ fn sphere_nodes(grid: &Grid, s: &LatticeSphere) -> Vec<(usize, f64)> {
     if x0 > x1 || y0 > y1 || z0 > z1 {
         return out;
     }
-    for z in z0..=z1 {
-        for y in y0..=y1 {
-            for x in x0..=x1 {
+    // column by column: the cut cells of one (x, y) column share their chords
+    let mut chords = [0.0; SAMPLES * SAMPLES];
+    for y in y0..=y1 {
+        for x in x0..=x1 {
+            let mut hits = None;
+            for z in z0..=z1 {
                 let p = grid.position(x, y, z);
                 let r = [p[0] - s.centre[0], p[1] - s.centre[1], p[2] - s.centre[2]];
-                let eps = solid_fraction(r, s.radius, SAMPLES);
+                let d = (r[0] * r[0] + r[1] * r[1] + r[2] * r[2]).sqrt();
+                let eps = match whole_cell(d, s.radius) {
+                    Some(eps) => eps,
+                    None => {
+                        let n = *hits.get_or_insert_with(|| column_chords(r[0], r[1], s.radius, SAMPLES, &mut chords));
+                        cut_fraction(&chords[..n], SAMPLES * SAMPLES, r[2])
+                    }
+                };
                 if eps > 0.0 {
                     out.push((grid.index(x, y, z), eps));
                 }
             }
         }
     }
+    // the field adds the nodes in lattice order (z, y, x), as before
+    out.sort_unstable_by_key(|&(n, _)| n);
     out
 }
 
@@ -110,6 +123,32 @@ mod tests {
             let u = field.solid_velocities(c, p)[0];
             assert!((u[0] - (0.01 + 0.002 * (p[1] - 8.1))).abs() < 1e-15);
             assert!((u[1] - (-0.002 * (p[0] - 7.3))).abs() < 1e-15);
+        }
+    }
+
+    /// Column by column with shared chords gives each node bitwise the fraction of the cell on
+    /// its own, in the same order.
+    #[test]
+    fn shared_chords_give_the_cell_fractions_exactly() {
+        use crate::psm::solid_fraction;
+        let grid = Grid::single([16, 16, 12], ZBoundary::Walls { top_velocity: [0.0; 2] });
+        for centre in [[7.3, 8.1, 2.0], [0.2, 15.9, 5.55], [8.0, 8.0, 6.0]] {
+            let s = LatticeSphere { centre, radius: 2.0, velocity: [0.0; 3], omega: [0.0; 3] };
+            let mapped = sphere_nodes(&grid, &s);
+            let mut direct = Vec::new();
+            for (x, y, z, n) in grid.interior() {
+                let p = grid.position(x, y, z);
+                let eps = solid_fraction([p[0] - centre[0], p[1] - centre[1], p[2] - centre[2]], 2.0, SAMPLES);
+                if eps > 0.0 {
+                    direct.push((n, eps));
+                }
+            }
+            // the lattice is not periodic here: nodes near the edges are those of this rank only
+            assert_eq!(mapped.len(), direct.len(), "centre {centre:?}");
+            for (a, b) in mapped.iter().zip(&direct) {
+                assert_eq!(a.0, b.0);
+                assert_eq!(a.1.to_bits(), b.1.to_bits());
+            }
         }
     }
 

@@ -228,6 +228,8 @@ lbspinner::BoxInfo FixLbSpinner::box_info()
 
 void FixLbSpinner::setup(int /*vflag*/)
 {
+  shim_seconds = 0.0;
+  run_first_step = update->ntimestep;
   lbspinner::SphereSummary summary = summarize_spheres();
   lbspinner::BoxInfo box = box_info();
 
@@ -252,8 +254,22 @@ void FixLbSpinner::setup(int /*vflag*/)
 void FixLbSpinner::post_force(int /*vflag*/)
 {
   if (impl->solver->coupling_due(update->ntimestep, false)) couple();
+  double start = MPI_Wtime();
   apply_loads();
+  shim_seconds += MPI_Wtime() - start;
   if (impl->interface.lubrication) lubricate();
+}
+
+/* the fix's own timing breakdown of the run (printed just before LAMMPS's own) */
+
+void FixLbSpinner::post_run()
+{
+  try {
+    auto table = impl->solver->run_report(shim_seconds, update->ntimestep - run_first_step);
+    if (comm->me == 0) utils::logmesg(lmp, std::string(table));
+  } catch (rust::Error &e) {
+    error->one(FLERR, std::string(e.what()));
+  }
 }
 
 /* ----------------------------------------------------------------------

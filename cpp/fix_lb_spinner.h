@@ -32,6 +32,7 @@ class FixLbSpinner : public Fix {
   void init() override;
   void setup(int) override;
   void post_force(int) override;
+  void post_run() override;
   void reset_dt() override;
 
   void grow_arrays(int) override;
@@ -62,6 +63,8 @@ class FixLbSpinner : public Fix {
   double **loads;                 // per atom (array_atom): hydrodynamic force, torque (held),
                                   // lubrication force, torque (this step), LAMMPS units
   int reverse_column;             // first column the reverse communication sums into
+  double shim_seconds = 0.0;      // this run's time applying held loads and torques
+  bigint run_first_step = 0;
   bigint totals_step;       // timestep of the cached thermo totals
   double totals[10];        // force, torque, max speed, Mach, mass, kinetic energy
 

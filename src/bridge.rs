@@ -154,6 +154,10 @@ pub mod ffi {
 
         /// Bytes of the fluid on this rank.
         fn memory_bytes(self: &FixSolver) -> f64;
+
+        /// The timing table of the run just ended (collective for model lb), with the shim's
+        /// seconds for the held loads and the run's length in steps.
+        fn run_report(self: &FixSolver, shim_seconds: f64, steps: i64) -> Result<String>;
     }
 }
 
@@ -292,5 +296,9 @@ impl FixSolver {
 
     fn memory_bytes(&self) -> f64 {
         self.0.memory_bytes() as f64
+    }
+
+    fn run_report(&self, shim_seconds: f64, steps: i64) -> Result<String> {
+        guard(|| Ok(self.0.run_report(shim_seconds, steps)))
     }
 }

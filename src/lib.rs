@@ -27,4 +27,5 @@ pub mod params;
 pub mod psm;
 pub mod setup;
 pub mod solver;
+pub mod timing;
 pub mod units;

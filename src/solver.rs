@@ -9,7 +9,9 @@ use crate::fix_error;
 use crate::io::restart::{Checksum, RecordHeader, HEADER_LEN};
 use crate::params::{FixParams, Model};
 use crate::setup::{admit, setup_report, BoxChecks, SetupReport};
+use crate::timing::{timed, RunTimes};
 use crate::units::{BoxGeometry, LatticeUnits, SphereStats};
+use std::cell::Cell;
 
 /// The box, this rank's part of it and what MPI needs, at setup (or at a restart read).
 #[derive(Clone, Copy, Debug)]
@@ -42,6 +44,12 @@ pub struct Solver {
     warned_wall: bool,
     /// Checksum of a restart record being written, chunk by chunk.
     restart_sum: Checksum,
+    /// Phase times: cumulative ones of the fix outside the model, and a snapshot at setup.
+    output_seconds: f64,
+    lubrication_seconds: Cell<f64>,
+    updates: u64,
+    lubrication_steps: Cell<u64>,
+    run_start: RunTimes,
 }
 
 impl Solver {
@@ -53,7 +61,47 @@ impl Solver {
             last_coupled: None,
             warned_wall: false,
             restart_sum: Checksum::default(),
+            output_seconds: 0.0,
+            lubrication_seconds: Cell::new(0.0),
+            updates: 0,
+            lubrication_steps: Cell::new(0),
+            run_start: RunTimes::default(),
         }
+    }
+
+    /// Phase times accumulated since the fix was made.
+    fn times_so_far(&self) -> RunTimes {
+        let mut t = RunTimes {
+            updates: self.updates,
+            lubrication_steps: self.lubrication_steps.get(),
+            output: self.output_seconds,
+            lubrication: self.lubrication_seconds.get(),
+            ..RunTimes::default()
+        };
+        if let Some(Hydro::Lb(lb)) = &self.model {
+            t.map = lb.map_seconds;
+            t.halo = lb.fluid.halo_seconds;
+            t.sweep = lb.fluid.sweep_seconds;
+            t.forces = lb.forces_seconds;
+        }
+        t
+    }
+
+    /// The timing table of the run since the last setup (collective for model lb), given the
+    /// shim's own seconds and the run's length in DEM steps.
+    pub fn run_report(&self, shim_seconds: f64, steps: i64) -> String {
+        let (now, start) = (self.times_so_far(), self.run_start);
+        let run = RunTimes {
+            updates: now.updates - start.updates,
+            lubrication_steps: now.lubrication_steps - start.lubrication_steps,
+            ..RunTimes::default()
+        };
+        let phases: [f64; 6] = std::array::from_fn(|k| now.phases()[k] - start.phases()[k]);
+        let (slowest, average) = match &self.model {
+            Some(Hydro::Lb(lb)) => lb.slowest_and_average(phases),
+            _ => (phases, phases),
+        };
+        run.report(&slowest, &average, shim_seconds, steps, self.params.nevery)
     }
 
     pub fn params(&self) -> &FixParams {
@@ -110,6 +158,7 @@ impl Solver {
                 self.built_box = Some(run.geometry);
             }
         }
+        self.run_start = self.times_so_far();
         Ok(report)
     }
 
@@ -154,9 +203,10 @@ impl Solver {
                     }
                 }
                 lb.couple(step, spheres, loads)?;
-                lb.write_outputs(step, &self.params)?;
+                timed(&mut self.output_seconds, || lb.write_outputs(step, &self.params))?;
             }
         }
+        self.updates += 1;
         self.last_coupled = Some(step);
         Ok(warnings)
     }
@@ -164,7 +214,11 @@ impl Solver {
     /// Lubrication corrections of one DEM step (see `crate::lubrication`).
     pub fn lubricate(&self, spheres: &Spheres, loads: &mut SphereLoads) -> Result<()> {
         let cut = self.params.lubrication.ok_or_else(|| Error::Internal("lubrication is off".into()))?;
-        crate::lubrication::lubricate(spheres, self.params.viscosity, cut, loads)
+        let mut seconds = self.lubrication_seconds.get();
+        let result = timed(&mut seconds, || crate::lubrication::lubricate(spheres, self.params.viscosity, cut, loads));
+        self.lubrication_seconds.set(seconds);
+        self.lubrication_steps.set(self.lubrication_steps.get() + 1);
+        result
     }
 
     /// Kinetic energy, fastest speed, its lattice Mach number and mass of the fluid, LAMMPS

@@ -255,3 +255,23 @@ fn a_restart_write_keeps_each_rank_near_its_own_sub_grid() {
         );
     }
 }
+
+/// Every run ends with the fix's timing table: its phases, per LB update and per DEM step.
+#[test]
+fn a_run_ends_with_the_fix_timing_table() {
+    for np in [0, 2] {
+        let input = lb_input(6.0, &TWO, "lubrication 0.001 0.25", "run 40");
+        let run = run_lammps(&scratch(&format!("timing_{np}")), np, &input, &[]);
+        assert!(run.ok, "{}", run.text);
+        assert!(
+            run.log.contains("fix lb/spinner timing of this run (40 steps, 5 LB updates at nevery 10"),
+            "{}",
+            run.log
+        );
+        for phase in ["mapping", "halo exchange", "sweep", "forces", "fluid output", "lubrication", "held loads"] {
+            assert!(run.log.lines().any(|l| l.trim_start().starts_with(phase)), "no '{phase}' row\n{}", run.log);
+        }
+        let lub = run.log.lines().find(|l| l.trim_start().starts_with("lubrication")).unwrap();
+        assert!(lub.contains("ms per DEM step"), "{lub}");
+    }
+}

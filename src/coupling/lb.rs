@@ -22,6 +22,9 @@ pub struct LbCoupling {
     transport: Box<dyn Transport>,
     lattice_spheres: Vec<LatticeSphere>,
     centres: Vec<[f64; 3]>,
+    /// Seconds mapping the spheres and summing their loads, accumulated over calls.
+    pub map_seconds: f64,
+    pub forces_seconds: f64,
 }
 
 impl LbCoupling {
@@ -41,6 +44,8 @@ impl LbCoupling {
             transport,
             lattice_spheres: Vec::new(),
             centres: Vec::new(),
+            map_seconds: 0.0,
+            forces_seconds: 0.0,
         }
     }
 
@@ -128,6 +133,15 @@ impl LbCoupling {
         Ok(())
     }
 
+    /// The slowest rank's and the average of `values` (collective).
+    pub fn slowest_and_average<const N: usize>(&self, values: [f64; N]) -> ([f64; N], [f64; N]) {
+        let (mut max, mut sum) = (values, values);
+        self.transport.max(&mut max);
+        self.transport.sum(&mut sum);
+        let ranks = self.transport.size() as f64;
+        (max, sum.map(|v| v / ranks))
+    }
+
     /// Totals over the whole fluid (all ranks), lattice units.
     pub fn summary(&self) -> FluidSummary {
         let local = summarize(&self.fluid.grid, &self.fluid.f, &self.fluid.collision);
@@ -192,12 +206,15 @@ impl LbCoupling {
 
 impl HydroCoupling for LbCoupling {
     fn couple(&mut self, step: i64, spheres: &Spheres, loads: &mut SphereLoads) -> Result<()> {
+        let start = std::time::Instant::now();
         self.load_spheres(spheres);
         self.fluid.map(&self.lattice_spheres);
         if self.fluid.steps == 0 {
             self.fluid.equilibrate_solid_nodes();
         }
+        self.map_seconds += start.elapsed().as_secs_f64();
         let unstable = self.fluid.step(self.transport.as_mut())?;
+        let start = std::time::Instant::now();
         let momentum = self.fluid.sphere_momentum(&self.centres);
         for (j, m) in momentum.iter().enumerate() {
             let (f, t) = self.units.loads_to_lammps(m);
@@ -205,7 +222,9 @@ impl HydroCoupling for LbCoupling {
             loads.torque[3 * j..3 * j + 3].copy_from_slice(&t);
         }
         let local = self.fault(step, unstable, spheres, loads);
-        match self.transport.agree_on_fault(local) {
+        let agreed = self.transport.agree_on_fault(local);
+        self.forces_seconds += start.elapsed().as_secs_f64();
+        match agreed {
             Some(message) => Err(Error::Run(message)),
             None => Ok(()),
         }

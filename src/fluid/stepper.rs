@@ -7,6 +7,7 @@ use super::{stream_collide, Collision, Unstable};
 use crate::decomposition::{exchange_halo, Transport};
 use crate::lattice::{Grid, Populations};
 use crate::psm::{map_spheres, momentum_exchange, LatticeSphere, SolidField, SphereMomentum, MAX_COVER};
+use crate::timing::timed;
 
 pub struct LbFluid {
     pub grid: Grid,
@@ -19,6 +20,9 @@ pub struct LbFluid {
     pub exchange: Vec<[[f64; 3]; MAX_COVER]>,
     /// LB steps taken.
     pub steps: u64,
+    /// Seconds in the halo exchange and in the sweep, accumulated over steps.
+    pub halo_seconds: f64,
+    pub sweep_seconds: f64,
 }
 
 impl LbFluid {
@@ -27,7 +31,17 @@ impl LbFluid {
         let f = Populations::at_rest(&grid, 1.0);
         let scratch = f.clone();
         let solids = SolidField::empty(grid.n_nodes());
-        LbFluid { grid, collision, f, scratch, solids, exchange: Vec::new(), steps: 0 }
+        LbFluid {
+            grid,
+            collision,
+            f,
+            scratch,
+            solids,
+            exchange: Vec::new(),
+            steps: 0,
+            halo_seconds: 0.0,
+            sweep_seconds: 0.0,
+        }
     }
 
     /// Map spheres onto the lattice for the next step.
@@ -54,11 +68,12 @@ impl LbFluid {
     /// One LB step: halo exchange, then stream and collide every interior node. Returns the
     /// first node of this rank the sweep found unstable, if any (the step is taken anyway).
     pub fn step(&mut self, transport: &mut dyn Transport) -> Result<Option<Unstable>> {
-        exchange_halo(&self.grid, &mut self.f, transport)?;
+        timed(&mut self.halo_seconds, || exchange_halo(&self.grid, &mut self.f, transport))?;
         self.exchange.clear();
         self.exchange.resize(self.solids.covers.len(), [[0.0; 3]; MAX_COVER]);
-        let unstable =
-            stream_collide(&self.grid, &self.collision, &self.f, &mut self.scratch, &self.solids, &mut self.exchange);
+        let unstable = timed(&mut self.sweep_seconds, || {
+            stream_collide(&self.grid, &self.collision, &self.f, &mut self.scratch, &self.solids, &mut self.exchange)
+        });
         std::mem::swap(&mut self.f, &mut self.scratch);
         self.steps += 1;
         Ok(unstable)

@@ -1,6 +1,8 @@
 //! `lb_bench`: the machine's memory copy bandwidth and the LB update rate (MLUPS) of the paper's
 //! 480 x 480 x 12 lattice, without spheres and with 7334 spheres at area fraction 0.4 (d = 4 dx),
-//! and the fraction of the bandwidth limit each reaches. Not a test: run it on a quiet machine.
+//! and the fraction of the bandwidth limit each reaches; the node-by-node reference sweep beside
+//! the row kernel; mapping per sphere; the lubrication pass per DEM step; and the projected time
+//! of the paper's 50-lap run. Not a test: run it on a quiet machine.
 //!
 //!   cargo run --release --bin lb_bench [-- --steps N --size NX NY NZ --phi PHI]
 //!
@@ -158,6 +160,7 @@ fn main() {
             100.0 * mlups / (bw / 304e6)
         );
     }
+    let mut lb_step_with_spheres = 0.0;
     for (label, with_spheres) in [("fluid only", false), ("with spheres", true)] {
         let mut fluid = LbFluid::new(grid.clone(), collision);
         let mut t = LocalTransport;
@@ -182,8 +185,9 @@ fn main() {
         }
         let total = t_map + t_step + t_sum;
         let mlups = nodes * steps as f64 / total / 1e6;
+        let per_sphere = if list.is_empty() { 0.0 } else { 1e6 * t_map / steps as f64 / list.len() as f64 };
         println!(
-            "{label:>13}: {mlups:6.2} MLUPS ({} spheres, {:.1}% of the 304 B limit, {:.1}% of the 456 B limit); per step: map {:.1} ms, sweep {:.1} ms, forces {:.1} ms",
+            "{label:>13}: {mlups:6.2} MLUPS ({} spheres, {:.1}% of the 304 B limit, {:.1}% of the 456 B limit); per step: map {:.1} ms ({per_sphere:.2} us per sphere), halo + sweep {:.1} ms, forces {:.1} ms",
             list.len(),
             100.0 * mlups / (bw / 304e6),
             100.0 * mlups / (bw / 456e6),
@@ -191,5 +195,37 @@ fn main() {
             1e3 * t_step / steps as f64,
             1e3 * t_sum / steps as f64
         );
+        if with_spheres {
+            lb_step_with_spheres = total / steps as f64;
+        }
     }
+
+    // per DEM step: the lubrication pass over the same spheres in LAMMPS units (d = 1, dx = d/4)
+    let dx = 0.25;
+    let n = spheres.len();
+    let x: Vec<f64> = spheres.iter().flat_map(|s| s.centre.map(|c| c * dx)).collect();
+    let v = vec![0.01; 3 * n];
+    let w: Vec<f64> = spheres.iter().flat_map(|_| [0.0, 0.0, -0.1]).collect();
+    let radius = vec![0.5; n];
+    let tag: Vec<i64> = (1..=n as i64).collect();
+    let cut = lbspinner::lubrication::LubricationCutoffs { inner: 1e-3, outer: 0.25 };
+    let spheres_lammps = lbspinner::coupling::Spheres::new(n, &x, &v, &w, &radius, &tag).unwrap();
+    let (mut f, mut t) = (vec![0.0; 3 * n], vec![0.0; 3 * n]);
+    let reps = 20;
+    let a = Instant::now();
+    for _ in 0..reps {
+        let mut loads = lbspinner::coupling::SphereLoads::new(n, &mut f, &mut t).unwrap();
+        lbspinner::lubrication::lubricate(&spheres_lammps, 1.0, cut, &mut loads).unwrap();
+    }
+    let lubrication = a.elapsed().as_secs_f64() / reps as f64;
+    println!("  lubrication pass: {:.3} ms per DEM step ({n} spheres, cell search every step)", 1e3 * lubrication);
+
+    // the paper's run: 50 laps at Re = 0.1 are 8.4e5 LB steps; at nevery = 10, 8.4e6 DEM steps
+    let (lb_steps, dem_steps) = (8.4e5, 8.4e6);
+    let hours = (lb_steps * lb_step_with_spheres + dem_steps * lubrication) / 3600.0;
+    println!(
+        "projected 50-lap paper run on this lattice and {threads} thread(s), nevery 10: {:.1} h of LB + {:.1} h of lubrication = {hours:.1} h (LAMMPS's own DEM not included)",
+        lb_steps * lb_step_with_spheres / 3600.0,
+        dem_steps * lubrication / 3600.0
+    );
 }

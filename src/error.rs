@@ -32,6 +32,11 @@ macro_rules! fix_error {
     ($($arg:tt)*) => { $crate::error::Error::Fix(format!($($arg)*)) };
 }
 
+/// A warning's text, with the fix's name.
+pub fn warning(text: impl std::fmt::Display) -> String {
+    format!("fix lb/spinner: {text}")
+}
+
 /// A number as C's `%g` prints it (6 significant digits, trailing zeros dropped), so messages
 /// show `1e+300` rather than three hundred digits.
 pub fn g(x: f64) -> String {

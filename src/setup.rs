@@ -1,7 +1,7 @@
 //! What the fix checks and prints at setup: the spheres and the box it admits, and the table of
 //! dimensionless groups (DESIGN section 3) with the warnings it raises.
 
-use crate::error::{g, sig, Result};
+use crate::error::{g, sig, warning, Result};
 use crate::fix_error;
 use crate::params::{FixParams, Model};
 use crate::units::{LatticeUnits, SphereStats};
@@ -81,11 +81,11 @@ fn cores_allowed() -> usize {
 /// A warning when the threads of this rank outnumber the cores it may use.
 pub fn thread_warning(threads: usize, cores: usize) -> Option<String> {
     (threads > cores).then(|| {
-        format!(
-            "fix lb/spinner: {threads} threads per rank (RAYON_NUM_THREADS) but this rank may run on {cores} core(s) \
+        warning(format!(
+            "{threads} threads per rank (RAYON_NUM_THREADS) but this rank may run on {cores} core(s) \
              only (CPU affinity: mpirun binds ranks to cores); the threads share them and run slower. \
              Use 'mpirun --bind-to none' or '--map-by slot:PE={threads}', or RAYON_NUM_THREADS={cores}"
-        )
+        ))
     })
 }
 
@@ -152,19 +152,19 @@ pub fn setup_report(params: &FixParams, units: &LatticeUnits, stats: &SphereStat
     }
     let table = format!("fix lb/spinner lattice and dimensionless groups:\n{t}");
     if mach > 0.1 {
-        warnings.push(format!(
-            "fix lb/spinner: lattice Mach number {} > 0.1; compressibility errors grow (reduce nevery or dt)",
+        warnings.push(warning(format!(
+            "lattice Mach number {} > 0.1; compressibility errors grow (reduce nevery or dt)",
             sig(mach, 3)
-        ));
+        )));
     }
     if units.tau > 2.0 {
-        warnings.push(format!(
-            "fix lb/spinner: tau = {} > 2; half-way bounce-back walls lose accuracy (increase dx or reduce nevery)",
+        warnings.push(warning(format!(
+            "tau = {} > 2; half-way bounce-back walls lose accuracy (increase dx or reduce nevery)",
             sig(units.tau, 3)
-        ));
+        )));
     }
     if units.tau < 0.55 {
-        warnings.push(format!("fix lb/spinner: tau = {} is close to 1/2; BGK may be unstable", sig(units.tau, 4)));
+        warnings.push(warning(format!("tau = {} is close to 1/2; BGK may be unstable", sig(units.tau, 4))));
     }
     SetupReport { table, warnings }
 }

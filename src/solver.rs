@@ -4,7 +4,7 @@
 
 use crate::coupling::{Drag, HydroCoupling, LbCoupling, SphereLoads, Spheres};
 use crate::decomposition::{local_grid, LocalTransport, MpiTransport, Subdomain, Transport};
-use crate::error::{g, Error, Result};
+use crate::error::{g, warning, Error, Result};
 use crate::fix_error;
 use crate::io::restart::{Checksum, RecordHeader, HEADER_LEN};
 use crate::params::{FixParams, Model};
@@ -347,12 +347,12 @@ fn wall_overlap(spheres: &Spheres, b: &BoxGeometry) -> Option<String> {
         } else {
             return None;
         };
-        Some(format!(
-            "fix lb/spinner: sphere {} overlaps the wall at {wall} (centre z = {}, radius {}): the fluid beyond the \
+        Some(warning(format!(
+            "sphere {} overlaps the wall at {wall} (centre z = {}, radius {}): the fluid beyond the \
              wall is not modelled and its hydrodynamic load is wrong (reported once)",
             spheres.tag[j],
             g(z),
             g(r)
-        ))
+        )))
     })
 }

@@ -1,0 +1,4 @@
+//! Mean squared displacement and cluster rotation.
+
+pub mod msd;
+pub mod rotation;

@@ -1,0 +1,334 @@
+//! LAMMPS text dumps (`dump custom`), read one frame at a time.
+//!
+//! Columns are found by name from the `ITEM: ATOMS` header: `id`, positions `xu yu` (unwrapped,
+//! preferred) or `x y`, `radius` (or `diameter`), and optionally `vx vy`. The box comes from
+//! `ITEM: BOX BOUNDS` (orthogonal; x and y periodic). Atoms are sorted by id in each frame.
+
+use crate::geometry::PeriodicBox;
+use std::io::BufRead;
+
+/// One dump frame, projected on the x-y plane.
+#[derive(Clone, Debug)]
+pub struct Frame {
+    pub step: i64,
+    pub bx: PeriodicBox,
+    pub id: Vec<i64>,
+    /// Positions: unwrapped (`xu yu`) when the dump has them, else as written (`x y`).
+    pub pos: Vec<[f64; 2]>,
+    pub unwrapped: bool,
+    pub radius: Vec<f64>,
+    /// Velocities `vx vy` when the dump has them.
+    pub vel: Option<Vec<[f64; 2]>>,
+}
+
+impl Frame {
+    pub fn len(&self) -> usize {
+        self.pos.len()
+    }
+    pub fn is_empty(&self) -> bool {
+        self.pos.is_empty()
+    }
+    /// Mean diameter (1 when the frame is empty).
+    pub fn mean_diameter(&self) -> f64 {
+        if self.radius.is_empty() {
+            1.0
+        } else {
+            2.0 * self.radius.iter().sum::<f64>() / self.radius.len() as f64
+        }
+    }
+}
+
+/// Column indices found in an `ITEM: ATOMS` header.
+#[derive(Clone, Debug, PartialEq)]
+struct Columns {
+    n: usize,
+    id: usize,
+    x: usize,
+    y: usize,
+    unwrapped: bool,
+    radius: usize,
+    radius_is_diameter: bool,
+    vel: Option<(usize, usize)>,
+}
+
+impl Columns {
+    fn from_header(names: &[&str]) -> Result<Columns, String> {
+        let find = |name: &str| names.iter().position(|c| *c == name);
+        let id = find("id").ok_or("no 'id' column in ITEM: ATOMS")?;
+        let (x, y, unwrapped) = match (find("xu"), find("yu"), find("x"), find("y")) {
+            (Some(xu), Some(yu), _, _) => (xu, yu, true),
+            (_, _, Some(x), Some(y)) => (x, y, false),
+            _ => return Err("no position columns (xu yu or x y) in ITEM: ATOMS".into()),
+        };
+        let (radius, radius_is_diameter) = match (find("radius"), find("diameter")) {
+            (Some(r), _) => (r, false),
+            (None, Some(d)) => (d, true),
+            _ => return Err("no 'radius' or 'diameter' column in ITEM: ATOMS".into()),
+        };
+        let vel = match (find("vx"), find("vy")) {
+            (Some(a), Some(b)) => Some((a, b)),
+            _ => None,
+        };
+        Ok(Columns { n: names.len(), id, x, y, unwrapped, radius, radius_is_diameter, vel })
+    }
+}
+
+/// Streaming reader over the frames of one dump file.
+pub struct DumpReader {
+    path: String,
+    input: Box<dyn BufRead>,
+    line_no: usize,
+    buf: String,
+    /// Next line already read (a lookahead after the atoms of a frame).
+    done: bool,
+}
+
+impl DumpReader {
+    /// Open a dump (gzip when the name ends in .gz).
+    pub fn open(path: &str) -> Result<DumpReader, String> {
+        Self::open_with_progress(path, None)
+    }
+
+    /// Open a dump; `bar` is advanced by the bytes read from disk.
+    pub fn open_with_progress(path: &str, bar: Option<indicatif::ProgressBar>) -> Result<DumpReader, String> {
+        let input = super::open_text(path, bar)?;
+        Ok(Self::from_reader(path, input))
+    }
+
+    /// Read from any buffered source; `path` is used in messages.
+    pub fn from_reader(path: &str, input: Box<dyn BufRead>) -> DumpReader {
+        DumpReader { path: path.to_string(), input, line_no: 0, buf: String::new(), done: false }
+    }
+
+    fn err(&self, msg: impl std::fmt::Display) -> String {
+        format!("{} line {}: {}", self.path, self.line_no, msg)
+    }
+
+    /// The next line without its end, or None at end of file.
+    fn next_line(&mut self) -> Result<Option<&str>, String> {
+        self.buf.clear();
+        let n = self.input.read_line(&mut self.buf).map_err(|e| {
+            format!("{} line {}: read error: {}", self.path, self.line_no + 1, e)
+        })?;
+        if n == 0 {
+            return Ok(None);
+        }
+        self.line_no += 1;
+        Ok(Some(self.buf.trim_end_matches(['\n', '\r'])))
+    }
+
+    fn expect_line(&mut self, what: &str) -> Result<String, String> {
+        match self.next_line()? {
+            Some(l) => Ok(l.to_string()),
+            None => {
+                self.line_no += 1;
+                Err(self.err(format!("unexpected end of file, expected {what}")))
+            }
+        }
+    }
+
+    fn expect_item(&mut self, item: &str) -> Result<String, String> {
+        let line = self.expect_line(&format!("'ITEM: {item}'"))?;
+        let rest = line.trim().strip_prefix("ITEM:").map(str::trim);
+        match rest {
+            Some(r) if r.starts_with(item) => Ok(r[item.len()..].trim().to_string()),
+            _ => Err(self.err(format!("expected 'ITEM: {item}', found '{}'", clip(&line)))),
+        }
+    }
+
+    fn parse<T: std::str::FromStr>(&self, s: &str, what: &str) -> Result<T, String> {
+        s.parse::<T>().map_err(|_| self.err(format!("bad {what} '{}'", clip(s))))
+    }
+
+    /// Read the next frame; Ok(None) at a clean end of file.
+    pub fn next_frame(&mut self) -> Result<Option<Frame>, String> {
+        if self.done {
+            return Ok(None);
+        }
+        // ITEM: TIMESTEP (skip blank lines between frames)
+        let first = loop {
+            match self.next_line()? {
+                None => {
+                    self.done = true;
+                    return Ok(None);
+                }
+                Some(l) if l.trim().is_empty() => continue,
+                Some(l) => break l.trim().to_string(),
+            }
+        };
+        if first != "ITEM: TIMESTEP" {
+            self.done = true;
+            return Err(self.err(format!("expected 'ITEM: TIMESTEP', found '{}'", clip(&first))));
+        }
+        let result = self.frame_body();
+        if result.is_err() {
+            self.done = true;
+        }
+        result.map(Some)
+    }
+
+    fn frame_body(&mut self) -> Result<Frame, String> {
+        let line = self.expect_line("the timestep")?;
+        let step: i64 = self.parse(line.trim(), "timestep")?;
+        self.expect_item("NUMBER OF ATOMS")?;
+        let line = self.expect_line("the number of atoms")?;
+        let n: usize = self.parse(line.trim(), "number of atoms")?;
+        let bounds = self.expect_item("BOX BOUNDS")?;
+        if bounds.split_whitespace().any(|w| w == "xy" || w == "xz" || w == "yz") {
+            return Err(self.err("triclinic boxes are not supported (orthogonal box expected)"));
+        }
+        let mut lo = [0.0f64; 3];
+        let mut hi = [0.0f64; 3];
+        for d in 0..3 {
+            let line = self.expect_line("box bounds 'lo hi'")?;
+            let w: Vec<&str> = line.split_whitespace().collect();
+            if w.len() != 2 {
+                return Err(self.err(format!("expected 2 numbers 'lo hi' for the box, found '{}'", clip(&line))));
+            }
+            lo[d] = self.parse(w[0], "box bound")?;
+            hi[d] = self.parse(w[1], "box bound")?;
+            if !(hi[d] > lo[d]) || !lo[d].is_finite() || !hi[d].is_finite() {
+                return Err(self.err(format!("box bounds '{}' are not lo < hi", clip(&line))));
+            }
+        }
+        let header = self.expect_item("ATOMS")?;
+        let names: Vec<&str> = header.split_whitespace().collect();
+        let cols = Columns::from_header(&names).map_err(|e| self.err(e))?;
+        let bx = PeriodicBox::new([lo[0], lo[1]], [hi[0] - lo[0], hi[1] - lo[1]]);
+        let mut rows: Vec<(i64, [f64; 2], f64, [f64; 2])> = Vec::with_capacity(n.min(1 << 24));
+        for _ in 0..n {
+            let line = self.expect_line("an atom line")?;
+            let mut fields = [""; 64];
+            let mut count = 0;
+            for w in line.split_whitespace() {
+                if count < fields.len() {
+                    fields[count] = w;
+                }
+                count += 1;
+            }
+            if count != cols.n || count > fields.len() {
+                return Err(self.err(format!("expected {} columns ({}), found {}", cols.n, header, count)));
+            }
+            let id: i64 = self.parse(fields[cols.id], "id")?;
+            let x: f64 = self.parse(fields[cols.x], "x")?;
+            let y: f64 = self.parse(fields[cols.y], "y")?;
+            let mut r: f64 = self.parse(fields[cols.radius], "radius")?;
+            if cols.radius_is_diameter {
+                r *= 0.5;
+            }
+            if !x.is_finite() || !y.is_finite() || !r.is_finite() || r < 0.0 {
+                return Err(self.err("non-finite position or negative radius"));
+            }
+            let v = match cols.vel {
+                Some((a, b)) => [self.parse(fields[a], "vx")?, self.parse(fields[b], "vy")?],
+                None => [0.0, 0.0],
+            };
+            rows.push((id, [x, y], r, v));
+        }
+        rows.sort_by_key(|r| r.0);
+        if let Some(w) = rows.windows(2).find(|w| w[0].0 == w[1].0) {
+            return Err(self.err(format!("atom id {} appears twice in the frame of step {step}", w[0].0)));
+        }
+        Ok(Frame {
+            step,
+            bx,
+            id: rows.iter().map(|r| r.0).collect(),
+            pos: rows.iter().map(|r| r.1).collect(),
+            unwrapped: cols.unwrapped,
+            radius: rows.iter().map(|r| r.2).collect(),
+            vel: cols.vel.map(|_| rows.iter().map(|r| r.3).collect()),
+        })
+    }
+}
+
+impl Iterator for DumpReader {
+    type Item = Result<Frame, String>;
+    fn next(&mut self) -> Option<Self::Item> {
+        self.next_frame().transpose()
+    }
+}
+
+/// Read every frame of a dump.
+pub fn read_all(path: &str) -> Result<Vec<Frame>, String> {
+    DumpReader::open(path)?.collect()
+}
+
+/// Read the frame with timestep `step` (the last frame when None).
+pub fn read_step(path: &str, step: Option<i64>) -> Result<Frame, String> {
+    let mut last = None;
+    for f in DumpReader::open(path)? {
+        let f = f?;
+        if Some(f.step) == step {
+            return Ok(f);
+        }
+        last = Some(f);
+    }
+    match (step, last) {
+        (None, Some(f)) => Ok(f),
+        (None, None) => Err(format!("{path}: no frames in the dump")),
+        (Some(s), _) => Err(format!("{path}: no frame with step {s}")),
+    }
+}
+
+/// Write a frame as a LAMMPS text dump (for test fixtures and converted data).
+pub fn write_frame(w: &mut impl std::io::Write, f: &Frame) -> std::io::Result<()> {
+    writeln!(w, "ITEM: TIMESTEP\n{}\nITEM: NUMBER OF ATOMS\n{}", f.step, f.len())?;
+    writeln!(w, "ITEM: BOX BOUNDS pp pp ff")?;
+    for d in 0..2 {
+        writeln!(w, "{} {}", f.bx.lo[d], f.bx.lo[d] + f.bx.len[d])?;
+    }
+    writeln!(w, "-0.5 0.5")?;
+    writeln!(w, "ITEM: ATOMS id type x y z xu yu vx vy omegaz radius")?;
+    for i in 0..f.len() {
+        let p = f.pos[i];
+        let wp = f.bx.wrap(p);
+        let v = f.vel.as_ref().map_or([0.0, 0.0], |v| v[i]);
+        writeln!(w, "{} 1 {} {} 0 {} {} {} {} 0 {}", f.id[i], wp[0], wp[1], p[0], p[1], v[0], v[1], f.radius[i])?;
+    }
+    Ok(())
+}
+
+fn clip(s: &str) -> String {
+    if s.chars().count() > 60 {
+        format!("{}...", s.chars().take(60).collect::<String>())
+    } else {
+        s.to_string()
+    }
+}
+
+/// A dump reader with a progress bar on standard error (bytes of the file; shown for files over
+/// 20 MB when standard error is a terminal). Call `finish_and_clear` on the bar at the end.
+pub fn open_with_bar(path: &str) -> Result<(DumpReader, indicatif::ProgressBar), String> {
+    let size = std::fs::metadata(path).map_err(|e| format!("cannot open {path}: {e}"))?.len();
+    let bar = if size > 20_000_000 {
+        let b = indicatif::ProgressBar::new(size);
+        b.set_style(
+            indicatif::ProgressStyle::with_template("{spinner} [{elapsed_precise}] {wide_bar} {bytes}/{total_bytes} {msg}")
+                .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()),
+        );
+        b
+    } else {
+        indicatif::ProgressBar::hidden()
+    };
+    Ok((DumpReader::open_with_progress(path, Some(bar.clone()))?, bar))
+}
+
+/// Call `f` on every frame of the dump (every `every`-th frame), with a progress bar.
+pub fn for_each_frame(path: &str, every: usize, mut f: impl FnMut(Frame) -> Result<(), String>) -> Result<usize, String> {
+    let (reader, bar) = open_with_bar(path)?;
+    let mut count = 0;
+    for (k, fr) in reader.enumerate() {
+        let fr = fr.inspect_err(|_| bar.finish_and_clear())?;
+        if k % every.max(1) != 0 {
+            continue;
+        }
+        bar.set_message(format!("frame {} (step {})", k, fr.step));
+        f(fr).inspect_err(|_| bar.finish_and_clear())?;
+        count += 1;
+    }
+    bar.finish_and_clear();
+    if count == 0 {
+        return Err(format!("{path}: no frames in the dump"));
+    }
+    Ok(count)
+}

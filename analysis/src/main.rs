@@ -1,0 +1,357 @@
+//! `spinner-analysis`: observables and figures of spinner-gel runs (see analysis/README.md).
+
+use clap::{Parser, Subcommand, ValueEnum};
+use spinner_analysis::io::dump::{for_each_frame, read_step};
+use spinner_analysis::io::run_info::RunInfo;
+use spinner_analysis::network::{angles, stats};
+use spinner_analysis::table::Table;
+use spinner_analysis::{dynamics, fluid, io, plot, report, rheology, structure};
+
+#[derive(Parser)]
+#[command(name = "spinner-analysis", version, about = "Analysis of spinner-gel runs: LAMMPS dumps and lb/spinner fluid slices in, CSV tables and PNG figures out", long_about = None)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(clap::Args, Clone)]
+struct Common {
+    /// Bond when the surface gap |r_ij| - (a_i + a_j) is below this (length units)
+    #[arg(long, default_value_t = 0.01)]
+    bond_gap: f64,
+    /// Write the table to FILE instead of standard output
+    #[arg(long, value_name = "FILE")]
+    out: Option<String>,
+}
+
+#[derive(Clone, Copy, ValueEnum)]
+enum TimeUnit {
+    /// omega t / 2 pi
+    Laps,
+    /// t / t_b (give --tb)
+    Tb,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// Network statistics per frame: step,n_atoms,n_bonds,n_clusters,largest_fraction,percolates,mean_z,monomer_fraction,branching_fraction,loops,cycle_rank,chirality
+    Frames {
+        dump: String,
+        #[command(flatten)]
+        common: Common,
+        /// Use every N-th frame
+        #[arg(long, default_value_t = 1)]
+        every: usize,
+    },
+    /// Cluster size distribution per frame: step,size,count
+    ClusterSizes {
+        dump: String,
+        #[command(flatten)]
+        common: Common,
+        #[arg(long, default_value_t = 1)]
+        every: usize,
+    },
+    /// Density of the angle between two bonds of one sphere: theta_deg,density
+    BondAngles {
+        dump: String,
+        /// Timestep of the frame (default: the last frame)
+        #[arg(long)]
+        step: Option<i64>,
+        /// Number of bins over 0-180 degrees
+        #[arg(long, default_value_t = 90)]
+        bins: usize,
+        #[command(flatten)]
+        common: Common,
+    },
+    /// Radial pair distribution function: r,g
+    Gr {
+        dump: String,
+        /// Timestep of the frame (default: the last frame)
+        #[arg(long)]
+        step: Option<i64>,
+        /// Largest r (capped at half the box side)
+        #[arg(long, default_value_t = 10.0)]
+        rmax: f64,
+        /// Bin width in r
+        #[arg(long, default_value_t = 0.02)]
+        dr: f64,
+        /// Also write the 2D map g(x, y) as CSV (x,y,g) to FILE and as PNG beside it
+        #[arg(long, value_name = "FILE")]
+        map: Option<String>,
+        /// Bin side of the 2D map
+        #[arg(long, default_value_t = 0.05)]
+        map_bin: f64,
+        /// Half width of the 2D map
+        #[arg(long, default_value_t = 5.0)]
+        map_rmax: f64,
+        #[arg(long, value_name = "FILE")]
+        out: Option<String>,
+    },
+    /// Static structure factor, radially averaged, k from 2 pi / L: k,S
+    Sk {
+        dump: String,
+        /// Timestep of the frame (default: the last frame)
+        #[arg(long)]
+        step: Option<i64>,
+        /// Largest |k|
+        #[arg(long, default_value_t = 10.0)]
+        kmax: f64,
+        /// Also write the 2D map S(kx, ky) as CSV (kx,ky,S) to FILE and as PNG beside it
+        #[arg(long, value_name = "FILE")]
+        map: Option<String>,
+        /// Write the peak length xi = 2 pi / k_peak of every frame to FILE (step,k_peak,xi)
+        #[arg(long, value_name = "FILE")]
+        xi: Option<String>,
+        /// The peak for xi is sought at k up to this (default pi / d: lengths above 2 d)
+        #[arg(long)]
+        xi_kmax: Option<f64>,
+        #[arg(long, value_name = "FILE")]
+        out: Option<String>,
+    },
+    /// Mean squared displacement from unwrapped positions: lag,msd (lag in omega t when run_info.txt is beside the dump, else steps)
+    Msd {
+        dump: String,
+        /// Time unit of the lag
+        #[arg(long, value_enum)]
+        time_unit: Option<TimeUnit>,
+        /// Spin rate omega (default: run_info.txt beside the dump); with no dt known, per step
+        #[arg(long)]
+        omega: Option<f64>,
+        /// Time step dt (default: run_info.txt beside the dump, else 1)
+        #[arg(long)]
+        dt: Option<f64>,
+        /// Time unit t_b for --time-unit tb (in the units of dt)
+        #[arg(long)]
+        tb: Option<f64>,
+        /// Most time origins per lag
+        #[arg(long, default_value_t = 100)]
+        origins: usize,
+        #[arg(long, value_name = "FILE")]
+        out: Option<String>,
+    },
+    /// Cluster angular velocity against cluster size (clusters of 2 or more, over all frames): size,omega_clu,count
+    ClusterRotation {
+        dump: String,
+        #[command(flatten)]
+        common: Common,
+        #[arg(long, default_value_t = 1)]
+        every: usize,
+    },
+    /// Energy spectrum of the in-plane velocity over fluid nodes only: k,E (step,k,E for several slices)
+    Spectrum {
+        #[arg(required = true)]
+        slices: Vec<String>,
+        #[arg(long, value_name = "FILE")]
+        out: Option<String>,
+    },
+    /// Shear modulus from a linear fit of sigma_xy against strain, per direction: direction,G,points
+    Modulus {
+        stress_csv: String,
+        /// Fit only |strain| below this
+        #[arg(long, default_value_t = 0.01)]
+        max_strain: f64,
+        #[arg(long, value_name = "FILE")]
+        out: Option<String>,
+    },
+    /// Every figure the run directory (or a sweep of run directories) allows: PNG + CSV + index.md
+    Report {
+        rundir: String,
+        /// Output directory (default RUNDIR/report)
+        #[arg(long, value_name = "DIR")]
+        out: Option<String>,
+        #[arg(long, default_value_t = 0.01)]
+        bond_gap: f64,
+        /// Frames for S(k), g(r), bond angles and snapshots
+        #[arg(long, default_value_t = 6)]
+        snapshots: usize,
+    },
+}
+
+fn main() {
+    let cli = Cli::parse();
+    if let Err(e) = run(cli.command) {
+        eprintln!("ERROR: {e}");
+        std::process::exit(1);
+    }
+}
+
+fn check_positive(name: &str, v: f64) -> Result<(), String> {
+    if v > 0.0 && v.is_finite() {
+        Ok(())
+    } else {
+        Err(format!("{name} {v} must be positive"))
+    }
+}
+
+fn png_beside(csv: &str) -> std::path::PathBuf {
+    std::path::Path::new(csv).with_extension("png")
+}
+
+fn run(cmd: Command) -> Result<(), String> {
+    match cmd {
+        Command::Frames { dump, common, every } => {
+            check_nonneg_gap(common.bond_gap)?;
+            let mut t = Table::new(stats::FRAMES_HEADER);
+            for_each_frame(&dump, every, |f| {
+                t.text += &stats::frame_stats(&f, common.bond_gap).csv_row();
+                t.text.push('\n');
+                Ok(())
+            })?;
+            t.write_to(common.out.as_deref())
+        }
+        Command::ClusterSizes { dump, common, every } => {
+            check_nonneg_gap(common.bond_gap)?;
+            let mut t = Table::new("step,size,count");
+            for_each_frame(&dump, every, |f| {
+                let net = stats::analyse(&f, common.bond_gap);
+                for (s, c) in net.clusters.size_histogram() {
+                    t.row(&[&f.step, &s, &c]);
+                }
+                Ok(())
+            })?;
+            t.write_to(common.out.as_deref())
+        }
+        Command::BondAngles { dump, step, bins, common } => {
+            check_nonneg_gap(common.bond_gap)?;
+            if bins == 0 {
+                return Err("--bins must be at least 1".into());
+            }
+            let f = read_step(&dump, step)?;
+            let net = stats::analyse(&f, common.bond_gap);
+            let mut t = Table::new("theta_deg,density");
+            for (a, d) in angles::angle_density(&angles::bond_angles_deg(&net.graph), bins) {
+                t.row(&[&a, &d]);
+            }
+            t.write_to(common.out.as_deref())
+        }
+        Command::Gr { dump, step, rmax, dr, map, map_bin, map_rmax, out } => {
+            for (n, v) in [("--rmax", rmax), ("--dr", dr), ("--map-bin", map_bin), ("--map-rmax", map_rmax)] {
+                check_positive(n, v)?;
+            }
+            let f = read_step(&dump, step)?;
+            let mut t = Table::new("r,g");
+            for (r, g) in structure::gr::radial(&f, rmax, dr) {
+                t.row(&[&r, &g]);
+            }
+            if let Some(m) = map {
+                let gm = structure::gr::map(&f, map_rmax, map_bin);
+                std::fs::write(&m, gm.to_csv(["x", "y", "g"])).map_err(|e| format!("cannot write {m}: {e}"))?;
+                plot::heat_map(&png_beside(&m), &format!("g(x, y), step {}", f.step), ["x (d)", "y (d)"], &gm, Some(3.0))?;
+            }
+            t.write_to(out.as_deref())
+        }
+        Command::Sk { dump, step, kmax, map, xi, xi_kmax, out } => {
+            check_positive("--kmax", kmax)?;
+            let f = read_step(&dump, step)?;
+            let d = f.mean_diameter();
+            let g = structure::sk::sk_grid(&f, kmax);
+            let mut t = Table::new("k,S");
+            for (k, s) in structure::sk::radial(&g) {
+                t.row(&[&k, &s]);
+            }
+            if let Some(m) = map {
+                let sm = structure::sk::map(&g);
+                std::fs::write(&m, sm.to_csv(["kx", "ky", "S"])).map_err(|e| format!("cannot write {m}: {e}"))?;
+                plot::heat_map(&png_beside(&m), &format!("S(kx, ky), step {}", f.step), ["kx (1/d)", "ky (1/d)"], &sm, None)?;
+            }
+            if let Some(xf) = xi {
+                let kcut = xi_kmax.unwrap_or(std::f64::consts::PI / d).min(kmax);
+                let mut x = Table::new("step,k_peak,xi");
+                for_each_frame(&dump, 1, |fr| {
+                    let r = structure::sk::radial(&structure::sk::sk_grid(&fr, kcut));
+                    if let Some((k, l)) = structure::sk::peak_length(&r, kcut) {
+                        x.row(&[&fr.step, &k, &l]);
+                    }
+                    Ok(())
+                })?;
+                x.save(std::path::Path::new(&xf))?;
+            }
+            t.write_to(out.as_deref())
+        }
+        Command::Msd { dump, time_unit, omega, dt, tb, origins, out } => {
+            let info = RunInfo::beside(&dump)?;
+            let mut traj = dynamics::msd::Trajectories::new();
+            for_each_frame(&dump, 1, |f| traj.push(&f))?;
+            let m = dynamics::msd::msd(&traj, origins).map_err(|e| format!("{dump}: {e}"))?;
+            let dt = dt.or(info.as_ref().and_then(|i| i.get_f64("dt")));
+            let omega = omega.or(info.as_ref().and_then(|i| i.get_f64("omega")));
+            let (scale, unit) = match time_unit {
+                Some(TimeUnit::Laps) => {
+                    let w = omega.ok_or("--time-unit laps needs --omega (or omega in run_info.txt beside the dump)")?;
+                    (w * dt.unwrap_or(1.0) / (2.0 * std::f64::consts::PI), "laps")
+                }
+                Some(TimeUnit::Tb) => {
+                    let tb = tb.ok_or("--time-unit tb needs --tb T")?;
+                    check_positive("--tb", tb)?;
+                    (dt.unwrap_or(1.0) / tb, "t/t_b")
+                }
+                None => match (omega, dt, info.is_some()) {
+                    (Some(w), Some(dt), true) => (w * dt, "omega t"),
+                    _ => (1.0, "steps"),
+                },
+            };
+            eprintln!("msd: lag in {unit}");
+            let mut t = Table::new("lag,msd");
+            for (lag, v) in m {
+                t.row(&[&(lag as f64 * scale), &v]);
+            }
+            t.write_to(out.as_deref())
+        }
+        Command::ClusterRotation { dump, common, every } => {
+            check_nonneg_gap(common.bond_gap)?;
+            let mut samples = Vec::new();
+            for_each_frame(&dump, every, |f| {
+                let net = stats::analyse(&f, common.bond_gap);
+                samples.extend(dynamics::rotation::cluster_omegas(&f, &net.clusters).map_err(|e| format!("{dump}: {e}"))?);
+                Ok(())
+            })?;
+            let mut t = Table::new("size,omega_clu,count");
+            for (s, w, c) in dynamics::rotation::by_size(&samples) {
+                t.row(&[&s, &w, &c]);
+            }
+            t.write_to(common.out.as_deref())
+        }
+        Command::Spectrum { slices, out } => {
+            let several = slices.len() > 1;
+            let mut t = Table::new(if several { "step,k,E" } else { "k,E" });
+            for p in &slices {
+                let s = io::slice::read_slice(p)?;
+                let step = s.step.map_or("NA".to_string(), |v| v.to_string());
+                for (k, e) in fluid::spectrum::energy_spectrum(&s) {
+                    if several {
+                        t.row(&[&step, &k, &e]);
+                    } else {
+                        t.row(&[&k, &e]);
+                    }
+                }
+            }
+            t.write_to(out.as_deref())
+        }
+        Command::Modulus { stress_csv, max_strain, out } => {
+            check_positive("--max-strain", max_strain)?;
+            let pts = io::stress::read_stress(&stress_csv)?;
+            let mut t = Table::new("direction,G,points");
+            for (d, g, n) in rheology::moduli(&pts, max_strain).map_err(|e| format!("{stress_csv}: {e}"))? {
+                t.row(&[&d, &g, &n]);
+            }
+            t.write_to(out.as_deref())
+        }
+        Command::Report { rundir, out, bond_gap, snapshots } => {
+            check_nonneg_gap(bond_gap)?;
+            let out = out.unwrap_or_else(|| format!("{}/report", rundir.trim_end_matches('/')));
+            let opts = report::Options { bond_gap, snapshots: snapshots.max(1) };
+            let index = report::report(std::path::Path::new(&rundir), std::path::Path::new(&out), &opts)?;
+            eprintln!("report: {}", index.display());
+            Ok(())
+        }
+    }
+}
+
+fn check_nonneg_gap(gap: f64) -> Result<(), String> {
+    if gap.is_finite() {
+        Ok(())
+    } else {
+        Err(format!("--bond-gap {gap} must be a finite number"))
+    }
+}
+

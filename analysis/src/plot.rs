@@ -1,0 +1,308 @@
+//! PNG figures with plotters' bitmap backend. Text needs a TrueType font loaded at run time:
+//! `SPINNER_ANALYSIS_FONT`, else DejaVu Sans from Debian's `fonts-dejavu-core`.
+
+use plotters::coord::ranged1d::{AsRangedCoord, ValueFormatter};
+use plotters::coord::Shift;
+use plotters::prelude::*;
+use plotters::style::colors::colormaps::ViridisRGB;
+use std::path::Path;
+
+const FONT_CANDIDATES: [&str; 4] = [
+    "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf",
+    "/usr/share/fonts/dejavu/DejaVuSans.ttf",
+    "/usr/share/fonts/TTF/DejaVuSans.ttf",
+    "/usr/share/fonts/truetype/liberation/LiberationSans-Regular.ttf",
+];
+
+/// Register the font for all text ("sans-serif"); once per process.
+pub fn init_font() -> Result<(), String> {
+    static DONE: std::sync::OnceLock<Result<(), String>> = std::sync::OnceLock::new();
+    DONE.get_or_init(|| {
+        let env = std::env::var("SPINNER_ANALYSIS_FONT").ok();
+        let path = env
+            .iter()
+            .map(String::as_str)
+            .chain(FONT_CANDIDATES)
+            .find(|p| Path::new(p).is_file())
+            .ok_or("no TrueType font found for the figures: install Debian's fonts-dejavu-core or set SPINNER_ANALYSIS_FONT=/path/to/font.ttf")?;
+        let bytes = std::fs::read(path).map_err(|e| format!("cannot read font {path}: {e}"))?;
+        let bytes: &'static [u8] = Box::leak(bytes.into_boxed_slice());
+        plotters::style::register_font("sans-serif", FontStyle::Normal, bytes)
+            .map_err(|_| format!("{path} is not a usable TrueType font"))
+    })
+    .clone()
+}
+
+#[derive(Clone, Debug)]
+pub struct Series {
+    pub label: String,
+    pub points: Vec<(f64, f64)>,
+    /// Markers instead of a line.
+    pub markers: bool,
+    /// Dashed grey guide line.
+    pub guide: bool,
+}
+
+impl Series {
+    pub fn line(label: impl Into<String>, points: Vec<(f64, f64)>) -> Series {
+        Series { label: label.into(), points, markers: false, guide: false }
+    }
+    pub fn markers(label: impl Into<String>, points: Vec<(f64, f64)>) -> Series {
+        Series { label: label.into(), points, markers: true, guide: false }
+    }
+    pub fn guide(label: impl Into<String>, points: Vec<(f64, f64)>) -> Series {
+        Series { label: label.into(), points, markers: false, guide: true }
+    }
+}
+
+#[derive(Clone, Debug, Default)]
+pub struct LinePlot {
+    pub title: String,
+    pub xlabel: String,
+    pub ylabel: String,
+    pub series: Vec<Series>,
+    pub logx: bool,
+    pub logy: bool,
+}
+
+fn perr<E: std::fmt::Debug>(path: &Path) -> impl Fn(E) -> String + '_ {
+    move |e| format!("cannot draw {}: {e:?}", path.display())
+}
+
+/// Colour number k of n along viridis (dark to light).
+pub fn series_colour(k: usize, n: usize) -> RGBColor {
+    if n <= 1 {
+        return RGBColor(30, 60, 160);
+    }
+    ViridisRGB::get_color(0.9 * k as f64 / (n - 1) as f64)
+}
+
+fn bounds(p: &LinePlot) -> Option<([f64; 2], [f64; 2])> {
+    let mut x = [f64::INFINITY, f64::NEG_INFINITY];
+    let mut y = x;
+    for s in &p.series {
+        for &(a, b) in &s.points {
+            if !a.is_finite() || !b.is_finite() || (p.logx && a <= 0.0) || (p.logy && b <= 0.0) {
+                continue;
+            }
+            x = [x[0].min(a), x[1].max(a)];
+            y = [y[0].min(b), y[1].max(b)];
+        }
+    }
+    if !x[0].is_finite() {
+        return None;
+    }
+    let pad = |r: [f64; 2], log: bool| {
+        if log {
+            let (a, b) = (r[0], r[1].max(r[0] * 1.0001));
+            [a / 1.2, b * 1.2]
+        } else {
+            let w = (r[1] - r[0]).max(1e-12 * r[0].abs().max(1.0));
+            [r[0] - 0.05 * w, r[1] + 0.05 * w]
+        }
+    };
+    Some((pad(x, p.logx), pad(y, p.logy)))
+}
+
+/// A line/marker plot with labelled axes and a legend; written to `path` (PNG).
+pub fn line_plot(path: &Path, p: &LinePlot) -> Result<(), String> {
+    init_font()?;
+    let root = BitMapBackend::new(path, (800, 600)).into_drawing_area();
+    root.fill(&WHITE).map_err(perr(path))?;
+    let Some((x, y)) = bounds(p) else {
+        return Err(format!("cannot draw {}: no finite data", path.display()));
+    };
+    match (p.logx, p.logy) {
+        (false, false) => draw_lines(&root, p, x[0]..x[1], y[0]..y[1], path)?,
+        (true, false) => draw_lines(&root, p, (x[0]..x[1]).log_scale(), y[0]..y[1], path)?,
+        (false, true) => draw_lines(&root, p, x[0]..x[1], (y[0]..y[1]).log_scale(), path)?,
+        (true, true) => draw_lines(&root, p, (x[0]..x[1]).log_scale(), (y[0]..y[1]).log_scale(), path)?,
+    }
+    root.present().map_err(perr(path))
+}
+
+fn draw_lines<X, Y>(root: &DrawingArea<BitMapBackend, Shift>, p: &LinePlot, xr: X, yr: Y, path: &Path) -> Result<(), String>
+where
+    X: AsRangedCoord<Value = f64>,
+    Y: AsRangedCoord<Value = f64>,
+    X::CoordDescType: ValueFormatter<f64>,
+    Y::CoordDescType: ValueFormatter<f64>,
+{
+    let mut chart = ChartBuilder::on(root)
+        .caption(&p.title, ("sans-serif", 24))
+        .margin(15)
+        .x_label_area_size(50)
+        .y_label_area_size(80)
+        .build_cartesian_2d(xr, yr)
+        .map_err(perr(path))?;
+    chart
+        .configure_mesh()
+        .x_desc(&p.xlabel)
+        .y_desc(&p.ylabel)
+        .label_style(("sans-serif", 16))
+        .axis_desc_style(("sans-serif", 18))
+        .light_line_style(WHITE.mix(0.0))
+        .draw()
+        .map_err(perr(path))?;
+    let n = p.series.iter().filter(|s| !s.guide).count();
+    let mut k = 0;
+    let ok = |q: &(f64, f64)| q.0.is_finite() && q.1.is_finite() && (!p.logx || q.0 > 0.0) && (!p.logy || q.1 > 0.0);
+    for s in &p.series {
+        let pts: Vec<(f64, f64)> = s.points.iter().cloned().filter(ok).collect();
+        let colour = if s.guide { RGBColor(120, 120, 120) } else { series_colour(k, n) };
+        if !s.guide {
+            k += 1;
+        }
+        let style = colour.stroke_width(2);
+        let ann = if s.markers {
+            chart.draw_series(pts.iter().map(|&q| Circle::new(q, 4, colour.filled()))).map_err(perr(path))?
+        } else if s.guide {
+            chart.draw_series(DashedLineSeries::new(pts.clone(), 8, 6, colour.stroke_width(2))).map_err(perr(path))?
+        } else {
+            chart.draw_series(LineSeries::new(pts.clone(), style)).map_err(perr(path))?
+        };
+        if !s.label.is_empty() {
+            ann.label(s.label.clone()).legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], colour.stroke_width(3)));
+        }
+    }
+    if p.series.iter().any(|s| !s.label.is_empty()) {
+        chart
+            .configure_series_labels()
+            .background_style(WHITE.mix(0.85))
+            .border_style(BLACK)
+            .label_font(("sans-serif", 15))
+            .position(SeriesLabelPosition::UpperRight)
+            .draw()
+            .map_err(perr(path))?;
+    }
+    Ok(())
+}
+
+/// A square map (x fastest) on [-half, half]^2 coloured with viridis between its min and max
+/// (`vmax` caps the top of the scale when given).
+pub fn heat_map(path: &Path, title: &str, labels: [&str; 2], map: &crate::structure::gr::Map2, vmax: Option<f64>) -> Result<(), String> {
+    init_font()?;
+    let root = BitMapBackend::new(path, (700, 640)).into_drawing_area();
+    root.fill(&WHITE).map_err(perr(path))?;
+    let (main, bar) = root.split_horizontally(600);
+    let h = map.half;
+    let lo = map.value.iter().cloned().fold(f64::INFINITY, f64::min);
+    let hi = vmax.unwrap_or_else(|| map.value.iter().cloned().fold(f64::NEG_INFINITY, f64::max));
+    let hi = if hi > lo { hi } else { lo + 1.0 };
+    let mut chart = ChartBuilder::on(&main)
+        .caption(title, ("sans-serif", 22))
+        .margin(10)
+        .x_label_area_size(45)
+        .y_label_area_size(60)
+        .build_cartesian_2d(-h..h, -h..h)
+        .map_err(perr(path))?;
+    chart
+        .configure_mesh()
+        .disable_mesh()
+        .x_desc(labels[0])
+        .y_desc(labels[1])
+        .label_style(("sans-serif", 15))
+        .axis_desc_style(("sans-serif", 17))
+        .draw()
+        .map_err(perr(path))?;
+    let w = 2.0 * h / map.nbin as f64;
+    chart
+        .draw_series((0..map.nbin * map.nbin).map(|i| {
+            let (ix, iy) = (i % map.nbin, i / map.nbin);
+            let x0 = -h + ix as f64 * w;
+            let y0 = -h + iy as f64 * w;
+            let c = ViridisRGB::get_color(((map.value[i] - lo) / (hi - lo)).clamp(0.0, 1.0));
+            Rectangle::new([(x0, y0), (x0 + w, y0 + w)], c.filled())
+        }))
+        .map_err(perr(path))?;
+    colour_bar(&bar, lo, hi, path)?;
+    root.present().map_err(perr(path))
+}
+
+fn colour_bar(area: &DrawingArea<BitMapBackend, Shift>, lo: f64, hi: f64, path: &Path) -> Result<(), String> {
+    let mut c = ChartBuilder::on(area)
+        .margin_top(50)
+        .margin_bottom(55)
+        .margin_right(5)
+        .y_label_area_size(60)
+        .build_cartesian_2d(0.0..1.0, lo..hi)
+        .map_err(perr(path))?;
+    c.configure_mesh()
+        .disable_mesh()
+        .disable_x_axis()
+        .label_style(("sans-serif", 13))
+        .draw()
+        .map_err(perr(path))?;
+    let n = 100;
+    c.draw_series((0..n).map(|k| {
+        let a = lo + (hi - lo) * k as f64 / n as f64;
+        let b = lo + (hi - lo) * (k + 1) as f64 / n as f64;
+        Rectangle::new([(0.0, a), (1.0, b)], ViridisRGB::get_color(k as f64 / (n - 1) as f64).filled())
+    }))
+    .map_err(perr(path))?;
+    Ok(())
+}
+
+/// Spheres as discs in the periodic box, coloured by `value` in [0, 1] (viridis), with a colour
+/// bar labelled `value_label`.
+pub fn snapshot(
+    path: &Path,
+    title: &str,
+    bx: &crate::geometry::PeriodicBox,
+    pos: &[[f64; 2]],
+    radius: &[f64],
+    value: &[f64],
+    value_label: &str,
+) -> Result<(), String> {
+    init_font()?;
+    let root = BitMapBackend::new(path, (820, 720)).into_drawing_area();
+    root.fill(&WHITE).map_err(perr(path))?;
+    let (main, bar) = root.split_horizontally(720);
+    let (x0, y0) = (bx.lo[0], bx.lo[1]);
+    let (x1, y1) = (x0 + bx.len[0], y0 + bx.len[1]);
+    let mut chart = ChartBuilder::on(&main)
+        .caption(title, ("sans-serif", 22))
+        .margin(10)
+        .x_label_area_size(45)
+        .y_label_area_size(55)
+        .build_cartesian_2d(x0..x1, y0..y1)
+        .map_err(perr(path))?;
+    chart
+        .configure_mesh()
+        .disable_mesh()
+        .x_desc("x (d)")
+        .y_desc("y (d)")
+        .label_style(("sans-serif", 15))
+        .axis_desc_style(("sans-serif", 17))
+        .draw()
+        .map_err(perr(path))?;
+    let (px, _) = chart.plotting_area().dim_in_pixel();
+    let scale = px as f64 / bx.len[0];
+    chart
+        .draw_series(pos.iter().zip(radius).zip(value).map(|((p, &r), &v)| {
+            let q = bx.wrap(*p);
+            let c = ViridisRGB::get_color(v.clamp(0.0, 1.0));
+            Circle::new((q[0], q[1]), ((r * scale).round() as i32).max(1), c.filled())
+        }))
+        .map_err(perr(path))?;
+    let mut cb = ChartBuilder::on(&bar)
+        .margin_top(50)
+        .margin_bottom(55)
+        .margin_right(5)
+        .y_label_area_size(55)
+        .build_cartesian_2d(0.0..1.0, 0.0..1.0)
+        .map_err(perr(path))?;
+    cb.configure_mesh()
+        .disable_mesh()
+        .disable_x_axis()
+        .y_desc(value_label)
+        .label_style(("sans-serif", 13))
+        .axis_desc_style(("sans-serif", 14))
+        .draw()
+        .map_err(perr(path))?;
+    cb.draw_series((0..100).map(|k| {
+        Rectangle::new([(0.0, k as f64 / 100.0), (1.0, (k + 1) as f64 / 100.0)], ViridisRGB::get_color(k as f64 / 99.0).filled())
+    }))
+    .map_err(perr(path))?;
+    root.present().map_err(perr(path))
+}

@@ -1,0 +1,103 @@
+//! `report RUNDIR`: find what a run directory holds (particles.dump[.gz], slice.<step>.csv,
+//! run_info.txt, stress.csv) and draw every figure it allows, each PNG with its numbers as CSV
+//! beside it, listed in index.md. A directory of run directories is a sweep: the Re and phi
+//! dependences are drawn as well.
+
+mod run;
+mod sweep;
+
+use std::path::{Path, PathBuf};
+
+#[derive(Clone, Debug)]
+pub struct Options {
+    pub bond_gap: f64,
+    /// Number of frames shown in the evolution figures and snapshots.
+    pub snapshots: usize,
+}
+
+/// One figure of the report.
+pub struct Entry {
+    pub figure: String,
+    pub title: String,
+    pub png: String,
+    pub csv: String,
+}
+
+/// What a report wrote: its figures and the notes on what could not be drawn.
+#[derive(Default)]
+pub struct Index {
+    pub entries: Vec<Entry>,
+    pub notes: Vec<String>,
+}
+
+impl Index {
+    pub fn add(&mut self, figure: &str, title: &str, stem: &str) {
+        self.entries.push(Entry {
+            figure: figure.into(),
+            title: title.into(),
+            png: format!("{stem}.png"),
+            csv: format!("{stem}.csv"),
+        });
+    }
+    fn markdown(&self, title: &str) -> String {
+        let mut s = format!("# {title}\n\nEach figure's numbers are in the CSV file beside its PNG.\n\n");
+        for e in &self.entries {
+            s += &format!("## {} ({})\n\n![{}]({})\n\nData: [{}]({})\n\n", e.title, e.figure, e.title, e.png, e.csv, e.csv);
+        }
+        if !self.notes.is_empty() {
+            s += "## Not drawn\n\n";
+            for n in &self.notes {
+                s += &format!("- {n}\n");
+            }
+        }
+        s
+    }
+}
+
+/// The dump of a run directory, if it has one.
+pub fn find_dump(dir: &Path) -> Option<PathBuf> {
+    ["particles.dump", "particles.dump.gz"].iter().map(|n| dir.join(n)).find(|p| p.is_file())
+}
+
+/// The slices of a run directory, sorted by step.
+pub fn find_slices(dir: &Path) -> Vec<(i64, PathBuf)> {
+    let mut v: Vec<(i64, PathBuf)> = std::fs::read_dir(dir)
+        .into_iter()
+        .flatten()
+        .flatten()
+        .filter_map(|e| {
+            let name = e.file_name().to_string_lossy().to_string();
+            let step = name.strip_prefix("slice.")?.strip_suffix(".csv")?.parse().ok()?;
+            Some((step, e.path()))
+        })
+        .collect();
+    v.sort();
+    v
+}
+
+/// Write the report of `rundir` into `out`; returns the path of index.md.
+pub fn report(rundir: &Path, out: &Path, opts: &Options) -> Result<PathBuf, String> {
+    if !rundir.is_dir() {
+        return Err(format!("report: {} is not a directory", rundir.display()));
+    }
+    std::fs::create_dir_all(out).map_err(|e| format!("cannot create {}: {e}", out.display()))?;
+    crate::plot::init_font()?;
+    let mut index = Index::default();
+    let is_run = find_dump(rundir).is_some() || !find_slices(rundir).is_empty() || rundir.join("stress.csv").is_file();
+    if is_run {
+        run::report_run(rundir, out, opts, &mut index)?;
+    } else {
+        let runs = sweep::find_runs(rundir);
+        if runs.is_empty() {
+            return Err(format!(
+                "report: {} holds no particles.dump[.gz], slice.<step>.csv or stress.csv, and no run directories with run_info.txt",
+                rundir.display()
+            ));
+        }
+        sweep::report_sweep(&runs, out, opts, &mut index)?;
+    }
+    let path = out.join("index.md");
+    std::fs::write(&path, index.markdown(&format!("Report: {}", rundir.display())))
+        .map_err(|e| format!("cannot write {}: {e}", path.display()))?;
+    Ok(path)
+}

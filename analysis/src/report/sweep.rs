@@ -1,0 +1,152 @@
+//! A sweep: a directory of run directories (each with run_info.txt). Each run gets its own report
+//! in a sub-folder; the sweep figures show the final-frame network statistics, the percolation
+//! time and the moduli against Re, one curve per phi.
+
+use super::{find_dump, Index, Options};
+use crate::io::dump::for_each_frame;
+use crate::io::run_info::{RunInfo, TimeAxis};
+use crate::network::stats;
+use crate::plot::{line_plot, LinePlot, Series};
+use crate::table::Table;
+use std::path::{Path, PathBuf};
+
+pub fn find_runs(dir: &Path) -> Vec<PathBuf> {
+    let mut v: Vec<PathBuf> = std::fs::read_dir(dir)
+        .into_iter()
+        .flatten()
+        .flatten()
+        .map(|e| e.path())
+        .filter(|p| p.is_dir() && p.join("run_info.txt").is_file())
+        .collect();
+    v.sort();
+    v
+}
+
+struct RunSummary {
+    name: String,
+    re: f64,
+    phi: f64,
+    last: Option<stats::FrameStats>,
+    t_perc: Option<f64>,
+    largest: Vec<(f64, f64)>,
+    moduli: Vec<(String, f64)>,
+}
+
+pub fn report_sweep(runs: &[PathBuf], out: &Path, opts: &Options, index: &mut Index) -> Result<(), String> {
+    let mut sums = Vec::new();
+    for dir in runs {
+        let name = dir.file_name().map_or("run".into(), |n| n.to_string_lossy().to_string());
+        let info = RunInfo::read(&dir.join("run_info.txt").to_string_lossy())?;
+        let axis = TimeAxis::from_info(Some(&info));
+        let (re, phi) = (info.get_f64("Re").unwrap_or(f64::NAN), info.get_f64("phi").unwrap_or(f64::NAN));
+        // Each run's own report.
+        let sub = out.join(&name);
+        std::fs::create_dir_all(&sub).map_err(|e| format!("cannot create {}: {e}", sub.display()))?;
+        let mut sub_index = Index::default();
+        super::run::report_run(dir, &sub, opts, &mut sub_index)?;
+        std::fs::write(sub.join("index.md"), sub_index.markdown(&format!("Report: {}", dir.display())))
+            .map_err(|e| format!("cannot write {}: {e}", sub.join("index.md").display()))?;
+        let mut s = RunSummary { name: name.clone(), re, phi, last: None, t_perc: None, largest: vec![], moduli: vec![] };
+        if let Some(d) = find_dump(dir) {
+            let csv = std::fs::read_to_string(sub.join("frames.csv")).map_err(|e| format!("cannot read frames.csv of {name}: {e}"))?;
+            // frames.csv: step,time,... as written by the run report.
+            for line in csv.lines().skip(1) {
+                let w: Vec<&str> = line.split(',').collect();
+                let (t, lf, p) = (w[1].parse().unwrap_or(f64::NAN), w[5].parse().unwrap_or(f64::NAN), w[6] == "1");
+                s.largest.push((t, lf));
+                if p && s.t_perc.is_none() {
+                    s.t_perc = Some(t);
+                }
+            }
+            let mut last = None;
+            for_each_frame(&d.to_string_lossy(), 1, |f| {
+                last = Some(f);
+                Ok(())
+            })?;
+            s.last = last.map(|f| stats::frame_stats(&f, opts.bond_gap));
+            let _ = axis;
+        }
+        let stress = dir.join("stress.csv");
+        if stress.is_file() {
+            let pts = crate::io::stress::read_stress(&stress.to_string_lossy())?;
+            if let Ok(m) = crate::rheology::moduli(&pts, 0.01) {
+                s.moduli = m.into_iter().map(|(d, g, _)| (d, g)).collect();
+            }
+        }
+        index.entries.push(super::Entry {
+            figure: "run".into(),
+            title: format!("Run {name} (Re = {re}, phi = {phi}): see {name}/index.md"),
+            png: format!("{name}/largest_fraction.png"),
+            csv: format!("{name}/frames.csv"),
+        });
+        sums.push(s);
+    }
+    // Summary table.
+    let mut t = Table::new("run,Re,phi,mean_z,monomer_fraction,branching_fraction,cycle_rank,largest_fraction,t_percolation,G_plus_x,G_minus_x");
+    let g_of = |s: &RunSummary, d: &str| s.moduli.iter().find(|m| m.0 == d).map_or("NA".to_string(), |m| m.1.to_string());
+    for s in &sums {
+        let l = s.last.as_ref();
+        let f = |v: Option<f64>| v.map_or("NA".to_string(), |x| x.to_string());
+        t.row(&[
+            &s.name,
+            &s.re,
+            &s.phi,
+            &f(l.map(|l| l.mean_z)),
+            &f(l.map(|l| l.monomer_fraction)),
+            &f(l.map(|l| l.branching_fraction)),
+            &f(l.map(|l| l.cycle_rank)),
+            &f(l.map(|l| l.largest_fraction)),
+            &f(s.t_perc),
+            &g_of(s, "+x"),
+            &g_of(s, "-x"),
+        ]);
+    }
+    t.save(&out.join("sweep.csv"))?;
+    let mut phis: Vec<f64> = sums.iter().map(|s| s.phi).collect();
+    phis.sort_by(f64::total_cmp);
+    phis.dedup();
+    let by_phi = |f: &dyn Fn(&RunSummary) -> Option<f64>| -> Vec<Series> {
+        phis.iter()
+            .map(|&phi| {
+                let mut pts: Vec<(f64, f64)> =
+                    sums.iter().filter(|s| s.phi == phi || (s.phi.is_nan() && phi.is_nan())).filter_map(|s| Some((s.re, f(s)?))).collect();
+                pts.sort_by(|a, b| a.0.total_cmp(&b.0));
+                Series::markers(format!("phi = {phi}"), pts)
+            })
+            .filter(|s| !s.points.is_empty())
+            .collect()
+    };
+    let plots: Vec<(&str, &str, &str, &str, Vec<Series>)> = vec![
+        ("3d inset", "Mean coordination number against Re", "sweep_mean_z", "<Z>", by_phi(&|s| s.last.as_ref().map(|l| l.mean_z))),
+        ("3d", "Monomer fraction against Re", "sweep_monomers", "fraction with Z = 0", by_phi(&|s| s.last.as_ref().map(|l| l.monomer_fraction))),
+        ("3d", "Branching-point fraction against Re", "sweep_branching", "fraction with Z >= 3", by_phi(&|s| s.last.as_ref().map(|l| l.branching_fraction))),
+        ("4d", "Cycle rank against Re", "sweep_cycle_rank", "loops / N", by_phi(&|s| s.last.as_ref().map(|l| l.cycle_rank))),
+        ("3c", "Percolation time against Re", "sweep_percolation", "t_percolation (omega t)", by_phi(&|s| s.t_perc)),
+        ("4c", "Shear modulus (+x) against Re", "sweep_modulus", "G (stress units)", by_phi(&|s| s.moduli.iter().find(|m| m.0 == "+x").map(|m| m.1))),
+    ];
+    for (fig, title, stem, yl, series) in plots {
+        if series.iter().all(|s| s.points.is_empty()) {
+            index.notes.push(format!("{title}: no data in the runs"));
+            continue;
+        }
+        line_plot(&out.join(format!("{stem}.png")), &LinePlot { title: title.into(), xlabel: "Re".into(), ylabel: yl.into(), series, logx: true, ..Default::default() })?;
+        t.save(&out.join(format!("{stem}.csv")))?;
+        index.add(fig, title, stem);
+    }
+    let curves: Vec<Series> = sums.iter().filter(|s| !s.largest.is_empty()).map(|s| Series::line(format!("Re = {}, phi = {}", s.re, s.phi), s.largest.clone())).collect();
+    if !curves.is_empty() {
+        let mut t = Table::new("run,Re,phi,time,largest_fraction");
+        for s in &sums {
+            for p in &s.largest {
+                t.row(&[&s.name, &s.re, &s.phi, &p.0, &p.1]);
+            }
+        }
+        t.save(&out.join("sweep_largest_fraction.csv"))?;
+        line_plot(
+            &out.join("sweep_largest_fraction.png"),
+            &LinePlot { title: "Largest cluster fraction".into(), xlabel: "time (omega t)".into(), ylabel: "N_lc / N".into(), series: curves, ..Default::default() },
+        )?;
+        index.add("3c", "Largest cluster fraction for each run", "sweep_largest_fraction");
+    }
+    Ok(())
+}

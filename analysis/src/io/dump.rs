@@ -265,7 +265,7 @@ pub fn read_step(path: &str, step: Option<i64>) -> Result<Frame, String> {
     }
     match (step, last) {
         (None, Some(f)) => Ok(f),
-        (None, None) => Err(format!("{path}: no frames in the dump")),
+        (None, None) => Err(format!("{path} line 1: no frames in the dump (empty file)")),
         (Some(s), _) => Err(format!("{path}: no frame with step {s}")),
     }
 }
@@ -289,10 +289,11 @@ pub fn write_frame(w: &mut impl std::io::Write, f: &Frame) -> std::io::Result<()
 }
 
 fn clip(s: &str) -> String {
+    let head: String = s.chars().take(60).flat_map(char::escape_debug).collect();
     if s.chars().count() > 60 {
-        format!("{}...", s.chars().take(60).collect::<String>())
+        format!("{head}...")
     } else {
-        s.to_string()
+        head
     }
 }
 
@@ -328,7 +329,7 @@ pub fn for_each_frame(path: &str, every: usize, mut f: impl FnMut(Frame) -> Resu
     }
     bar.finish_and_clear();
     if count == 0 {
-        return Err(format!("{path}: no frames in the dump"));
+        return Err(format!("{path} line 1: no frames in the dump (empty file)"));
     }
     Ok(count)
 }

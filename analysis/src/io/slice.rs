@@ -55,7 +55,7 @@ pub fn parse_slice(path: &str, text: &str) -> Result<Slice, String> {
         .flexible(true)
         .from_reader(text.as_bytes());
     let header = rdr.headers().map_err(|e| csv_err(path, &e))?.clone();
-    let header_line = rdr.position().line().max(1);
+    let header_line = text.lines().take_while(|l| l.starts_with('#')).count() as u64 + 1;
     let col = |name: &str| {
         header.iter().position(|h| h == name).ok_or_else(|| {
             format!("{path} line {header_line}: no '{name}' column in the header (x,y,ux,uy,solid_fraction needed)")
@@ -63,11 +63,13 @@ pub fn parse_slice(path: &str, text: &str) -> Result<Slice, String> {
     };
     let (cx, cy, cux, cuy, cs) = (col("x")?, col("y")?, col("ux")?, col("uy")?, col("solid_fraction")?);
     let mut xy = Vec::new();
+    let mut last_line = header_line;
     let mut u = Vec::new();
     let mut solid = Vec::new();
     for rec in rdr.records() {
         let rec = rec.map_err(|e| csv_err(path, &e))?;
         let line = rec.position().map_or(0, |p| p.line());
+        last_line = line;
         if rec.len() != header.len() {
             return Err(format!("{path} line {line}: expected {} fields, found {}", header.len(), rec.len()));
         }
@@ -77,7 +79,7 @@ pub fn parse_slice(path: &str, text: &str) -> Result<Slice, String> {
         solid.push(get(cs, "solid_fraction")?);
     }
     if xy.is_empty() {
-        return Err(format!("{path}: no data lines"));
+        return Err(format!("{path} line {}: no data lines after the header", header_line + 1));
     }
     // Lattice size: from the comment, else from the first row (x fastest).
     let (nx, ny) = match nodes {
@@ -88,19 +90,22 @@ pub fn parse_slice(path: &str, text: &str) -> Result<Slice, String> {
         }
     };
     if nx == 0 || ny == 0 || nx * ny != xy.len() {
-        return Err(format!("{path}: {} data lines do not make a {nx} x {ny} lattice (truncated file?)", xy.len()));
+        return Err(format!(
+            "{path} line {last_line}: the {} data lines do not make the {nx} x {ny} lattice (truncated file?)",
+            xy.len()
+        ));
     }
     let dx = if nx > 1 { xy[1][0] - xy[0][0] } else if ny > 1 { xy[nx][1] - xy[0][1] } else { 1.0 };
     if !(dx > 0.0) {
-        return Err(format!("{path}: node spacing {dx} is not positive (x must run fastest)"));
+        return Err(format!("{path} line {}: node spacing {dx} is not positive (x must run fastest)", header_line + 2));
     }
     for (i, p) in xy.iter().enumerate() {
         let (ix, iy) = (i % nx, i / nx);
         let expect = [xy[0][0] + ix as f64 * dx, xy[0][1] + iy as f64 * dx];
         if (p[0] - expect[0]).abs() > 1e-3 * dx || (p[1] - expect[1]).abs() > 1e-3 * dx {
             return Err(format!(
-                "{path}: data line {} at ({}, {}) is not node ({ix}, {iy}) of a regular {nx} x {ny} lattice (x fastest)",
-                i + 1,
+                "{path} line {}: node at ({}, {}) is not node ({ix}, {iy}) of a regular {nx} x {ny} lattice (x fastest)",
+                header_line + 1 + i as u64,
                 p[0],
                 p[1]
             ));

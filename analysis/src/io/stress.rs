@@ -40,7 +40,7 @@ pub fn parse_stress(path: &str, text: &str) -> Result<Vec<StressPoint>, String> 
         out.push(StressPoint { direction, strain: num(cs, "strain")?, sigma_xy: num(cx, "sigma_xy")? });
     }
     if out.is_empty() {
-        return Err(format!("{path}: no data lines"));
+        return Err(format!("{path} line 2: no data lines after the header"));
     }
     Ok(out)
 }

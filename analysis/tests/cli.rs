@@ -1,0 +1,162 @@
+//! The command line: help for every subcommand, the table headers, errors, speed and the report.
+
+mod common;
+use common::*;
+use std::process::Command;
+
+fn bin() -> Command {
+    Command::new(env!("CARGO_BIN_EXE_spinner-analysis"))
+}
+
+fn run_ok(args: &[&str]) -> String {
+    let o = bin().args(args).output().unwrap();
+    assert!(o.status.success(), "{args:?} failed: {}", String::from_utf8_lossy(&o.stderr));
+    String::from_utf8(o.stdout).unwrap()
+}
+
+const SUBCOMMANDS: [&str; 10] =
+    ["frames", "cluster-sizes", "bond-angles", "gr", "sk", "msd", "cluster-rotation", "spectrum", "modulus", "report"];
+
+#[test]
+fn every_subcommand_has_help() {
+    for s in SUBCOMMANDS {
+        let h = run_ok(&[s, "--help"]);
+        assert!(h.contains("Usage: spinner-analysis"), "{s}: {h}");
+    }
+    let h = run_ok(&["--help"]);
+    for s in SUBCOMMANDS {
+        assert!(h.contains(s), "top-level help lists {s}");
+    }
+}
+
+#[test]
+fn tables_have_the_named_columns() {
+    let dir = tmp("cli_tables");
+    synthetic_run(&dir, 64, 4);
+    let dump = dir.join("particles.dump").to_string_lossy().to_string();
+    let slice = dir.join("slice.0.csv").to_string_lossy().to_string();
+    let slice2 = dir.join("slice.2000.csv").to_string_lossy().to_string();
+    let stress = dir.join("stress.csv").to_string_lossy().to_string();
+    let cases: Vec<(Vec<&str>, &str)> = vec![
+        (vec!["frames", &dump], "step,n_atoms,n_bonds,n_clusters,largest_fraction,percolates,mean_z,monomer_fraction,branching_fraction,loops,cycle_rank,chirality"),
+        (vec!["cluster-sizes", &dump], "step,size,count"),
+        (vec!["bond-angles", &dump, "--step", "2000"], "theta_deg,density"),
+        (vec!["gr", &dump], "r,g"),
+        (vec!["sk", &dump, "--kmax", "4"], "k,S"),
+        (vec!["msd", &dump], "lag,msd"),
+        (vec!["msd", &dump, "--time-unit", "laps"], "lag,msd"),
+        (vec!["cluster-rotation", &dump], "size,omega_clu,count"),
+        (vec!["spectrum", &slice], "k,E"),
+        (vec!["spectrum", &slice, &slice2], "step,k,E"),
+        (vec!["modulus", &stress], "direction,G,points"),
+    ];
+    for (args, header) in cases {
+        let out = run_ok(&args);
+        assert_eq!(out.lines().next(), Some(header), "{args:?}");
+        assert!(out.lines().count() > 1, "{args:?} printed no rows");
+    }
+    // Four frames of 16 rigid rhombi of 4 touching spheres: 5 bonds and 2 loops each.
+    let frames = run_ok(&["frames", &dump]);
+    // (at step 0; the groups drift into one another later)
+    for l in frames.lines().skip(1).take(1) {
+        let w: Vec<&str> = l.split(',').collect();
+        assert_eq!((w[2], w[3], w[9]), ("80", "16", "32"), "two triangles per group: {l}");
+    }
+    // The groups rotate rigidly at their own rates: every size-4 cluster gives its omega; msd in
+    // omega t from run_info.txt (omega 0.5, dt 0.001, dump every 1000: lag 0.5 per frame).
+    let m = run_ok(&["msd", &dump]);
+    assert!(m.lines().nth(1).unwrap().starts_with("0.5,"), "{m}");
+    let laps = run_ok(&["msd", &dump, "--time-unit", "laps"]);
+    let first: f64 = laps.lines().nth(1).unwrap().split(',').next().unwrap().parse().unwrap();
+    assert!((first - 0.5 / (2.0 * std::f64::consts::PI)).abs() < 1e-12);
+    let g = run_ok(&["modulus", &stress]);
+    assert!(g.contains("+x,2,10") && g.contains("-x,2,10"), "{g}");
+    // --out writes the file instead.
+    let out = dir.join("f.csv").to_string_lossy().to_string();
+    assert_eq!(run_ok(&["frames", &dump, "--out", &out]), "");
+    assert_eq!(std::fs::read_to_string(&out).unwrap(), frames);
+}
+
+#[test]
+fn bad_input_is_a_clear_error() {
+    let dir = tmp("cli_errors");
+    let p = dir.join("bad.dump");
+    std::fs::write(&p, "ITEM: TIMESTEP\n0\nITEM: NUMBER OF ATOMS\n2\n").unwrap();
+    let o = bin().args(["frames", p.to_str().unwrap()]).output().unwrap();
+    assert_eq!(o.status.code(), Some(1));
+    let e = String::from_utf8_lossy(&o.stderr);
+    assert!(e.starts_with("ERROR: ") && e.contains("bad.dump line 5:"), "{e}");
+    let o = bin().args(["msd", p.to_str().unwrap(), "--time-unit", "tb"]).output().unwrap();
+    assert_eq!(o.status.code(), Some(1));
+    let o = bin().args(["gr", "/nonexistent/x.dump"]).output().unwrap();
+    assert!(String::from_utf8_lossy(&o.stderr).contains("cannot open /nonexistent/x.dump"));
+    let o = bin().args(["frames"]).output().unwrap();
+    assert_eq!(o.status.code(), Some(2), "clap usage error");
+}
+
+#[test]
+fn frames_on_7334_spheres_takes_well_under_a_second_per_frame() {
+    let dir = tmp("cli_speed");
+    let mut rng = Rng(1);
+    let l = (7334.0 * std::f64::consts::PI / 4.0 / 0.4f64).sqrt();
+    let mut frames = Vec::new();
+    for k in 0..4 {
+        let p: Vec<[f64; 2]> = (0..7334).map(|_| [rng.next() * l, rng.next() * l]).collect();
+        let mut f = frame(p, [l, l]);
+        f.step = 1000 * k;
+        frames.push(f);
+    }
+    let path = dir.join("big.dump");
+    write_dump(&path, &frames);
+    let t0 = std::time::Instant::now();
+    let out = run_ok(&["frames", path.to_str().unwrap()]);
+    let per_frame = t0.elapsed().as_secs_f64() / 4.0;
+    assert_eq!(out.lines().count(), 5);
+    let limit = if cfg!(debug_assertions) { 5.0 } else { 0.25 };
+    assert!(per_frame < limit, "{per_frame} s per frame");
+    eprintln!("frames: {per_frame:.3} s per frame of 7334 spheres");
+}
+
+#[test]
+fn report_draws_every_figure_of_a_run_directory() {
+    if spinner_analysis::plot::init_font().is_err() {
+        panic!("no font for the figures: install fonts-dejavu-core (scripts/setup.sh)");
+    }
+    let dir = tmp("cli_report");
+    synthetic_run(&dir, 200, 6);
+    let out = dir.join("rep");
+    run_ok(&["report", dir.to_str().unwrap(), "--out", out.to_str().unwrap(), "--snapshots", "3"]);
+    let index = std::fs::read_to_string(out.join("index.md")).unwrap();
+    let mut pngs = 0;
+    for l in index.lines() {
+        if let Some(rest) = l.strip_prefix("Data: [") {
+            let csv = rest.split(']').next().unwrap();
+            assert!(out.join(csv).is_file(), "{csv} listed but missing");
+        }
+        if let Some(p) = l.split("](").nth(1).filter(|_| l.starts_with("![")) {
+            let png = p.trim_end_matches(')');
+            let bytes = std::fs::read(out.join(png)).unwrap();
+            assert_eq!(&bytes[1..4], b"PNG", "{png}");
+            pngs += 1;
+        }
+    }
+    for stem in ["largest_fraction", "coordination", "cycle_rank", "chirality", "cluster_sizes", "msd", "cluster_rotation", "snapshot_0", "bond_angles", "structure_factor", "gr", "gr_map", "sk_map", "z_distribution", "spectrum", "stress_strain"] {
+        assert!(index.contains(&format!("({stem}.png)")), "index lacks {stem}");
+    }
+    assert!(pngs >= 18, "{pngs} figures");
+    // A sweep: a directory of two run directories.
+    let sweep = tmp("cli_sweep");
+    for (name, re) in [("re0.1", "0.1"), ("re1", "1")] {
+        let d = sweep.join(name);
+        std::fs::create_dir_all(&d).unwrap();
+        synthetic_run(&d, 64, 3);
+        let info = std::fs::read_to_string(d.join("run_info.txt")).unwrap().replace("Re 0.1", &format!("Re {re}"));
+        std::fs::write(d.join("run_info.txt"), info).unwrap();
+    }
+    run_ok(&["report", sweep.to_str().unwrap(), "--snapshots", "2"]);
+    let idx = std::fs::read_to_string(sweep.join("report/index.md")).unwrap();
+    for stem in ["sweep_mean_z", "sweep_cycle_rank", "sweep_modulus", "sweep_largest_fraction"] {
+        assert!(idx.contains(&format!("({stem}.png)")), "sweep index lacks {stem}");
+    }
+    assert!(sweep.join("report/re1/index.md").is_file());
+}

@@ -27,23 +27,25 @@ impl PeriodicBox {
     /// Minimum-image displacement from a to b.
     pub fn delta(&self, a: [f64; 2], b: [f64; 2]) -> [f64; 2] {
         let mut d = [b[0] - a[0], b[1] - a[1]];
-        for k in 0..2 {
-            d[k] -= self.len[k] * (d[k] / self.len[k]).round();
+        for (dk, lk) in d.iter_mut().zip(self.len) {
+            *dk -= lk * (*dk / lk).round();
         }
         d
     }
     /// Integer image shift s with b + s L = a + d, for a displacement d from a to (an image of) b.
     pub fn image_shift(&self, a: [f64; 2], b: [f64; 2], d: [f64; 2]) -> [i32; 2] {
-        [
-            ((a[0] + d[0] - b[0]) / self.len[0]).round() as i32,
-            ((a[1] + d[1] - b[1]) / self.len[1]).round() as i32,
-        ]
+        [((a[0] + d[0] - b[0]) / self.len[0]).round() as i32, ((a[1] + d[1] - b[1]) / self.len[1]).round() as i32]
     }
 }
 
 /// Every pair (i < j) closer than `cutoff` under the minimum image, with the displacement from i
 /// to j. A cell list when the box holds at least 3 cells a side, all pairs otherwise.
-pub fn pairs_within(bx: &PeriodicBox, pos: &[[f64; 2]], cutoff: f64, mut visit: impl FnMut(usize, usize, [f64; 2], f64)) {
+pub fn pairs_within(
+    bx: &PeriodicBox,
+    pos: &[[f64; 2]],
+    cutoff: f64,
+    mut visit: impl FnMut(usize, usize, [f64; 2], f64),
+) {
     let n = pos.len();
     let rc2 = cutoff * cutoff;
     let ncell = [(bx.len[0] / cutoff).floor() as usize, (bx.len[1] / cutoff).floor() as usize];

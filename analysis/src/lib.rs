@@ -4,13 +4,13 @@
 //! Everything happens in the monolayer's x-y plane, periodic in x and y. The crate does not
 //! depend on the solver.
 //!
-//! - [`io`]: readers (dump frames, slices, stress curves, run_info.txt)
-//! - [`geometry`]: the periodic box and a cell list for pair searches
-//! - [`network`]: bond graph, clusters, percolation, loops, chirality, bond angles
-//! - [`structure`]: g(r), S(k)
-//! - [`dynamics`]: mean squared displacement, cluster rotation
-//! - [`fluid`]: energy spectrum of the in-plane flow
-//! - [`rheology`]: shear modulus from stress-strain curves
+//! - [`io`] - readers (dump frames, slices, stress curves, run_info.txt)
+//! - [`geometry`] - the periodic box and a cell list for pair searches
+//! - [`network`] - bond graph, clusters, percolation, loops, chirality, bond angles
+//! - [`structure`] - g(r), S(k)
+//! - [`dynamics`] - mean squared displacement, cluster rotation
+//! - [`fluid`] - energy spectrum of the in-plane flow
+//! - [`rheology`] - shear modulus from stress-strain curves
 //! - [`plot`], [`report`]: figures and the run-directory report
 
 pub mod dynamics;

@@ -236,7 +236,13 @@ fn run(cmd: Command) -> Result<(), String> {
             if let Some(m) = map {
                 let gm = structure::gr::map(&f, map_rmax, map_bin);
                 std::fs::write(&m, gm.to_csv(["x", "y", "g"])).map_err(|e| format!("cannot write {m}: {e}"))?;
-                plot::heat_map(&png_beside(&m), &format!("g(x, y), step {}", f.step), ["x (d)", "y (d)"], &gm, Some(3.0))?;
+                plot::heat_map(
+                    &png_beside(&m),
+                    &format!("g(x, y), step {}", f.step),
+                    ["x (d)", "y (d)"],
+                    &gm,
+                    Some(3.0),
+                )?;
             }
             t.write_to(out.as_deref())
         }
@@ -252,7 +258,13 @@ fn run(cmd: Command) -> Result<(), String> {
             if let Some(m) = map {
                 let sm = structure::sk::map(&g);
                 std::fs::write(&m, sm.to_csv(["kx", "ky", "S"])).map_err(|e| format!("cannot write {m}: {e}"))?;
-                plot::heat_map(&png_beside(&m), &format!("S(kx, ky), step {}", f.step), ["kx (1/d)", "ky (1/d)"], &sm, None)?;
+                plot::heat_map(
+                    &png_beside(&m),
+                    &format!("S(kx, ky), step {}", f.step),
+                    ["kx (1/d)", "ky (1/d)"],
+                    &sm,
+                    None,
+                )?;
             }
             if let Some(xf) = xi {
                 let kcut = xi_kmax.unwrap_or(std::f64::consts::PI / d).min(kmax);
@@ -302,7 +314,8 @@ fn run(cmd: Command) -> Result<(), String> {
             let mut samples = Vec::new();
             for_each_frame(&dump, every, |f| {
                 let net = stats::analyse(&f, common.bond_gap);
-                samples.extend(dynamics::rotation::cluster_omegas(&f, &net.clusters).map_err(|e| format!("{dump}: {e}"))?);
+                samples
+                    .extend(dynamics::rotation::cluster_omegas(&f, &net.clusters).map_err(|e| format!("{dump}: {e}"))?);
                 Ok(())
             })?;
             let mut t = Table::new("size,omega_clu,count");
@@ -354,4 +367,3 @@ fn check_nonneg_gap(gap: f64) -> Result<(), String> {
         Err(format!("--bond-gap {gap} must be a finite number"))
     }
 }
-

@@ -121,7 +121,13 @@ pub fn line_plot(path: &Path, p: &LinePlot) -> Result<(), String> {
     root.present().map_err(perr(path))
 }
 
-fn draw_lines<X, Y>(root: &DrawingArea<BitMapBackend, Shift>, p: &LinePlot, xr: X, yr: Y, path: &Path) -> Result<(), String>
+fn draw_lines<X, Y>(
+    root: &DrawingArea<BitMapBackend, Shift>,
+    p: &LinePlot,
+    xr: X,
+    yr: Y,
+    path: &Path,
+) -> Result<(), String>
 where
     X: AsRangedCoord<Value = f64>,
     Y: AsRangedCoord<Value = f64>,
@@ -162,7 +168,8 @@ where
             chart.draw_series(LineSeries::new(pts.clone(), style)).map_err(perr(path))?
         };
         if !s.label.is_empty() {
-            ann.label(s.label.clone()).legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], colour.stroke_width(3)));
+            ann.label(s.label.clone())
+                .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], colour.stroke_width(3)));
         }
     }
     if p.series.iter().any(|s| !s.label.is_empty()) {
@@ -180,9 +187,15 @@ where
 
 /// A square map (x fastest) on [-half, half]^2 coloured with viridis between its min and max
 /// (`vmax` caps the top of the scale when given).
-pub fn heat_map(path: &Path, title: &str, labels: [&str; 2], map: &crate::structure::gr::Map2, vmax: Option<f64>) -> Result<(), String> {
+pub fn heat_map(
+    path: &Path,
+    title: &str,
+    labels: [&str; 2],
+    map: &crate::structure::gr::Map2,
+    vmax: Option<f64>,
+) -> Result<(), String> {
     init_font()?;
-    let root = BitMapBackend::new(path, (700, 640)).into_drawing_area();
+    let root = BitMapBackend::new(path, (740, 640)).into_drawing_area();
     root.fill(&WHITE).map_err(perr(path))?;
     let (main, bar) = root.split_horizontally(600);
     let h = map.half;
@@ -227,12 +240,7 @@ fn colour_bar(area: &DrawingArea<BitMapBackend, Shift>, lo: f64, hi: f64, path: 
         .y_label_area_size(60)
         .build_cartesian_2d(0.0..1.0, lo..hi)
         .map_err(perr(path))?;
-    c.configure_mesh()
-        .disable_mesh()
-        .disable_x_axis()
-        .label_style(("sans-serif", 13))
-        .draw()
-        .map_err(perr(path))?;
+    c.configure_mesh().disable_mesh().disable_x_axis().label_style(("sans-serif", 13)).draw().map_err(perr(path))?;
     let n = 100;
     c.draw_series((0..n).map(|k| {
         let a = lo + (hi - lo) * k as f64 / n as f64;
@@ -255,7 +263,7 @@ pub fn snapshot(
     value_label: &str,
 ) -> Result<(), String> {
     init_font()?;
-    let root = BitMapBackend::new(path, (820, 720)).into_drawing_area();
+    let root = BitMapBackend::new(path, (860, 720)).into_drawing_area();
     root.fill(&WHITE).map_err(perr(path))?;
     let (main, bar) = root.split_horizontally(720);
     let (x0, y0) = (bx.lo[0], bx.lo[1]);
@@ -301,7 +309,10 @@ pub fn snapshot(
         .draw()
         .map_err(perr(path))?;
     cb.draw_series((0..100).map(|k| {
-        Rectangle::new([(0.0, k as f64 / 100.0), (1.0, (k + 1) as f64 / 100.0)], ViridisRGB::get_color(k as f64 / 99.0).filled())
+        Rectangle::new(
+            [(0.0, k as f64 / 100.0), (1.0, (k + 1) as f64 / 100.0)],
+            ViridisRGB::get_color(k as f64 / 99.0).filled(),
+        )
     }))
     .map_err(perr(path))?;
     root.present().map_err(perr(path))

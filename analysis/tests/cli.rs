@@ -140,7 +140,24 @@ fn report_draws_every_figure_of_a_run_directory() {
             pngs += 1;
         }
     }
-    for stem in ["largest_fraction", "coordination", "cycle_rank", "chirality", "cluster_sizes", "msd", "cluster_rotation", "snapshot_0", "bond_angles", "structure_factor", "gr", "gr_map", "sk_map", "z_distribution", "spectrum", "stress_strain"] {
+    for stem in [
+        "largest_fraction",
+        "coordination",
+        "cycle_rank",
+        "chirality",
+        "cluster_sizes",
+        "msd",
+        "cluster_rotation",
+        "snapshot_0",
+        "bond_angles",
+        "structure_factor",
+        "gr",
+        "gr_map",
+        "sk_map",
+        "z_distribution",
+        "spectrum",
+        "stress_strain",
+    ] {
         assert!(index.contains(&format!("({stem}.png)")), "index lacks {stem}");
     }
     assert!(pngs >= 18, "{pngs} figures");

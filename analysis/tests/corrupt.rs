@@ -57,7 +57,9 @@ fn valid_dump() -> String {
 }
 
 fn valid_slice() -> String {
-    let mut s = String::from("# fix lb/spinner fluid slice: step 5 time 0 nodes 3 2 dx 1\nx,y,z,ux,uy,uz,speed,vorticity_z,solid_fraction\n");
+    let mut s = String::from(
+        "# fix lb/spinner fluid slice: step 5 time 0 nodes 3 2 dx 1\nx,y,z,ux,uy,uz,speed,vorticity_z,solid_fraction\n",
+    );
     for j in 0..2 {
         for i in 0..3 {
             s += &format!("{}.5,{}.5,0.5,1e-3,2e-3,0,3e-3,0,{}\n", i, j, if i == 1 { 0.5 } else { 0.0 });
@@ -88,7 +90,9 @@ fn check_slice_text(text: &str) {
 #[test]
 fn valid_inputs_parse() {
     let frames: Vec<Frame> =
-        DumpReader::from_reader("v.dump", Box::new(std::io::Cursor::new(valid_dump().into_bytes()))).collect::<Result<_, _>>().unwrap();
+        DumpReader::from_reader("v.dump", Box::new(std::io::Cursor::new(valid_dump().into_bytes())))
+            .collect::<Result<_, _>>()
+            .unwrap();
     assert_eq!(frames.len(), 2);
     assert!(frames[0].unwrapped && frames[0].vel.is_some());
     let s = parse_slice("v.csv", &valid_slice()).unwrap();

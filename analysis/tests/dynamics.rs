@@ -19,7 +19,8 @@ fn ballistic_msd_has_slope_2_and_the_speed() {
     let p0: Vec<[f64; 2]> = (0..n).map(|_| [rng.next() * l, rng.next() * l]).collect();
     let mut t = msd::Trajectories::new();
     for k in 0..60 {
-        let mut f = frame(p0.iter().zip(&v).map(|(p, v)| [p[0] + v[0] * k as f64, p[1] + v[1] * k as f64]).collect(), [l, l]);
+        let mut f =
+            frame(p0.iter().zip(&v).map(|(p, v)| [p[0] + v[0] * k as f64, p[1] + v[1] * k as f64]).collect(), [l, l]);
         f.step = 10 * k;
         t.push(&f).unwrap();
     }
@@ -80,8 +81,10 @@ fn rigidly_rotating_cluster_gives_its_omega_across_the_boundary() {
     let l = 30.0;
     // An S-shaped cluster centred near the box corner, so that it is split by both boundaries.
     let p = s_shape(5, 0.4, [0.5, 29.8]);
-    let com = [p.iter().map(|q| q[0]).sum::<f64>() / p.len() as f64, p.iter().map(|q| q[1]).sum::<f64>() / p.len() as f64];
-    let vel: Vec<[f64; 2]> = p.iter().map(|q| [vc[0] - omega * (q[1] - com[1]), vc[1] + omega * (q[0] - com[0])]).collect();
+    let com =
+        [p.iter().map(|q| q[0]).sum::<f64>() / p.len() as f64, p.iter().map(|q| q[1]).sum::<f64>() / p.len() as f64];
+    let vel: Vec<[f64; 2]> =
+        p.iter().map(|q| [vc[0] - omega * (q[1] - com[1]), vc[1] + omega * (q[0] - com[0])]).collect();
     let mut f = frame(p.iter().map(|q| [q[0].rem_euclid(l), q[1].rem_euclid(l)]).collect(), [l, l]);
     f.vel = Some(vel);
     let g = BondGraph::build(&f, 0.01);

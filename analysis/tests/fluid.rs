@@ -11,7 +11,14 @@ fn two_shear_waves_give_two_lines_with_their_energies() {
     let (n, dx) = (64, 0.5);
     let l = n as f64 * dx;
     let (a, b) = (0.3, 0.2);
-    let text = slice_text(n, n, dx, 100, |x, y| [a * (2.0 * PI * 3.0 * y / l).sin(), b * (2.0 * PI * 7.0 * x / l).cos()], |_, _| 0.0);
+    let text = slice_text(
+        n,
+        n,
+        dx,
+        100,
+        |x, y| [a * (2.0 * PI * 3.0 * y / l).sin(), b * (2.0 * PI * 7.0 * x / l).cos()],
+        |_, _| 0.0,
+    );
     let s = parse_slice("test.csv", &text).unwrap();
     assert_eq!((s.nx, s.ny, s.step), (n, n, Some(100)));
     let e = energy_spectrum(&s);
@@ -34,7 +41,15 @@ fn two_shear_waves_give_two_lines_with_their_energies() {
 fn solid_nodes_are_left_out() {
     let (n, dx) = (32, 1.0);
     let l = n as f64 * dx;
-    let solid = |x: f64, y: f64| if (x - 10.0).powi(2) + (y - 12.0).powi(2) < 9.0 { 1.0 } else if (x - 10.0).abs() < 4.0 && (y - 12.0).abs() < 4.0 { 0.3 } else { 0.0 };
+    let solid = |x: f64, y: f64| {
+        if (x - 10.0).powi(2) + (y - 12.0).powi(2) < 9.0 {
+            1.0
+        } else if (x - 10.0).abs() < 4.0 && (y - 12.0).abs() < 4.0 {
+            0.3
+        } else {
+            0.0
+        }
+    };
     let wave = |x: f64, y: f64| [(2.0 * PI * 2.0 * y / l).sin() + 0.1 * (2.0 * PI * x / l).cos(), 0.05];
     // With huge velocities on every node that holds solid, and with zero there: same spectrum.
     let t1 = slice_text(n, n, dx, 0, |x, y| if solid(x, y) > 0.0 { [100.0, -50.0] } else { wave(x, y) }, solid);

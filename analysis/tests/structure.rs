@@ -26,7 +26,8 @@ fn triangular_lattice_gr_peaks_at_1_sqrt3_2() {
     }
     // Six neighbours in the first shell: integral of rho g 2 pi r dr over it.
     let rho = f.len() as f64 / f.bx.area();
-    let z: f64 = g.iter().filter(|p| p.0 > 0.9 && p.0 < 1.1).map(|p| rho * p.1 * 2.0 * std::f64::consts::PI * p.0 * dr).sum();
+    let z: f64 =
+        g.iter().filter(|p| p.0 > 0.9 && p.0 < 1.1).map(|p| rho * p.1 * 2.0 * std::f64::consts::PI * p.0 * dr).sum();
     assert!((z - 6.0).abs() < 0.05, "first shell holds {z} neighbours");
 }
 
@@ -61,7 +62,8 @@ fn ideal_gas_has_s_near_one_and_g_near_one() {
     let mean = high.iter().sum::<f64>() / high.len() as f64;
     assert!((mean - 1.0).abs() < 0.05, "uncorrelated points: <S(k)> = {mean}");
     let g = gr::radial(&f, 5.0, 0.25);
-    let mean_g = g.iter().filter(|p| p.0 > 1.0).map(|p| p.1).sum::<f64>() / g.iter().filter(|p| p.0 > 1.0).count() as f64;
+    let mean_g =
+        g.iter().filter(|p| p.0 > 1.0).map(|p| p.1).sum::<f64>() / g.iter().filter(|p| p.0 > 1.0).count() as f64;
     assert!((mean_g - 1.0).abs() < 0.03, "uncorrelated points: <g> = {mean_g}");
     let m = gr::map(&f, 4.0, 0.5);
     let mm = m.value.iter().sum::<f64>() / m.value.len() as f64;

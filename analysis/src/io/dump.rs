@@ -107,9 +107,10 @@ impl DumpReader {
     /// The next line without its end, or None at end of file.
     fn next_line(&mut self) -> Result<Option<&str>, String> {
         self.buf.clear();
-        let n = self.input.read_line(&mut self.buf).map_err(|e| {
-            format!("{} line {}: read error: {}", self.path, self.line_no + 1, e)
-        })?;
+        let n = self
+            .input
+            .read_line(&mut self.buf)
+            .map_err(|e| format!("{} line {}: read error: {}", self.path, self.line_no + 1, e))?;
         if n == 0 {
             return Ok(None);
         }
@@ -187,7 +188,10 @@ impl DumpReader {
             }
             lo[d] = self.parse(w[0], "box bound")?;
             hi[d] = self.parse(w[1], "box bound")?;
-            if !(hi[d] > lo[d]) || !lo[d].is_finite() || !hi[d].is_finite() {
+            if hi[d].partial_cmp(&lo[d]) != Some(std::cmp::Ordering::Greater)
+                || !lo[d].is_finite()
+                || !hi[d].is_finite()
+            {
                 return Err(self.err(format!("box bounds '{}' are not lo < hi", clip(&line))));
             }
         }
@@ -304,8 +308,10 @@ pub fn open_with_bar(path: &str) -> Result<(DumpReader, indicatif::ProgressBar),
     let bar = if size > 20_000_000 {
         let b = indicatif::ProgressBar::new(size);
         b.set_style(
-            indicatif::ProgressStyle::with_template("{spinner} [{elapsed_precise}] {wide_bar} {bytes}/{total_bytes} {msg}")
-                .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()),
+            indicatif::ProgressStyle::with_template(
+                "{spinner} [{elapsed_precise}] {wide_bar} {bytes}/{total_bytes} {msg}",
+            )
+            .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()),
         );
         b
     } else {
@@ -315,7 +321,11 @@ pub fn open_with_bar(path: &str) -> Result<(DumpReader, indicatif::ProgressBar),
 }
 
 /// Call `f` on every frame of the dump (every `every`-th frame), with a progress bar.
-pub fn for_each_frame(path: &str, every: usize, mut f: impl FnMut(Frame) -> Result<(), String>) -> Result<usize, String> {
+pub fn for_each_frame(
+    path: &str,
+    every: usize,
+    mut f: impl FnMut(Frame) -> Result<(), String>,
+) -> Result<usize, String> {
     let (reader, bar) = open_with_bar(path)?;
     let mut count = 0;
     for (k, fr) in reader.enumerate() {

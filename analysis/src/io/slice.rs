@@ -49,11 +49,8 @@ pub fn parse_slice(path: &str, text: &str) -> Result<Slice, String> {
             }
         }
     }
-    let mut rdr = csv::ReaderBuilder::new()
-        .comment(Some(b'#'))
-        .trim(csv::Trim::All)
-        .flexible(true)
-        .from_reader(text.as_bytes());
+    let mut rdr =
+        csv::ReaderBuilder::new().comment(Some(b'#')).trim(csv::Trim::All).flexible(true).from_reader(text.as_bytes());
     let header = rdr.headers().map_err(|e| csv_err(path, &e))?.clone();
     let header_line = text.lines().take_while(|l| l.starts_with('#')).count() as u64 + 1;
     let col = |name: &str| {
@@ -95,8 +92,14 @@ pub fn parse_slice(path: &str, text: &str) -> Result<Slice, String> {
             xy.len()
         ));
     }
-    let dx = if nx > 1 { xy[1][0] - xy[0][0] } else if ny > 1 { xy[nx][1] - xy[0][1] } else { 1.0 };
-    if !(dx > 0.0) {
+    let dx = if nx > 1 {
+        xy[1][0] - xy[0][0]
+    } else if ny > 1 {
+        xy[nx][1] - xy[0][1]
+    } else {
+        1.0
+    };
+    if dx.is_nan() || dx <= 0.0 {
         return Err(format!("{path} line {}: node spacing {dx} is not positive (x must run fastest)", header_line + 2));
     }
     for (i, p) in xy.iter().enumerate() {

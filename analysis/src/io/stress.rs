@@ -15,12 +15,14 @@ pub fn read_stress(path: &str) -> Result<Vec<StressPoint>, String> {
 }
 
 pub fn parse_stress(path: &str, text: &str) -> Result<Vec<StressPoint>, String> {
-    let mut rdr = csv::ReaderBuilder::new().comment(Some(b'#')).trim(csv::Trim::All).flexible(true).from_reader(text.as_bytes());
+    let mut rdr =
+        csv::ReaderBuilder::new().comment(Some(b'#')).trim(csv::Trim::All).flexible(true).from_reader(text.as_bytes());
     let header = rdr.headers().map_err(|e| csv_err(path, &e))?.clone();
     let col = |name: &str| {
-        header.iter().position(|h| h == name).ok_or_else(|| {
-            format!("{path} line 1: no '{name}' column (header must be direction,strain,sigma_xy)")
-        })
+        header
+            .iter()
+            .position(|h| h == name)
+            .ok_or_else(|| format!("{path} line 1: no '{name}' column (header must be direction,strain,sigma_xy)"))
     };
     let (cd, cs, cx) = (col("direction")?, col("strain")?, col("sigma_xy")?);
     let mut out = Vec::new();
@@ -31,7 +33,11 @@ pub fn parse_stress(path: &str, text: &str) -> Result<Vec<StressPoint>, String> 
             return Err(format!("{path} line {line}: expected {} fields, found {}", header.len(), rec.len()));
         }
         let num = |c: usize, name: &str| -> Result<f64, String> {
-            rec[c].parse::<f64>().ok().filter(|v| v.is_finite()).ok_or_else(|| format!("{path} line {line}: bad {name} '{}'", &rec[c]))
+            rec[c]
+                .parse::<f64>()
+                .ok()
+                .filter(|v| v.is_finite())
+                .ok_or_else(|| format!("{path} line {line}: bad {name} '{}'", &rec[c]))
         };
         let direction = rec[cd].to_string();
         if direction != "+x" && direction != "-x" {

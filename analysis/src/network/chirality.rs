@@ -10,9 +10,8 @@ use super::{BondGraph, Clusters};
 
 /// The chirality of a frame and the number of bonds it averages over.
 pub fn chirality(g: &BondGraph, cl: &Clusters, radius: &[f64]) -> (f64, usize) {
-    let centres: Vec<Option<[f64; 2]>> = (0..cl.count())
-        .map(|c| (cl.members[c].len() >= 3 && !cl.wraps[c]).then(|| cl.centre(c, radius)))
-        .collect();
+    let centres: Vec<Option<[f64; 2]>> =
+        (0..cl.count()).map(|c| (cl.members[c].len() >= 3 && !cl.wraps[c]).then(|| cl.centre(c, radius))).collect();
     let (mut sum, mut count) = (0.0, 0usize);
     for b in &g.bonds {
         let Some(com) = centres[cl.label[b.i]] else { continue };

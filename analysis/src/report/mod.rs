@@ -42,7 +42,10 @@ impl Index {
     fn markdown(&self, title: &str) -> String {
         let mut s = format!("# {title}\n\nEach figure's numbers are in the CSV file beside its PNG.\n\n");
         for e in &self.entries {
-            s += &format!("## {} ({})\n\n![{}]({})\n\nData: [{}]({})\n\n", e.title, e.figure, e.title, e.png, e.csv, e.csv);
+            s += &format!(
+                "## {} ({})\n\n![{}]({})\n\nData: [{}]({})\n\n",
+                e.title, e.figure, e.title, e.png, e.csv, e.csv
+            );
         }
         if !self.notes.is_empty() {
             s += "## Not drawn\n\n";

@@ -93,7 +93,8 @@ fn dump_figures(dump: &str, out: &Path, opts: &Options, axis: &TimeAxis, index: 
         t.text += &format!("{},{},{}\n", r.step, axis.time(r.step), &row[row.find(',').map_or(0, |i| i + 1)..]);
     }
     t.save(&out.join("frames.csv"))?;
-    let series = |f: &dyn Fn(&stats::FrameStats) -> f64| rows.iter().map(|r| (axis.time(r.step), f(r))).collect::<Vec<_>>();
+    let series =
+        |f: &dyn Fn(&stats::FrameStats) -> f64| rows.iter().map(|r| (axis.time(r.step), f(r))).collect::<Vec<_>>();
     let perc = rows.iter().find(|r| r.percolates).map(|r| axis.time(r.step));
     let mut lc = vec![Series::line("N_lc / N", series(&|r| r.largest_fraction))];
     if let Some(tp) = perc {
@@ -113,7 +114,13 @@ fn dump_figures(dump: &str, out: &Path, opts: &Options, axis: &TimeAxis, index: 
                 Series::line("Z >= 3 (branching points)", series(&|r| r.branching_fraction)),
             ],
         ),
-        ("4d", "Cycle rank (loops per sphere)", "cycle_rank", "loops / N", vec![Series::line("cycle rank", series(&|r| r.cycle_rank))]),
+        (
+            "4d",
+            "Cycle rank (loops per sphere)",
+            "cycle_rank",
+            "loops / N",
+            vec![Series::line("cycle rank", series(&|r| r.cycle_rank))],
+        ),
         (
             "2a-b",
             "Structural chirality",
@@ -123,8 +130,12 @@ fn dump_figures(dump: &str, out: &Path, opts: &Options, axis: &TimeAxis, index: 
         ),
     ];
     for (fig, title, stem, yl, s) in time_plots {
-        line_plot(&out.join(format!("{stem}.png")), &LinePlot { title: title.into(), xlabel: xl.clone(), ylabel: yl.into(), series: s, ..Default::default() })?;
-        std::fs::copy(out.join("frames.csv"), out.join(format!("{stem}.csv"))).map_err(|e| format!("cannot write {stem}.csv: {e}"))?;
+        line_plot(
+            &out.join(format!("{stem}.png")),
+            &LinePlot { title: title.into(), xlabel: xl.clone(), ylabel: yl.into(), series: s, ..Default::default() },
+        )?;
+        std::fs::copy(out.join("frames.csv"), out.join(format!("{stem}.csv")))
+            .map_err(|e| format!("cannot write {stem}.csv: {e}"))?;
         index.add(fig, title, stem);
     }
 
@@ -141,7 +152,14 @@ fn dump_figures(dump: &str, out: &Path, opts: &Options, axis: &TimeAxis, index: 
     t.save(&out.join("cluster_sizes.csv"))?;
     line_plot(
         &out.join("cluster_sizes.png"),
-        &LinePlot { title: "Cluster size distribution".into(), xlabel: "cluster size N_clu (spheres)".into(), ylabel: "number of clusters".into(), series: s, logx: true, logy: true },
+        &LinePlot {
+            title: "Cluster size distribution".into(),
+            xlabel: "cluster size N_clu (spheres)".into(),
+            ylabel: "number of clusters".into(),
+            series: s,
+            logx: true,
+            logy: true,
+        },
     )?;
     index.add("2f", "Cluster size distribution", "cluster_sizes");
 
@@ -164,7 +182,14 @@ fn dump_figures(dump: &str, out: &Path, opts: &Options, axis: &TimeAxis, index: 
                 }
                 line_plot(
                     &out.join("msd.png"),
-                    &LinePlot { title: "Mean squared displacement".into(), xlabel: format!("lag ({tl})"), ylabel: "MSD (d^2)".into(), series: s, logx: true, logy: true },
+                    &LinePlot {
+                        title: "Mean squared displacement".into(),
+                        xlabel: format!("lag ({tl})"),
+                        ylabel: "MSD (d^2)".into(),
+                        series: s,
+                        logx: true,
+                        logy: true,
+                    },
                 )?;
                 index.add("2e", "Mean squared displacement", "msd");
             }
@@ -210,7 +235,13 @@ fn dump_figures(dump: &str, out: &Path, opts: &Options, axis: &TimeAxis, index: 
     chosen_frame_figures(&frames, out, opts, axis, index)
 }
 
-fn chosen_frame_figures(frames: &[Frame], out: &Path, opts: &Options, axis: &TimeAxis, index: &mut Index) -> Result<(), String> {
+fn chosen_frame_figures(
+    frames: &[Frame],
+    out: &Path,
+    opts: &Options,
+    axis: &TimeAxis,
+    index: &mut Index,
+) -> Result<(), String> {
     let tl = axis.label();
     let label_of = |step: i64| format!("{tl} = {}", fmt_t(axis.time(step)));
     let mut ang_t = Table::new("step,time,theta_deg,density");
@@ -224,7 +255,15 @@ fn chosen_frame_figures(frames: &[Frame], out: &Path, opts: &Options, axis: &Tim
         let lc = net.clusters.largest().max(1) as f64;
         let value: Vec<f64> = net.clusters.size_of_each().iter().map(|&s| s as f64 / lc).collect();
         let stem = format!("snapshot_{n}");
-        snapshot(&out.join(format!("{stem}.png")), &format!("Spheres at {}", label_of(f.step)), &f.bx, &f.pos, &f.radius, &value, "cluster size / largest")?;
+        snapshot(
+            &out.join(format!("{stem}.png")),
+            &format!("Spheres at {}", label_of(f.step)),
+            &f.bx,
+            &f.pos,
+            &f.radius,
+            &value,
+            "cluster size / largest",
+        )?;
         let mut t = Table::new("id,x,y,radius,cluster_size,normalised_size");
         let size = net.clusters.size_of_each();
         for i in 0..f.len() {
@@ -261,28 +300,54 @@ fn chosen_frame_figures(frames: &[Frame], out: &Path, opts: &Options, axis: &Tim
         ang_t.save(&out.join("bond_angles.csv"))?;
         line_plot(
             &out.join("bond_angles.png"),
-            &LinePlot { title: "Bond angle distribution".into(), xlabel: "bond angle theta (deg)".into(), ylabel: "probability density (1/deg)".into(), series: ang_s, ..Default::default() },
+            &LinePlot {
+                title: "Bond angle distribution".into(),
+                xlabel: "bond angle theta (deg)".into(),
+                ylabel: "probability density (1/deg)".into(),
+                series: ang_s,
+                ..Default::default()
+            },
         )?;
         index.add("2c", "Bond angle distribution", "bond_angles");
     }
     sk_t.save(&out.join("structure_factor.csv"))?;
     line_plot(
         &out.join("structure_factor.png"),
-        &LinePlot { title: "Structure factor".into(), xlabel: "k (1/d)".into(), ylabel: "S(k)".into(), series: sk_s, logx: true, logy: true },
+        &LinePlot {
+            title: "Structure factor".into(),
+            xlabel: "k (1/d)".into(),
+            ylabel: "S(k)".into(),
+            series: sk_s,
+            logx: true,
+            logy: true,
+        },
     )?;
     index.add("2h, 3b", "Structure factor S(k)", "structure_factor");
     if !xi_pts.is_empty() {
         xi_t.save(&out.join("xi.csv"))?;
         line_plot(
             &out.join("xi.png"),
-            &LinePlot { title: "Peak length xi = 2 pi / k_peak".into(), xlabel: format!("time ({tl})"), ylabel: "xi (d)".into(), series: vec![Series::markers("xi", xi_pts)], ..Default::default() },
+            &LinePlot {
+                title: "Peak length xi = 2 pi / k_peak".into(),
+                xlabel: format!("time ({tl})"),
+                ylabel: "xi (d)".into(),
+                series: vec![Series::markers("xi", xi_pts)],
+                ..Default::default()
+            },
         )?;
         index.add("2h", "Characteristic length xi", "xi");
     }
     Ok(())
 }
 
-fn final_structure(f: &Frame, g: &sk::SkGrid, bond_gap: f64, out: &Path, index: &mut Index, when: &str) -> Result<(), String> {
+fn final_structure(
+    f: &Frame,
+    g: &sk::SkGrid,
+    bond_gap: f64,
+    out: &Path,
+    index: &mut Index,
+    when: &str,
+) -> Result<(), String> {
     let r = gr::radial(f, 10.0, 0.02);
     let mut t = Table::new("r,g");
     for &(a, b) in &r {
@@ -291,15 +356,23 @@ fn final_structure(f: &Frame, g: &sk::SkGrid, bond_gap: f64, out: &Path, index: 
     t.save(&out.join("gr.csv"))?;
     line_plot(
         &out.join("gr.png"),
-        &LinePlot { title: format!("Pair distribution at {when}"), xlabel: "r (d)".into(), ylabel: "g(r)".into(), series: vec![Series::line("g(r)", r)], ..Default::default() },
+        &LinePlot {
+            title: format!("Pair distribution at {when}"),
+            xlabel: "r (d)".into(),
+            ylabel: "g(r)".into(),
+            series: vec![Series::line("g(r)", r)],
+            ..Default::default()
+        },
     )?;
     index.add("3a", "Pair distribution function g(r)", "gr");
-    let m = gr::map(f, 5.0, 0.05);
-    std::fs::write(out.join("gr_map.csv"), m.to_csv(["x", "y", "g"])).map_err(|e| format!("cannot write gr_map.csv: {e}"))?;
+    let m = gr::map(f, 5.0, 0.1);
+    std::fs::write(out.join("gr_map.csv"), m.to_csv(["x", "y", "g"]))
+        .map_err(|e| format!("cannot write gr_map.csv: {e}"))?;
     heat_map(&out.join("gr_map.png"), &format!("g(x, y) at {when}"), ["x (d)", "y (d)"], &m, Some(3.0))?;
     index.add("3a", "Pair distribution g(x, y)", "gr_map");
     let m = sk::map(g);
-    std::fs::write(out.join("sk_map.csv"), m.to_csv(["kx", "ky", "S"])).map_err(|e| format!("cannot write sk_map.csv: {e}"))?;
+    std::fs::write(out.join("sk_map.csv"), m.to_csv(["kx", "ky", "S"]))
+        .map_err(|e| format!("cannot write sk_map.csv: {e}"))?;
     let cap = {
         let mut v = m.value.clone();
         v.sort_by(f64::total_cmp);
@@ -323,13 +396,25 @@ fn final_structure(f: &Frame, g: &sk::SkGrid, bond_gap: f64, out: &Path, index: 
     t.save(&out.join("z_distribution.csv"))?;
     line_plot(
         &out.join("z_distribution.png"),
-        &LinePlot { title: format!("Coordination number at {when}"), xlabel: "Z (bonds per sphere)".into(), ylabel: "fraction of spheres".into(), series: vec![Series::markers("P(Z)", pts)], ..Default::default() },
+        &LinePlot {
+            title: format!("Coordination number at {when}"),
+            xlabel: "Z (bonds per sphere)".into(),
+            ylabel: "fraction of spheres".into(),
+            series: vec![Series::markers("P(Z)", pts)],
+            ..Default::default()
+        },
     )?;
     index.add("3d", "Coordination number distribution", "z_distribution");
     Ok(())
 }
 
-fn spectrum_figure(slices: &[(i64, std::path::PathBuf)], out: &Path, opts: &Options, axis: &TimeAxis, index: &mut Index) -> Result<(), String> {
+fn spectrum_figure(
+    slices: &[(i64, std::path::PathBuf)],
+    out: &Path,
+    opts: &Options,
+    axis: &TimeAxis,
+    index: &mut Index,
+) -> Result<(), String> {
     let tl = axis.label();
     let mut t = Table::new("step,time,k,E");
     let mut s = Vec::new();
@@ -345,7 +430,14 @@ fn spectrum_figure(slices: &[(i64, std::path::PathBuf)], out: &Path, opts: &Opti
     t.save(&out.join("spectrum.csv"))?;
     line_plot(
         &out.join("spectrum.png"),
-        &LinePlot { title: "Energy spectrum of the fluid at z = 0.5 d".into(), xlabel: "k (1/length)".into(), ylabel: "E(k) (velocity^2 x length)".into(), series: s, logx: true, logy: true },
+        &LinePlot {
+            title: "Energy spectrum of the fluid at z = 0.5 d".into(),
+            xlabel: "k (1/length)".into(),
+            ylabel: "E(k) (velocity^2 x length)".into(),
+            series: s,
+            logx: true,
+            logy: true,
+        },
     )?;
     index.add("2g", "Fluid energy spectrum", "spectrum");
     Ok(())
@@ -369,7 +461,13 @@ fn stress_figure(path: &str, out: &Path, index: &mut Index) -> Result<(), String
     c.save(&out.join("stress_strain.csv"))?;
     line_plot(
         &out.join("stress_strain.png"),
-        &LinePlot { title: "Shear stress against strain".into(), xlabel: "strain gamma".into(), ylabel: "sigma_xy (stress units)".into(), series: s, ..Default::default() },
+        &LinePlot {
+            title: "Shear stress against strain".into(),
+            xlabel: "strain gamma".into(),
+            ylabel: "sigma_xy (stress units)".into(),
+            series: s,
+            ..Default::default()
+        },
     )?;
     index.add("4b", "Stress-strain curves (G in modulus.csv)", "stress_strain");
     Ok(())

@@ -46,9 +46,11 @@ pub fn report_sweep(runs: &[PathBuf], out: &Path, opts: &Options, index: &mut In
         super::run::report_run(dir, &sub, opts, &mut sub_index)?;
         std::fs::write(sub.join("index.md"), sub_index.markdown(&format!("Report: {}", dir.display())))
             .map_err(|e| format!("cannot write {}: {e}", sub.join("index.md").display()))?;
-        let mut s = RunSummary { name: name.clone(), re, phi, last: None, t_perc: None, largest: vec![], moduli: vec![] };
+        let mut s =
+            RunSummary { name: name.clone(), re, phi, last: None, t_perc: None, largest: vec![], moduli: vec![] };
         if let Some(d) = find_dump(dir) {
-            let csv = std::fs::read_to_string(sub.join("frames.csv")).map_err(|e| format!("cannot read frames.csv of {name}: {e}"))?;
+            let csv = std::fs::read_to_string(sub.join("frames.csv"))
+                .map_err(|e| format!("cannot read frames.csv of {name}: {e}"))?;
             // frames.csv: step,time,... as written by the run report.
             for line in csv.lines().skip(1) {
                 let w: Vec<&str> = line.split(',').collect();
@@ -83,7 +85,8 @@ pub fn report_sweep(runs: &[PathBuf], out: &Path, opts: &Options, index: &mut In
     }
     // Summary table.
     let mut t = Table::new("run,Re,phi,mean_z,monomer_fraction,branching_fraction,cycle_rank,largest_fraction,t_percolation,G_plus_x,G_minus_x");
-    let g_of = |s: &RunSummary, d: &str| s.moduli.iter().find(|m| m.0 == d).map_or("NA".to_string(), |m| m.1.to_string());
+    let g_of =
+        |s: &RunSummary, d: &str| s.moduli.iter().find(|m| m.0 == d).map_or("NA".to_string(), |m| m.1.to_string());
     for s in &sums {
         let l = s.last.as_ref();
         let f = |v: Option<f64>| v.map_or("NA".to_string(), |x| x.to_string());
@@ -108,8 +111,11 @@ pub fn report_sweep(runs: &[PathBuf], out: &Path, opts: &Options, index: &mut In
     let by_phi = |f: &dyn Fn(&RunSummary) -> Option<f64>| -> Vec<Series> {
         phis.iter()
             .map(|&phi| {
-                let mut pts: Vec<(f64, f64)> =
-                    sums.iter().filter(|s| s.phi == phi || (s.phi.is_nan() && phi.is_nan())).filter_map(|s| Some((s.re, f(s)?))).collect();
+                let mut pts: Vec<(f64, f64)> = sums
+                    .iter()
+                    .filter(|s| s.phi == phi || (s.phi.is_nan() && phi.is_nan()))
+                    .filter_map(|s| Some((s.re, f(s)?)))
+                    .collect();
                 pts.sort_by(|a, b| a.0.total_cmp(&b.0));
                 Series::markers(format!("phi = {phi}"), pts)
             })
@@ -117,23 +123,67 @@ pub fn report_sweep(runs: &[PathBuf], out: &Path, opts: &Options, index: &mut In
             .collect()
     };
     let plots: Vec<(&str, &str, &str, &str, Vec<Series>)> = vec![
-        ("3d inset", "Mean coordination number against Re", "sweep_mean_z", "<Z>", by_phi(&|s| s.last.as_ref().map(|l| l.mean_z))),
-        ("3d", "Monomer fraction against Re", "sweep_monomers", "fraction with Z = 0", by_phi(&|s| s.last.as_ref().map(|l| l.monomer_fraction))),
-        ("3d", "Branching-point fraction against Re", "sweep_branching", "fraction with Z >= 3", by_phi(&|s| s.last.as_ref().map(|l| l.branching_fraction))),
-        ("4d", "Cycle rank against Re", "sweep_cycle_rank", "loops / N", by_phi(&|s| s.last.as_ref().map(|l| l.cycle_rank))),
+        (
+            "3d inset",
+            "Mean coordination number against Re",
+            "sweep_mean_z",
+            "<Z>",
+            by_phi(&|s| s.last.as_ref().map(|l| l.mean_z)),
+        ),
+        (
+            "3d",
+            "Monomer fraction against Re",
+            "sweep_monomers",
+            "fraction with Z = 0",
+            by_phi(&|s| s.last.as_ref().map(|l| l.monomer_fraction)),
+        ),
+        (
+            "3d",
+            "Branching-point fraction against Re",
+            "sweep_branching",
+            "fraction with Z >= 3",
+            by_phi(&|s| s.last.as_ref().map(|l| l.branching_fraction)),
+        ),
+        (
+            "4d",
+            "Cycle rank against Re",
+            "sweep_cycle_rank",
+            "loops / N",
+            by_phi(&|s| s.last.as_ref().map(|l| l.cycle_rank)),
+        ),
         ("3c", "Percolation time against Re", "sweep_percolation", "t_percolation (omega t)", by_phi(&|s| s.t_perc)),
-        ("4c", "Shear modulus (+x) against Re", "sweep_modulus", "G (stress units)", by_phi(&|s| s.moduli.iter().find(|m| m.0 == "+x").map(|m| m.1))),
+        (
+            "4c",
+            "Shear modulus (+x) against Re",
+            "sweep_modulus",
+            "G (stress units)",
+            by_phi(&|s| s.moduli.iter().find(|m| m.0 == "+x").map(|m| m.1)),
+        ),
     ];
     for (fig, title, stem, yl, series) in plots {
         if series.iter().all(|s| s.points.is_empty()) {
             index.notes.push(format!("{title}: no data in the runs"));
             continue;
         }
-        line_plot(&out.join(format!("{stem}.png")), &LinePlot { title: title.into(), xlabel: "Re".into(), ylabel: yl.into(), series, logx: true, ..Default::default() })?;
+        line_plot(
+            &out.join(format!("{stem}.png")),
+            &LinePlot {
+                title: title.into(),
+                xlabel: "Re".into(),
+                ylabel: yl.into(),
+                series,
+                logx: true,
+                ..Default::default()
+            },
+        )?;
         t.save(&out.join(format!("{stem}.csv")))?;
         index.add(fig, title, stem);
     }
-    let curves: Vec<Series> = sums.iter().filter(|s| !s.largest.is_empty()).map(|s| Series::line(format!("Re = {}, phi = {}", s.re, s.phi), s.largest.clone())).collect();
+    let curves: Vec<Series> = sums
+        .iter()
+        .filter(|s| !s.largest.is_empty())
+        .map(|s| Series::line(format!("Re = {}, phi = {}", s.re, s.phi), s.largest.clone()))
+        .collect();
     if !curves.is_empty() {
         let mut t = Table::new("run,Re,phi,time,largest_fraction");
         for s in &sums {
@@ -144,7 +194,13 @@ pub fn report_sweep(runs: &[PathBuf], out: &Path, opts: &Options, index: &mut In
         t.save(&out.join("sweep_largest_fraction.csv"))?;
         line_plot(
             &out.join("sweep_largest_fraction.png"),
-            &LinePlot { title: "Largest cluster fraction".into(), xlabel: "time (omega t)".into(), ylabel: "N_lc / N".into(), series: curves, ..Default::default() },
+            &LinePlot {
+                title: "Largest cluster fraction".into(),
+                xlabel: "time (omega t)".into(),
+                ylabel: "N_lc / N".into(),
+                series: curves,
+                ..Default::default()
+            },
         )?;
         index.add("3c", "Largest cluster fraction for each run", "sweep_largest_fraction");
     }

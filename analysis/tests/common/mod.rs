@@ -89,13 +89,28 @@ pub fn write_dump(path: &Path, frames: &[Frame]) {
 }
 
 /// A slice file of an nx x ny lattice with spacing dx from a velocity function and a solid mask.
-pub fn slice_text(nx: usize, ny: usize, dx: f64, step: i64, u: impl Fn(f64, f64) -> [f64; 2], solid: impl Fn(f64, f64) -> f64) -> String {
+pub fn slice_text(
+    nx: usize,
+    ny: usize,
+    dx: f64,
+    step: i64,
+    u: impl Fn(f64, f64) -> [f64; 2],
+    solid: impl Fn(f64, f64) -> f64,
+) -> String {
     let mut s = format!("# fix lb/spinner fluid slice: step {step} time 0 nodes {nx} {ny} dx {dx}\nx,y,z,ux,uy,uz,speed,vorticity_z,solid_fraction\n");
     for j in 0..ny {
         for i in 0..nx {
             let (x, y) = ((i as f64 + 0.5) * dx, (j as f64 + 0.5) * dx);
             let v = u(x, y);
-            s += &format!("{},{},0.5,{:e},{:e},0,{:e},0,{}\n", x, y, v[0], v[1], (v[0] * v[0] + v[1] * v[1]).sqrt(), solid(x, y));
+            s += &format!(
+                "{},{},0.5,{:e},{:e},0,{:e},0,{}\n",
+                x,
+                y,
+                v[0],
+                v[1],
+                (v[0] * v[0] + v[1] * v[1]).sqrt(),
+                solid(x, y)
+            );
         }
     }
     s
@@ -148,7 +163,14 @@ pub fn synthetic_run(dir: &Path, n: usize, frames: usize) {
     write_dump(&dir.join("particles.dump"), &out);
     for step in [0, 2000] {
         let amp = 1.0 + step as f64 / 1000.0;
-        let text = slice_text(32, 32, l / 32.0, step, |x, y| [amp * (2.0 * std::f64::consts::PI * y / l).sin(), 0.1 * (x / l)], |x, _| if x < 1.0 { 0.5 } else { 0.0 });
+        let text = slice_text(
+            32,
+            32,
+            l / 32.0,
+            step,
+            |x, y| [amp * (2.0 * std::f64::consts::PI * y / l).sin(), 0.1 * (x / l)],
+            |x, _| if x < 1.0 { 0.5 } else { 0.0 },
+        );
         std::fs::write(dir.join(format!("slice.{step}.csv")), text).unwrap();
     }
     let mut s = String::from("direction,strain,sigma_xy\n");

@@ -65,6 +65,19 @@ pub struct LinePlot {
     pub logy: bool,
 }
 
+/// Compact tick labels: 3 decimals at most, exponents outside [0.01, 1e4).
+pub fn tick(v: &f64) -> String {
+    let a = v.abs();
+    if a == 0.0 {
+        "0".into()
+    } else if !(1e-2..1e4).contains(&a) {
+        format!("{v:.0e}")
+    } else {
+        let s = format!("{v:.3}");
+        s.trim_end_matches('0').trim_end_matches('.').to_string()
+    }
+}
+
 fn perr<E: std::fmt::Debug>(path: &Path) -> impl Fn(E) -> String + '_ {
     move |e| format!("cannot draw {}: {e:?}", path.display())
 }
@@ -145,6 +158,10 @@ where
         .configure_mesh()
         .x_desc(&p.xlabel)
         .y_desc(&p.ylabel)
+        .x_label_formatter(&tick)
+        .y_label_formatter(&tick)
+        .x_labels(8)
+        .y_labels(8)
         .label_style(("sans-serif", 16))
         .axis_desc_style(("sans-serif", 18))
         .light_line_style(WHITE.mix(0.0))
@@ -214,6 +231,8 @@ pub fn heat_map(
         .disable_mesh()
         .x_desc(labels[0])
         .y_desc(labels[1])
+        .x_label_formatter(&tick)
+        .y_label_formatter(&tick)
         .label_style(("sans-serif", 15))
         .axis_desc_style(("sans-serif", 17))
         .draw()
@@ -280,6 +299,8 @@ pub fn snapshot(
         .disable_mesh()
         .x_desc("x (d)")
         .y_desc("y (d)")
+        .x_label_formatter(&tick)
+        .y_label_formatter(&tick)
         .label_style(("sans-serif", 15))
         .axis_desc_style(("sans-serif", 17))
         .draw()

@@ -338,3 +338,55 @@ pub fn snapshot(
     .map_err(perr(path))?;
     root.present().map_err(perr(path))
 }
+
+/// Paths in the plane (equal axes), one thin line each; `bx` is outlined.
+pub fn paths(
+    path: &Path,
+    title: &str,
+    bx: &crate::geometry::PeriodicBox,
+    lines: &[Vec<(f64, f64)>],
+) -> Result<(), String> {
+    init_font()?;
+    let mut lo = [bx.lo[0], bx.lo[1]];
+    let mut hi = [bx.lo[0] + bx.len[0], bx.lo[1] + bx.len[1]];
+    for l in lines {
+        for &(x, y) in l {
+            lo = [lo[0].min(x), lo[1].min(y)];
+            hi = [hi[0].max(x), hi[1].max(y)];
+        }
+    }
+    let side = (hi[0] - lo[0]).max(hi[1] - lo[1]);
+    let root = BitMapBackend::new(path, (720, 720)).into_drawing_area();
+    root.fill(&WHITE).map_err(perr(path))?;
+    let mut chart = ChartBuilder::on(&root)
+        .caption(title, ("sans-serif", 22))
+        .margin(10)
+        .x_label_area_size(45)
+        .y_label_area_size(55)
+        .build_cartesian_2d(lo[0]..lo[0] + side, lo[1]..lo[1] + side)
+        .map_err(perr(path))?;
+    chart
+        .configure_mesh()
+        .disable_mesh()
+        .x_desc("x (d)")
+        .y_desc("y (d)")
+        .x_label_formatter(&tick)
+        .y_label_formatter(&tick)
+        .label_style(("sans-serif", 15))
+        .axis_desc_style(("sans-serif", 17))
+        .draw()
+        .map_err(perr(path))?;
+    let (x0, y0, x1, y1) = (bx.lo[0], bx.lo[1], bx.lo[0] + bx.len[0], bx.lo[1] + bx.len[1]);
+    chart
+        .draw_series(std::iter::once(PathElement::new(
+            vec![(x0, y0), (x1, y0), (x1, y1), (x0, y1), (x0, y0)],
+            BLACK.stroke_width(1),
+        )))
+        .map_err(perr(path))?;
+    let n = lines.len();
+    for (k, l) in lines.iter().enumerate() {
+        let c = series_colour(k, n);
+        chart.draw_series(LineSeries::new(l.clone(), c.mix(0.8).stroke_width(1))).map_err(perr(path))?;
+    }
+    root.present().map_err(perr(path))
+}

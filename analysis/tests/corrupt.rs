@@ -137,3 +137,22 @@ proptest! {
         check_slice_text(&text);
     }
 }
+
+#[test]
+fn gzip_dump_reads_like_the_plain_one() {
+    use std::io::Write;
+    let dir = std::path::Path::new(env!("CARGO_TARGET_TMPDIR")).join("gz_dump");
+    std::fs::create_dir_all(&dir).unwrap();
+    let plain = dir.join("p.dump");
+    let gz = dir.join("p.dump.gz");
+    std::fs::write(&plain, valid_dump()).unwrap();
+    let mut e = flate2::write::GzEncoder::new(std::fs::File::create(&gz).unwrap(), flate2::Compression::default());
+    e.write_all(valid_dump().as_bytes()).unwrap();
+    e.finish().unwrap();
+    let a = read_dump_all(plain.to_str().unwrap()).unwrap();
+    let b = read_dump_all(gz.to_str().unwrap()).unwrap();
+    assert_eq!(a.len(), 2);
+    for (x, y) in a.iter().zip(&b) {
+        assert_eq!((x.step, &x.pos, &x.radius), (y.step, &y.pos, &y.radius));
+    }
+}

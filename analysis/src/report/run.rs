@@ -70,7 +70,9 @@ fn dump_figures(dump: &str, out: &Path, opts: &Options, axis: &TimeAxis, index: 
     let mut traj = msd::Trajectories::new();
     let mut rot = Vec::new();
     let mut has_vel = true;
+    let mut first_box = None;
     for_each_frame(dump, 1, |f| {
+        first_box.get_or_insert(f.bx);
         let net = stats::analyse(&f, opts.bond_gap);
         sizes.push((f.step, net.clusters.size_histogram()));
         if has_vel && f.vel.is_some() {
@@ -83,6 +85,7 @@ fn dump_figures(dump: &str, out: &Path, opts: &Options, axis: &TimeAxis, index: 
         Ok(())
     })?;
     let nf = rows.len();
+    let first_box = first_box.ok_or_else(|| format!("{dump}: no frames"))?;
     let chosen = pick(nf, opts.snapshots);
     let label_of = |step: i64| format!("{tl} = {}", fmt_t(axis.time(step)));
 
@@ -195,6 +198,31 @@ fn dump_figures(dump: &str, out: &Path, opts: &Options, axis: &TimeAxis, index: 
             }
             Err(e) => index.notes.push(format!("no MSD: {e}")),
         }
+    }
+
+    // Trajectories of up to 1000 spheres (2d), unwrapped from their start in the box.
+    if nf >= 2 {
+        let n = traj.pos[0].len();
+        let stride = n.div_ceil(1000).max(1);
+        let mut t = Table::new("index,step,time,x,y");
+        let mut lines = Vec::new();
+        for i in (0..n).step_by(stride) {
+            let start = first_box.wrap(traj.pos[0][i]);
+            let shift = [start[0] - traj.pos[0][i][0], start[1] - traj.pos[0][i][1]];
+            let l: Vec<(f64, f64)> = traj.pos.iter().map(|p| (p[i][0] + shift[0], p[i][1] + shift[1])).collect();
+            for (k, q) in l.iter().enumerate() {
+                t.row(&[&i, &traj.steps[k], &axis.time(traj.steps[k]), &q.0, &q.1]);
+            }
+            lines.push(l);
+        }
+        t.save(&out.join("trajectories.csv"))?;
+        crate::plot::paths(
+            &out.join("trajectories.png"),
+            &format!("Trajectories of {} spheres (unwrapped)", lines.len()),
+            &first_box,
+            &lines,
+        )?;
+        index.add("2d", "Sphere trajectories", "trajectories");
     }
 
     // Cluster rotation (Eq. 1).

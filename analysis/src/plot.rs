@@ -282,18 +282,24 @@ pub fn snapshot(
     value_label: &str,
 ) -> Result<(), String> {
     init_font()?;
-    let root = BitMapBackend::new(path, (860, 720)).into_drawing_area();
+    let root = BitMapBackend::new(path, (880, 720)).into_drawing_area();
     root.fill(&WHITE).map_err(perr(path))?;
     let (main, bar) = root.split_horizontally(720);
     let (x0, y0) = (bx.lo[0], bx.lo[1]);
-    let (x1, y1) = (x0 + bx.len[0], y0 + bx.len[1]);
-    let mut chart = ChartBuilder::on(&main)
-        .caption(title, ("sans-serif", 22))
-        .margin(10)
-        .x_label_area_size(45)
-        .y_label_area_size(55)
-        .build_cartesian_2d(x0..x1, y0..y1)
-        .map_err(perr(path))?;
+    let build = |xr: std::ops::Range<f64>, yr: std::ops::Range<f64>| {
+        ChartBuilder::on(&main)
+            .caption(title, ("sans-serif", 22))
+            .margin(10)
+            .x_label_area_size(45)
+            .y_label_area_size(55)
+            .build_cartesian_2d(xr, yr)
+    };
+    // Equal scales on both axes: measure the plotting area, then widen the range of the longer side.
+    let (px, py) = build(0.0..1.0, 0.0..1.0).map_err(perr(path))?.plotting_area().dim_in_pixel();
+    let scale = (px as f64 / bx.len[0]).min(py as f64 / bx.len[1]);
+    let (wx, wy) = (px as f64 / scale, py as f64 / scale);
+    main.fill(&WHITE).map_err(perr(path))?;
+    let mut chart = build(x0..x0 + wx, y0..y0 + wy).map_err(perr(path))?;
     chart
         .configure_mesh()
         .disable_mesh()
@@ -305,8 +311,13 @@ pub fn snapshot(
         .axis_desc_style(("sans-serif", 17))
         .draw()
         .map_err(perr(path))?;
-    let (px, _) = chart.plotting_area().dim_in_pixel();
-    let scale = px as f64 / bx.len[0];
+    let (x1, y1) = (x0 + bx.len[0], y0 + bx.len[1]);
+    chart
+        .draw_series(std::iter::once(PathElement::new(
+            vec![(x0, y0), (x1, y0), (x1, y1), (x0, y1), (x0, y0)],
+            BLACK.stroke_width(1),
+        )))
+        .map_err(perr(path))?;
     chart
         .draw_series(pos.iter().zip(radius).zip(value).map(|((p, &r), &v)| {
             let q = bx.wrap(*p);
@@ -318,7 +329,7 @@ pub fn snapshot(
         .margin_top(50)
         .margin_bottom(55)
         .margin_right(5)
-        .y_label_area_size(55)
+        .y_label_area_size(80)
         .build_cartesian_2d(0.0..1.0, 0.0..1.0)
         .map_err(perr(path))?;
     cb.configure_mesh()

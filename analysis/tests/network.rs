@@ -109,3 +109,50 @@ fn clusters_count_and_sizes() {
     assert_eq!(bonds, 12, "only clusters of 3 or more count");
     assert!(c.abs() < 1e-12);
 }
+
+#[test]
+fn bond_angles_of_the_lattice_and_the_ring() {
+    use spinner_analysis::network::angles::{angle_density, bond_angles_deg};
+    // Six bonds per sphere: 15 pairs, 6 at 60 deg, 6 at 120 deg, 3 at 180 deg.
+    let f = triangular(12, 14);
+    let a = bond_angles_deg(&BondGraph::build(&f, GAP));
+    assert_eq!(a.len(), 15 * f.len());
+    for (theta, share) in [(60.0, 6.0 / 15.0), (120.0, 6.0 / 15.0), (180.0, 3.0 / 15.0)] {
+        let c = a.iter().filter(|&&x| (x - theta).abs() < 1e-6).count();
+        assert_eq!(c as f64, share * a.len() as f64, "angles at {theta}");
+    }
+    let d = angle_density(&a, 90);
+    let total: f64 = d.iter().map(|p| p.1 * 2.0).sum();
+    assert!((total - 1.0).abs() < 1e-12, "density integrates to 1");
+    // A ring of 12: every interior angle is 150 deg.
+    let r = frame(ring(12, [10.0, 10.0]), [20.0, 20.0]);
+    let a = bond_angles_deg(&BondGraph::build(&r, GAP));
+    assert_eq!(a.len(), 12);
+    assert!(a.iter().all(|&x| (x - 150.0).abs() < 1e-9));
+}
+
+#[test]
+fn cell_list_finds_the_same_pairs_as_all_pairs() {
+    use spinner_analysis::geometry::{pairs_within, PeriodicBox};
+    let mut rng = Rng(9);
+    let bx = PeriodicBox::new([-3.0, 2.0], [12.0, 9.5]);
+    let p: Vec<[f64; 2]> = (0..600).map(|_| [-3.0 + 12.0 * rng.next(), 2.0 + 9.5 * rng.next()]).collect();
+    let mut fast = Vec::new();
+    pairs_within(&bx, &p, 1.3, |i, j, d, _| fast.push((i, j, d)));
+    fast.sort_by(|a, b| (a.0, a.1).cmp(&(b.0, b.1)));
+    let mut slow = Vec::new();
+    for i in 0..p.len() {
+        for j in i + 1..p.len() {
+            let d = bx.delta(p[i], p[j]);
+            if d[0] * d[0] + d[1] * d[1] < 1.3 * 1.3 {
+                slow.push((i, j, d));
+            }
+        }
+    }
+    assert!(slow.len() > 1000);
+    assert_eq!(fast.len(), slow.len());
+    for (a, b) in fast.iter().zip(&slow) {
+        assert_eq!((a.0, a.1), (b.0, b.1));
+        assert!((a.2[0] - b.2[0]).abs() < 1e-12 && (a.2[1] - b.2[1]).abs() < 1e-12);
+    }
+}

@@ -123,7 +123,15 @@ pub fn line_plot(path: &Path, p: &LinePlot) -> Result<(), String> {
     let root = BitMapBackend::new(path, (800, 600)).into_drawing_area();
     root.fill(&WHITE).map_err(perr(path))?;
     let Some((x, y)) = bounds(p) else {
-        return Err(format!("cannot draw {}: no finite data", path.display()));
+        // Nothing to draw (e.g. a fluid at rest on log axes): say so in the figure.
+        let style = TextStyle::from(("sans-serif", 24).into_font()).pos(plotters::style::text_anchor::Pos::new(
+            plotters::style::text_anchor::HPos::Center,
+            plotters::style::text_anchor::VPos::Center,
+        ));
+        root.draw_text(&p.title, &style, (400, 250)).map_err(perr(path))?;
+        let msg = if p.logx || p.logy { "no positive finite data for the log axes" } else { "no finite data" };
+        root.draw_text(msg, &style, (400, 320)).map_err(perr(path))?;
+        return root.present().map_err(perr(path));
     };
     match (p.logx, p.logy) {
         (false, false) => draw_lines(&root, p, x[0]..x[1], y[0]..y[1], path)?,

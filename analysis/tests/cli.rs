@@ -170,10 +170,17 @@ fn report_draws_every_figure_of_a_run_directory() {
         let info = std::fs::read_to_string(d.join("run_info.txt")).unwrap().replace("Re 0.1", &format!("Re {re}"));
         std::fs::write(d.join("run_info.txt"), info).unwrap();
     }
+    // A run whose dump is cut short is left out with a note, the others are reported.
+    let bad = sweep.join("re5_truncated");
+    std::fs::create_dir_all(&bad).unwrap();
+    synthetic_run(&bad, 64, 2);
+    let text = std::fs::read_to_string(bad.join("particles.dump")).unwrap();
+    std::fs::write(bad.join("particles.dump"), &text[..text.len() - 40]).unwrap();
     run_ok(&["report", sweep.to_str().unwrap(), "--snapshots", "2"]);
     let idx = std::fs::read_to_string(sweep.join("report/index.md")).unwrap();
     for stem in ["sweep_mean_z", "sweep_cycle_rank", "sweep_modulus", "sweep_largest_fraction"] {
         assert!(idx.contains(&format!("({stem}.png)")), "sweep index lacks {stem}");
     }
     assert!(sweep.join("report/re1/index.md").is_file());
+    assert!(idx.contains("run re5_truncated left out:") && idx.contains("particles.dump line "), "{idx}");
 }

@@ -43,7 +43,11 @@ pub fn report_sweep(runs: &[PathBuf], out: &Path, opts: &Options, index: &mut In
         let sub = out.join(&name);
         std::fs::create_dir_all(&sub).map_err(|e| format!("cannot create {}: {e}", sub.display()))?;
         let mut sub_index = Index::default();
-        super::run::report_run(dir, &sub, opts, &mut sub_index)?;
+        if let Err(e) = super::run::report_run(dir, &sub, opts, &mut sub_index) {
+            eprintln!("WARNING: run {name} left out of the sweep: {e}");
+            index.notes.push(format!("run {name} left out: {e}"));
+            continue;
+        }
         std::fs::write(sub.join("index.md"), sub_index.markdown(&format!("Report: {}", dir.display())))
             .map_err(|e| format!("cannot write {}: {e}", sub.join("index.md").display()))?;
         let mut s =

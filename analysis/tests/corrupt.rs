@@ -156,3 +156,17 @@ fn gzip_dump_reads_like_the_plain_one() {
         assert_eq!((x.step, &x.pos, &x.radius), (y.step, &y.pos, &y.radius));
     }
 }
+
+#[test]
+fn scaled_and_unscaled_columns_give_the_same_positions() {
+    let head = "ITEM: TIMESTEP\n0\nITEM: NUMBER OF ATOMS\n2\nITEM: BOX BOUNDS pp pp ff\n-2 6\n1 5\n-0.5 0.5\n";
+    let scaled = format!("{head}ITEM: ATOMS id xs ys radius\n2 0.25 0.5 0.5\n1 0.75 0.125 0.5\n");
+    let plain = format!("{head}ITEM: ATOMS id radius y x\n1 0.5 1.5 4\n2 0.5 3 0\n");
+    let read = |t: String| {
+        DumpReader::from_reader("s.dump", Box::new(std::io::Cursor::new(t.into_bytes()))).next().unwrap().unwrap()
+    };
+    let (a, b) = (read(scaled), read(plain));
+    assert_eq!(a.id, vec![1, 2]);
+    assert_eq!(a.pos, b.pos);
+    assert_eq!(a.pos, vec![[4.0, 1.5], [0.0, 3.0]]);
+}

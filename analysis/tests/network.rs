@@ -139,7 +139,7 @@ fn cell_list_finds_the_same_pairs_as_all_pairs() {
     let p: Vec<[f64; 2]> = (0..600).map(|_| [-3.0 + 12.0 * rng.next(), 2.0 + 9.5 * rng.next()]).collect();
     let mut fast = Vec::new();
     pairs_within(&bx, &p, 1.3, |i, j, d, _| fast.push((i, j, d)));
-    fast.sort_by(|a, b| (a.0, a.1).cmp(&(b.0, b.1)));
+    fast.sort_by_key(|a| (a.0, a.1));
     let mut slow = Vec::new();
     for i in 0..p.len() {
         for j in i + 1..p.len() {

@@ -1,7 +1,7 @@
 //! LAMMPS text dumps (`dump custom`), read one frame at a time.
 //!
 //! Columns are found by name from the `ITEM: ATOMS` header: `id`, positions `xu yu` (unwrapped,
-//! preferred) or `x y`, `radius` (or `diameter`), and optionally `vx vy`. The box comes from
+//! preferred), `x y`, or the scaled `xsu ysu` / `xs ys`, `radius` (or `diameter`), and optionally `vx vy`. The box comes from
 //! `ITEM: BOX BOUNDS` (orthogonal; x and y periodic). Atoms are sorted by id in each frame.
 
 use crate::geometry::PeriodicBox;
@@ -46,6 +46,7 @@ struct Columns {
     x: usize,
     y: usize,
     unwrapped: bool,
+    scaled: bool,
     radius: usize,
     radius_is_diameter: bool,
     vel: Option<(usize, usize)>,
@@ -55,10 +56,16 @@ impl Columns {
     fn from_header(names: &[&str]) -> Result<Columns, String> {
         let find = |name: &str| names.iter().position(|c| *c == name);
         let id = find("id").ok_or("no 'id' column in ITEM: ATOMS")?;
-        let (x, y, unwrapped) = match (find("xu"), find("yu"), find("x"), find("y")) {
-            (Some(xu), Some(yu), _, _) => (xu, yu, true),
-            (_, _, Some(x), Some(y)) => (x, y, false),
-            _ => return Err("no position columns (xu yu or x y) in ITEM: ATOMS".into()),
+        // Unwrapped before wrapped, unscaled before scaled (xs = (x - lo) / L).
+        let pairs = [
+            ("xu", "yu", true, false),
+            ("x", "y", false, false),
+            ("xsu", "ysu", true, true),
+            ("xs", "ys", false, true),
+        ];
+        let Some((x, y, unwrapped, scaled)) = pairs.iter().find_map(|&(a, b, u, sc)| Some((find(a)?, find(b)?, u, sc)))
+        else {
+            return Err("no position columns (xu yu, x y, xsu ysu or xs ys) in ITEM: ATOMS".into());
         };
         let (radius, radius_is_diameter) = match (find("radius"), find("diameter")) {
             (Some(r), _) => (r, false),
@@ -69,7 +76,7 @@ impl Columns {
             (Some(a), Some(b)) => Some((a, b)),
             _ => None,
         };
-        Ok(Columns { n: names.len(), id, x, y, unwrapped, radius, radius_is_diameter, vel })
+        Ok(Columns { n: names.len(), id, x, y, unwrapped, scaled, radius, radius_is_diameter, vel })
     }
 }
 
@@ -214,8 +221,12 @@ impl DumpReader {
                 return Err(self.err(format!("expected {} columns ({}), found {}", cols.n, header, count)));
             }
             let id: i64 = self.parse(fields[cols.id], "id")?;
-            let x: f64 = self.parse(fields[cols.x], "x")?;
-            let y: f64 = self.parse(fields[cols.y], "y")?;
+            let mut x: f64 = self.parse(fields[cols.x], "x")?;
+            let mut y: f64 = self.parse(fields[cols.y], "y")?;
+            if cols.scaled {
+                x = bx.lo[0] + x * bx.len[0];
+                y = bx.lo[1] + y * bx.len[1];
+            }
             let mut r: f64 = self.parse(fields[cols.radius], "radius")?;
             if cols.radius_is_diameter {
                 r *= 0.5;

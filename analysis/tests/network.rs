@@ -83,6 +83,7 @@ fn s_shaped_spiral_and_mirror_image_have_opposite_chirality() {
     assert_eq!(a.loops, 0);
     assert!(a.chirality.abs() > 0.05, "an S-shaped cluster is chiral: {}", a.chirality);
     assert!((a.chirality + b.chirality).abs() < 1e-12, "mirror image: {} vs {}", a.chirality, b.chirality);
+    eprintln!("chirality: S shape {}, mirror image {}", a.chirality, b.chirality);
     // Across the periodic boundary the unwrapped cluster gives the same value.
     let shifted: Vec<[f64; 2]> = p.iter().map(|q| [(q[0] + 22.0) % 40.0, (q[1] + 30.0) % 40.0]).collect();
     let c = stats::frame_stats(&frame(shifted, [40.0, 40.0]), GAP);

@@ -209,8 +209,12 @@ fn dump_figures(dump: &str, out: &Path, opts: &Options, axis: &TimeAxis, index: 
         for i in (0..n).step_by(stride) {
             let start = first_box.wrap(traj.pos[0][i]);
             let shift = [start[0] - traj.pos[0][i][0], start[1] - traj.pos[0][i][1]];
-            let l: Vec<(f64, f64)> = traj.pos.iter().map(|p| (p[i][0] + shift[0], p[i][1] + shift[1])).collect();
-            for (k, q) in l.iter().enumerate() {
+            // At most about 500 points per path.
+            let every = nf.div_ceil(500).max(1);
+            let ks: Vec<usize> = (0..nf).step_by(every).collect();
+            let l: Vec<(f64, f64)> =
+                ks.iter().map(|&k| (traj.pos[k][i][0] + shift[0], traj.pos[k][i][1] + shift[1])).collect();
+            for (q, &k) in l.iter().zip(&ks) {
                 t.row(&[&i, &traj.steps[k], &axis.time(traj.steps[k]), &q.0, &q.1]);
             }
             lines.push(l);

@@ -1,14 +1,24 @@
 #!/usr/bin/env bash
-# The main job: set-up, build, then a short spinner run at the default small size on 2 ranks.
-# Output goes to out/spinner_small/ (log, particle dump, fluid slice, snapshot.png).
+# The main job: set-up, build, then the spinner-gel protocol (lammps-inputs/spinner_gel.in) at a
+# size and Re that finish in about 10 minutes on 2 cores, with a progress line every 1/20 lap
+# (laps done, omega t, bonds, N_lc/N, seconds left), then the figures:
+#   out/spinner_gel/snapshot.png        last frame over the fluid speed at z = 0.5 d
+#   out/spinner_gel/gel_timeline.png    N_lc/N and bonds per sphere against omega t
+#   out/spinner_gel/gel_timeline.csv    the numbers behind it (bonds formed/broken, percolation)
+# Extra arguments are passed to LAMMPS and win over the defaults here, e.g.
+#   bash scripts/run.sh -var laps 4 -var Re 0.1        NP=2 bash scripts/run.sh
 set -euo pipefail
 source "$(dirname "$0")/prepare.sh"
-out=out/spinner_small
+out=${OUTDIR:-out/spinner_gel}
 mkdir -p "$out"
-NP=${NP:-2}
+NP=${NP:-1}
 # rayon threads per rank: share the cores among the ranks
 export RAYON_NUM_THREADS=${RAYON_NUM_THREADS:-$(( $(nproc) / NP > 0 ? $(nproc) / NP : 1 ))}
-mpirun -np "$NP" --oversubscribe target/release/lmp_spinner \
-  -in lammps-inputs/spinner_small.in -log "$out/log.lammps" -var outdir "$out" "$@"
-${PY:-/usr/bin/python3} lammps-inputs/analysis/snapshot.py "$out"
-echo "run.sh: finished; log, particle dump, fluid slice and snapshot.png in $out/"
+# defaults of the main job (docs/GELATION.md, "Main job"): 16 d box (130 spinners), Re = 0.5, 8 laps
+mpirun -np "$NP" --bind-to none --oversubscribe target/release/lmp_spinner \
+  -in lammps-inputs/spinner_gel.in -log none "$@" \
+  -var outdir "$out" -var L 16 -var Re 0.5 -var laps 8
+PY=${PY:-/usr/bin/python3}
+$PY lammps-inputs/analysis/snapshot.py "$out"
+$PY lammps-inputs/analysis/gel_timeline.py "$out" --plot "$out/gel_timeline.png"
+echo "run.sh: finished; log.lammps, particles.dump, slices, run_info.txt, snapshot.png, gel_timeline.png in $out/"

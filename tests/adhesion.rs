@@ -10,6 +10,7 @@ use common::*;
 
 const D: f64 = 1.0;
 const RHO_S: f64 = 10.0;
+const X1: f64 = 3.0;
 
 fn include_path() -> String {
     format!("{}/lammps-inputs/adhesion.lmp", env!("CARGO_MANIFEST_DIR"))
@@ -18,9 +19,14 @@ fn include_path() -> String {
 /// Two spheres of diameter 1, density 10, along x at height 0.5 (atom 1 at x = 3), the
 /// adhesion with the given variables, and `rest` appended.
 fn two_spheres(x2: f64, vars: &[(&str, f64)], rest: &str) -> String {
-    let mut s = String::from(
+    two_spheres_at("", X1, x2, vars, rest)
+}
+
+/// The same with a `processors` line (or "") and atom 1 at x1.
+fn two_spheres_at(procs: &str, x1: f64, x2: f64, vars: &[(&str, f64)], rest: &str) -> String {
+    let mut s = format!(
         "units lj\natom_style sphere\natom_modify map array\nboundary p p f\ncomm_modify vel yes cutoff 1.5\n\
-         region box block 0 8 0 8 0 3\ncreate_box 1 box\ncreate_atoms 1 single 3 4 0.5\n",
+         {procs}\nregion box block 0 8 0 8 0 3\ncreate_box 1 box\ncreate_atoms 1 single {x1:.17} 4 0.5\n",
     );
     s.push_str(&format!("create_atoms 1 single {x2:.17} 4 0.5\nset type 1 diameter {D} density {RHO_S}\n"));
     for (name, value) in vars {
@@ -39,8 +45,12 @@ fn two_spheres(x2: f64, vars: &[(&str, f64)], rest: &str) -> String {
 }
 
 fn run(name: &str, input: &str) -> Vec<Vec<f64>> {
+    run_np(name, 0, input)
+}
+
+fn run_np(name: &str, np: usize, input: &str) -> Vec<Vec<f64>> {
     let dir = scratch(name);
-    let r = run_lammps(&dir, 0, input, &["-screen", "none"]);
+    let r = run_lammps(&dir, np, input, &["-screen", "none"]);
     assert!(r.ok, "{name}: lmp_spinner failed\n{}", r.text);
     let rows = thermo(&r.log);
     assert!(!rows.is_empty(), "{name}: no thermo rows\n{}", r.text);
@@ -86,6 +96,7 @@ fn radial_force_across_the_well_has_the_papers_pull_off_range_and_stiffness() {
     let fpo = k * za;
     let dzone = za / 100.0; // one table interval (adh_nout = 100) beyond contact: the step is smeared over it
     let mut max_pull: f64 = 0.0;
+    let (mut worst_capture, mut worst_contact): (f64, f64) = (0.0, 0.0);
     for (g, row) in gaps.iter().zip(&rows) {
         let f = row[FX2];
         assert!((row[DX] - (D + g)).abs() < 1e-12, "separation {} vs {}", row[DX], D + g);
@@ -93,17 +104,24 @@ fn radial_force_across_the_well_has_the_papers_pull_off_range_and_stiffness() {
         if *g > za {
             assert_eq!(f, 0.0, "g = {g}: no force beyond zeta_a");
         } else if *g > dzone {
-            // capture range: the paper's -k g, to 1e-4 of the pull-off
+            // capture range: the paper's -k g, to 1e-5 of the pull-off
             let want = paper_normal(k, za, *g);
-            assert!((f - want).abs() <= 1e-4 * fpo, "g = {g}: F = {f} vs paper {want}");
+            worst_capture = worst_capture.max((f - want).abs() / fpo);
+            assert!((f - want).abs() <= 1e-5 * fpo, "g = {g}: F = {f} vs paper {want}");
         } else if *g > 0.0 {
             assert!(f <= -k * g && f >= -fpo, "g = {g}: F = {f} outside the smeared step [-k zeta_a, -k g]");
         } else {
             // in contact: the paper's law shifted inward by zeta_a, to 1e-6 of the pull-off
             let want = paper_normal(k, za, g + za);
+            worst_contact = worst_contact.max((f - want).abs() / fpo);
             assert!((f - want).abs() <= 1e-6 * fpo, "g = {g}: F = {f} vs shifted paper {want}");
         }
     }
+    eprintln!(
+        "radial: largest deviation {worst_capture:.2e} k zeta_a from -k g in the capture range, \
+         {worst_contact:.2e} k zeta_a from -k (g + zeta_a) in contact; F(g = zeta_a/200) = {:.4} k zeta_a",
+        rows[gaps.iter().position(|g| (g / za - 0.005).abs() < 1e-9).unwrap()][FX2] / fpo
+    );
     // pull-off k zeta_a (reached at contact), equilibrium at overlap zeta_a, stiffness k
     assert!((max_pull - fpo).abs() <= 1e-6 * fpo, "pull-off {max_pull} vs k zeta_a = {fpo}");
     let at = |x: f64| rows[gaps.iter().position(|g| (g / za - x).abs() < 1e-9).unwrap()].clone();
@@ -118,13 +136,44 @@ fn radial_force_across_the_well_has_the_papers_pull_off_range_and_stiffness() {
     assert!((at(0.0)[PE] + 0.5 * k * za * za).abs() <= 1e-6 * k * za * za, "energy at contact");
 }
 
-/// Slide sphere 2 along +y at speed v past sphere 1 held at rest, from a normal overlap delta0;
-/// returns the thermo rows every `every` steps.
-fn slide(name: &str, vars: &[(&str, f64)], delta0: f64, v: f64, steps: usize) -> Vec<Vec<f64>> {
-    let rest = format!(
-        "timestep 1e-4\ngroup two id 2\nfix slide two move linear 0 {v} 0\nthermo 20\nrun {steps}\n"
-    );
-    run(name, &two_spheres(3.0 + D - delta0, vars, &rest))
+/// Slide sphere 2 along +y at speed v past sphere 1 (at x1, held at rest) from a normal overlap
+/// delta0, on np ranks (np = 2: the pair straddles the rank boundary at x = 4); thermo rows every 20 steps.
+fn slide(name: &str, np: usize, x1: f64, vars: &[(&str, f64)], delta0: f64, v: f64, steps: usize) -> Vec<Vec<f64>> {
+    let rest = format!("timestep 1e-4\ngroup two id 2\nfix slide two move linear 0 {v} 0\nthermo 20\nrun {steps}\n");
+    let procs = if np == 2 { "processors 2 1 1" } else { "" };
+    run_np(name, np, &two_spheres_at(procs, x1, x1 + D - delta0, vars, &rest))
+}
+
+/// Checks a sliding run against the paper's F_t = min[mu (F_n + k zeta_a), k xi] with F_n the net
+/// normal force at the current separation; returns the largest deviation over k zeta_a.
+fn check_sliding(tag: &str, rows: &[Vec<f64>], k: f64, za: f64, mu: f64, delta0: f64) -> f64 {
+    let fpo = k * za;
+    let x0 = D - delta0;
+    let mut slipped = false;
+    let mut worst: f64 = 0.0;
+    for row in &rows[1..] {
+        let (dx, dy) = (row[DX], row[DY]);
+        let r = (dx * dx + dy * dy).sqrt();
+        let (nx, ny) = (dx / r, dy / r);
+        let (fx, fy) = (row[FX2], row[FY2]);
+        let fn_ = fx * nx + fy * ny;
+        let (tx, ty) = (fx - fn_ * nx, fy - fn_ * ny);
+        let ft = (tx * tx + ty * ty).sqrt();
+        assert!(ty < 0.0, "{tag}: friction does not oppose the sliding: {tx} {ty}");
+        // the net normal force at this separation (contact branch k (delta - zeta_a)), and the
+        // paper's limit with it
+        let fn_net = k * (D - r - za);
+        assert!((fn_ - fn_net).abs() <= 1e-6 * fpo, "{tag}: normal force {fn_} vs {fn_net}");
+        let limit = mu * (fn_net + fpo);
+        // tangential spring displacement: the tangential path length, x0 asinh(dy / x0)
+        let xi = x0 * (dy / x0).asinh();
+        let want = limit.min(k * xi);
+        worst = worst.max((ft - want).abs() / fpo);
+        assert!((ft - want).abs() <= 1e-6 * fpo, "{tag}: F_t = {ft} vs min(mu (F_n + k zeta_a), k xi) = {want}");
+        slipped |= k * xi > 1.05 * limit;
+    }
+    assert!(slipped, "{tag}: the run never reached the Coulomb limit");
+    worst
 }
 
 #[test]
@@ -135,34 +184,29 @@ fn sliding_force_rises_as_k_delta_t_up_to_mu_times_fn_plus_k_zeta_a_at_three_loa
     // normal loads F_n (net, compressive positive): at rest, pressed, pulled
     for (tag, load) in [("rest", 0.0), ("pressed", 0.5 * fpo), ("pulled", -0.5 * fpo)] {
         let delta0 = za + load / k; // overlap under this load (the contact branch F = k (delta - zeta_a))
-        let limit0 = mu * (load + fpo);
         let v: f64 = 0.05;
-        let steps = ((2.5 * limit0 / k) / (v * 1e-4)).ceil() as usize;
-        let rows = slide(&format!("adhesion_slide_{tag}"), &vars, delta0, v, steps);
-        let x0 = D - delta0;
-        let mut slipped = false;
-        for row in &rows[1..] {
-            let (dx, dy) = (row[DX], row[DY]);
-            let r = (dx * dx + dy * dy).sqrt();
-            let (nx, ny) = (dx / r, dy / r);
-            let (fx, fy) = (row[FX2], row[FY2]);
-            let fn_ = fx * nx + fy * ny;
-            let (tx, ty) = (fx - fn_ * nx, fy - fn_ * ny);
-            let ft = (tx * tx + ty * ty).sqrt();
-            assert!(ty < 0.0, "{tag}: friction does not oppose the sliding: {tx} {ty}");
-            // the net normal force at this separation, and the paper's limit with it
-            let delta = D - r;
-            let fn_net = k * (delta - za);
-            assert!((fn_ - fn_net).abs() <= 1e-6 * fpo, "{tag}: normal force {fn_} vs {fn_net}");
-            let limit = mu * (fn_net + fpo);
-            // tangential spring displacement: the tangential path length, dx asinh(dy/dx)
-            let xi = x0 * (dy / x0).asinh();
-            let want = limit.min(k * xi);
-            assert!((ft - want).abs() <= 2e-3 * fpo, "{tag}: F_t = {ft} vs min(mu (F_n + k zeta_a), k xi) = {want}");
-            slipped |= k * xi > 1.05 * limit;
-        }
-        assert!(slipped, "{tag}: the run never reached the Coulomb limit");
+        let steps = ((2.5 * mu * (load + fpo) / k) / (v * 1e-4)).ceil() as usize;
+        let rows = slide(&format!("adhesion_slide_{tag}"), 0, X1, &vars, delta0, v, steps);
+        let worst = check_sliding(tag, &rows, k, za, mu, delta0);
+        eprintln!("sliding {tag}: largest |F_t - paper| = {worst:.2e} k zeta_a");
     }
+}
+
+#[test]
+fn sliding_across_the_rank_boundary_on_two_ranks_matches_one_rank() {
+    let (k, za, mu): (f64, f64, f64) = (1e5, 0.01, 1.0);
+    let vars = [("k", k), ("zeta_a", za), ("mu", mu)];
+    let delta0 = za;
+    let steps = ((2.5 * mu * za) / (0.05 * 1e-4_f64)).ceil() as usize;
+    let one = slide("adhesion_slide_np1", 0, 3.5, &vars, delta0, 0.05, steps);
+    let two = slide("adhesion_slide_np2", 2, 3.5, &vars, delta0, 0.05, steps);
+    assert_eq!(one.len(), two.len());
+    for (a, b) in one.iter().zip(&two) {
+        for (x, y) in a.iter().zip(b) {
+            assert!((x - y).abs() <= 1e-9 * (k * za), "1 rank {a:?} vs 2 ranks {b:?}");
+        }
+    }
+    check_sliding("two ranks", &two, k, za, mu, delta0);
 }
 
 #[test]
@@ -174,7 +218,7 @@ fn rolling_torque_rises_as_k_reff_squared_theta_up_to_reff_mu_roll_times_fn_plus
     for (tag, load) in [("rest", 0.0), ("pressed", 0.5 * fpo)] {
         let delta0 = za + load / k;
         let limit = reff * mu_roll * (load + fpo); // torque limit
-        // rotate the spheres about z in opposite senses: relative rolling, no sliding
+                                                   // rotate the spheres about z in opposite senses: relative rolling, no sliding
         let w = 0.06;
         let dt = 1e-4;
         let theta_c = limit / (k * reff * reff);
@@ -188,17 +232,23 @@ fn rolling_torque_rises_as_k_reff_squared_theta_up_to_reff_mu_roll_times_fn_plus
         );
         let rows = run(&format!("adhesion_roll_{tag}"), &two_spheres(x2, &vars, &rest));
         let mut rolled = false;
+        let mut worst: f64 = 0.0;
         for row in &rows[1..] {
             let theta = 2.0 * w * dt * row[0]; // relative rolling angle
             let want = limit.min(k * reff * reff * theta);
             let (t1, t2) = (row[TZ1], row[TZ2]);
             assert!(t1 < 0.0 && t2 > 0.0, "{tag}: rolling torques do not oppose the rolling: {t1} {t2}");
             assert!((t1 + t2).abs() <= 1e-9 * limit, "{tag}: torques not equal and opposite: {t1} {t2}");
-            assert!((-t1 - want).abs() <= 2e-3 * limit, "{tag}: torque {t1} vs -min(R mu_r (F_n + k za), k R^2 theta) = {want}");
+            worst = worst.max((-t1 - want).abs() / limit);
+            assert!(
+                (-t1 - want).abs() <= 1e-6 * limit,
+                "{tag}: torque {t1} vs -min(R mu_r (F_n + k za), k R^2 theta) = {want}"
+            );
             assert!(row[FY2].abs() <= 1e-9 * fpo, "{tag}: rolling made a sliding force {}", row[FY2]);
             rolled |= k * reff * reff * theta > 1.05 * limit;
         }
         assert!(rolled, "{tag}: the run never reached the rolling limit");
+        eprintln!("rolling {tag}: largest |T - paper| = {worst:.2e} of the limit");
     }
 }
 

@@ -278,3 +278,20 @@ fn a_steady_pull_below_k_zeta_a_holds_the_bond_and_one_above_breaks_it() {
         }
     }
 }
+
+#[test]
+fn a_pair_pushed_through_the_lubrication_barrier_bonds_and_stays_at_overlap_zeta_a() {
+    // With lubrication (model drag 0 0: no fluid, only the pair corrections, the gap held at
+    // 1e-3 below it) a push of 1 (of the order of the active loads T_a / d) brings sphere 2 from a
+    // gap of 0.05 into the well; once the push is removed the pair rests at overlap zeta_a.
+    let (k, za) = (1e5, 0.01);
+    let vars = [("k", k), ("zeta_a", za)];
+    let rest = "timestep 1e-4\nfix nve all nve/sphere\n\
+                fix hydro all lb/spinner dx 0.25 density 1.0 viscosity 1.0 model drag 0 0 lubrication 0.001 0.25\n\
+                group two id 2\nfix push two addforce -1 0 0\nfix plane all setforce NULL 0 0\n\
+                thermo 1000\nrun 40000\nunfix push\nrun 20000\n";
+    let rows = run("adhesion_lubricated_capture", &two_spheres(X1 + D + 0.05, &vars, rest));
+    let g = rows.last().unwrap()[DX] - D;
+    eprintln!("lubricated capture: final gap {g:.6e} (want -zeta_a = {:.1e})", -za);
+    assert!((g + za).abs() <= 1e-3 * za, "final gap {g} vs -zeta_a");
+}

@@ -50,8 +50,9 @@ def frames(path):
             yield step, (box[0][1] - box[0][0], box[1][1] - box[1][0]), cols, rows
 
 
-def bonds_of(xy, radius, box, zeta):
-    """Pairs (i < j) with in-plane gap below zeta under the minimum image, and their image shift."""
+def bonds_of(xy, radius, box, zeta, gaps=None):
+    """Pairs (i < j) with in-plane gap below zeta under the minimum image, and their image shift
+    (and, when a list is given as gaps, their gaps appended to it)."""
     L = np.asarray(box)
     reach = 2 * radius.max() + zeta
     ncell = np.maximum((L // reach).astype(int), 1)
@@ -74,6 +75,8 @@ def bonds_of(xy, radius, box, zeta):
             ok = gap < zeta
             pairs.extend((i, j) for j in js[ok])
             shifts.extend(img[ok])
+            if gaps is not None:
+                gaps.extend(gap[ok])
     return pairs, shifts
 
 
@@ -111,6 +114,24 @@ def clusters(n, pairs, shifts, xy, box):
     return np.array(sizes), wraps
 
 
+def cluster_size_per_sphere(n, pairs):
+    """For each sphere, the size of the cluster it belongs to (union-find over the bonds)."""
+    parent = np.arange(n)
+
+    def root(i):
+        while parent[i] != i:
+            parent[i] = parent[parent[i]]
+            i = parent[i]
+        return i
+    for i, j in pairs:
+        a, b = root(i), root(j)
+        if a != b:
+            parent[a] = b
+    roots = np.array([root(i) for i in range(n)])
+    _, inverse, counts = np.unique(roots, return_inverse=True, return_counts=True)
+    return counts[inverse]
+
+
 def timeline(out, zeta_default):
     info = read_info(out)
     zeta = float(info.get("zeta_a", zeta_default))
@@ -129,13 +150,21 @@ def timeline(out, zeta_default):
         prev = bset
         sizes, wraps = clusters(len(xy), pairs, shifts, xy, box)
         n = len(xy)
+        # nearest-neighbour gap of each sphere (within 1 d), for the approach statistics
+        near, gaps = [], []
+        for (i, j) in bonds_of(xy, radius, box, 1.0, gaps)[0]:
+            near.append((i, j))
+        nn = np.full(n, 1.0)
+        for (i, j), gp in zip(near, gaps):
+            nn[i] = min(nn[i], gp)
+            nn[j] = min(nn[j], gp)
         t = omega_dt * step if omega_dt else float(step)
         rows_out.append((step, t, len(bset), formed, broken, sizes.max() / n, np.sum(sizes == 1) / n,
-                         len(sizes), int(wraps)))
+                         len(sizes), int(wraps), min(gaps) if gaps else 1.0, np.median(nn)))
     arr = np.array(rows_out)
-    header = "step,omega_t,bonds,formed,broken,nlc_frac,monomer_frac,clusters,percolating"
+    header = "step,omega_t,bonds,formed,broken,nlc_frac,monomer_frac,clusters,percolating,min_gap,median_nn_gap"
     np.savetxt(os.path.join(out, "gel_timeline.csv"), arr, delimiter=",", header=header, comments="",
-               fmt=["%d", "%.4f", "%d", "%d", "%d", "%.5f", "%.5f", "%d", "%d"])
+               fmt=["%d", "%.4f", "%d", "%d", "%d", "%.5f", "%.5f", "%d", "%d", "%.5f", "%.5f"])
     return arr, info, omega_dt is not None
 
 
@@ -148,7 +177,8 @@ def summary(out, arr, info):
           f"N_lc/N {nlc[-1]:.3f}, monomers {arr[-1, 6]:.3f}; formed {int(arr[1:, 3].sum())}, "
           f"broken {int(arr[1:, 4].sum())} (between frames); "
           f"N_lc/N >= 0.5 at omega t = {'-' if half is None else f'{half:.2f}'}; "
-          f"percolation at omega t = {'-' if tp is None else f'{tp:.2f}'}")
+          f"percolation at omega t = {'-' if tp is None else f'{tp:.2f}'}; "
+          f"median nearest-neighbour gap {arr[0, 10]:.3f} -> {arr[-1, 10]:.3f} d, smallest gap at the end {arr[-1, 9]:.4f} d")
 
 
 def plot(results, labels, path, time_is_omega_t):

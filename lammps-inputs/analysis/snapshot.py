@@ -1,6 +1,7 @@
 #!/usr/bin/env python3
 """Snapshot of a spinner run: the last particle frame of a LAMMPS dump drawn over the fluid
-speed of the last slice at z = 0.5 d (fix lb/spinner output), as PNG.
+speed of the last slice at z = 0.5 d (fix lb/spinner output), as PNG. Spheres are filled by the
+size of their cluster (bonds: gap below zeta_a, from run_info.txt, else 0.01 d; see gel_timeline.py).
 
     snapshot.py OUTDIR        reads OUTDIR/particles.dump and OUTDIR/slice.*.csv,
                               writes OUTDIR/snapshot.png
@@ -40,7 +41,7 @@ def main(out):
 
     step, box, cols, rows = last_frame(os.path.join(out, "particles.dump"))
     x, y, r = rows[:, cols.index("x")], rows[:, cols.index("y")], rows[:, cols.index("radius")]
-    fig, ax = plt.subplots(figsize=(6, 5.4))
+    fig, ax = plt.subplots(figsize=(6, 6.6))
     slices = sorted(glob.glob(os.path.join(out, "slice.*.csv")), key=lambda f: int(f.split(".")[-2]))
     if slices:
         data = np.loadtxt(slices[-1], delimiter=",", comments="#", skiprows=2)
@@ -49,10 +50,23 @@ def main(out):
         speed = data[:, 6].reshape(ny, nx)
         im = ax.imshow(speed, origin="lower", extent=[box[0][0], box[0][1], box[1][0], box[1][1]], cmap="viridis")
         fig.colorbar(im, ax=ax, label="fluid speed at z = 0.5 d")
-    ax.add_collection(PatchCollection([Circle((a, b), c) for a, b, c in zip(x, y, r)],
-                                      facecolor="none", edgecolor="white", linewidth=0.6))
+    sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+    import gel_timeline
+    info = gel_timeline.read_info(out)
+    xy = np.column_stack([x, y])
+    Lbox = (box[0][1] - box[0][0], box[1][1] - box[1][0])
+    pairs, shifts = gel_timeline.bonds_of(xy, r, Lbox, float(info.get("zeta_a", 0.01)))
+    label_size = gel_timeline.cluster_size_per_sphere(len(x), pairs)
+    patches = PatchCollection([Circle((a, b), c) for a, b, c in zip(x, y, r)], cmap="autumn_r",
+                              edgecolor="white", linewidth=0.5)
+    patches.set_array(np.log10(label_size))
+    patches.set_clim(0, max(1.0, np.log10(len(x))))
+    ax.add_collection(patches)
+    fig.colorbar(patches, ax=ax, label="log10 cluster size", orientation="horizontal", fraction=0.05, pad=0.08)
     ax.set_xlim(*box[0]); ax.set_ylim(*box[1]); ax.set_aspect("equal")
-    ax.set_title(f"{len(x)} spinners, step {step}")
+    t = (f"omega t = {float(info['omega']) * float(info['dt']) * step:.1f}"
+         if "omega" in info and "dt" in info else f"step {step}")
+    ax.set_title(f"{len(x)} spinners, {t}, {len(pairs)} bonds, largest cluster {label_size.max()}")
     fig.tight_layout()
     fig.savefig(os.path.join(out, "snapshot.png"), dpi=110)
     print(f"snapshot.py: wrote {os.path.join(out, 'snapshot.png')}")

@@ -295,3 +295,20 @@ fn a_pair_pushed_through_the_lubrication_barrier_bonds_and_stays_at_overlap_zeta
     eprintln!("lubricated capture: final gap {g:.6e} (want -zeta_a = {:.1e})", -za);
     assert!((g + za).abs() <= 1e-3 * za, "final gap {g} vs -zeta_a");
 }
+
+#[test]
+fn bad_adhesion_variables_stop_the_run_with_a_message_naming_them() {
+    for (name, value, named) in
+        [("zeta_a", -0.01, "zeta_a = -1e-2"), ("k", 0.0, "k = 0e0"), ("adh_shift", 2.0, "adh_shift = 2e0")]
+    {
+        let dir = scratch(&format!("adhesion_bad_{name}"));
+        let input = two_spheres(X1 + D, &[(name, value)], "run 0\n");
+        let r = run_lammps(&dir, 0, &input, &[]);
+        assert!(!r.ok, "{name} = {value}: the run went on");
+        assert!(
+            r.stdout.contains("ERROR: lammps-inputs/adhesion.lmp") && r.stdout.contains(named),
+            "{name} = {value}: no message naming it\n{}",
+            r.stdout
+        );
+    }
+}

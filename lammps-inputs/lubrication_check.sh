@@ -1,21 +1,40 @@
 #!/usr/bin/env bash
-# Runs the lubrication check (paper Fig. 1f) with and without the corrections and its analysis.
-# Results in out/lubrication_check/ (CSV, fig1f.png, summary.txt).
+# Runs the lubrication check (paper Fig. 1f) and its analysis: the single sphere alone in the
+# same box and protocol (the reference's box excess), then the pair without and with the
+# corrections. Results in out/lubrication_check/ (logs, fig1f.csv, fig1f.png, summary.txt).
+#   LUBOPT: fix keywords added after `lubrication 0.001 0.25` in the runs with corrections
+#           (default none: the paper's model)
+#   TAG:    suffix of the runs with corrections (default lub1), e.g. to keep two variants apart
 set -euo pipefail
 cd "$(dirname "$0")/.."
-export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
+export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 RAYON_NUM_THREADS=${RAYON_NUM_THREADS:-1}
 LMP=${LMP:-target/release/lmp_spinner}
+LUBOPT=${LUBOPT:-none}
+TAG=${TAG:-lub1}
 out=out/lubrication_check
 mkdir -p "$out"
 run() { # name, then -var pairs
   local name=$1; shift
+  [ -s "$out/$name.log" ] && grep -q "^RESULT" "$out/$name.log" && return 0   # done before
   "$LMP" -in lammps-inputs/lubrication_check.in -screen none -log "$out/$name.log" "$@"
 }
+GAPS="0.001 0.003 0.01 0.03 0.1 0.2 0.3 1.0"
+SLIDE="-var U 0.005 -var steps 8000 -var every 8000"
+SPIN="-var W 0.04 -var steps 8000 -var every 8000"
+NORMAL="-var U 0.02 -var gap 1.0 -var steps 133000 -var every 100"
+# the single sphere: same motion, same box, same time
+run single_sliding -var mode sliding -var lub 0 -var single 1 -var gap 1.0 $SLIDE
+run single_rotation -var mode rotation -var lub 0 -var single 1 -var gap 1.0 $SPIN
+run single_normal -var mode normal -var lub 0 -var single 1 $NORMAL
 for lub in 0 1; do
-  run "normal_lub$lub" -var mode normal -var lub $lub -var gap 1.0 -var U 0.02 -var steps 133000 -var every 100
-  for gap in 0.003 0.01 0.03 0.1 0.3 1.0; do
-    run "sliding_lub${lub}_gap$gap" -var mode sliding -var lub $lub -var gap $gap -var U 0.005 -var steps 8000 -var every 8000
-    run "rotation_lub${lub}_gap$gap" -var mode rotation -var lub $lub -var gap $gap -var W 0.04 -var steps 8000 -var every 8000
+  name=lub0; opt=(-var lub 0)
+  if [ $lub = 1 ]; then
+    name=$TAG; opt=(-var lub 1); [ "$LUBOPT" != none ] && opt=(-var lub 2 -var lubopt "$LUBOPT")
+  fi
+  run "normal_$name" -var mode normal "${opt[@]}" $NORMAL
+  for gap in $GAPS; do
+    run "sliding_${name}_gap$gap" -var mode sliding -var gap $gap "${opt[@]}" $SLIDE
+    run "rotation_${name}_gap$gap" -var mode rotation -var gap $gap "${opt[@]}" $SPIN
   done
 done
-${PY:-/usr/bin/python3} lammps-inputs/analysis/lubrication_check.py "$out" | tee "$out/summary.txt"
+${PY:-/usr/bin/python3} lammps-inputs/analysis/lubrication_check.py "$out" "$TAG" | tee "$out/summary_$TAG.txt"

@@ -4,7 +4,7 @@
 //! The C++ shim hands over the words after `fix ID group lb/spinner` unchanged; every message
 //! about a keyword or value comes from here, names the keyword and shows the value as typed.
 
-use crate::error::{Error, Result};
+use crate::error::{g, Error, Result};
 use crate::fix_error;
 use crate::lubrication::LubricationCutoffs;
 use crate::psm::{SolidOperator, Weighting};
@@ -51,6 +51,17 @@ pub struct FixParams {
     /// outer cutoff, the gap held at the inner cutoff below it (lengths, 0 < inner < outer; the
     /// paper: inner 1e-3 d, outer dx). Equal spheres only. Default off.
     pub lubrication: Option<LubricationCutoffs>,
+    /// `lubrication/tangential h_sliding h_rotation`: outer cutoffs of the sliding (Y^A) and
+    /// rotation (Y^C) corrections (lengths, inner < h <= outer; the coupling terms take the
+    /// smaller), where each mode's correction starts from zero, so that it adds only what the
+    /// lattice leaves out (Nguyen & Ladd's choice of cutoff per mode; docs/LUBRICATION.md gives
+    /// 0.12 d and 0.07 d for d = 4 dx at tau = 0.68). Needs `lubrication`. Default: both equal to
+    /// the outer cutoff (the paper's model).
+    pub lubrication_tangential: Option<[f64; 2]>,
+    /// `lubrication/wall yes|no`: also the sphere-wall corrections (Goldman, Cox & Brenner 1967)
+    /// at the walls zlo and zhi, with the cutoffs of `lubrication`. Needs `lubrication` and a
+    /// non-periodic z boundary. Default no (the paper applies none).
+    pub lubrication_wall: bool,
     /// `output N prefix Z`: every N steps (a multiple of nevery), the fluid at height Z (inside
     /// the box) to `prefix.<step>.csv`. Default off.
     pub output: Option<SliceOutput>,
@@ -78,6 +89,8 @@ impl Default for FixParams {
             solid: SolidOperator::Superposition,
             weighting: Weighting::SolidFraction,
             lubrication: None,
+            lubrication_tangential: None,
+            lubrication_wall: false,
             output: None,
             vtk: None,
             stiffness: None,
@@ -112,6 +125,8 @@ const KEYWORDS: &[(&str, usize)] = &[
     ("solid", 1),
     ("weighting", 1),
     ("lubrication", 2),
+    ("lubrication/tangential", 2),
+    ("lubrication/wall", 1),
     ("output", 3),
     ("vtk", 2),
     ("stiffness", 1),
@@ -242,7 +257,19 @@ impl FixParams {
                             v[1]
                         ));
                     }
-                    p.lubrication = Some(LubricationCutoffs { inner, outer });
+                    p.lubrication = Some(LubricationCutoffs::new(inner, outer));
+                }
+                "lubrication/tangential" => {
+                    let sliding = positive("lubrication/tangential sliding cutoff", v[0])?;
+                    let rotation = positive("lubrication/tangential rotation cutoff", v[1])?;
+                    p.lubrication_tangential = Some([sliding, rotation]);
+                }
+                "lubrication/wall" => {
+                    p.lubrication_wall = match v[0] {
+                        "yes" => true,
+                        "no" => false,
+                        other => return Err(fix_error!("lubrication/wall must be yes or no, got {other}")),
+                    }
                 }
                 "output" => {
                     let every = output_interval("output", v[0], p.nevery)?;
@@ -266,6 +293,26 @@ impl FixParams {
                 }
                 _ => unreachable!("keyword {key} is in KEYWORDS"),
             }
+        }
+        for keyword in ["lubrication/tangential", "lubrication/wall"] {
+            if seen.contains(keyword) && p.lubrication.is_none() {
+                return Err(fix_error!("keyword {keyword} needs keyword lubrication (its cutoffs)"));
+            }
+        }
+        if let (Some(cut), Some([sliding, rotation])) = (p.lubrication.as_mut(), p.lubrication_tangential) {
+            for (what, h) in [("sliding", sliding), ("rotation", rotation)] {
+                if h <= cut.inner || h > cut.outer {
+                    return Err(fix_error!(
+                        "lubrication/tangential {what} cutoff ({}) must be above the inner cutoff ({}) and at most \
+                         the outer cutoff ({})",
+                        g(h),
+                        g(cut.inner),
+                        g(cut.outer)
+                    ));
+                }
+            }
+            cut.sliding = sliding;
+            cut.rotation = rotation;
         }
         if let Model::Drag { .. } = p.model {
             for keyword in ["solid", "weighting", "output", "vtk"] {
@@ -308,9 +355,15 @@ mod tests {
         assert_eq!(p.model, Model::LatticeBoltzmann);
         assert!((p.kinematic_viscosity() - 0.1).abs() < 1e-15);
         let p = parse(&format!("{BASE} lubrication 0.001 0.25 output 20 out/slice 0.5 stiffness 1e4")).unwrap();
-        assert_eq!(p.lubrication, Some(LubricationCutoffs { inner: 0.001, outer: 0.25 }));
+        assert_eq!(p.lubrication, Some(LubricationCutoffs::new(0.001, 0.25)));
+        assert!(!p.lubrication_wall);
         assert_eq!(p.output, Some(SliceOutput { every: 20, prefix: "out/slice".into(), z: 0.5 }));
         assert_eq!(p.stiffness, Some(1e4));
+        let p = parse(&format!("{BASE} lubrication/wall yes lubrication/tangential 0.12 0.07 lubrication 0.001 0.25"))
+            .unwrap();
+        let cut = LubricationCutoffs { inner: 0.001, outer: 0.25, sliding: 0.12, rotation: 0.07 };
+        assert_eq!(p.lubrication, Some(cut));
+        assert!(p.lubrication_wall);
         let p = parse("dx 0.25 density 1 viscosity 1 torque 0 0.5 v_tz").unwrap();
         assert_eq!(p.active_torque, [0.0, 0.5, 0.0]);
         assert_eq!(p.torque_variables, [None, None, Some("tz".to_string())]);
@@ -340,6 +393,12 @@ mod tests {
             (&format!("{BASE} model drag 1 0 solid nebb"), "solid applies to model lb only"),
             ("dx 0.25 density 1 viscosity 1 torque 0 inf 0", "torque must be a finite number"),
             (&format!("{BASE} lubrication 0.1 0.01"), "lubrication inner cutoff (0.1) must be smaller"),
+            (&format!("{BASE} lubrication/wall yes"), "keyword lubrication/wall needs keyword lubrication"),
+            (&format!("{BASE} lubrication 0.001 0.25 lubrication/wall on"), "lubrication/wall must be yes or no, got on"),
+            (&format!("{BASE} lubrication 0.001 0.25 lubrication/tangential 0.3 0.1"), "sliding cutoff (0.3) must be"),
+            (&format!("{BASE} lubrication 0.001 0.25 lubrication/tangential 0.1 0.001"), "rotation cutoff (0.001)"),
+            (&format!("{BASE} lubrication 0.001 0.25 lubrication/tangential 0.1"), "needs 2 values"),
+            (&format!("{BASE} lubrication/tangential 0.1 0.1"), "needs keyword lubrication"),
             (&format!("{BASE} output 15 x 0.5"), "positive multiple of nevery (10), got 15"),
             (&format!("{BASE} vtk 0 x"), "vtk interval must be an integer"),
             (&format!("{BASE} model drag 1 0 output 10 x 0.5"), "output applies to model lb only"),

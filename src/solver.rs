@@ -164,7 +164,15 @@ impl Solver {
     /// Lubrication corrections of one DEM step (see `crate::lubrication`).
     pub fn lubricate(&self, spheres: &Spheres, loads: &mut SphereLoads) -> Result<()> {
         let cut = self.params.lubrication.ok_or_else(|| Error::Internal("lubrication is off".into()))?;
-        crate::lubrication::lubricate(spheres, self.params.viscosity, cut, loads)
+        crate::lubrication::lubricate(spheres, self.params.viscosity, cut, loads)?;
+        if self.params.lubrication_wall {
+            let b = self.built_box.ok_or_else(|| Error::Internal("lubricate called before setup".into()))?;
+            if b.periodic[2] {
+                return Err(fix_error!("lubrication/wall yes needs walls in z, but the z boundary is periodic"));
+            }
+            crate::lubrication::lubricate_walls(spheres, self.params.viscosity, cut, [b.lo[2], b.hi[2]], loads)?;
+        }
+        Ok(())
     }
 
     /// Kinetic energy, fastest speed, its lattice Mach number and mass of the fluid, LAMMPS

@@ -1,9 +1,12 @@
 //! Lubrication corrections (Nguyen & Ladd, Phys. Rev. E 66, 046708, 2002): the near-contact
 //! resistance a lattice of a few nodes per diameter cannot resolve, added pairwise as the
-//! analytic resistance minus its value at the outer cutoff, so the lattice carries the rest.
+//! analytic resistance minus its value at the outer cutoff, so the lattice carries the rest;
+//! optionally also between each sphere and the walls at zlo and zhi.
 
 mod pair;
 mod pairs;
+mod wall;
 
 pub use pair::{pair_lubrication, LubricationCutoffs, PairLoad};
-pub use pairs::lubricate;
+pub use pairs::{lubricate, lubricate_walls};
+pub use wall::wall_lubrication;

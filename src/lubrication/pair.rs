@@ -11,17 +11,41 @@
 //! | torque from rotation | T = -(8/5) pi eta a^3 L (w1 + w2/4)_perp |
 //!
 //! with n the unit vector from 1 to 2, h the surface gap (held at h_in below the inner
-//! cutoff) and L = ln(h_c / h). Sphere 2 gets -F, the same sliding torque, and the rotation
+//! cutoff) and L = ln(h_c / h), h_c the mode's outer cutoff (`LubricationCutoffs`: by default
+//! one h_c for all; the two coupling rows take the smaller of the sliding and rotation ones). Sphere 2 gets -F, the same sliding torque, and the rotation
 //! torque with 1 and 2 exchanged; together with the lever arms the pair conserves momentum
 //! and (to O(h)) angular momentum.
 
 use std::f64::consts::PI;
 
 /// Gap cutoffs (length): corrections act for h < outer; below inner the gap is held at inner.
+/// Each mode has its own outer cutoff (the squeeze mode's is `outer`), where its correction
+/// starts from zero; `LubricationCutoffs::new` gives every mode `outer` (the paper's model).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct LubricationCutoffs {
     pub inner: f64,
+    /// The squeeze mode's cutoff and the reach of the pair search.
     pub outer: f64,
+    /// Outer cutoff of the sliding mode (Y^A), inner < sliding <= outer.
+    pub sliding: f64,
+    /// Outer cutoff of the rotation mode (Y^C), inner < rotation <= outer.
+    pub rotation: f64,
+}
+
+impl LubricationCutoffs {
+    /// One outer cutoff for all modes (the paper: inner 1e-3 d, outer dx).
+    pub fn new(inner: f64, outer: f64) -> LubricationCutoffs {
+        LubricationCutoffs { inner, outer, sliding: outer, rotation: outer }
+    }
+
+    /// The logarithms ln(h_m / h) of the sliding, rotation and coupling terms at the (held)
+    /// gap `h`, zero beyond each mode's cutoff. The coupling terms (Y^B: torque from sliding,
+    /// force from rotation) take the smaller of the two cutoffs: the correction's resistance
+    /// matrix stays symmetric and its dissipation non-negative (L_c^2 <= L_s L_r).
+    pub fn logs(&self, h: f64) -> (f64, f64, f64) {
+        let log = |cut: f64| (cut / h).ln().max(0.0);
+        (log(self.sliding), log(self.rotation), log(self.sliding.min(self.rotation)))
+    }
 }
 
 /// Force on sphere 1 (sphere 2 gets its opposite) and the torques on both.
@@ -63,14 +87,14 @@ pub fn pair_lubrication(
     }
     let h = gap.max(cut.inner);
     let n = r / dist;
-    let log = (cut.outer / h).ln();
+    let (slide, spin, couple) = cut.logs(h);
     let du = u1 - u2;
     let ws = w1 + w2;
 
     let squeeze = -1.5 * PI * eta * a * a * (1.0 / h - 1.0 / cut.outer) * du.dot(&n);
-    let force = n * squeeze - perp(du, n) * (PI * eta * a * log) + n.cross(&ws) * (PI * eta * a * a * log);
-    let slide_torque = n.cross(&du) * (-PI * eta * a * a * log);
-    let rot = -1.6 * PI * eta * a * a * a * log;
+    let force = n * squeeze - perp(du, n) * (PI * eta * a * slide) + n.cross(&ws) * (PI * eta * a * a * couple);
+    let slide_torque = n.cross(&du) * (-PI * eta * a * a * couple);
+    let rot = -1.6 * PI * eta * a * a * a * spin;
     let torque1 = slide_torque + perp(w1 + w2 * 0.25, n) * rot;
     let torque2 = slide_torque + perp(w2 + w1 * 0.25, n) * rot;
     let (force, torque1, torque2) = (force.into(), torque1.into(), torque2.into());
@@ -81,7 +105,7 @@ pub fn pair_lubrication(
 mod tests {
     use super::*;
 
-    const CUT: LubricationCutoffs = LubricationCutoffs { inner: 1e-3, outer: 0.25 };
+    const CUT: LubricationCutoffs = LubricationCutoffs { inner: 1e-3, outer: 0.25, sliding: 0.25, rotation: 0.25 };
     const ETA: f64 = 2.0;
     const A: f64 = 0.5;
 
@@ -142,6 +166,41 @@ mod tests {
         // overlapping spheres are held at the inner cutoff too
         let over = pair_lubrication(A, [0.0; 3], [0.99, 0.0, 0.0], u, [0.0; 3], w, [0.0; 3], ETA, CUT).unwrap();
         assert!((over.force[0] - at.force[0]).abs() < 1e-9 * at.force[0].abs());
+    }
+
+    /// Per-mode cutoffs: each term takes its own logarithm (the coupling rows the smaller
+    /// cutoff), and the pair only dissipates, -(F1.(U1 - U2) + T1.w1 + T2.w2) >= 0.
+    #[test]
+    fn per_mode_cutoffs_and_non_negative_dissipation() {
+        let cut = LubricationCutoffs { inner: 1e-3, outer: 0.25, sliding: 0.12, rotation: 0.07 };
+        let h = 0.02;
+        let (x1, x2) = at_gap(h);
+        let (ls, lr) = ((0.12f64 / h).ln(), (0.07f64 / h).ln());
+        let p = pair_lubrication(A, x1, x2, [0.0, 0.2, 0.0], [0.0; 3], [0.0; 3], [0.0; 3], ETA, cut).unwrap();
+        assert!((p.force[1] + PI * ETA * A * ls * 0.2).abs() < 1e-12);
+        assert!((p.torque1[2] + PI * ETA * A * A * lr * 0.2).abs() < 1e-12, "coupling takes the smaller cutoff");
+        let p = pair_lubrication(A, x1, x2, [0.0; 3], [0.0; 3], [0.0, 0.0, 0.4], [0.0; 3], ETA, cut).unwrap();
+        assert!((p.torque1[2] + 1.6 * PI * ETA * A.powi(3) * lr * 0.4).abs() < 1e-12);
+        // between the rotation and the sliding cutoff only sliding acts
+        let (x1, x2) = at_gap(0.1);
+        let p = pair_lubrication(A, x1, x2, [0.0, 0.2, 0.0], [0.0; 3], [0.0, 0.0, 0.4], [0.0; 3], ETA, cut).unwrap();
+        assert!((p.force[1] + PI * ETA * A * (1.2f64).ln() * 0.2).abs() < 1e-12 && p.torque1[2] == 0.0);
+        let mut seed = 99u64;
+        let mut rnd = || {
+            seed = seed.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+            (seed >> 11) as f64 / (1u64 << 53) as f64 - 0.5
+        };
+        for _ in 0..1000 {
+            let gap = 10f64.powf(-3.5 + 3.0 * (rnd() + 0.5));
+            let n = V3::new(rnd(), rnd(), rnd()).normalize();
+            let x2: [f64; 3] = (n * (2.0 * A + gap)).into();
+            let v: Vec<[f64; 3]> = (0..4).map(|_| [rnd(), rnd(), rnd()]).collect();
+            if let Some(p) = pair_lubrication(A, [0.0; 3], x2, v[0], v[1], v[2], v[3], ETA, cut) {
+                let power: f64 =
+                    (0..3).map(|k| p.force[k] * (v[0][k] - v[1][k]) + p.torque1[k] * v[2][k] + p.torque2[k] * v[3][k]).sum();
+                assert!(power <= 1e-12, "gap {gap}: power {power}");
+            }
+        }
     }
 
     /// Swapping the labels gives the opposite force and the torques exchanged (Newton's third

@@ -4,7 +4,7 @@
 
 use crate::error::Result;
 
-use super::{pair_lubrication, LubricationCutoffs};
+use super::{pair_lubrication, wall_lubrication, LubricationCutoffs};
 use crate::coupling::{SphereLoads, Spheres};
 
 /// Should this rank compute the pair of entries `i < j`? Owned-owned: yes. Owned-ghost: only on
@@ -78,6 +78,30 @@ pub fn lubricate(spheres: &Spheres, eta: f64, cut: LubricationCutoffs, loads: &m
     Ok(())
 }
 
+/// Add the sphere-wall corrections of every owned sphere within the outer cutoff of the walls at
+/// `zlo` and `zhi` (each sphere once, on its owner; ghosts are skipped).
+pub fn lubricate_walls(
+    spheres: &Spheres,
+    eta: f64,
+    cut: LubricationCutoffs,
+    walls: [f64; 2],
+    loads: &mut SphereLoads,
+) -> Result<()> {
+    for i in 0..spheres.n_owned {
+        for wall_z in walls {
+            let (a, x) = (spheres.radius[i], spheres.position(i));
+            let (u, w) = (spheres.velocity(i), spheres.angular_velocity(i));
+            if let Some((f, t)) = wall_lubrication(a, x, u, w, wall_z, eta, cut) {
+                for k in 0..3 {
+                    loads.force[3 * i + k] += f[k];
+                    loads.torque[3 * i + k] += t[k];
+                }
+            }
+        }
+    }
+    Ok(())
+}
+
 fn add_pair(
     spheres: &Spheres,
     i: usize,
@@ -133,7 +157,7 @@ mod tests {
         let s = Spheres::new(3, &x, &v, &w, &r, &tag).unwrap();
         let (mut f, mut t) = ([0.0; 12], [0.0; 12]);
         let mut loads = SphereLoads::new(4, &mut f, &mut t).unwrap();
-        let cut = LubricationCutoffs { inner: 1e-3, outer: 0.25 };
+        let cut = LubricationCutoffs::new(1e-3, 0.25);
         lubricate(&s, 1.0, cut, &mut loads).unwrap();
         // pair 1-2 approaching along x: pushed apart
         assert!(f[0] < 0.0 && f[3] > 0.0);
@@ -154,7 +178,7 @@ mod tests {
         let (mut f, mut t) = ([0.0; 6], [0.0; 6]);
         let mut loads = SphereLoads::new(2, &mut f, &mut t).unwrap();
         let err =
-            lubricate(&s, 1.0, LubricationCutoffs { inner: 1e-3, outer: 0.25 }, &mut loads).unwrap_err().to_string();
+            lubricate(&s, 1.0, LubricationCutoffs::new(1e-3, 0.25), &mut loads).unwrap_err().to_string();
         assert!(err.contains("equal spheres only") && err.contains("0.6"), "{err}");
     }
 }

@@ -113,3 +113,81 @@ fn unequal_spheres_are_refused() {
     let error = run.text.lines().find(|l| l.contains("ERROR")).unwrap_or("");
     assert!(error.contains("lubrication supports equal spheres only"), "{error}");
 }
+
+/// `lubrication/tangential`: the sliding and rotation corrections take their own outer cutoffs
+/// (the coupling rows the smaller one), the squeeze keeps the outer cutoff; 1e-9 of the formulas.
+#[test]
+fn per_mode_cutoffs_through_lammps() {
+    let (hs, hr) = (0.12, 0.07);
+    let input = input("").replace(
+        &format!("lubrication {H_IN} {H_C}"),
+        &format!("lubrication {H_IN} {H_C} lubrication/tangential {hs} {hr}"),
+    );
+    let run = run_lammps(&scratch("lubrication_tangential"), 0, &input, &[]);
+    assert!(run.ok, "{}", run.text);
+    let v = thermo(&run.log)[0][1..].to_vec();
+    let get = |atom: usize, what: usize| v[3 * (atom - 1) + what];
+    let squeeze = -1.5 * PI * ETA * A * A * (1.0 / 0.01 - 1.0 / H_C) * 0.4;
+    assert_close(get(1, 0), squeeze, 1e-9, "squeeze keeps the outer cutoff");
+    let (ls, lr) = ((hs / 0.02f64).ln(), (hr / 0.02f64).ln());
+    assert_close(get(3, 1), -PI * ETA * A * ls * 0.2, 1e-9, "sliding force, sliding cutoff");
+    assert_close(get(3, 2), -PI * ETA * A * A * lr * 0.2, 1e-9, "sliding torque, the smaller cutoff");
+    // the rotating pair's gap 0.05 is inside the rotation cutoff 0.07
+    let l = (hr / 0.05f64).ln();
+    assert_close(get(5, 2), -1.6 * PI * ETA * A.powi(3) * l * 0.4, 1e-9, "rotation torque, rotation cutoff");
+    assert_close(get(5, 1), -PI * ETA * A * A * l * 0.4, 1e-9, "force from rotation, the smaller cutoff");
+}
+
+/// Sphere-wall corrections (`lubrication/wall yes`; model drag 0 0, no fluid): a sphere above
+/// zlo and one below zhi, far apart, against the table of src/lubrication/wall.rs (Goldman, Cox &
+/// Brenner 1967; Cox & Brenner 1967) to 1e-9; the same on 2 ranks; none without the keyword.
+#[test]
+fn wall_corrections_match_the_formulas_and_are_off_by_default() {
+    let (h1, h2) = (0.02, 0.05);
+    let text = |wall: &str, procs: &str| {
+        format!(
+            "units lj\natom_style sphere\natom_modify map array\nboundary p p f\ncomm_modify vel yes cutoff 1.5\n\
+             {procs}\nregion box block 0 12 0 6 0 3\ncreate_box 1 box\n\
+             create_atoms 1 single 3 3 {}\ncreate_atoms 1 single 9 3 {}\n\
+             set type 1 diameter 1.0 density 1.0\nvelocity all set 0 0 0\n\
+             set atom 1 vx 0.2 vz -0.1 omega 0 0.3 0.7\nset atom 2 vy 0.1 vz 0.05 omega 0.4 0 0\n\
+             pair_style zero 1.0\npair_coeff * *\nfix nve all nve/sphere\n\
+             fix hydro all lb/spinner dx 0.25 density 1.0 viscosity {ETA} model drag 0 0 lubrication {H_IN} {H_C} {wall}\n\
+             compute t all property/atom tqx tqy tqz\n\
+             variable fx1 equal fx[1]\nvariable fz1 equal fz[1]\nvariable ty1 equal c_t[1][2]\nvariable tz1 equal c_t[1][3]\n\
+             variable fy2 equal fy[2]\nvariable fz2 equal fz[2]\nvariable tx2 equal c_t[2][1]\n\
+             thermo_style custom step v_fx1 v_fz1 v_ty1 v_tz1 v_fy2 v_fz2 v_tx2\nthermo_modify format float %.17g\nrun 0\n",
+            A + h1,
+            3.0 - A - h2
+        )
+    };
+    let loads = |name: &str, np: usize, wall: &str| {
+        let procs = if np == 2 { "processors 2 1 1" } else { "" };
+        let run = run_lammps(&scratch(name), np, &text(wall, procs), &[]);
+        assert!(run.ok, "{}", run.text);
+        thermo(&run.log)[0][1..].to_vec()
+    };
+    let on = loads("lubrication_wall", 0, "lubrication/wall yes");
+    // sphere 1 on zlo, n = -z: approaching at 0.1, sliding along x at 0.2, rolling w_y = 0.3
+    let l1 = (H_C / h1).ln();
+    assert_close(on[1], 6.0 * PI * ETA * A * A * (1.0 / h1 - 1.0 / H_C) * 0.1, 1e-9, "normal force on 1");
+    let fx = -3.2 * PI * ETA * A * l1 * 0.2 + 0.8 * PI * ETA * A * A * l1 * 0.3;
+    assert_close(on[0], fx, 1e-9, "tangential force on 1 (translation + rotation)");
+    let ty = 0.8 * PI * ETA * A * A * l1 * 0.2 - 3.2 * PI * ETA * A.powi(3) * l1 * 0.3;
+    assert_close(on[2], ty, 1e-9, "torque on 1 (translation + rotation)");
+    assert_eq!(on[3], 0.0, "spin about the wall normal has no correction");
+    // sphere 2 under zhi, n = +z: approaching at 0.05, sliding along y at 0.1, w_x = 0.4
+    let l2 = (H_C / h2).ln();
+    assert_close(on[5], -6.0 * PI * ETA * A * A * (1.0 / h2 - 1.0 / H_C) * 0.05, 1e-9, "normal force on 2");
+    // n x w = z x 0.4 x = 0.4 y; n x U = z x 0.1 y = -0.1 x
+    let fy = -3.2 * PI * ETA * A * l2 * 0.1 + 0.8 * PI * ETA * A * A * l2 * 0.4;
+    assert_close(on[4], fy, 1e-9, "tangential force on 2");
+    let tx = 0.8 * PI * ETA * A * A * l2 * 0.1 - 3.2 * PI * ETA * A.powi(3) * l2 * 0.4;
+    assert_close(on[6], tx, 1e-9, "torque on 2");
+    let two = loads("lubrication_wall2", 2, "lubrication/wall yes");
+    for (k, (a, b)) in on.iter().zip(&two).enumerate() {
+        assert_close(*a, *b, 1e-12, &format!("column {k}, 1 vs 2 ranks"));
+    }
+    let off = loads("lubrication_wall_off", 0, "");
+    assert!(off.iter().all(|v| *v == 0.0), "no wall corrections by default: {off:?}");
+}

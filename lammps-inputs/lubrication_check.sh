@@ -37,4 +37,4 @@ for lub in 0 1; do
     run "rotation_${name}_gap$gap" -var mode rotation -var gap $gap "${opt[@]}" $SPIN
   done
 done
-${PY:-/usr/bin/python3} lammps-inputs/analysis/lubrication_check.py "$out" "$TAG" | tee "$out/summary_$TAG.txt"
+${PY:-/usr/bin/python3} lammps-inputs/analysis/lubrication_check.py "$out" | tee "$out/summary.txt"

@@ -1,11 +1,21 @@
 #!/usr/bin/env python3
 """Analysis of the lubrication check (paper Fig. 1f): the load on the driven sphere against the
-surface gap, with and without corrections, against the near-contact resistance functions of
-Jeffrey & Onishi (1984, as corrected by Townsend 2018), xi = h/a, l = ln(1/xi):
+surface gap, lattice only and with corrections, against a reference in the same geometry.
+
+Theory (unbounded fluid): the near-contact resistance functions of two equal spheres (Jeffrey &
+Onishi 1984, as corrected by Townsend 2018), xi = h/a, l = ln(1/xi):
   normal:   F = 6 pi eta a U X^A_11,  X^A_11 = 1/(4 xi) + (9/40) l + 0.9954 + (3/112) xi l
   sliding:  F = 6 pi eta a U Y^A_11,  Y^A_11 = (1/6) l + 0.9983
   rotation: T = 8 pi eta a^3 W Y^C_11, Y^C_11 = (1/5) l + 0.7028 + (47/250) xi l
-Writes fig1f.png and fig1f.csv into the output folder and prints a table.
+Unbounded two-sphere value: the larger of these and of the far-field series (below).
+Fair reference (the same box, the same motion and time): theory + E, E the single sphere's
+measured excess over Stokes (load / Stokes - 1) with the same motion in the same box, run
+alone (single_*.log): the walls, the periodic images, the co-moving fluid, the start-up
+transient and the PSM sphere's own hydrodynamic size, which the unbounded theory leaves out.
+For the normal mode E is taken at the same time of the approach.
+
+Usage: lubrication_check.py OUTDIR [TAG ...]   (TAG: runs with corrections; default: all found)
+Writes fig1f.png, fig1f.csv into OUTDIR and prints the table.
 """
 import glob
 import math
@@ -15,6 +25,12 @@ import sys
 import numpy as np
 
 ETA, A, U_NORMAL, U_SLIDE, W = 1.0, 0.5, 0.02, 0.005, 0.04
+INNER, OUTER = 0.001, 0.25  # cutoffs / d
+SCALE = {"normal": 6 * math.pi * ETA * A * U_NORMAL, "sliding": 6 * math.pi * ETA * A * U_SLIDE,
+         "rotation": 8 * math.pi * ETA * A**3 * W}
+COLUMN = {"normal": 2, "sliding": 3, "rotation": 4}  # thermo: step g fx fy tz
+RESULT_KEY = {"sliding": "fy", "rotation": "tz"}
+MODES = ("normal", "sliding", "rotation")
 
 
 def xa(xi):
@@ -29,6 +45,32 @@ def ya(xi):
 def yc(xi):
     l = np.log(1 / xi)
     return l / 5 + 0.7028 + 47 / 250 * xi * l
+
+
+NEAR = {"normal": xa, "sliding": ya, "rotation": yc}
+
+# Far-field series of the same functions (Jeffrey & Onishi 1984, eq. 3.16 and kin), equal
+# spheres: F_11 = sum_k f_2k (2 s)^-2k, s = r/a = 2 + xi, with f_2k(lambda = 1) summed from
+# their lambda polynomials to k = 6. All terms are positive, so the partial sum is a lower
+# bound of the exact value; it converges slowly as s -> 2 (ratio ~ 4 / s^2).
+FAR = {"normal": (1, 9, 93, 1197, 19821, 320173, 4918189),
+       "sliding": (1, 2.25, 29.0625, 230.390625, 2226.62890625, 32889.478, 496731.34),
+       "rotation": (1, 0, 12, 283, 2988.75, 31984.6875, 449904.55)}
+
+
+def far(mode, xi):
+    t = 1 / (2 * (2 + np.asarray(xi))) ** 2
+    return sum(c * t**k for k, c in enumerate(FAR[mode]))
+
+
+def exact_estimate(mode):
+    """The two-sphere function in an unbounded fluid: the larger of the near-contact form
+    (asymptotic, low away from contact: Y^C near form 0.906 at xi = 0.5, below the single
+    sphere's 1) and the far-field partial sum (a lower bound, poor near contact)."""
+    return lambda xi: np.maximum(NEAR[mode](np.asarray(xi)), far(mode, xi))
+
+
+THEORY = {m: exact_estimate(m) for m in NEAR}
 
 
 def thermo(log):
@@ -56,60 +98,147 @@ def result(log):
     raise SystemExit(f"no RESULT in {log}")
 
 
-def main(out):
-    table = {}
-    for lub in (0, 1):
-        rows = thermo(os.path.join(out, f"normal_lub{lub}.log"))
-        rows = rows[rows[:, 1] > 0]
-        # skip the start-up (the first 0.05 d of the approach), order by gap
-        rows = rows[rows[:, 1] < rows[0, 1] - 0.05]
-        rows = rows[np.argsort(rows[:, 1])]
-        table[("normal", lub)] = (rows[:, 1], -rows[:, 2] / (6 * math.pi * ETA * A * U_NORMAL))
-        for mode, col, scale in (("sliding", "fy", 6 * math.pi * ETA * A * U_SLIDE),
-                                 ("rotation", "tz", 8 * math.pi * ETA * A**3 * W)):
-            pts = []
-            for log in glob.glob(os.path.join(out, f"{mode}_lub{lub}_gap*.log")):
-                r = result(log)
-                pts.append((float(r["gap"]), -float(r[col]) / scale))
-            pts.sort()
-            table[(mode, lub)] = (np.array([p[0] for p in pts]), np.array([p[1] for p in pts]))
-    theory = {"normal": xa, "sliding": ya, "rotation": yc}
+def approach(log):
+    """Normal mode: (gap, load / Stokes) along the approach, start-up (first 0.05 d) skipped."""
+    rows = thermo(log)
+    rows = rows[rows[:, 0] > 0]
+    rows = rows[rows[:, 1] < rows[0, 1] - 0.05]
+    rows = rows[np.argsort(rows[:, 1])]
+    return rows[:, 1], -rows[:, 2] / SCALE["normal"]
+
+
+def sweep(out, mode, name):
+    pts = []
+    for log in glob.glob(os.path.join(out, f"{mode}_{name}_gap*.log")):
+        r = result(log)
+        pts.append((float(r["gap"]), -float(r[RESULT_KEY[mode]]) / SCALE[mode]))
+    pts.sort()
+    return np.array([p[0] for p in pts]), np.array([p[1] for p in pts])
+
+
+def load(out, mode, name):
+    if mode == "normal":
+        return approach(os.path.join(out, f"normal_{name}.log"))
+    return sweep(out, mode, name)
+
+
+def excess(out, mode):
+    """The single sphere's load / Stokes - 1 in the same box: a function of the gap the pair
+    would have at that time (normal), or a constant (sliding, rotation)."""
+    if mode == "normal":
+        g, v = approach(os.path.join(out, "single_normal.log"))
+        return lambda gap: np.interp(gap, g, v) - 1
+    r = result(os.path.join(out, f"single_{mode}.log"))
+    e = -float(r[RESULT_KEY[mode]]) / SCALE[mode] - 1
+    return lambda gap: e + 0 * np.asarray(gap)
+
+
+def reference(out, mode):
+    e = excess(out, mode)
+    return lambda gap: THEORY[mode](np.asarray(gap) / A) + e(gap)
+
+
+def at(g, v, gap):
+    return float(np.interp(math.log(gap), np.log(g), v)) if len(g) > 1 else float("nan")
+
+
+def correction(mode, gap, cut):
+    """The fix's correction (src/lubrication/pair.rs) over the Stokes scale, gap held at the
+    inner cutoff, zero beyond the mode's cutoff `cut` (lengths in d)."""
+    h = np.maximum(gap, INNER)
+    v = {"normal": A / 4 * (1 / h - 1 / cut), "sliding": np.log(cut / h) / 6,
+         "rotation": np.log(cut / h) / 5}[mode]
+    return np.where(gap < cut, v, 0.0)
+
+
+def calibrate(out, mode):
+    """The outer cutoff (<= dx) that keeps the lattice-only load plus the correction closest to
+    the reference from the inner to the outer cutoff (least largest deviation). The drive is
+    prescribed, so the corrected load is exactly the lattice-only one plus the correction."""
+    g, v = load(out, mode, "lub0")
+    inside = (g >= max(INNER, mode_floor(mode) or 0) * 0.999) & (g <= OUTER)
+    g, v = g[inside], v[inside]
+    ref = reference(out, mode)(g)
+    cuts = np.linspace(0.02, OUTER, 47)
+    worst = [np.max(np.abs((v + correction(mode, g, c)) / ref - 1)) for c in cuts]
+    k = int(np.argmin(worst))
+    return cuts[k], worst[k], worst[-1]
+
+
+def main(out, tags):
+    names = ["lub0"] + tags
+    data = {(m, n): load(out, m, n) for m in MODES for n in names}
+    refs = {m: reference(out, m) for m in MODES}
     with open(os.path.join(out, "fig1f.csv"), "w") as f:
-        f.write("mode,lubrication,gap_over_d,load_over_stokes,theory\n")
-        for (mode, lub), (g, v) in sorted(table.items()):
-            for a, b in zip(g, v):
-                f.write(f"{mode},{lub},{a},{b},{theory[mode](a / A)}\n")
-    print("load / Stokes scale (6 pi eta a U or 8 pi eta a^3 W) on the driven sphere")
-    for mode in ("normal", "sliding", "rotation"):
-        print(f"{mode}:")
-        for gap in (0.003, 0.01, 0.03, 0.1, 0.3):
-            vals = []
-            for lub in (0, 1):
-                g, v = table[(mode, lub)]
-                vals.append(np.interp(math.log(gap), np.log(g), v) if len(g) > 1 else float("nan"))
-            print(f"  gap {gap:6.3f} d: LB {vals[0]:8.3f}   LB + lubrication {vals[1]:8.3f}   "
-                  f"theory (near contact) {theory[mode](gap / A):8.3f}")
+        f.write("mode,run,gap_over_d,load_over_stokes,theory,box_excess,reference\n")
+        for (m, n), (g, v) in sorted(data.items()):
+            e = excess(out, m)(g)
+            for a, b, c in zip(g, v, e):
+                f.write(f"{m},{n},{a:.6g},{b:.6g},{THEORY[m](a / A):.6g},{c:.6g},{refs[m](a):.6g}\n")
+    print("load / Stokes scale (6 pi eta a U or 8 pi eta a^3 W) on the driven sphere; reference = theory +")
+    print("the single sphere's excess over Stokes in the same box and motion (E); dev = run / reference - 1")
+    gaps = (0.001, 0.003, 0.01, 0.03, 0.1, 0.2, 0.25)
+    for m in MODES:
+        print(f"{m}: E = " + ", ".join(f"{excess(out, m)(x):+.3f}" for x in (0.003, 0.25))
+              + " (at 0.003 d, 0.25 d)")
+        print("  gap/d   theory  reference  " + "  ".join(f"{n:>16s}" for n in names))
+        for gap in gaps:
+            g, _ = data[(m, names[0])]
+            if gap < g.min() * 0.999 or gap > g.max():
+                continue
+            ref = float(refs[m](gap))
+            cells = []
+            for n in names:
+                v = at(*data[(m, n)], gap)
+                cells.append(f"{v:7.3f} ({100 * (v / ref - 1):+5.1f}%)")
+            print(f"  {gap:5.3f} {THEORY[m](gap / A):8.3f} {ref:9.3f}  " + "  ".join(cells))
+        for n in tags:
+            g, v = data[(m, n)]
+            inside = (g >= INNER * 0.999) & (g <= OUTER)
+            if mode_floor(m) is not None:
+                inside &= g >= mode_floor(m)
+            dev = v[inside] / refs[m](g[inside]) - 1
+            k = np.argmax(np.abs(dev))
+            print(f"  {n}: largest |dev| from {max(INNER, mode_floor(m) or 0):g} d to {OUTER:g} d: "
+                  f"{100 * dev[k]:+.1f}% at {g[inside][k]:.4f} d")
+    print("calibration (lattice only + correction against the reference, inner to outer cutoff):")
+    for m in MODES:
+        c, w, w_dx = calibrate(out, m)
+        print(f"  {m}: best outer cutoff {c:.3f} d (largest |dev| {100 * w:.1f}%); with dx: {100 * w_dx:.1f}%")
     try:
         import matplotlib
         matplotlib.use("Agg")
         import matplotlib.pyplot as plt
-        fig, axes = plt.subplots(3, 1, figsize=(4.5, 9), sharex=True)
-        for ax, mode in zip(axes, ("normal", "sliding", "rotation")):
-            gg = np.logspace(-3.3, 0, 100)
-            ax.loglog(gg, theory[mode](gg / A), color="grey", label="theory (near contact)")
-            for lub, style in ((0, "s--"), (1, "o-")):
-                g, v = table[(mode, lub)]
-                ax.loglog(g, np.abs(v), style, ms=3, label="with corrections" if lub else "LB only")
-            ax.axvspan(1e-4, 1e-3, color="0.9")
-            ax.set_ylabel(f"{mode}: load / Stokes")
-            ax.legend(fontsize=7)
-        axes[-1].set_xlabel("gap / d")
-        axes[0].set_title("Fig. 1f")
-        fig.tight_layout()
-        fig.savefig(os.path.join(out, "fig1f.png"), dpi=110)
     except ImportError:
         print("matplotlib not found: no figure")
+        return
+    fig, axes = plt.subplots(3, 1, figsize=(4.6, 9.5), sharex=True)
+    labels = {"lub0": "LB only", "lub1": "LB + corrections (one cutoff dx)"}
+    for ax, m in zip(axes, MODES):
+        gg = np.logspace(-3.3, 0, 200)
+        ax.loglog(gg, NEAR[m](gg / A), color="0.6", lw=2, label="theory (near contact, unbounded)")
+        ax.loglog(gg, THEORY[m](gg / A), color="0.6", lw=1, ls="--", label="max(near form, far series)")
+        ax.loglog(gg, refs[m](gg), color="k", lw=1, ls=":", label="theory + single-sphere excess (same box)")
+        for n, style in zip(names, ("s--", "o-", "^-", "v-")):
+            g, v = data[(m, n)]
+            ax.loglog(g, np.abs(v), style, ms=3, lw=1, label=labels.get(n, f"LB + corrections ({n})"))
+        ax.axvspan(1e-4 * 5, INNER, color="0.9")
+        ax.axvline(OUTER, color="0.8", lw=0.8)
+        ax.set_ylabel(f"{m}: load / Stokes")
+        ax.legend(fontsize=6)
+    axes[-1].set_xlabel("gap / d")
+    axes[-1].set_xlim(5e-4, 1.2)
+    axes[0].set_title("Fig. 1f: two spheres, d = 4 dx, tau = 0.68")
+    fig.tight_layout()
+    fig.savefig(os.path.join(out, "fig1f.png"), dpi=120)
+
+
+def mode_floor(mode):
+    """The normal approach stops at 2.5e-3 d (the run's length)."""
+    return 0.0025 if mode == "normal" else None
 
 
 if __name__ == "__main__":
-    main(sys.argv[1] if len(sys.argv) > 1 else "out/lubrication_check")
+    OUT = sys.argv[1] if len(sys.argv) > 1 else "out/lubrication_check"
+    found = sorted(os.path.basename(p)[len("normal_"):-len(".log")] for p in glob.glob(os.path.join(OUT, "normal_*.log")))
+    main(OUT, sys.argv[2:] or [t for t in found if t != "lub0"])

@@ -55,8 +55,8 @@ pub struct FixParams {
     /// rotation (Y^C) corrections (lengths, inner < h <= outer; the coupling terms take the
     /// smaller), where each mode's correction starts from zero, so that it adds only what the
     /// lattice leaves out (Nguyen & Ladd's choice of cutoff per mode; docs/LUBRICATION.md gives
-    /// 0.12 d and 0.07 d for d = 4 dx at tau = 0.68). Needs `lubrication`. Default: both equal to
-    /// the outer cutoff (the paper's model).
+    /// 0.075 d and 0.05 d, i.e. 0.3 dx and 0.2 dx, for d = 4 dx at tau = 0.68). Needs
+    /// `lubrication`. Default: both equal to the outer cutoff (the paper's model).
     pub lubrication_tangential: Option<[f64; 2]>,
     /// `lubrication/wall yes|no`: also the sphere-wall corrections (Goldman, Cox & Brenner 1967)
     /// at the walls zlo and zhi, with the cutoffs of `lubrication`. Needs `lubrication` and a
@@ -394,7 +394,7 @@ mod tests {
             ("dx 0.25 density 1 viscosity 1 torque 0 inf 0", "torque must be a finite number"),
             (&format!("{BASE} lubrication 0.1 0.01"), "lubrication inner cutoff (0.1) must be smaller"),
             (&format!("{BASE} lubrication/wall yes"), "keyword lubrication/wall needs keyword lubrication"),
-            (&format!("{BASE} lubrication 0.001 0.25 lubrication/wall on"), "lubrication/wall must be yes or no, got on"),
+            (&format!("{BASE} lubrication 0.001 0.25 lubrication/wall on"), "must be yes or no, got on"),
             (&format!("{BASE} lubrication 0.001 0.25 lubrication/tangential 0.3 0.1"), "sliding cutoff (0.3) must be"),
             (&format!("{BASE} lubrication 0.001 0.25 lubrication/tangential 0.1 0.001"), "rotation cutoff (0.001)"),
             (&format!("{BASE} lubrication 0.001 0.25 lubrication/tangential 0.1"), "needs 2 values"),

@@ -177,21 +177,23 @@ def main(out, tags):
                 f.write(f"{m},{n},{a:.6g},{b:.6g},{THEORY[m](a / A):.6g},{c:.6g},{refs[m](a):.6g}\n")
     print("load / Stokes scale (6 pi eta a U or 8 pi eta a^3 W) on the driven sphere; reference = theory +")
     print("the single sphere's excess over Stokes in the same box and motion (E); dev = run / reference - 1")
-    gaps = (0.001, 0.003, 0.01, 0.03, 0.1, 0.2, 0.25)
+    gaps = (0.003, 0.01, 0.03, 0.1, 0.2, 0.25)
     for m in MODES:
         print(f"{m}: E = " + ", ".join(f"{excess(out, m)(x):+.3f}" for x in (0.003, 0.25))
               + " (at 0.003 d, 0.25 d)")
         print("  gap/d   theory  reference  " + "  ".join(f"{n:>16s}" for n in names))
-        for gap in gaps:
-            g, _ = data[(m, names[0])]
-            if gap < g.min() * 0.999 or gap > g.max():
-                continue
+        g0, _ = data[(m, names[0])]
+        # the normal approach at the listed gaps; the fixed-gap sweeps at their own gaps (which
+        # drift by up to 1e-4 d in a run), not interpolated across the cutoff
+        rows = [x for x in gaps if g0.min() * 0.999 <= x <= g0.max()] if m == "normal" else g0[g0 <= 0.31]
+        for gap in rows:
             ref = float(refs[m](gap))
             cells = []
             for n in names:
-                v = at(*data[(m, n)], gap)
+                gn, vn = data[(m, n)]
+                v = at(gn, vn, gap) if m == "normal" else float(vn[np.argmin(np.abs(np.log(gn / gap)))])
                 cells.append(f"{v:7.3f} ({100 * (v / ref - 1):+5.1f}%)")
-            print(f"  {gap:5.3f} {THEORY[m](gap / A):8.3f} {ref:9.3f}  " + "  ".join(cells))
+            print(f"  {gap:6.4f} {THEORY[m](gap / A):7.3f} {ref:9.3f}  " + "  ".join(cells))
         for n in tags:
             g, v = data[(m, n)]
             inside = (g >= INNER * 0.999) & (g <= OUTER)

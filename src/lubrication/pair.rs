@@ -196,8 +196,9 @@ mod tests {
             let x2: [f64; 3] = (n * (2.0 * A + gap)).into();
             let v: Vec<[f64; 3]> = (0..4).map(|_| [rnd(), rnd(), rnd()]).collect();
             if let Some(p) = pair_lubrication(A, [0.0; 3], x2, v[0], v[1], v[2], v[3], ETA, cut) {
-                let power: f64 =
-                    (0..3).map(|k| p.force[k] * (v[0][k] - v[1][k]) + p.torque1[k] * v[2][k] + p.torque2[k] * v[3][k]).sum();
+                let power: f64 = (0..3)
+                    .map(|k| p.force[k] * (v[0][k] - v[1][k]) + p.torque1[k] * v[2][k] + p.torque2[k] * v[3][k])
+                    .sum();
                 assert!(power <= 1e-12, "gap {gap}: power {power}");
             }
         }

@@ -177,8 +177,7 @@ mod tests {
         let s = Spheres::new(2, &x, &[0.0; 6], &[0.0; 6], &[0.5, 0.6], &[1, 2]).unwrap();
         let (mut f, mut t) = ([0.0; 6], [0.0; 6]);
         let mut loads = SphereLoads::new(2, &mut f, &mut t).unwrap();
-        let err =
-            lubricate(&s, 1.0, LubricationCutoffs::new(1e-3, 0.25), &mut loads).unwrap_err().to_string();
+        let err = lubricate(&s, 1.0, LubricationCutoffs::new(1e-3, 0.25), &mut loads).unwrap_err().to_string();
         assert!(err.contains("equal spheres only") && err.contains("0.6"), "{err}");
     }
 }

@@ -76,8 +76,8 @@ mod tests {
         assert!((t[1] - ty).abs() < 1e-12, "{} vs {ty}", t[1]);
         assert!(t[2].abs() < 1e-15 && f[1].abs() < 1e-15, "no term for spin about the normal");
         // top wall at z = 3, the motion mirrored in z: F_z and the in-plane torque flip
-        let (fm, tm) = wall_lubrication(A, [1.0, 1.0, 3.0 - A - h], [0.2, 0.0, 0.1], [0.0, -0.3, 0.7], 3.0, ETA, cut)
-            .unwrap();
+        let (fm, tm) =
+            wall_lubrication(A, [1.0, 1.0, 3.0 - A - h], [0.2, 0.0, 0.1], [0.0, -0.3, 0.7], 3.0, ETA, cut).unwrap();
         assert!((fm[2] + f[2]).abs() < 1e-12 && (fm[0] - f[0]).abs() < 1e-12 && (tm[1] + t[1]).abs() < 1e-12);
         assert!(wall_lubrication(A, [1.0, 1.0, A + 0.25], u, w, 0.0, ETA, cut).is_none());
     }

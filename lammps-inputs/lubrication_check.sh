@@ -1,16 +1,17 @@
 #!/usr/bin/env bash
 # Runs the lubrication check (paper Fig. 1f) and its analysis: the single sphere alone in the
-# same box and protocol (the reference's box excess), then the pair without and with the
-# corrections. Results in out/lubrication_check/ (logs, fig1f.csv, fig1f.png, summary.txt).
-#   LUBOPT: fix keywords added after `lubrication 0.001 0.25` in the runs with corrections
-#           (default none: the paper's model)
-#   TAG:    suffix of the runs with corrections (default lub1), e.g. to keep two variants apart
+# same box and motion (the reference's box excess), then the pair without corrections, with the
+# paper's corrections (one outer cutoff dx: runs *_lub1) and with per-mode cutoffs
+# (lubrication/tangential 0.075 0.05: runs *_tangential). About 25 min on one core; runs
+# already done (a RESULT line in their log) are skipped.
+# Results in out/lubrication_check/ (logs, fig1f.csv, fig1f.png, summary.txt).
+#   VARIANTS: the corrected variants, words "name" (lub1: the paper's model) or
+#             "name=keywords" (added after `lubrication 0.001 0.25`, _ for spaces)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 RAYON_NUM_THREADS=${RAYON_NUM_THREADS:-1}
 LMP=${LMP:-target/release/lmp_spinner}
-LUBOPT=${LUBOPT:-none}
-TAG=${TAG:-lub1}
+VARIANTS=${VARIANTS:-"lub1 tangential=lubrication/tangential_0.075_0.05"}
 out=out/lubrication_check
 mkdir -p "$out"
 run() { # name, then -var pairs
@@ -26,11 +27,13 @@ NORMAL="-var U 0.02 -var gap 1.0 -var steps 133000 -var every 100"
 run single_sliding -var mode sliding -var lub 0 -var single 1 -var gap 1.0 $SLIDE
 run single_rotation -var mode rotation -var lub 0 -var single 1 -var gap 1.0 $SPIN
 run single_normal -var mode normal -var lub 0 -var single 1 $NORMAL
-for lub in 0 1; do
-  name=lub0; opt=(-var lub 0)
-  if [ $lub = 1 ]; then
-    name=$TAG; opt=(-var lub 1); [ "$LUBOPT" != none ] && opt=(-var lub 2 -var lubopt "$LUBOPT")
-  fi
+for variant in lub0 $VARIANTS; do
+  name=${variant%%=*}
+  case $variant in
+    lub0) opt=(-var lub 0) ;;
+    *=*) opt=(-var lub 2 -var lubopt "$(echo "${variant#*=}" | tr _ ' ')") ;;
+    *) opt=(-var lub 1) ;;
+  esac
   run "normal_$name" -var mode normal "${opt[@]}" $NORMAL
   for gap in $GAPS; do
     run "sliding_${name}_gap$gap" -var mode sliding -var gap $gap "${opt[@]}" $SLIDE

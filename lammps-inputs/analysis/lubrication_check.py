@@ -31,6 +31,10 @@ SCALE = {"normal": 6 * math.pi * ETA * A * U_NORMAL, "sliding": 6 * math.pi * ET
 COLUMN = {"normal": 2, "sliding": 3, "rotation": 4}  # thermo: step g fx fy tz
 RESULT_KEY = {"sliding": "fy", "rotation": "tz"}
 MODES = ("normal", "sliding", "rotation")
+# outer cutoffs per mode (d) of the corrected variants lubrication_check.sh runs
+CUTOFFS = {"lub1": {"normal": 0.25, "sliding": 0.25, "rotation": 0.25},
+           "tangential": {"normal": 0.25, "sliding": 0.075, "rotation": 0.05}}
+SLIDE_SHIFT = U_SLIDE * 8000 * 3.75e-4  # sphere 1's displacement in a sliding run (steps * dt)
 
 
 def xa(xi):
@@ -133,9 +137,22 @@ def excess(out, mode):
     return lambda gap: e + 0 * np.asarray(gap)
 
 
+def separation(mode, gap):
+    """Sliding: at the end of a run sphere 1 is SLIDE_SHIFT off the line of centres it started
+    on, so n_y^2 = (SLIDE_SHIFT / (d + h))^2 of its velocity opens the gap (a squeeze term,
+    1.2% of the load at 1e-3 d). Zero for the other modes."""
+    return (SLIDE_SHIFT / (2 * A + np.asarray(gap))) ** 2 if mode == "sliding" else 0 * np.asarray(gap)
+
+
 def reference(out, mode):
     e = excess(out, mode)
-    return lambda gap: THEORY[mode](np.asarray(gap) / A) + e(gap)
+
+    def ref(gap):
+        gap = np.asarray(gap)
+        ny2 = separation(mode, gap)
+        return (THEORY[mode](gap / A) + e(gap)) * (1 - ny2) + THEORY["normal"](gap / A) * ny2
+
+    return ref
 
 
 def at(g, v, gap):
@@ -148,7 +165,9 @@ def correction(mode, gap, cut):
     h = np.maximum(gap, INNER)
     v = {"normal": A / 4 * (1 / h - 1 / cut), "sliding": np.log(cut / h) / 6,
          "rotation": np.log(cut / h) / 5}[mode]
-    return np.where(gap < cut, v, 0.0)
+    ny2 = separation(mode, gap)
+    squeeze = np.where(gap < OUTER, A / 4 * (1 / h - 1 / OUTER), 0.0)
+    return np.where(gap < cut, v, 0.0) * (1 - ny2) + squeeze * ny2
 
 
 def calibrate(out, mode):
@@ -203,6 +222,18 @@ def main(out, tags):
             k = np.argmax(np.abs(dev))
             print(f"  {n}: largest |dev| from {max(INNER, mode_floor(m) or 0):g} d to {OUTER:g} d: "
                   f"{100 * dev[k]:+.1f}% at {g[inside][k]:.4f} d")
+    print("check: corrected - lattice only = the fix's correction (the drive is prescribed):")
+    for n in tags:
+        if n not in CUTOFFS:
+            continue
+        worst = 0.0
+        for m in MODES:
+            (g0, v0), (g1, v1) = data[(m, "lub0")], data[(m, n)]
+            k = min(len(g0), len(g1))
+            c = correction(m, g1[:k], CUTOFFS[n][m])
+            on = c != 0
+            worst = max(worst, np.max(np.abs((v1[:k] - v0[:k])[on] - c[on]) / np.abs(c[on])))
+        print(f"  {n}: largest relative difference {worst:.1e}")
     print("calibration (lattice only + correction against the reference, inner to outer cutoff):")
     for m in MODES:
         c, w, w_dx = calibrate(out, m)

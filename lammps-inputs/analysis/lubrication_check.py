@@ -55,7 +55,7 @@ NEAR = {"normal": xa, "sliding": ya, "rotation": yc}
 
 # Far-field series of the same functions (Jeffrey & Onishi 1984, eq. 3.16 and kin), equal
 # spheres: F_11 = sum_k f_2k (2 s)^-2k, s = r/a = 2 + xi, with f_2k(lambda = 1) summed from
-# their lambda polynomials to k = 6. All terms are positive, so the partial sum is a lower
+# the lambda polynomials of their recurrence (as tabulated in K. Ichiki's libstokes) to k = 6. All terms are positive, so the partial sum is a lower
 # bound of the exact value; it converges slowly as s -> 2 (ratio ~ 4 / s^2).
 FAR = {"normal": (1, 9, 93, 1197, 19821, 320173, 4918189),
        "sliding": (1, 2.25, 29.0625, 230.390625, 2226.62890625, 32889.478, 496731.34),

@@ -215,7 +215,17 @@ impl Solver {
     pub fn lubricate(&self, spheres: &Spheres, loads: &mut SphereLoads) -> Result<()> {
         let cut = self.params.lubrication.ok_or_else(|| Error::Internal("lubrication is off".into()))?;
         let mut seconds = self.lubrication_seconds.get();
-        let result = timed(&mut seconds, || crate::lubrication::lubricate(spheres, self.params.viscosity, cut, loads));
+        let result = timed(&mut seconds, || -> Result<()> {
+            crate::lubrication::lubricate(spheres, self.params.viscosity, cut, loads)?;
+            if self.params.lubrication_wall {
+                let b = self.built_box.ok_or_else(|| Error::Internal("lubricate called before setup".into()))?;
+                if b.periodic[2] {
+                    return Err(fix_error!("lubrication/wall yes needs walls in z, but the z boundary is periodic"));
+                }
+                crate::lubrication::lubricate_walls(spheres, self.params.viscosity, cut, [b.lo[2], b.hi[2]], loads)?;
+            }
+            Ok(())
+        });
         self.lubrication_seconds.set(seconds);
         self.lubrication_steps.set(self.lubrication_steps.get() + 1);
         result

@@ -208,7 +208,7 @@ fn main() {
     let w: Vec<f64> = spheres.iter().flat_map(|_| [0.0, 0.0, -0.1]).collect();
     let radius = vec![0.5; n];
     let tag: Vec<i64> = (1..=n as i64).collect();
-    let cut = lbspinner::lubrication::LubricationCutoffs { inner: 1e-3, outer: 0.25 };
+    let cut = lbspinner::lubrication::LubricationCutoffs::new(1e-3, 0.25);
     let spheres_lammps = lbspinner::coupling::Spheres::new(n, &x, &v, &w, &radius, &tag).unwrap();
     let (mut f, mut t) = (vec![0.0; 3 * n], vec![0.0; 3 * n]);
     let reps = 20;

@@ -6,7 +6,7 @@
 #   2. dry aggregation at phi = 0.4 from one shared start (aggregate.in), 1 and 2 ranks of each
 #      code -> clusters.{csv,md,png}, timing in the same table
 # Environment: LMP (lmp_spinner), LIGGGHTS (/usr/bin/liggghts), PY (/usr/bin/python3),
-# AGG_N (spheres, 400), AGG_STEPS (steps, 20000), SKIP_AGG=1 to run part 1 only.
+# AGG_N (spheres, 1600), AGG_STEPS (steps, 10000), SKIP_AGG=1 to run part 1 only.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 LMP=${LMP:-target/release/lmp_spinner}
@@ -42,3 +42,39 @@ done
 cat "$out/two_sphere.out"
 [ "${status:-0}" = 0 ] || { echo "ERROR: compare.sh: two-sphere comparison outside its tolerances" >&2; exit 1; }
 [ "${SKIP_AGG:-0}" = 1 ] && exit 0
+
+# ---------------------------------------------------------------- 2. dry aggregation, timing
+N=${AGG_N:-1600}; steps=${AGG_STEPS:-10000}; dt=3.6e-4
+"$PY" lammps-inputs/liggghts/start.py "$out/start.data" "$N" 0.4 12345 1.0 0.05
+"$PY" lammps-inputs/liggghts/start.py "$out/start_seed2.data" "$N" 0.4 2 1.0 0.05
+agg() {  # tag, ranks, code, model, start, extra -var pairs (first -var of a name wins: before the defaults)
+  local tag=$1 np=$2 code=$3 model=$4 start=$5; shift 5
+  local exe=$LMP; [ "$code" = liggghts ] && exe=$LIGGGHTS
+  local launch=(); [ "$np" -gt 1 ] && launch=(mpirun -np "$np" --oversubscribe)
+  "${launch[@]}" "$exe" -in lammps-inputs/liggghts/aggregate.in "$@" -var code "$code" -var model "$model" \
+    -var start "$start" -var outdir "$out" -var tag "$tag" -var dt $dt -var steps "$steps" \
+    -var k $k -var zeta_a $za -var mu $mu -var mu_roll $mur -screen none -log "$out/$tag.log" \
+    || { echo "ERROR: compare.sh: aggregation run $tag failed, see $out/$tag.log" >&2; exit 1; }
+}
+echo "compare.sh: dry aggregation, N = $N, $steps steps, 1 and 2 ranks (load before: $(cut -d' ' -f1-3 /proc/loadavg))"
+tags=()
+for np in 1 2; do
+  agg liggghts_soft_np$np $np liggghts soft "$out/start.data"; tags+=(liggghts_soft_np$np)
+  agg lmp_spinner_soft_np$np $np lammps soft "$out/start.data"; tags+=(lmp_spinner_soft_np$np)
+  agg lmp_spinner_adhesion_np$np $np lammps adhesion "$out/start.data"; tags+=(lmp_spinner_adhesion_np$np)
+done
+# a second start (seed 2): the spread between starts, against which the codes' difference is judged
+agg liggghts_soft_seed2 1 liggghts soft "$out/start_seed2.data"; tags+=(liggghts_soft_seed2)
+agg lmp_spinner_soft_seed2 1 lammps soft "$out/start_seed2.data"; tags+=(lmp_spinner_soft_seed2)
+echo "compare.sh: load after: $(cut -d' ' -f1-3 /proc/loadavg)" | tee "$out/load.txt"
+# frictionless (mu = mu_roll = 0): the same many-body model in both codes, step for step
+agg frictionless_liggghts 1 liggghts soft "$out/start.data" -var steps 2000 -var dump_every 200 -var mu 0 -var mu_roll 0
+agg frictionless_lmp_spinner 1 lammps soft "$out/start.data" -var steps 2000 -var dump_every 200 -var mu 0 -var mu_roll 0
+"$PY" lammps-inputs/liggghts/clusters.py "$out" $dt frictionless_liggghts frictionless_lmp_spinner \
+  > "$out/frictionless.md"
+mv "$out/clusters.csv" "$out/frictionless.csv"
+"$PY" lammps-inputs/liggghts/clusters.py "$out" $dt "${tags[@]}" > /dev/null
+{ echo; echo "frictionless (mu = mu_roll = 0), LIGGGHTS vs lmp_spinner granular+soft, relative kinetic-energy"
+  echo "difference at steps 0, 200, ..., 1000: $(tail -n 1 "$out/frictionless.md" | cut -d: -f2)"; } >> "$out/clusters.md"
+cat "$out/clusters.md"
+echo "compare.sh: done: $out/two_sphere.md, $out/clusters.md, plots $out/*.png"

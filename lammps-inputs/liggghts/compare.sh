@@ -5,8 +5,9 @@
 #      Coulomb limit at three loads, rolling to its limit at two loads -> two_sphere.{csv,md,png}
 #   2. dry aggregation at phi = 0.4 from one shared start (aggregate.in), 1 and 2 ranks of each
 #      code -> clusters.{csv,md,png}, timing in the same table
+#   3. quasi-static shear of a bonded triangular network (shear.in), mu = 0 and 1 -> shear.{csv,md,png}
 # Environment: LMP (lmp_spinner), LIGGGHTS (/usr/bin/liggghts), PY (/usr/bin/python3),
-# AGG_N (spheres, 1600), AGG_STEPS (steps, 10000), SKIP_AGG=1 to run part 1 only.
+# AGG_N (spheres, 1600), AGG_STEPS (steps, 10000), SKIP_AGG=1 to run part 1 only, SKIP_SHEAR=1 to skip part 3.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 LMP=${LMP:-target/release/lmp_spinner}
@@ -41,7 +42,7 @@ done
 "$PY" lammps-inputs/liggghts/two_sphere.py "$out" $k $za $mu $mur > "$out/two_sphere.out" || status=$?
 cat "$out/two_sphere.out"
 [ "${status:-0}" = 0 ] || { echo "ERROR: compare.sh: two-sphere comparison outside its tolerances" >&2; exit 1; }
-[ "${SKIP_AGG:-0}" = 1 ] && exit 0
+if [ "${SKIP_AGG:-0}" != 1 ]; then
 
 # ---------------------------------------------------------------- 2. dry aggregation, timing
 N=${AGG_N:-1600}; steps=${AGG_STEPS:-10000}; dt=3.6e-4
@@ -77,4 +78,25 @@ mv "$out/clusters.csv" "$out/frictionless.csv"
 { echo; echo "frictionless (mu = mu_roll = 0), LIGGGHTS vs lmp_spinner granular+soft, relative kinetic-energy"
   echo "difference at steps 0, 200, ..., 1000: $(tail -n 1 "$out/frictionless.md" | cut -d: -f2)"; } >> "$out/clusters.md"
 cat "$out/clusters.md"
-echo "compare.sh: done: $out/two_sphere.md, $out/clusters.md, plots $out/*.png"
+fi
+
+# ---------------------------------------------------------------- 3. quasi-static shear, modulus
+[ "${SKIP_SHEAR:-0}" = 1 ] && exit 0
+"$PY" lammps-inputs/liggghts/lattice.py "$out/lattice.data" 20 20 0.99
+stags=()
+for m in 0 1; do
+  for run in liggghts_soft lmp_spinner_soft lmp_spinner_adhesion; do
+    case $run in
+      liggghts_soft) cmd=("$LIGGGHTS" -var code liggghts -var model soft) ;;
+      lmp_spinner_soft) cmd=("$LMP" -var code lammps -var model soft) ;;
+      lmp_spinner_adhesion) cmd=("$LMP" -var code lammps -var model adhesion) ;;
+    esac
+    tag=shear_${run}_mu$m
+    "${cmd[@]}" -in lammps-inputs/liggghts/shear.in -var mu $m -var mu_roll $m -var k $k -var zeta_a $za \
+      -var start "$out/lattice.data" -var outdir "$out" -screen none -log "$out/$tag.log" \
+      || { echo "ERROR: compare.sh: shear run $tag failed, see $out/$tag.log" >&2; exit 1; }
+    stags+=("$tag")
+  done
+done
+"$PY" lammps-inputs/liggghts/shear.py "$out" $k "${stags[@]}"
+echo "compare.sh: done: $out/two_sphere.md, $out/clusters.md, $out/shear.md, plots $out/*.png"

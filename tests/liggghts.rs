@@ -191,3 +191,77 @@ fn rolling_in_liggghts_epsd2_reaches_the_projects_rolling_limit_at_two_loads() {
         eprintln!("rolling, load {load} k zeta_a: max |T(LIGGGHTS) - T(adhesion.lmp)| = {worst:.1e} of the limit");
     }
 }
+
+/// A start both codes read: n x n spheres on a jittered square grid (spacing 1.15, all gaps > 0.05)
+/// at z = 0.5 with pseudo-random in-plane velocities (a fixed linear congruential sequence).
+fn jittered_start(path: &Path, n: usize) {
+    let mut state: u64 = 12345;
+    let mut uniform = move || {
+        state = state.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+        (state >> 11) as f64 / (1u64 << 53) as f64
+    };
+    let (spacing, l) = (1.15, 1.15 * n as f64);
+    let mut s = format!(
+        "jittered start (tests/liggghts.rs)\n\n{} atoms\n1 atom types\n\n0 {l} xlo xhi\n0 {l} ylo yhi\n0 3 zlo zhi\n\nAtoms\n\n",
+        n * n
+    );
+    let mut vel = String::from("\nVelocities\n\n");
+    for i in 0..n * n {
+        let x = ((i % n) as f64 + 0.5) * spacing + 0.1 * (uniform() - 0.5);
+        let y = ((i / n) as f64 + 0.5) * spacing + 0.1 * (uniform() - 0.5);
+        s.push_str(&format!("{} 1 1 10 {x:.17} {y:.17} 0.5\n", i + 1));
+        vel.push_str(&format!("{} {:.17} {:.17} 0 0 0 0\n", i + 1, 2.0 * (uniform() - 0.5), 2.0 * (uniform() - 0.5)));
+    }
+    s.push_str(&vel);
+    std::fs::write(path, s).unwrap();
+}
+
+/// Kinetic energy at each thermo step of aggregate.in run by one code on a start file.
+fn aggregate_ke(code: Code, start: &Path, dir: &Path, extra: &[&str]) -> Vec<f64> {
+    let (exe, vars) = match code {
+        Code::Liggghts => (LIGGGHTS, ["liggghts", "soft"]),
+        Code::LammpsSoft => (lmp(), ["lammps", "soft"]),
+        Code::Adhesion => (lmp(), ["lammps", "adhesion"]),
+    };
+    let log = dir.join(format!("{code:?}.log"));
+    let out = Command::new(exe)
+        .current_dir(repo())
+        .env("RAYON_NUM_THREADS", "1")
+        .args(["-in", "lammps-inputs/liggghts/aggregate.in", "-screen", "none", "-log"])
+        .arg(&log)
+        .args(extra)
+        .args(["-var", "code", vars[0], "-var", "model", vars[1], "-var", "start"])
+        .arg(start)
+        .args(["-var", "outdir"])
+        .arg(dir)
+        .args(["-var", "tag", &format!("{code:?}"), "-var", "steps", "1000", "-var", "dump_every", "100"])
+        .output()
+        .unwrap_or_else(|e| panic!("cannot start {exe}: {e}"));
+    let text = std::fs::read_to_string(&log).unwrap_or_default();
+    assert!(out.status.success(), "{code:?} aggregate.in failed\n{}\n{text}", String::from_utf8_lossy(&out.stderr));
+    thermo(&text).iter().map(|r| r[2]).collect()
+}
+
+#[test]
+fn many_spheres_without_friction_follow_the_same_trajectory_in_liggghts_and_lmp_spinner() {
+    // the same model (gran/granular hooke 2k + soft) and start in both codes: with mu = mu_roll = 0
+    // the runs agree step for step (round-off only); with friction they part at the first contacts
+    // (the codes' tangential kinematics differ at O(delta / d), docs/LIGGGHTS.md)
+    let dir = scratch("liggghts_aggregate");
+    let start = dir.join("start.data");
+    jittered_start(&start, 12);
+    let frictionless = ["-var", "mu", "0", "-var", "mu_roll", "0"];
+    let lig = aggregate_ke(Code::Liggghts, &start, &dir, &frictionless);
+    let lmp = aggregate_ke(Code::LammpsSoft, &start, &dir, &frictionless);
+    assert_eq!(lig.len(), 11);
+    assert_eq!(lig.len(), lmp.len());
+    let worst = lig.iter().zip(&lmp).map(|(a, b)| (a - b).abs() / a).fold(0.0, f64::max);
+    eprintln!("frictionless aggregation, 144 spheres, 1000 steps: largest relative KE difference {worst:.1e}");
+    assert!(worst <= 1e-9, "LIGGGHTS {lig:?} vs lmp_spinner {lmp:?}");
+    // not vacuous: with friction (mu = 1) the same start differs, so contacts did happen
+    let lig_f = aggregate_ke(Code::Liggghts, &start, &dir, &[]);
+    let lmp_f = aggregate_ke(Code::LammpsSoft, &start, &dir, &[]);
+    let parted = lig_f.iter().zip(&lmp_f).map(|(a, b)| (a - b).abs() / a).fold(0.0, f64::max);
+    eprintln!("with friction: largest relative KE difference {parted:.1e}");
+    assert!(parted > 1e3 * worst.max(1e-15), "no contact with sliding in the run: {parted:e}");
+}

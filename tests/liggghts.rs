@@ -127,7 +127,10 @@ fn normal_force_of_liggghts_gran_plus_soft_matches_lammps_and_the_projects_conta
     );
     assert!((pull_lig - fpo).abs() <= 1e-3 * fpo, "LIGGGHTS pull-off {pull_lig} vs k zeta_a");
     assert!((pull_adh - fpo).abs() <= 1e-6 * fpo, "adhesion.lmp pull-off {pull_adh} vs k zeta_a");
-    assert!((range_lig - 0.999 * ZA).abs() < 1e-12, "LIGGGHTS range {range_lig}: nonzero at 0.999 zeta_a, zero at 1.001");
+    assert!(
+        (range_lig - 0.999 * ZA).abs() < 1e-12,
+        "LIGGGHTS range {range_lig}: nonzero at 0.999 zeta_a, zero at 1.001"
+    );
 }
 
 /// Tangential force magnitude on sphere 2 along each row, and its tangential path length.

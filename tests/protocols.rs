@@ -355,6 +355,7 @@ fn rheology_of_a_colloid_gel_gives_sigma_of_gamma_both_ways_with_positive_slope_
             v("gamma_max", gamma_max),
             v("n_points", 5),
             v("relax_steps", 2000),
+            v("relax_max", 6),
             v("ke_tol", 1e-6),
         ],
     );
@@ -401,8 +402,8 @@ fn rheology_of_a_spinner_gel_on_two_ranks_from_its_dump() {
             v("gdot", 0.01),
             v("gamma_max", gamma_max),
             v("n_points", 4),
-            v("relax_steps", 1000),
-            v("relax_max", 3),
+            v("relax_steps", 500),
+            v("relax_max", 2),
             v("ke_tol", 1e-6),
         ],
     );

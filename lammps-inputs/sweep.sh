@@ -32,7 +32,7 @@ shift $((OPTIND - 1))
 LMP=${LMP:-target/release/lmp_spinner}
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
 threads=$(( $(nproc) / np )); [ "$threads" -ge 1 ] || threads=1
-mkdir -p "$out"
+[ "$dry" = 1 ] || mkdir -p "$out"
 [ "$dry" = 1 ] || echo "Re,phi,rundir,status,seconds" > "$out/cases.csv"
 for re in $res; do
   for phi in $phis; do

@@ -374,7 +374,8 @@ fn rheology_of_a_colloid_gel_gives_sigma_of_gamma_both_ways_with_positive_slope_
 }
 
 /// A spinner gel made by spinner_gel.in (no data file of its own: its last dump frame through
-/// lammps-inputs/analysis/dump_to_data.py), sheared on 2 ranks: both directions written.
+/// lammps-inputs/analysis/dump_to_data.py, through lammps-inputs/rheology.sh), sheared on 2 ranks:
+/// both directions written.
 #[test]
 fn rheology_of_a_spinner_gel_on_two_ranks_from_its_dump() {
     let base = scratch_dir("rheology_spinner");
@@ -383,30 +384,24 @@ fn rheology_of_a_spinner_gel_on_two_ranks_from_its_dump() {
         "spinner_gel.in",
         0,
         &gel,
-        &[v("L", 6), v("phi", 0.78), v("start_d", 1.005), v("laps", 0.004), v("dump_laps", 0.002), v("seed", 12345)],
+        &[v("L", 6), v("phi", 0.78), v("start_d", 1.005), v("laps", 0.004), v("dump_laps", 0.004), v("seed", 12345)],
     );
-    let st = Command::new(std::env::var("PY").unwrap_or("/usr/bin/python3".into()))
-        .current_dir(ROOT)
-        .args(["lammps-inputs/analysis/dump_to_data.py", &path(&gel)])
-        .output()
-        .unwrap();
-    assert!(st.status.success(), "dump_to_data.py: {}", String::from_utf8_lossy(&st.stderr));
-    let rh = base.join("rheology");
+    // lammps-inputs/rheology.sh: gel.data from the dump (dump_to_data.py), rheology into gel/rheology
     let gamma_max = 0.002;
-    run_ok(
-        "rheology.in",
-        2,
-        &rh,
-        &[
-            v("gel", path(&gel.join("gel.data"))),
-            v("gdot", 0.01),
-            v("gamma_max", gamma_max),
-            v("n_points", 4),
-            v("relax_steps", 500),
-            v("relax_max", 2),
-            v("ke_tol", 1e-6),
-        ],
+    let mut args: Vec<String> = vec!["lammps-inputs/rheology.sh".into(), path(&gel), "2".into()];
+    for (k, val) in [("gdot", "0.01"), ("gamma_max", "0.002"), ("n_points", "4"), ("relax_steps", "500"), ("relax_max", "2"), ("ke_tol", "1e-6")] {
+        args.extend(["-var".into(), k.into(), val.into()]);
+    }
+    let st = Command::new("sh").current_dir(ROOT).env("LMP", lmp()).args(&args).output().unwrap();
+    let rh = gel.join("rheology");
+    let log = std::fs::read_to_string(rh.join("log.lammps")).unwrap_or_default();
+    assert!(
+        st.status.success(),
+        "rheology.sh: {}{}\n{log}",
+        String::from_utf8_lossy(&st.stdout),
+        String::from_utf8_lossy(&st.stderr)
     );
+    assert!(String::from_utf8_lossy(&st.stdout).contains("spheres from step 670"), "gel.data from the last frame");
     check_both_directions(&rh, gamma_max);
 }
 

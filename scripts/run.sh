@@ -14,10 +14,10 @@ mkdir -p "$out"
 NP=${NP:-1}
 # rayon threads per rank: share the cores among the ranks
 export RAYON_NUM_THREADS=${RAYON_NUM_THREADS:-$(( $(nproc) / NP > 0 ? $(nproc) / NP : 1 ))}
-# defaults of the main job (docs/GELATION.md, "Main job"): 16 d box (130 spinners), Re = 0.5, 8 laps
+# defaults of the main job (docs/GELATION.md, "Main job"): 16 d box (130 spinners), Re = 0.5, 12 laps (omega t = 75)
 mpirun -np "$NP" --bind-to none --oversubscribe target/release/lmp_spinner \
   -in lammps-inputs/spinner_gel.in -log none "$@" \
-  -var outdir "$out" -var L 16 -var Re 0.5 -var laps 8
+  -var outdir "$out" -var L 16 -var Re 0.5 -var laps 12
 PY=${PY:-/usr/bin/python3}
 $PY lammps-inputs/analysis/snapshot.py "$out"
 $PY lammps-inputs/analysis/gel_timeline.py "$out" --plot "$out/gel_timeline.png"

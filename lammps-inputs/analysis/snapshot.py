@@ -48,7 +48,7 @@ def main(out):
         nx = len(np.unique(data[:, 0]))
         ny = len(data) // nx
         speed = data[:, 6].reshape(ny, nx)
-        im = ax.imshow(speed, origin="lower", extent=[box[0][0], box[0][1], box[1][0], box[1][1]], cmap="viridis")
+        im = ax.imshow(speed, origin="lower", extent=[box[0][0], box[0][1], box[1][0], box[1][1]], cmap="Blues_r")
         fig.colorbar(im, ax=ax, label="fluid speed at z = 0.5 d")
     sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
     import gel_timeline
@@ -66,7 +66,7 @@ def main(out):
     ax.set_xlim(*box[0]); ax.set_ylim(*box[1]); ax.set_aspect("equal")
     t = (f"omega t = {float(info['omega']) * float(info['dt']) * step:.1f}"
          if "omega" in info and "dt" in info else f"step {step}")
-    ax.set_title(f"{len(x)} spinners, {t}, {len(pairs)} bonds, largest cluster {label_size.max()}")
+    ax.set_title(f"{len(x)} spinners, {t}, {len(pairs)} bonds, largest cluster {label_size.max()}", fontsize=9)
     fig.tight_layout()
     fig.savefig(os.path.join(out, "snapshot.png"), dpi=110)
     print(f"snapshot.py: wrote {os.path.join(out, 'snapshot.png')}")

@@ -2,6 +2,7 @@
 """Bonds and clusters over time in a spinner_gel run directory (stand-in until the analysis tool).
 
     gel_timeline.py OUTDIR [OUTDIR ...] [--zeta 0.01] [--plot FILE.png] [--label A,B,...]
+    gel_timeline.py --selftest        exact checks on hand-made configurations
 
 For every frame of OUTDIR/particles.dump: bonds (pairs whose surface gap, in the x-y plane with
 periodic x and y, is below zeta_a; zeta_a from run_info.txt, else --zeta), bonds formed and
@@ -201,7 +202,30 @@ def plot(results, labels, path, time_is_omega_t):
     print(f"gel_timeline.py: wrote {path}")
 
 
+def selftest():
+    """Exact checks on hand-made configurations (gel_timeline.py --selftest)."""
+    box, r = (10.0, 10.0), np.full(10, 0.5)
+    # ten touching spheres around the periodic x direction, gaps 0.005 and one overlap: wraps
+    ring = np.array([[0.25 + i * 1.005, 5.0] for i in range(10)])
+    p, s = bonds_of(ring, r, box, 0.01)
+    sizes, wraps = clusters(10, p, s, ring, box)
+    assert len(p) == 10 and sizes.tolist() == [10] and wraps, (len(p), sizes, wraps)
+    # five of them: a chain that does not wrap
+    p, s = bonds_of(ring[:5], r[:5], box, 0.01)
+    sizes, wraps = clusters(5, p, s, ring[:5], box)
+    assert len(p) == 4 and sizes.tolist() == [5] and not wraps
+    # a pair across the periodic boundary at gap 0.008 is a bond, at gap 0.012 it is not
+    for gap, n in ((0.008, 1), (0.012, 0)):
+        pair = np.array([[0.2, 3.0], [10.0 - 0.8 - gap, 3.0]])
+        assert len(bonds_of(pair, r[:2], box, 0.01)[0]) == n, gap
+    assert cluster_size_per_sphere(4, [(0, 1), (2, 3), (1, 0)]).tolist() == [2, 2, 2, 2]
+    print("gel_timeline.py: self-test passed")
+
+
 def main():
+    if "--selftest" in sys.argv:
+        selftest()
+        return
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("outdirs", nargs="+")
     ap.add_argument("--zeta", type=float, default=0.01, help="bond range when run_info.txt has none")

@@ -276,7 +276,15 @@ fn counter_spinners_dilute_each_sense_spins_its_own_way_at_the_single_spinner_ra
         "counter_spinners.in",
         0,
         &dir,
-        &[v("L", 12), v("phi", 0.011), v("Re", 0.1), v("laps", 0.03), v("thermo_laps", 0.01), v("dump_laps", 0.03), v("seed", 10)],
+        &[
+            v("L", 12),
+            v("phi", 0.011),
+            v("Re", 0.1),
+            v("laps", 0.03),
+            v("thermo_laps", 0.01),
+            v("dump_laps", 0.03),
+            v("seed", 10),
+        ],
     );
     let info = run_info(&dir);
     assert_eq!(info["protocol"], "counter_spinners");
@@ -299,12 +307,16 @@ fn counter_spinners_dilute_each_sense_spins_its_own_way_at_the_single_spinner_ra
     }
     let last = rows.last().unwrap();
     let (spin_cw, spin_ccw) = (last[5], last[6]);
-    for (name, s) in [("type 1 (-z torque), -omega_z/omega", spin_cw), ("type 2 (+z torque), +omega_z/omega", spin_ccw)] {
+    for (name, s) in [("type 1 (-z torque), -omega_z/omega", spin_cw), ("type 2 (+z torque), +omega_z/omega", spin_ccw)]
+    {
         assert!((0.91..=1.01).contains(&s), "{name} = {s}, expected 1 within [-0.09, +0.01]");
     }
     // spun up: the rate changed by less than 0.5% over the last 0.01 laps
     let before = &rows[rows.len() - 2];
-    assert!((before[5] - spin_cw).abs() < 0.005 && (before[6] - spin_ccw).abs() < 0.005, "not steady: {before:?} {last:?}");
+    assert!(
+        (before[5] - spin_cw).abs() < 0.005 && (before[6] - spin_ccw).abs() < 0.005,
+        "not steady: {before:?} {last:?}"
+    );
 }
 
 #[test]
@@ -367,7 +379,8 @@ fn rheology_of_a_colloid_gel_gives_sigma_of_gamma_both_ways_with_positive_slope_
     // per-bond forces at gamma = +-gamma_max
     for d in ["plus_x", "minus_x"] {
         let b = read(&rh.join(format!("bonds.{d}.dump")));
-        let n: usize = b.lines().skip_while(|l| !l.starts_with("ITEM: NUMBER OF ENTRIES")).nth(1).unwrap().trim().parse().unwrap();
+        let n: usize =
+            b.lines().skip_while(|l| !l.starts_with("ITEM: NUMBER OF ENTRIES")).nth(1).unwrap().trim().parse().unwrap();
         assert!(n >= 36, "{d}: {n} contacts");
         assert!(rh.join(format!("particles.{d}.dump")).is_file());
     }
@@ -389,7 +402,14 @@ fn rheology_of_a_spinner_gel_on_two_ranks_from_its_dump() {
     // lammps-inputs/rheology.sh: gel.data from the dump (dump_to_data.py), rheology into gel/rheology
     let gamma_max = 0.002;
     let mut args: Vec<String> = vec!["lammps-inputs/rheology.sh".into(), path(&gel), "2".into()];
-    for (k, val) in [("gdot", "0.01"), ("gamma_max", "0.002"), ("n_points", "4"), ("relax_steps", "500"), ("relax_max", "2"), ("ke_tol", "1e-6")] {
+    for (k, val) in [
+        ("gdot", "0.01"),
+        ("gamma_max", "0.002"),
+        ("n_points", "4"),
+        ("relax_steps", "500"),
+        ("relax_max", "2"),
+        ("ke_tol", "1e-6"),
+    ] {
         args.extend(["-var".into(), k.into(), val.into()]);
     }
     let st = Command::new("sh").current_dir(ROOT).env("LMP", lmp()).args(&args).output().unwrap();
@@ -426,7 +446,8 @@ fn sweep_lists_one_case_per_re_and_phi_with_its_own_run_directory() {
             assert!(line.contains("-var laps 3 ") && line.contains("lammps-inputs/spinner_gel.in"));
         }
     }
-    let bad = Command::new("sh").current_dir(ROOT).args(["lammps-inputs/sweep.sh", "-d", "-i", "nope.in"]).output().unwrap();
+    let bad =
+        Command::new("sh").current_dir(ROOT).args(["lammps-inputs/sweep.sh", "-d", "-i", "nope.in"]).output().unwrap();
     assert!(!bad.status.success() && String::from_utf8_lossy(&bad.stderr).contains("no input file nope.in"));
 }
 
@@ -436,7 +457,11 @@ fn bad_protocol_variables_stop_the_run_with_a_message_naming_them() {
     let cases: [(&str, Vec<(&str, String)>, &str); 4] = [
         ("colloid_gel.in", vec![v("kT", 0)], "ERROR: colloid_gel.in: need kT > 0"),
         ("counter_spinners.in", vec![v("x_plus", 1.5)], "x_plus = 1.5"),
-        ("rheology.in", vec![v("gel_format", "xyz")], "ERROR: rheology.in: gel_format must be data or restart, not xyz"),
+        (
+            "rheology.in",
+            vec![v("gel_format", "xyz")],
+            "ERROR: rheology.in: gel_format must be data or restart, not xyz",
+        ),
         ("rheology.in", vec![v("gdot", -1)], "gdot = -1"),
     ];
     for (i, (input, vars, msg)) in cases.iter().enumerate() {

@@ -4,7 +4,7 @@
 set -euo pipefail
 
 PACKAGES=(lammps liblammps-dev libfmt-dev openmpi-bin libopenmpi-dev cmake clang libclang-dev
-          pkg-config python3 python3-numpy python3-matplotlib fonts-dejavu-core)
+          pkg-config python3 python3-numpy python3-matplotlib fonts-dejavu-core liggghts)
 
 missing=()
 for p in "${PACKAGES[@]}"; do

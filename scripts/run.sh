@@ -5,6 +5,8 @@
 #   out/spinner_gel/snapshot.png        last frame over the fluid speed at z = 0.5 d
 #   out/spinner_gel/gel_timeline.png    N_lc/N and bonds per sphere against omega t
 #   out/spinner_gel/gel_timeline.csv    the numbers behind it (bonds formed/broken, percolation)
+#   out/spinner_gel/report/             spinner-analysis report: every figure the run allows,
+#                                       each PNG with its CSV, listed in report/index.md
 # Extra arguments are passed to LAMMPS and win over the defaults here, e.g.
 #   bash scripts/run.sh -var laps 4 -var Re 0.1        NP=2 bash scripts/run.sh
 set -euo pipefail
@@ -21,4 +23,5 @@ mpirun -np "$NP" --bind-to none --oversubscribe target/release/lmp_spinner \
 PY=${PY:-/usr/bin/python3}
 $PY lammps-inputs/analysis/snapshot.py "$out"
 $PY lammps-inputs/analysis/gel_timeline.py "$out" --plot "$out/gel_timeline.png"
-echo "run.sh: finished; log.lammps, particles.dump, slices, run_info.txt, snapshot.png, gel_timeline.png in $out/"
+target/release/spinner-analysis report "$out"
+echo "run.sh: finished; log.lammps, particles.dump, slices, run_info.txt, snapshot.png, gel_timeline.png and report/ in $out/"

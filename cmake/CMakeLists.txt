@@ -40,6 +40,10 @@ endif()
 
 # The LAMMPS library: the CMake package when one is named (or, without any headers given, the
 # one CMake finds, e.g. Debian's); otherwise headers only, as LAMMPS's examples/plugins.
+if(LAMMPS_DIR AND NOT EXISTS ${LAMMPS_DIR}/LAMMPSConfig.cmake)
+  message(FATAL_ERROR "lbspinner plugin: LAMMPS_DIR=${LAMMPS_DIR} holds no LAMMPSConfig.cmake; "
+    "it should be <prefix>/lib/cmake/LAMMPS of a CMake-installed LAMMPS.")
+endif()
 if(LAMMPS_DIR OR NOT lammps_headers)
   find_package(LAMMPS CONFIG QUIET)
 endif()

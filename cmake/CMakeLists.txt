@@ -51,6 +51,7 @@ set(package_headers "")
 if(LAMMPS_FOUND)
   get_target_property(package_headers LAMMPS::lammps INTERFACE_INCLUDE_DIRECTORIES)
   # PLUGIN is in the library if it defines LAMMPS_NS::plugin_load
+  unset(LBSPINNER_LAMMPS_HAS_PLUGIN CACHE)    # checked anew for whichever LAMMPS_DIR is given
   set(CMAKE_REQUIRED_LIBRARIES LAMMPS::lammps)
   set(CMAKE_REQUIRED_QUIET ON)
   check_cxx_source_compiles("
@@ -59,7 +60,6 @@ if(LAMMPS_FOUND)
     LBSPINNER_LAMMPS_HAS_PLUGIN)
   unset(CMAKE_REQUIRED_LIBRARIES)
   if(NOT LBSPINNER_LAMMPS_HAS_PLUGIN)
-    unset(LBSPINNER_LAMMPS_HAS_PLUGIN CACHE)
     message(FATAL_ERROR
       "lbspinner plugin: the LAMMPS found at ${LAMMPS_DIR} has no PLUGIN package (its library "
       "defines no plugin_load), so it cannot 'plugin load' a fix. Debian's LAMMPS is such a "

@@ -31,7 +31,8 @@ fetch_source() {
   echo "deb-src [signed-by=/usr/share/keyrings/debian-archive-keyring.gpg] http://deb.debian.org/debian bookworm main" \
     >"$CACHE/apt/sources.list"
   local apt=(apt-get -q -o "Dir::Etc::SourceList=$CACHE/apt/sources.list" -o Dir::Etc::SourceParts=/nonexistent
-             -o "Dir::State::Lists=$CACHE/apt/lists" -o "Dir::Cache=$CACHE/apt/cache")
+             -o "Dir::State::Lists=$CACHE/apt/lists" -o "Dir::Cache=$CACHE/apt/cache"
+             -o "APT::Sandbox::User=$(id -un)")
   say "fetching Debian's LAMMPS source (apt-get source lammps) into $CACHE/src" >&2
   "${apt[@]}" update >&2 || die "apt-get update of the deb-src index failed"
   (cd "$CACHE/src" && "${apt[@]}" source lammps >&2) || die "apt-get source lammps failed"
@@ -60,9 +61,11 @@ build_lammps() {
 SRC=$(fetch_source)
 build_lammps "$SRC"
 LMP=$CACHE/install/bin/lmp
-"$LMP" -h | grep -A3 '^Installed packages' | grep -qw PLUGIN || die "$LMP has no PLUGIN package"
-ldd "$LMP" | grep -q "liblammps.*=> $CACHE/install/lib/" \
-  || die "$LMP does not load its own liblammps (no RPATH?): $(ldd "$LMP" | grep liblammps)"
+help=$("$LMP" -h) || die "$LMP -h failed"
+grep -A3 '^Installed packages' <<<"$help" | grep -qw PLUGIN || die "$LMP has no PLUGIN package"
+libs=$(ldd "$LMP")
+grep -q "liblammps.*=> $CACHE/install/lib/" <<<"$libs" \
+  || die "$LMP does not load its own liblammps (no RPATH?): $(grep liblammps <<<"$libs")"
 say "PLUGIN LAMMPS: $LMP (LAMMPS $(sed -n 's/.*LAMMPS_VERSION "\(.*\)"/\1/p' "$SRC/src/version.h"))"
 [ "${1:-}" = "--lammps" ] && exit 0
 

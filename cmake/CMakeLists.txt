@@ -133,7 +133,7 @@ else()
 endif()
 target_link_libraries(lbspinnerplugin PRIVATE ${LBSPINNER_STATIC} pthread dl)
 set_target_properties(lbspinnerplugin PROPERTIES PREFIX "" SUFFIX ".so")
-string(REPLACE ";" " " lammps_headers_text "${lammps_headers}")
+string(REPLACE ";" " " lammps_headers_text "${lammps_headers};${package_headers}")
 message(STATUS "lbspinner plugin: LAMMPS \"${LBSPINNER_LAMMPS_HEADER_VERSION}\", headers "
-  "${lammps_headers_text}${package_headers}, fmt ${LBSPINNER_HEADER_fmt_format_h}; ${linked}; "
+  "${lammps_headers_text}, fmt ${LBSPINNER_HEADER_fmt_format_h}; ${linked}; "
   "build type ${CMAKE_BUILD_TYPE}")

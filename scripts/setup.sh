@@ -4,7 +4,8 @@
 set -euo pipefail
 
 PACKAGES=(lammps liblammps-dev libfmt-dev openmpi-bin libopenmpi-dev cmake clang libclang-dev
-          pkg-config python3 python3-numpy python3-matplotlib fonts-dejavu-core liggghts)
+          pkg-config python3 python3-numpy python3-matplotlib fonts-dejavu-core liggghts
+          python3-lammps python3-mpi4py)
 
 missing=()
 for p in "${PACKAGES[@]}"; do

@@ -409,3 +409,96 @@ pub fn paths(
     }
     root.present().map_err(perr(path))
 }
+
+/// A contact drawn as a segment from `a` to `b` with its force (> 0 compression).
+#[derive(Clone, Debug)]
+pub struct ForceSegment {
+    pub a: [f64; 2],
+    pub b: [f64; 2],
+    pub force: f64,
+}
+
+/// Force chains (Fig. 4a): spheres as light grey discs, contacts as segments, red for compression
+/// and blue for tension, width proportional to |force| (up to 7 px at the largest), in the
+/// (possibly tilted) periodic cell, outlined.
+pub fn force_chains(
+    path: &Path,
+    title: &str,
+    bx: &crate::io::local::TiltedBox,
+    spheres: &[([f64; 2], f64)],
+    segments: &[ForceSegment],
+) -> Result<(), String> {
+    init_font()?;
+    let c = bx.corners();
+    let xmin = c.iter().map(|p| p[0]).fold(f64::INFINITY, f64::min) - 1.0;
+    let xmax = c.iter().map(|p| p[0]).fold(f64::NEG_INFINITY, f64::max) + 1.0;
+    let (ymin, ymax) = (bx.lo[1] - 1.0, bx.lo[1] + bx.len[1] + 1.0);
+    let root = BitMapBackend::new(path, (800, 800)).into_drawing_area();
+    root.fill(&WHITE).map_err(perr(path))?;
+    let build = |xr: std::ops::Range<f64>, yr: std::ops::Range<f64>| {
+        ChartBuilder::on(&root)
+            .caption(title, ("sans-serif", 20))
+            .margin(10)
+            .x_label_area_size(45)
+            .y_label_area_size(55)
+            .build_cartesian_2d(xr, yr)
+    };
+    let (px, py) = build(0.0..1.0, 0.0..1.0).map_err(perr(path))?.plotting_area().dim_in_pixel();
+    let scale = (px as f64 / (xmax - xmin)).min(py as f64 / (ymax - ymin));
+    root.fill(&WHITE).map_err(perr(path))?;
+    let mut chart = build(xmin..xmin + px as f64 / scale, ymin..ymin + py as f64 / scale).map_err(perr(path))?;
+    chart
+        .configure_mesh()
+        .disable_mesh()
+        .x_desc("x (d)")
+        .y_desc("y (d)")
+        .x_label_formatter(&tick)
+        .y_label_formatter(&tick)
+        .label_style(("sans-serif", 15))
+        .axis_desc_style(("sans-serif", 17))
+        .draw()
+        .map_err(perr(path))?;
+    let grey = RGBColor(215, 215, 215);
+    chart
+        .draw_series(
+            spheres.iter().map(|&(p, r)| Circle::new((p[0], p[1]), ((r * scale).round() as i32).max(1), grey.filled())),
+        )
+        .map_err(perr(path))?;
+    let mut outline: Vec<(f64, f64)> = c.iter().map(|p| (p[0], p[1])).collect();
+    outline.push(outline[0]);
+    chart.draw_series(std::iter::once(PathElement::new(outline, BLACK.stroke_width(1)))).map_err(perr(path))?;
+    let fmax = segments.iter().map(|s| s.force.abs()).fold(0.0, f64::max);
+    let mut order: Vec<&ForceSegment> = segments.iter().collect();
+    order.sort_by(|a, b| a.force.abs().total_cmp(&b.force.abs()));
+    let compression = RGBColor(200, 30, 30);
+    let tension = RGBColor(30, 70, 210);
+    for s in order {
+        let w = if fmax > 0.0 { 1.0 + 6.0 * s.force.abs() / fmax } else { 1.0 };
+        let colour = if s.force > 0.0 { compression } else { tension };
+        chart
+            .draw_series(std::iter::once(PathElement::new(
+                vec![(s.a[0], s.a[1]), (s.b[0], s.b[1])],
+                colour.stroke_width(w.round() as u32),
+            )))
+            .map_err(perr(path))?;
+    }
+    for (k, (label, colour)) in
+        [("compression (force > 0)", compression), ("tension (force < 0)", tension)].into_iter().enumerate()
+    {
+        chart
+            .draw_series(std::iter::once(PathElement::new(vec![], colour.stroke_width(3))))
+            .map_err(perr(path))?
+            .label(label)
+            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], colour.stroke_width(3)));
+        let _ = k;
+    }
+    chart
+        .configure_series_labels()
+        .background_style(WHITE.mix(0.85))
+        .border_style(BLACK)
+        .label_font(("sans-serif", 14))
+        .position(SeriesLabelPosition::UpperRight)
+        .draw()
+        .map_err(perr(path))?;
+    root.present().map_err(perr(path))
+}

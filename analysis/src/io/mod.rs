@@ -1,6 +1,8 @@
 //! Readers for the files a run directory holds. Every error names the file and the line.
 
 pub mod dump;
+pub mod lammps_log;
+pub mod local;
 pub mod run_info;
 pub mod slice;
 pub mod stress;

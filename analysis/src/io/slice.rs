@@ -10,6 +10,8 @@ pub struct Slice {
     pub nx: usize,
     pub ny: usize,
     pub dx: f64,
+    /// Position (x, y) of node (0, 0).
+    pub origin: [f64; 2],
     /// In-plane velocity per node, index x + nx * y.
     pub u: Vec<[f64; 2]>,
     pub solid_fraction: Vec<f64>,
@@ -114,7 +116,7 @@ pub fn parse_slice(path: &str, text: &str) -> Result<Slice, String> {
             ));
         }
     }
-    Ok(Slice { step, nx, ny, dx, u, solid_fraction: solid })
+    Ok(Slice { step, nx, ny, dx, origin: xy[0], u, solid_fraction: solid })
 }
 
 pub(crate) fn csv_err(path: &str, e: &csv::Error) -> String {

@@ -3,6 +3,8 @@
 //! beside it, listed in index.md. A directory of run directories is a sweep: the Re and phi
 //! dependences are drawn as well.
 
+pub mod calibration;
+pub mod force_chains;
 mod run;
 mod sweep;
 
@@ -86,18 +88,40 @@ pub fn report(rundir: &Path, out: &Path, opts: &Options) -> Result<PathBuf, Stri
     std::fs::create_dir_all(out).map_err(|e| format!("cannot create {}: {e}", out.display()))?;
     crate::plot::init_font()?;
     let mut index = Index::default();
-    let is_run = find_dump(rundir).is_some() || !find_slices(rundir).is_empty() || rundir.join("stress.csv").is_file();
+    // The single-sphere checks (Figs. 1d-f), in RUNDIR or its single_spinner/, lubrication_check/.
+    let spinner = calibration::find_single_spinner(rundir);
+    if let Some(d) = &spinner {
+        calibration::single_spinner_figures(d, out, &mut index)?;
+    }
+    let lub = calibration::find_lubrication(rundir);
+    if let Some(d) = &lub {
+        calibration::lubrication_figures(d, out, &mut index)?;
+    }
+    let is_run = find_dump(rundir).is_some()
+        || !find_slices(rundir).is_empty()
+        || rundir.join("stress.csv").is_file()
+        || rundir.join("bonds.plus_x.dump").is_file()
+        || rundir.join("bonds.minus_x.dump").is_file();
+    let calibrated = spinner.is_some() || lub.is_some();
     if is_run {
         run::report_run(rundir, out, opts, &mut index)?;
     } else {
         let runs = sweep::find_runs(rundir);
-        if runs.is_empty() {
+        if runs.is_empty() && !calibrated {
             return Err(format!(
-                "report: {} holds no particles.dump[.gz], slice.<step>.csv or stress.csv, and no run directories with run_info.txt",
+                "report: {} holds no particles.dump[.gz], slice.<step>.csv, stress.csv or bonds.<plus_x|minus_x>.dump, no run directories with run_info.txt, and no single_spinner (Ta<T>_h<H>/log.lammps) or lubrication_check (<mode>_<variant>*.log) runs",
                 rundir.display()
             ));
         }
-        sweep::report_sweep(&runs, out, opts, &mut index)?;
+        if !runs.is_empty() {
+            sweep::report_sweep(&runs, out, opts, &mut index)?;
+        }
+    }
+    if !calibrated {
+        index.notes.push(
+            "no single_spinner or lubrication_check runs here (lammps-inputs/single_spinner.sh, lubrication_check.sh): no Figs. 1d-f"
+                .into(),
+        );
     }
     let path = out.join("index.md");
     std::fs::write(&path, index.markdown(&format!("Report: {}", rundir.display())))

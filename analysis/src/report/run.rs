@@ -54,11 +54,12 @@ pub fn report_run(dir: &Path, out: &Path, opts: &Options, index: &mut Index) -> 
     if stress.is_file() {
         stress_figure(&stress.to_string_lossy(), out, index)?;
     } else {
-        index.notes.push("no stress.csv: no stress-strain curve or modulus (Figs. 4a-c)".into());
+        index.notes.push("no stress.csv: no stress-strain curve or modulus (Figs. 4b-c)".into());
     }
-    index.notes.push(format!(
-        "force chains (tension/compression) and the single-sphere checks (Figs. 1d-f) need pair forces and runs this directory does not hold; time unit here: {tl}"
-    ));
+    for direction in ["plus_x", "minus_x"] {
+        super::force_chains::figure(dir, direction, out, index)?;
+    }
+    index.notes.push(format!("time unit here: {tl}"));
     Ok(())
 }
 

@@ -233,6 +233,9 @@ fn lubrication_loads_against_theory() {
     for r in &s {
         assert!((num(r, "load_over_stokes") / num(r, "theory") - 2.0).abs() < 1e-9, "{r:?}");
         assert!((num(r, "box_excess") - 0.1).abs() < 1e-9, "{r:?}");
-        assert!((num(r, "reference") - num(r, "theory") - 0.1).abs() < 1e-9, "{r:?}");
+        // reference = (theory + E)(1 - n^2) + X^A n^2, n = 0.015 / (d + gap) (the squeeze part).
+        let (g, n2) = (num(r, "gap_over_d"), (0.015 / (1.0 + num(r, "gap_over_d"))).powi(2));
+        let want = (num(r, "theory") + 0.1) * (1.0 - n2) + theory("normal", g) * n2;
+        assert!((num(r, "reference") - want).abs() < 1e-9, "{r:?}");
     }
 }

@@ -273,6 +273,24 @@ fn box_excess(dir: &Path, mode: &str) -> Result<Option<Vec<(f64, f64)>>, String>
     Ok(Some(load_curve(&p, mode)?.into_iter().map(|(g, v)| (g, v - 1.0)).collect()))
 }
 
+/// Sliding: at the end of a run (8000 steps of 3.75e-4 at U) sphere 1 is 0.015 d off the line
+/// of centres it started on, so a fraction n_y^2 = (0.015 / (d + gap))^2 of its velocity
+/// squeezes the gap. Zero for the other modes.
+pub fn squeeze_fraction(mode: &str, gap: f64) -> f64 {
+    if mode == "sliding" {
+        (0.005 * 8000.0 * 3.75e-4 / (2.0 * A + gap)).powi(2)
+    } else {
+        0.0
+    }
+}
+
+/// The reference in the run's geometry: the unbounded theory plus the single sphere's excess
+/// `e` over Stokes in the same box (and, sliding, the squeeze part of the motion).
+pub fn reference(mode: &str, gap: f64, e: f64) -> f64 {
+    let n2 = squeeze_fraction(mode, gap);
+    (theory(mode, gap) + e) * (1.0 - n2) + theory("normal", gap) * n2
+}
+
 fn interp(curve: &[(f64, f64)], x: f64) -> f64 {
     if curve.len() == 1 {
         return curve[0].1;
@@ -308,7 +326,7 @@ pub fn lubrication_figures(dir: &Path, out: &Path, index: &mut Index) -> Result<
                 let (e, rf) = match &excess {
                     Some(c) => {
                         let e = interp(c, g);
-                        (e.to_string(), (th + e).to_string())
+                        (e.to_string(), reference(m, g, e).to_string())
                     }
                     None => (String::new(), String::new()),
                 };
@@ -333,7 +351,10 @@ pub fn lubrication_figures(dir: &Path, out: &Path, index: &mut Index) -> Result<
             grid.iter().map(|&g| (g, theory(m, g))).collect(),
         ));
         if let Some(c) = &excess {
-            s.push(Series::line("theory + single-sphere excess (same box)", grid.iter().map(|&g| (g, theory(m, g) + interp(c, g))).collect()));
+            s.push(Series::line(
+                "theory + single-sphere excess (same box)",
+                grid.iter().map(|&g| (g, reference(m, g, interp(c, g)))).collect(),
+            ));
         }
         let what = match m {
             "normal" => "normal approach: F / (6 pi eta a U)",

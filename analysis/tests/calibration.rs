@@ -5,6 +5,9 @@
 mod common;
 use common::*;
 use spinner_analysis::report::calibration::{far_field, near_contact, stokes_scale, theory};
+use proptest::prelude::*;
+use spinner_analysis::io::lammps_log::Log;
+use spinner_analysis::io::local::parse_last_frame;
 use std::path::Path;
 use std::process::Command;
 
@@ -237,5 +240,51 @@ fn lubrication_loads_against_theory() {
         let (g, n2) = (num(r, "gap_over_d"), (0.015 / (1.0 + num(r, "gap_over_d"))).powi(2));
         let want = (num(r, "theory") + 0.1) * (1.0 - n2) + theory("normal", g) * n2;
         assert!((num(r, "reference") - want).abs() < 1e-9, "{r:?}");
+    }
+}
+
+fn valid_bonds() -> String {
+    bonds_dump(&[(1, 2, 1.0, -0.5), (3, 4, 0.99, 2.0), (5, 6, 0.99, 1.0)])
+}
+
+/// A damaged contact dump is read or refused with the file and the line, never a panic.
+fn check_local(bytes: Vec<u8>) {
+    let text = String::from_utf8_lossy(&bytes);
+    if let Err(e) = parse_last_frame("b.dump", &text, "ENTRIES") {
+        assert!(e.starts_with("b.dump line "), "{e}");
+    }
+    let _ = Log::parse("x.log", &text);
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 300, ..ProptestConfig::default() })]
+
+    #[test]
+    fn contact_dump_truncated_anywhere(cut in 0usize..600) {
+        let v = valid_bonds().into_bytes();
+        check_local(v[..cut.min(v.len())].to_vec());
+    }
+
+    #[test]
+    fn contact_dump_with_bytes_replaced(edits in prop::collection::vec((0usize..600, any::<u8>()), 1..6)) {
+        let mut v = valid_bonds().into_bytes();
+        for (at, b) in edits {
+            let n = v.len();
+            v[at % n] = b;
+        }
+        check_local(v);
+    }
+
+    #[test]
+    fn log_with_bytes_replaced(edits in prop::collection::vec((0usize..400, any::<u8>()), 1..8)) {
+        let mut v = log_text("Step v_g v_fx v_fy v_tz", &[vec![0.0, 1.0, 2.0, 3.0, 4.0], vec![100.0, 0.9, 2.0, 3.0, 4.0]], Some("gap 0.9 fy 3")).into_bytes();
+        for (at, b) in edits {
+            let n = v.len();
+            v[at % n] = b;
+        }
+        let log = Log::parse("x.log", &String::from_utf8_lossy(&v));
+        for t in &log.thermo {
+            prop_assert!(t.rows.iter().all(|r| r.len() == t.columns.len()));
+        }
     }
 }

@@ -26,8 +26,8 @@ pub struct Log {
 
 impl Log {
     pub fn read(path: &str) -> Result<Log, String> {
-        let text = std::fs::read_to_string(path).map_err(|e| format!("cannot read {path}: {e}"))?;
-        Ok(Self::parse(path, &text))
+        let bytes = std::fs::read(path).map_err(|e| format!("cannot read {path}: {e}"))?;
+        Ok(Self::parse(path, &String::from_utf8_lossy(&bytes)))
     }
 
     pub fn parse(path: &str, text: &str) -> Log {

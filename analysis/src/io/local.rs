@@ -56,8 +56,8 @@ impl TableFrame {
 
 /// The last frame of a dump whose column header is `ITEM: <item> ...` (ATOMS or ENTRIES).
 pub fn read_last_frame(path: &str, item: &str) -> Result<TableFrame, String> {
-    let text = std::fs::read_to_string(path).map_err(|e| format!("cannot read {path}: {e}"))?;
-    parse_last_frame(path, &text, item)
+    let bytes = std::fs::read(path).map_err(|e| format!("cannot read {path}: {e}"))?;
+    parse_last_frame(path, &String::from_utf8_lossy(&bytes), item)
 }
 
 pub fn parse_last_frame(path: &str, text: &str, item: &str) -> Result<TableFrame, String> {

@@ -83,6 +83,15 @@ fn force_chains_cross_the_tilted_periodic_cell() {
     }
     assert!((num(&rows[0], "x2") - num(&rows[0], "x1") - 0.3).abs() < 1e-9);
     assert!((num(&rows[0], "y2") - num(&rows[0], "y1") - 0.96).abs() < 1e-9);
+    // rheology.sh's layout: the same files in RUNDIR/rheology/.
+    let run = tmp("force_chains_rundir");
+    std::fs::create_dir_all(run.join("rheology")).unwrap();
+    for f in ["particles.plus_x.dump", "bonds.plus_x.dump", "stress.csv"] {
+        std::fs::copy(dir.join(f), run.join("rheology").join(f)).unwrap();
+    }
+    let idx = report(&run, &run.join("rep")).unwrap();
+    assert!(idx.contains("(force_chains_plus_x.png)") && idx.contains("(stress_strain.png)"), "{idx}");
+    assert_eq!(std::fs::read(run.join("rep/force_chains_plus_x.csv")).unwrap(), std::fs::read(out.join("force_chains_plus_x.csv")).unwrap());
     // A contact naming a sphere the particle dump lacks: the file and the line.
     std::fs::write(dir.join("bonds.plus_x.dump"), bonds_dump(&[(3, 4, 0.99, 2.0), (1, 99, 1.0, 1.0)])).unwrap();
     let e = report(&dir, &out).unwrap_err();

@@ -99,9 +99,9 @@ pub fn report(rundir: &Path, out: &Path, opts: &Options) -> Result<PathBuf, Stri
     }
     let is_run = find_dump(rundir).is_some()
         || !find_slices(rundir).is_empty()
-        || rundir.join("stress.csv").is_file()
-        || rundir.join("bonds.plus_x.dump").is_file()
-        || rundir.join("bonds.minus_x.dump").is_file();
+        || ["stress.csv", "bonds.plus_x.dump", "bonds.minus_x.dump"]
+            .iter()
+            .any(|f| run::rheology_dir(rundir).join(f).is_file());
     let calibrated = spinner.is_some() || lub.is_some();
     if is_run {
         run::report_run(rundir, out, opts, &mut index)?;
@@ -109,7 +109,7 @@ pub fn report(rundir: &Path, out: &Path, opts: &Options) -> Result<PathBuf, Stri
         let runs = sweep::find_runs(rundir);
         if runs.is_empty() && !calibrated {
             return Err(format!(
-                "report: {} holds no particles.dump[.gz], slice.<step>.csv, stress.csv or bonds.<plus_x|minus_x>.dump, no run directories with run_info.txt, and no single_spinner (Ta<T>_h<H>/log.lammps) or lubrication_check (<mode>_<variant>*.log) runs",
+                "report: {} holds no particles.dump[.gz], slice.<step>.csv, stress.csv or bonds.<plus_x|minus_x>.dump (here or in rheology/), no run directories with run_info.txt, and no single_spinner (Ta<T>_h<H>/log.lammps) or lubrication_check (<mode>_<variant>*.log) runs",
                 rundir.display()
             ));
         }

@@ -50,17 +50,29 @@ pub fn report_run(dir: &Path, out: &Path, opts: &Options, index: &mut Index) -> 
     } else {
         spectrum_figure(&slices, out, opts, &axis, index)?;
     }
-    let stress = dir.join("stress.csv");
+    // rheology.sh writes RUNDIR/rheology/; rheology.in run by hand writes its own outdir.
+    let rheo = rheology_dir(dir);
+    let stress = rheo.join("stress.csv");
     if stress.is_file() {
         stress_figure(&stress.to_string_lossy(), out, index)?;
     } else {
         index.notes.push("no stress.csv: no stress-strain curve or modulus (Figs. 4b-c)".into());
     }
     for direction in ["plus_x", "minus_x"] {
-        super::force_chains::figure(dir, direction, out, index)?;
+        super::force_chains::figure(&rheo, direction, out, index)?;
     }
     index.notes.push(format!("time unit here: {tl}"));
     Ok(())
+}
+
+/// Where the rheology outputs are: `dir` when it holds them, else `dir/rheology` when that does.
+pub fn rheology_dir(dir: &Path) -> std::path::PathBuf {
+    let has = |d: &Path| ["stress.csv", "bonds.plus_x.dump", "bonds.minus_x.dump"].iter().any(|f| d.join(f).is_file());
+    if !has(dir) && has(&dir.join("rheology")) {
+        dir.join("rheology")
+    } else {
+        dir.to_path_buf()
+    }
 }
 
 fn dump_figures(dump: &str, out: &Path, opts: &Options, axis: &TimeAxis, index: &mut Index) -> Result<(), String> {

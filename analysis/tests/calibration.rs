@@ -96,6 +96,10 @@ fn force_chains_cross_the_tilted_periodic_cell() {
     std::fs::write(dir.join("bonds.plus_x.dump"), bonds_dump(&[(3, 4, 0.99, 2.0), (1, 99, 1.0, 1.0)])).unwrap();
     let e = report(&dir, &out).unwrap_err();
     assert!(e.contains("bonds.plus_x.dump line 11: atom id 99 is not in"), "{e}");
+    // An id rounded by dump local's %g (1234567 printed as 1.23457e+06).
+    std::fs::write(dir.join("bonds.plus_x.dump"), bonds_dump(&[(3, 4, 0.99, 2.0)]).replace("\n3 4 ", "\n1.23457e+06 4 ")).unwrap();
+    let e = report(&dir, &out).unwrap_err();
+    assert!(e.contains("bonds.plus_x.dump line 10: atom id '1234570' is not an exact id"), "{e}");
     // A truncated contact file.
     let text = bonds_dump(&bonds);
     std::fs::write(dir.join("bonds.plus_x.dump"), &text[..text.len() - 10]).unwrap();

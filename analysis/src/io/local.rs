@@ -159,18 +159,19 @@ pub fn read_contacts(path: &str) -> Result<(i64, Vec<Contact>), String> {
     let c2 = f.column(path, &["c_bids[2]", "patom2"])?;
     let cd = f.column(path, &["c_bpair[1]", "dist"])?;
     let cf = f.column(path, &["c_bpair[2]", "force"])?;
-    let v = f
-        .rows
-        .iter()
-        .enumerate()
-        .map(|(r, row)| Contact {
-            id1: row[c1].round() as i64,
-            id2: row[c2].round() as i64,
-            distance: row[cd],
-            force: row[cf],
-            line: f.first_line + r,
-        })
-        .collect();
+    let mut v = Vec::with_capacity(f.rows.len());
+    for (r, row) in f.rows.iter().enumerate() {
+        let line = f.first_line + r;
+        // dump local prints compute values with %g (6 digits): ids from 1e6 on are rounded.
+        for &id in &[row[c1], row[c2]] {
+            if id != id.round() || !(1.0..1e6).contains(&id) {
+                return Err(format!(
+                    "{path} line {line}: atom id '{id}' is not an exact id from 1 to 999999 (dump local writes %g; for more atoms add 'dump_modify ... format float %.10g')"
+                ));
+            }
+        }
+        v.push(Contact { id1: row[c1] as i64, id2: row[c2] as i64, distance: row[cd], force: row[cf], line });
+    }
     Ok((f.step, v))
 }
 

@@ -4,10 +4,10 @@
 
 mod common;
 use common::*;
-use spinner_analysis::report::calibration::{far_field, near_contact, stokes_scale, theory};
 use proptest::prelude::*;
 use spinner_analysis::io::lammps_log::Log;
 use spinner_analysis::io::local::parse_last_frame;
+use spinner_analysis::report::calibration::{far_field, near_contact, stokes_scale, theory};
 use std::path::Path;
 use std::process::Command;
 
@@ -39,7 +39,10 @@ fn num(r: &std::collections::HashMap<String, String>, k: &str) -> f64 {
 const TILTED_BOX: &str = "ITEM: BOX BOUNDS xy xz yz pp pp ff\n0 11 1\n0 10 0\n-0.5 0.5 0\n";
 
 fn particles_dump(atoms: &[(i64, f64, f64)]) -> String {
-    let mut s = format!("ITEM: TIMESTEP\n4000\nITEM: NUMBER OF ATOMS\n{}\n{TILTED_BOX}ITEM: ATOMS id type x y z radius\n", atoms.len());
+    let mut s = format!(
+        "ITEM: TIMESTEP\n4000\nITEM: NUMBER OF ATOMS\n{}\n{TILTED_BOX}ITEM: ATOMS id type x y z radius\n",
+        atoms.len()
+    );
     for &(id, x, y) in atoms {
         s += &format!("{id} 1 {x} {y} 0.5 0.5\n");
     }
@@ -91,13 +94,20 @@ fn force_chains_cross_the_tilted_periodic_cell() {
     }
     let idx = report(&run, &run.join("rep")).unwrap();
     assert!(idx.contains("(force_chains_plus_x.png)") && idx.contains("(stress_strain.png)"), "{idx}");
-    assert_eq!(std::fs::read(run.join("rep/force_chains_plus_x.csv")).unwrap(), std::fs::read(out.join("force_chains_plus_x.csv")).unwrap());
+    assert_eq!(
+        std::fs::read(run.join("rep/force_chains_plus_x.csv")).unwrap(),
+        std::fs::read(out.join("force_chains_plus_x.csv")).unwrap()
+    );
     // A contact naming a sphere the particle dump lacks: the file and the line.
     std::fs::write(dir.join("bonds.plus_x.dump"), bonds_dump(&[(3, 4, 0.99, 2.0), (1, 99, 1.0, 1.0)])).unwrap();
     let e = report(&dir, &out).unwrap_err();
     assert!(e.contains("bonds.plus_x.dump line 11: atom id 99 is not in"), "{e}");
     // An id rounded by dump local's %g (1234567 printed as 1.23457e+06).
-    std::fs::write(dir.join("bonds.plus_x.dump"), bonds_dump(&[(3, 4, 0.99, 2.0)]).replace("\n3 4 ", "\n1.23457e+06 4 ")).unwrap();
+    std::fs::write(
+        dir.join("bonds.plus_x.dump"),
+        bonds_dump(&[(3, 4, 0.99, 2.0)]).replace("\n3 4 ", "\n1.23457e+06 4 "),
+    )
+    .unwrap();
     let e = report(&dir, &out).unwrap_err();
     assert!(e.contains("bonds.plus_x.dump line 10: atom id '1234570' is not an exact id"), "{e}");
     // A truncated contact file.
@@ -109,7 +119,9 @@ fn force_chains_cross_the_tilted_periodic_cell() {
 
 /// A LAMMPS-like log: a command echo, a thermo table and an optional RESULT line.
 fn log_text(columns: &str, rows: &[Vec<f64>], result: Option<&str>) -> String {
-    let mut s = format!("LAMMPS (29 Sep 2021)\nrun 30000\nPer MPI rank memory allocation (min/avg/max) = 3 | 3 | 3 Mbytes\n{columns}\n");
+    let mut s = format!(
+        "LAMMPS (29 Sep 2021)\nrun 30000\nPer MPI rank memory allocation (min/avg/max) = 3 | 3 | 3 Mbytes\n{columns}\n"
+    );
     for (k, r) in rows.iter().enumerate() {
         if k == 1 {
             s += "WARNING: a warning inside the table (../x.cpp:1)\n";
@@ -134,7 +146,9 @@ fn single_spinner_alpha_and_speed_profile() {
         let d = ss.join(format!("Ta{ta}_h{h}"));
         std::fs::create_dir_all(&d).unwrap();
         let w = omega(ta);
-        let rows: Vec<Vec<f64>> = (0..4).map(|k| vec![2000.0 * k as f64, 0.75 * k as f64, w * (1.0 - 0.5f64.powi(k + 3)), 1.3, 0.0, 0.0]).collect();
+        let rows: Vec<Vec<f64>> = (0..4)
+            .map(|k| vec![2000.0 * k as f64, 0.75 * k as f64, w * (1.0 - 0.5f64.powi(k + 3)), 1.3, 0.0, 0.0])
+            .collect();
         let mut rows = rows;
         rows.last_mut().unwrap()[2] = w;
         let res = format!("Ta {ta} h {h} omega {w} alpha {}", ta / (std::f64::consts::PI * w.abs()));
@@ -146,15 +160,22 @@ fn single_spinner_alpha_and_speed_profile() {
         if (ta - 0.41f64).abs() < 1e-12 {
             // The rotlet of the unbounded fluid, |v| = omega d^3 / (8 r^2), about the box centre
             // (8, 8); solid nodes inside the sphere carry junk that must be left out.
-            let text = slice_text(64, 64, 0.25, 30000, |x, y| {
-                let (dx, dy) = (x - 8.0, y - 8.0);
-                let r2 = dx * dx + dy * dy;
-                if r2 < 0.25 {
-                    return [100.0, 100.0];
-                }
-                let v = w.abs() * 0.125 / r2;
-                [-v * dy / r2.sqrt(), v * dx / r2.sqrt()]
-            }, |x, y| if (x - 8.0).hypot(y - 8.0) < 0.5 { 1.0 } else { 0.0 });
+            let text = slice_text(
+                64,
+                64,
+                0.25,
+                30000,
+                |x, y| {
+                    let (dx, dy) = (x - 8.0, y - 8.0);
+                    let r2 = dx * dx + dy * dy;
+                    if r2 < 0.25 {
+                        return [100.0, 100.0];
+                    }
+                    let v = w.abs() * 0.125 / r2;
+                    [-v * dy / r2.sqrt(), v * dx / r2.sqrt()]
+                },
+                |x, y| if (x - 8.0).hypot(y - 8.0) < 0.5 { 1.0 } else { 0.0 },
+            );
             std::fs::write(d.join("slice.30000.csv"), text).unwrap();
         }
     }
@@ -225,13 +246,21 @@ fn lubrication_loads_against_theory() {
         let res = format!("mode sliding lub 1 gap {g} fx 0 fy {fy} tz 0");
         std::fs::write(
             lub.join(format!("sliding_lub1_gap{g}.log")),
-            log_text(head, &[vec![0.0, g, 0.0, 0.0, 0.0], vec![8000.0, g, 0.0, fy, 0.0]], with_result.then_some(res.as_str())),
+            log_text(
+                head,
+                &[vec![0.0, g, 0.0, 0.0, 0.0], vec![8000.0, g, 0.0, fy, 0.0]],
+                with_result.then_some(res.as_str()),
+            ),
         )
         .unwrap();
     }
     std::fs::write(
         lub.join("single_sliding.log"),
-        log_text(head, &[vec![8000.0, 1.0, 0.0, -1.1 * ss, 0.0]], Some(&format!("mode sliding lub 0 gap 1 fx 0 fy {} tz 0", -1.1 * ss))),
+        log_text(
+            head,
+            &[vec![8000.0, 1.0, 0.0, -1.1 * ss, 0.0]],
+            Some(&format!("mode sliding lub 0 gap 1 fx 0 fy {} tz 0", -1.1 * ss)),
+        ),
     )
     .unwrap();
     let out = dir.join("rep");

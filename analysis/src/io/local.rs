@@ -92,9 +92,11 @@ pub fn parse_last_frame(path: &str, text: &str, item: &str) -> Result<TableFrame
         let mut b = [[0.0f64; 3]; 3];
         for (d, row) in b.iter_mut().enumerate() {
             let l = get(k + 5 + d, "box bounds")?;
-            let w: Vec<f64> = l.split_whitespace().map(|s| s.parse::<f64>()).collect::<Result<_, _>>().map_err(|_| {
-                err(k + 6 + d, format!("bad box bounds '{}'", clip(l)))
-            })?;
+            let w: Vec<f64> = l
+                .split_whitespace()
+                .map(|s| s.parse::<f64>())
+                .collect::<Result<_, _>>()
+                .map_err(|_| err(k + 6 + d, format!("bad box bounds '{}'", clip(l))))?;
             let want = if tilted { 3 } else { 2 };
             if w.len() != want || w.iter().any(|v| !v.is_finite()) {
                 return Err(err(k + 6 + d, format!("expected {want} numbers for the box, found '{}'", clip(l))));
@@ -130,7 +132,10 @@ pub fn parse_last_frame(path: &str, text: &str, item: &str) -> Result<TableFrame
                 .collect::<Option<_>>()
                 .ok_or_else(|| err(line, format!("bad number in '{}'", clip(l))))?;
             if v.len() != columns.len() {
-                return Err(err(line, format!("expected {} columns ({}), found {}", columns.len(), cols.trim(), v.len())));
+                return Err(err(
+                    line,
+                    format!("expected {} columns ({}), found {}", columns.len(), cols.trim(), v.len()),
+                ));
             }
             rows.push(v);
         }

@@ -40,8 +40,7 @@ fn parse_name(name: &str) -> Option<(f64, f64)> {
 pub fn find_single_spinner(root: &Path) -> Option<PathBuf> {
     [root.to_path_buf(), root.join("single_spinner")].into_iter().find(|d| {
         subdirs(d).iter().any(|s| {
-            s.join("log.lammps").is_file()
-                && parse_name(&s.file_name().unwrap_or_default().to_string_lossy()).is_some()
+            s.join("log.lammps").is_file() && parse_name(&s.file_name().unwrap_or_default().to_string_lossy()).is_some()
         })
     })
 }
@@ -134,7 +133,10 @@ pub fn single_spinner_figures(dir: &Path, out: &Path, index: &mut Index) -> Resu
     hs.sort_by(f64::total_cmp);
     hs.dedup();
     if hs.is_empty() {
-        index.notes.push(format!("{}: no slice.<step>.csv in the single-spinner runs: no speed profile (Fig. 1d)", dir.display()));
+        index.notes.push(format!(
+            "{}: no slice.<step>.csv in the single-spinner runs: no speed profile (Fig. 1d)",
+            dir.display()
+        ));
         return Ok(());
     }
     let mut t = Table::new("h,Ta,r_over_d,speed_over_omega_d,unbounded_0.125_r^-2");
@@ -156,7 +158,8 @@ pub fn single_spinner_figures(dir: &Path, out: &Path, index: &mut Index) -> Resu
         s.push(Series::line(format!("h = {h} d (Ta = {})", r.ta), p));
     }
     t.save(&out.join("speed_profile.csv"))?;
-    let guide: Vec<(f64, f64)> = (0..50).map(|k| 0.6 * (rmax_all / 0.6).powf(k as f64 / 49.0)).map(|r| (r, 0.125 / (r * r))).collect();
+    let guide: Vec<(f64, f64)> =
+        (0..50).map(|k| 0.6 * (rmax_all / 0.6).powf(k as f64 / 49.0)).map(|r| (r, 0.125 / (r * r))).collect();
     s.push(Series::guide("unbounded rotlet 0.125 (r/d)^-2", guide));
     line_plot(
         &out.join("speed_profile.png"),
@@ -227,7 +230,8 @@ pub fn load_curve(path: &Path, mode: &str) -> Result<Vec<(f64, f64)>, String> {
         let Some(g0) = rows.first().map(|r| r.0) else {
             return Err(format!("{}: no thermo rows with columns v_g v_fx after step 0", path.display()));
         };
-        let mut v: Vec<(f64, f64)> = rows.into_iter().filter(|r| r.0 < g0 - 0.05).map(|r| (r.0, -r.1 / scale)).collect();
+        let mut v: Vec<(f64, f64)> =
+            rows.into_iter().filter(|r| r.0 < g0 - 0.05).map(|r| (r.0, -r.1 / scale)).collect();
         v.sort_by(|a, b| a.0.total_cmp(&b.0));
         return Ok(v);
     }

@@ -26,13 +26,21 @@ pub fn chains(bonds: &str, particles: &str) -> Result<(crate::io::local::Particl
     let mut v = Vec::with_capacity(contacts.len());
     for c in contacts {
         let find = |id: i64| {
-            p.pos.get(&id).map(|q| q.0).ok_or_else(|| {
-                format!("{bonds} line {}: atom id {id} is not in {particles}", c.line)
-            })
+            p.pos
+                .get(&id)
+                .map(|q| q.0)
+                .ok_or_else(|| format!("{bonds} line {}: atom id {id} is not in {particles}", c.line))
         };
         let (a, b) = (find(c.id1)?, find(c.id2)?);
         let d = p.bx.delta(a, b);
-        v.push(Chain { id1: c.id1, id2: c.id2, force: c.force, distance: c.distance, a, b: [a[0] + d[0], a[1] + d[1]] });
+        v.push(Chain {
+            id1: c.id1,
+            id2: c.id2,
+            force: c.force,
+            distance: c.distance,
+            a,
+            b: [a[0] + d[0], a[1] + d[1]],
+        });
     }
     Ok((p, v))
 }
@@ -82,6 +90,10 @@ pub fn figure(dir: &Path, direction: &str, out: &Path, index: &mut Index) -> Res
         &spheres,
         &segs,
     )?;
-    index.add("4a", &format!("Force chains at gamma = {gamma:.3} (shear {sign}; red compression, blue tension, width by |force|)"), &stem);
+    index.add(
+        "4a",
+        &format!("Force chains at gamma = {gamma:.3} (shear {sign}; red compression, blue tension, width by |force|)"),
+        &stem,
+    );
     Ok(())
 }

@@ -120,9 +120,9 @@ pub fn single_spinner_figures(dir: &Path, out: &Path, index: &mut Index) -> Resu
             xlabel: "omega (1/time)".into(),
             ylabel: "active torque Ta (eta d^3 / time)".into(),
             series: vec![
-                Series::markers("LB", fit_runs.iter().map(|r| (r.omega.abs(), r.ta)).collect()),
-                Series::line(format!("fit: alpha = {alpha:.3}"), line(alpha)),
                 Series::guide("paper alpha = 1.31", line(1.31)),
+                Series::line(format!("fit: alpha = {alpha:.3}"), line(alpha)),
+                Series::markers("LB", fit_runs.iter().map(|r| (r.omega.abs(), r.ta)).collect()),
             ],
             ..Default::default()
         },

@@ -59,7 +59,10 @@ fn debian_lammps_without_plugin_package_is_refused_with_a_reason() {
     let (ok, text) = configure(&build, &[]);
     assert!(!ok, "configure should refuse Debian's LAMMPS (no PLUGIN package):\n{text}");
     let flat = flat(&text);
-    assert!(flat.contains("has no PLUGIN package (its library defines no plugin_load)"), "no clear reason given:\n{text}");
+    assert!(
+        flat.contains("has no PLUGIN package (its library defines no plugin_load)"),
+        "no clear reason given:\n{text}"
+    );
     assert!(flat.contains("lmp_spinner"), "the message should point to lmp_spinner:\n{text}");
 }
 

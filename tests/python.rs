@@ -133,10 +133,14 @@ fn single_spinner_through_python_equals_lmp_spinner_bitwise() {
     std::fs::write(&driver, DRIVER).unwrap();
     let (input, driver) = (input.to_str().unwrap(), driver.to_str().unwrap());
     for np in [1, 2] {
-        let builtin = run(&dir.join(format!("lmp_spinner_np{np}")), np, &[env!("CARGO_BIN_EXE_lmp_spinner"), "-in", input], &lib);
+        let builtin =
+            run(&dir.join(format!("lmp_spinner_np{np}")), np, &[env!("CARGO_BIN_EXE_lmp_spinner"), "-in", input], &lib);
         let python = run(&dir.join(format!("python_np{np}")), np, &[PYTHON, driver, input], &lib);
         let (a, b) = (numbers(&builtin), numbers(&python));
-        assert!(a.len() >= 3 && a.last().unwrap().starts_with("BITS "), "no thermo/BITS in lmp_spinner's log:\n{builtin}");
+        assert!(
+            a.len() >= 3 && a.last().unwrap().starts_with("BITS "),
+            "no thermo/BITS in lmp_spinner's log:\n{builtin}"
+        );
         assert_eq!(a, b, "Python and lmp_spinner differ on {np} rank(s)");
         let omega: f64 = a.last().unwrap().split_whitespace().nth(2).unwrap().parse().unwrap();
         assert!(omega < 0.0, "the sphere should spin along -z (torque 0 0 -Ta): omega = {omega}");
@@ -149,7 +153,10 @@ fn register_refuses_what_is_not_a_lammps_instance() {
     python_has_lammps();
     let lib = registration_library();
     let out = Command::new(PYTHON)
-        .args(["-c", "import lbspinner\ntry:\n    lbspinner.register(42)\nexcept TypeError as e:\n    print('TypeError:', e)"])
+        .args([
+            "-c",
+            "import lbspinner\ntry:\n    lbspinner.register(42)\nexcept TypeError as e:\n    print('TypeError:', e)",
+        ])
         .env("PYTHONPATH", format!("{}/python", root()))
         .env("LBSPINNER_LIBRARY", &lib)
         .output()

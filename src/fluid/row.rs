@@ -99,7 +99,7 @@ pub fn row_kernel(sweep: &Sweep, y: usize, z: usize, s: &mut RowScratch) -> bool
     }
 
     // equilibrium and BGK relaxation, as `equilibrium` and `collide_node`
-    let omega = 1.0 / sweep.collision.tau;
+    let omega = sweep.omega;
     for i in 0..Q {
         let (cx, cy, cz, w) = (C[i][0] as f64, C[i][1] as f64, C[i][2] as f64, W[i]);
         let fi = &f[i * nx..(i + 1) * nx];

@@ -129,6 +129,9 @@ pub(super) struct Sweep<'a> {
     pub out: SharedMut<f64>,
     pub exchange: SharedMut<[[f64; 3]; MAX_COVER]>,
     pub max_u2: f64,
+    /// 1 / tau, and whether a body force acts (computed once per sweep).
+    pub omega: f64,
+    pub forced: bool,
 }
 
 impl Sweep<'_> {
@@ -137,8 +140,7 @@ impl Sweep<'_> {
     #[inline(always)]
     pub fn collide_node(&self, x: usize, y: usize, z: usize, n: usize, f: &[f64; Q]) -> bool {
         let collision = self.collision;
-        let forced = collision.body_force != [0.0; 3];
-        let omega = 1.0 / collision.tau;
+        let (forced, omega) = (self.forced, self.omega);
         let mut feq = [0.0; Q];
         let mut fpost = [0.0; Q];
         let mut source = [0.0; Q];
@@ -276,6 +278,8 @@ fn sweep_rows(
         out: SharedMut::new(&mut dst.data),
         exchange: SharedMut::new(exchange),
         max_u2,
+        omega: 1.0 / collision.tau,
+        forced: collision.body_force != [0.0; 3],
     };
     let (ny, nz) = (grid.n[1], grid.n[2]);
     let mut row_flags = vec![false; nz * ny];

@@ -6,7 +6,7 @@ use crate::coupling::{Drag, HydroCoupling, LbCoupling, SphereLoads, Spheres};
 use crate::decomposition::{local_grid, LocalTransport, MpiTransport, Subdomain, Transport};
 use crate::error::{g, warning, Error, Result};
 use crate::fix_error;
-use crate::io::restart::{Checksum, RecordHeader, HEADER_LEN};
+use crate::io::restart::{Checksum, RecordHeader};
 use crate::params::{FixParams, Model};
 use crate::setup::{admit, setup_report, BoxChecks, SetupReport};
 use crate::timing::{timed, RunTimes};
@@ -292,8 +292,13 @@ impl Solver {
     /// Read a restart record's header, refuse it unless it fits this fix and the box read from
     /// the same file, and return the record's full length (values) for the shim to hand over.
     pub fn restart_length(&self, run: &RunContext, head: &[f64]) -> Result<usize> {
-        let nodes = LatticeUnits::new(&self.params, run.dt, &run.geometry)?.nodes;
-        let header = RecordHeader::decode(head, nodes)?;
+        Ok(self.restart_header_of(run, head)?.1.total())
+    }
+
+    /// The lattice of the box read from the restart file and the record's checked header.
+    fn restart_header_of(&self, run: &RunContext, head: &[f64]) -> Result<(LatticeUnits, RecordHeader)> {
+        let units = LatticeUnits::new(&self.params, run.dt, &run.geometry)?;
+        let header = RecordHeader::decode(head, units.nodes)?;
         match (header.has_fluid, self.params.has_fluid()) {
             (true, false) => {
                 return Err(fix_error!("restart: the restart file holds a fluid but this fix has model drag"))
@@ -306,15 +311,14 @@ impl Solver {
             }
             _ => {}
         }
-        Ok(header.total())
+        Ok((units, header))
     }
 
     /// Take a whole restart record (checked again, with its checksum): build the model for the
     /// box read from the file and load this rank's part of the fluid.
     pub fn read_restart(&mut self, run: &RunContext, record: &[f64]) -> Result<()> {
-        let total = self.restart_length(run, record)?;
-        let units = LatticeUnits::new(&self.params, run.dt, &run.geometry)?;
-        let header = RecordHeader::decode(&record[..HEADER_LEN], units.nodes)?;
+        let (units, header) = self.restart_header_of(run, record)?;
+        let total = header.total();
         if record.len() != total {
             return Err(Error::Internal(format!("restart record of {} values, expected {total}", record.len())));
         }

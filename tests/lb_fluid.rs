@@ -187,54 +187,67 @@ fn threads_do_not_change_the_results() {
 
 /// The row kernel (every fix run: walls, no forcing) gives bitwise the populations and the
 /// momentum exchange of the node-by-node sweep, with spinning, moving spheres and a moving top
-/// wall, from a disturbed state.
+/// wall, from a disturbed state: on every instruction set this CPU has, with and without
+/// streaming stores, in both storage precisions. The rows are long enough for whole chunks.
 #[test]
 fn the_row_kernel_equals_the_node_by_node_sweep_bitwise() {
-    use lbspinner::fluid::{stream_collide, stream_collide_by_nodes};
-    use lbspinner::lattice::Q;
+    use lbspinner::fluid::{stream_collide_with, Isa, RowKernel};
+    use lbspinner::lattice::{Precision, Q};
     use lbspinner::psm::{map_spheres, SolidField, MAX_COVER};
-    let grid = Grid::single([23, 14, 12], walls([0.01, -0.004]));
-    for solid in [SolidOperator::Superposition, SolidOperator::NonEquilibriumBounceBack] {
-        let mut c = collision(0.68, [0.0; 3]);
-        c.solid = solid;
-        c.weighting = Weighting::SolidFraction;
-        let mut fluid = LbFluid::new(grid.clone(), c);
-        let spheres = [
-            LatticeSphere {
-                centre: [4.3, 5.1, 2.0],
-                radius: 2.0,
-                velocity: [0.01, 0.0, 0.0],
-                omega: [0.0, 0.0, -0.004],
-            },
-            LatticeSphere {
-                centre: [8.2, 6.0, 2.1],
-                radius: 2.0,
-                velocity: [0.0, -0.005, 0.0],
-                omega: [0.001, 0.0, 0.003],
-            },
-            LatticeSphere { centre: [22.5, 12.9, 9.0], radius: 2.0, velocity: [0.0; 3], omega: [0.0, 0.002, 0.0] },
-        ];
-        let mut t = LocalTransport;
-        for _ in 0..20 {
-            fluid.map(&spheres);
-            fluid.step(&mut t).unwrap();
-        }
-        // one more sweep both ways from the same (halo-filled) state
-        lbspinner::decomposition::exchange_halo(&fluid.grid, &mut fluid.f, &mut t).unwrap();
-        let mut solids = SolidField::empty(grid.n_nodes());
-        map_spheres(&grid, &spheres, &mut solids);
-        let mut rows = fluid.f.clone();
-        let mut nodes = fluid.f.clone();
-        let mut ex_rows = vec![[[0.0; 3]; MAX_COVER]; solids.covers.len()];
-        let mut ex_nodes = ex_rows.clone();
-        assert!(stream_collide(&grid, &c, &fluid.f, &mut rows, &solids, &mut ex_rows).is_none());
-        assert!(stream_collide_by_nodes(&grid, &c, &fluid.f, &mut nodes, &solids, &mut ex_nodes).is_none());
-        for (_, _, _, n) in grid.interior() {
-            for i in 0..Q {
-                assert_eq!(rows.get(i, n).to_bits(), nodes.get(i, n).to_bits(), "{solid:?}: node {n}, direction {i}");
+    let grid = Grid::single([151, 14, 12], walls([0.01, -0.004]));
+    let spheres = [
+        LatticeSphere { centre: [4.3, 5.1, 2.0], radius: 2.0, velocity: [0.01, 0.0, 0.0], omega: [0.0, 0.0, -0.004] },
+        LatticeSphere {
+            centre: [8.2, 6.0, 2.1],
+            radius: 2.0,
+            velocity: [0.0, -0.005, 0.0],
+            omega: [0.001, 0.0, 0.003],
+        },
+        LatticeSphere { centre: [150.5, 12.9, 9.0], radius: 2.0, velocity: [0.0; 3], omega: [0.0, 0.002, 0.0] },
+        LatticeSphere { centre: [70.0, 3.0, 6.0], radius: 2.0, velocity: [0.003; 3], omega: [0.0, 0.0, 0.002] },
+    ];
+    let mut checked = 0;
+    for precision in [Precision::Double, Precision::Single] {
+        for solid in [SolidOperator::Superposition, SolidOperator::NonEquilibriumBounceBack] {
+            let mut c = collision(0.68, [0.0; 3]);
+            c.solid = solid;
+            c.weighting = Weighting::SolidFraction;
+            let mut fluid = LbFluid::with_precision(grid.clone(), c, precision);
+            let mut t = LocalTransport;
+            for _ in 0..20 {
+                fluid.map(&spheres);
+                fluid.step(&mut t).unwrap();
             }
+            // one more sweep each way from the same (halo-filled) state
+            lbspinner::decomposition::exchange_halo(&fluid.grid, &mut fluid.f, &mut t).unwrap();
+            let mut solids = SolidField::empty(grid.n_nodes());
+            map_spheres(&grid, &spheres, &mut solids);
+            let mut nodes = fluid.f.clone();
+            let mut ex_nodes = vec![[[0.0; 3]; MAX_COVER]; solids.covers.len()];
+            assert!(stream_collide_with(None, &grid, &c, &fluid.f, &mut nodes, &solids, &mut ex_nodes).is_none());
+            for isa in Isa::available() {
+                for streaming in [false, true] {
+                    let kernel = RowKernel { isa, streaming };
+                    let mut rows = fluid.f.clone();
+                    let mut ex_rows = vec![[[0.0; 3]; MAX_COVER]; solids.covers.len()];
+                    let sweep =
+                        stream_collide_with(Some(kernel), &grid, &c, &fluid.f, &mut rows, &solids, &mut ex_rows);
+                    assert!(sweep.is_none());
+                    for (_, _, _, n) in grid.interior() {
+                        for i in 0..Q {
+                            assert_eq!(
+                                rows.raw(i, n).to_bits(),
+                                nodes.raw(i, n).to_bits(),
+                                "{precision:?} {solid:?} {kernel:?}: node {n}, direction {i}"
+                            );
+                        }
+                    }
+                    assert_eq!(ex_rows, ex_nodes, "{precision:?} {solid:?} {kernel:?}: momentum exchange");
+                    checked += 1;
+                }
+            }
+            assert!(!solids.covers.is_empty());
         }
-        assert_eq!(ex_rows, ex_nodes, "{solid:?}: momentum exchange");
-        assert!(!solids.covers.is_empty());
     }
+    assert!(checked >= 8);
 }

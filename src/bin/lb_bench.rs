@@ -150,7 +150,15 @@ fn main() {
         let mut exchange = Vec::new();
         let a = Instant::now();
         for _ in 0..steps {
-            lbspinner::fluid::stream_collide_by_nodes(&grid, &collision, &fluid.f, &mut other, &solids, &mut exchange);
+            lbspinner::fluid::stream_collide_with(
+                None,
+                &grid,
+                &collision,
+                &fluid.f,
+                &mut other,
+                &solids,
+                &mut exchange,
+            );
             std::mem::swap(&mut fluid.f, &mut other);
         }
         let mlups = nodes * steps as f64 / a.elapsed().as_secs_f64() / 1e6;

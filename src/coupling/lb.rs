@@ -107,7 +107,7 @@ impl LbCoupling {
                 let (gx, gy) = g.global_xy(x, y);
                 let node = g.index(x, y, z);
                 for i in 0..Q {
-                    plane[(i * ny + gy) * nx + gx] = self.fluid.f.get(i, node);
+                    plane[(i * ny + gy) * nx + gx] = self.fluid.f.raw(i, node);
                 }
             }
         }
@@ -122,11 +122,10 @@ impl LbCoupling {
         let [nx, ny, _] = g.global;
         debug_assert_eq!(record.len(), HEADER_LEN + fluid_values(g.global) + 2);
         let body = &record[HEADER_LEN..];
-        let stride = self.fluid.f.n_nodes;
         for (x, y, z, node) in g.interior() {
             let (gx, gy) = g.global_xy(x, y);
             for i in 0..Q {
-                self.fluid.f.data[i * stride + node] = body[((z * Q + i) * ny + gy) * nx + gx];
+                self.fluid.f.set_raw(i, node, body[((z * Q + i) * ny + gy) * nx + gx]);
             }
         }
         self.fluid.steps = header.lb_steps;
@@ -268,9 +267,8 @@ mod tests {
         couple(&mut lb, [0.0; 3]).unwrap();
         let g = &lb.fluid.grid;
         let node = g.index(10, 4, 9); // global (9, 3, 9), far from the sphere
-        let n = lb.fluid.f.n_nodes;
         for i in 0..Q {
-            lb.fluid.f.data[i * n + node] = f64::NAN;
+            lb.fluid.f.set(i, node, f64::NAN);
         }
         let err = couple(&mut lb, [0.0; 3]).unwrap_err().to_string();
         // the first node in sweep order (rows z, y; then x) that pulls from the NaN node

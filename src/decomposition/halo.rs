@@ -1,13 +1,15 @@
 //! One-layer halo exchange of the populations in x, then y (so the y layers carry the x halo
 //! columns and the corners are filled). Only the populations that stream across a face travel:
 //! those with c = +1 along the axis from the last interior layer to the plus neighbour's first
-//! halo layer, and those with c = -1 the other way.
+//! halo layer, and those with c = -1 the other way. The stored values travel as they are
+//! (widened to f64 for the transport, exactly), whatever the storage precision.
 
 use crate::error::Result;
 
 use super::Transport;
-use crate::lattice::{Grid, Populations};
+use crate::lattice::{Grid, Populations, Stored};
 use crate::lattice::{C, Q};
+use crate::with_storage;
 
 fn crossing(axis: usize, sign: i32) -> Vec<usize> {
     (0..Q).filter(|&i| C[i][axis] == sign).collect()
@@ -32,7 +34,11 @@ fn layer_nodes(grid: &Grid, axis: usize, layer: usize) -> Vec<usize> {
 
 /// Fill the halo of `f` from the neighbouring sub-grids (or this one, periodically).
 pub fn exchange_halo(grid: &Grid, f: &mut Populations, transport: &mut dyn Transport) -> Result<()> {
-    let stride = f.n_nodes;
+    let stride = f.stride;
+    with_storage!(&mut f.data, data => exchange_stored(grid, data, stride, transport))
+}
+
+fn exchange_stored<T: Stored>(grid: &Grid, data: &mut [T], stride: usize, transport: &mut dyn Transport) -> Result<()> {
     for axis in 0..2 {
         let last = grid.n[axis];
         // (side, sign of c, source layer, destination layer)
@@ -42,14 +48,14 @@ pub fn exchange_halo(grid: &Grid, f: &mut Populations, transport: &mut dyn Trans
             let dst_nodes = layer_nodes(grid, axis, to);
             let mut send = Vec::with_capacity(dirs.len() * src_nodes.len());
             for &i in &dirs {
-                send.extend(src_nodes.iter().map(|&n| f.data[i * stride + n]));
+                send.extend(src_nodes.iter().map(|&n| data[i * stride + n].raw()));
             }
             let mut recv = vec![0.0; send.len()];
             transport.shift(axis, side, &send, &mut recv)?;
             let mut k = 0;
             for &i in &dirs {
                 for &n in &dst_nodes {
-                    f.data[i * stride + n] = recv[k];
+                    data[i * stride + n] = T::from_raw(recv[k]);
                     k += 1;
                 }
             }

@@ -10,4 +10,4 @@ mod sweep;
 
 pub use fields::{summarize, total_mass, velocity_field, FluidSummary};
 pub use stepper::LbFluid;
-pub use sweep::{stream_collide, stream_collide_by_nodes, Collision, Unstable, MAX_LATTICE_MACH};
+pub use sweep::{stream_collide, stream_collide_with, Collision, Isa, RowKernel, Unstable, MAX_LATTICE_MACH};

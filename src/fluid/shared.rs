@@ -25,6 +25,12 @@ impl<T> SharedMut<T> {
 }
 
 impl<T> SharedMut<T> {
+    /// Address of element `i` (for alignment).
+    #[inline(always)]
+    pub fn address(&self, i: usize) -> usize {
+        self.ptr.wrapping_add(i) as usize
+    }
+
     /// `len` elements from `start` as a mutable slice.
     ///
     /// # Safety

@@ -5,7 +5,7 @@ use crate::error::Result;
 
 use super::{stream_collide, Collision, Unstable};
 use crate::decomposition::{exchange_halo, Transport};
-use crate::lattice::{Grid, Populations};
+use crate::lattice::{Grid, Populations, Precision};
 use crate::psm::{map_spheres, momentum_exchange, LatticeSphere, SolidField, SphereMomentum, MAX_COVER};
 use crate::timing::timed;
 
@@ -26,9 +26,14 @@ pub struct LbFluid {
 }
 
 impl LbFluid {
-    /// A fluid at rest at unit density.
+    /// A fluid at rest at unit density, stored in double precision.
     pub fn new(grid: Grid, collision: Collision) -> LbFluid {
-        let f = Populations::at_rest(&grid, 1.0);
+        LbFluid::with_precision(grid, collision, Precision::Double)
+    }
+
+    /// A fluid at rest at unit density, stored in `precision`.
+    pub fn with_precision(grid: Grid, collision: Collision, precision: Precision) -> LbFluid {
+        let f = Populations::at_rest(&grid, 1.0, precision);
         let scratch = f.clone();
         let solids = SolidField::empty(grid.n_nodes());
         LbFluid {
@@ -81,7 +86,7 @@ impl LbFluid {
 
     /// Bytes held on this rank: two population grids, the solid field and the exchange.
     pub fn memory_bytes(&self) -> usize {
-        let populations = (self.f.data.len() + self.scratch.data.len()) * std::mem::size_of::<f64>();
+        let populations = self.f.bytes() + self.scratch.bytes();
         let covers = self.solids.covers.capacity() * std::mem::size_of::<crate::psm::Cover>();
         let nodes = self.grid.n_nodes() * std::mem::size_of::<u32>();
         populations + covers + nodes + self.exchange.capacity() * std::mem::size_of::<[[f64; 3]; MAX_COVER]>()

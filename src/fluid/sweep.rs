@@ -2,10 +2,11 @@
 //! `x - c_i` (post-collision values of the last step, halo included), collides and stores its
 //! post-collision populations. Walls at z are half-way bounce-back inside the gather.
 
-use super::row::{row_kernel, RowScratch};
+use super::row::RowScratch;
+pub use super::row::{Isa, RowKernel};
 use super::shared::SharedMut;
 use crate::lattice::{equilibrium, moments, C, CS2, OPPOSITE, Q, W};
-use crate::lattice::{Grid, Populations, ZBoundary};
+use crate::lattice::{Grid, Populations, Storage, Stored, ZBoundary};
 use crate::psm::{psm_collide, SolidField, SolidOperator, Weighting, MAX_COVER};
 
 /// Fastest lattice speed a node may have before the sweep reports it unstable: Mach 0.5
@@ -51,9 +52,10 @@ fn source_offsets(grid: &Grid) -> [isize; Q] {
 /// Gather the populations streaming into interior node `(x, y, z)` (linear index `n`).
 #[inline(always)]
 #[allow(clippy::too_many_arguments)]
-fn gather(
+fn gather<T: Stored>(
     grid: &Grid,
-    src: &Populations,
+    data: &[T],
+    stride: usize,
     offsets: &[isize; Q],
     x: usize,
     y: usize,
@@ -62,18 +64,16 @@ fn gather(
     f: &mut [f64; Q],
 ) {
     let nz = grid.n[2] as isize;
-    let data = &src.data;
-    let stride = src.n_nodes;
     for i in 0..Q {
         let zs = z as isize - C[i][2] as isize;
         if zs >= 0 && zs < nz {
-            f[i] = data[i * stride + (n as isize - offsets[i]) as usize];
+            f[i] = data[i * stride + (n as isize - offsets[i]) as usize].load(W[i]);
             continue;
         }
         match grid.z_boundary {
             ZBoundary::Walls { top_velocity } => {
                 let o = OPPOSITE[i];
-                let mut value = data[o * stride + n];
+                let mut value = data[o * stride + n].load(W[o]);
                 if zs >= nz {
                     let cu = C[i][0] as f64 * top_velocity[0] + C[i][1] as f64 * top_velocity[1];
                     value += 6.0 * W[i] * cu;
@@ -85,7 +85,7 @@ fn gather(
                 let xs = (x as isize - C[i][0] as isize) as usize;
                 let ys = (y as isize - C[i][1] as isize) as usize;
                 let source = grid.index(xs, ys, wrapped as usize);
-                f[i] = data[i * stride + source];
+                f[i] = data[i * stride + source].load(W[i]);
             }
         }
     }
@@ -119,14 +119,15 @@ fn for_each_row<S>(rows: usize, init: impl Fn() -> S, body: impl Fn(&mut S, usiz
     (0..rows).for_each(|row| body(&mut scratch, row));
 }
 
-/// What every row of one sweep shares.
-pub(super) struct Sweep<'a> {
+/// What every row of one sweep shares; `T` is the storage type of the populations.
+pub(super) struct Sweep<'a, T> {
     pub grid: &'a Grid,
     pub collision: &'a Collision,
-    pub src: &'a Populations,
+    pub src: &'a [T],
+    pub stride: usize,
     pub solids: &'a SolidField,
     pub offsets: [isize; Q],
-    pub out: SharedMut<f64>,
+    pub out: SharedMut<T>,
     pub exchange: SharedMut<[[f64; 3]; MAX_COVER]>,
     pub max_u2: f64,
     /// 1 / tau, and whether a body force acts (computed once per sweep).
@@ -134,15 +135,14 @@ pub(super) struct Sweep<'a> {
     pub forced: bool,
 }
 
-impl Sweep<'_> {
-    /// Collide node `n` at (x, y, z) from its streamed-in populations `f` and store the result
-    /// (and, for a covered node, its momentum exchange). Returns whether the node is sound.
+impl<T: Stored> Sweep<'_, T> {
+    /// Collide node `n` at (x, y, z) from its streamed-in populations `f` into `fpost` (and,
+    /// for a covered node, store its momentum exchange). Returns whether the node is sound.
     #[inline(always)]
-    pub fn collide_node(&self, x: usize, y: usize, z: usize, n: usize, f: &[f64; Q]) -> bool {
+    pub fn collide_node(&self, x: usize, y: usize, z: usize, n: usize, f: &[f64; Q], fpost: &mut [f64; Q]) -> bool {
         let collision = self.collision;
         let (forced, omega) = (self.forced, self.omega);
         let mut feq = [0.0; Q];
-        let mut fpost = [0.0; Q];
         let mut source = [0.0; Q];
         let (rho, j) = moments(f);
         let mut u = [j[0] / rho, j[1] / rho, j[2] / rho];
@@ -178,7 +178,7 @@ impl Sweep<'_> {
                     &feq,
                     cover,
                     &solid_velocity,
-                    &mut fpost,
+                    fpost,
                     &mut momentum,
                 );
                 if forced {
@@ -190,32 +190,32 @@ impl Sweep<'_> {
                 unsafe { self.exchange.write(c, momentum) };
             }
         }
-        let stride = self.src.n_nodes;
-        for i in 0..Q {
-            // SAFETY: node n is written by its row only.
-            unsafe { self.out.write(i * stride + n, fpost[i]) };
-        }
         sound
     }
 
     /// One row, node by node (forcing, periodic z): returns whether every node is sound.
     fn scalar_row(&self, y: usize, z: usize) -> bool {
         let grid = self.grid;
-        let stride = self.src.n_nodes;
+        let stride = self.stride;
         // rows away from the z boundaries stream without any wall or wrap test
         let bulk = z > 0 && z + 1 < grid.n[2];
         let mut f = [0.0; Q];
+        let mut fpost = [0.0; Q];
         let mut sound = true;
         for x in 1..=grid.n[0] {
             let n = grid.index(x, y, z);
             if bulk {
                 for i in 0..Q {
-                    f[i] = self.src.data[i * stride + (n as isize - self.offsets[i]) as usize];
+                    f[i] = self.src[i * stride + (n as isize - self.offsets[i]) as usize].load(W[i]);
                 }
             } else {
-                gather(grid, self.src, &self.offsets, x, y, z, n, &mut f);
+                gather(grid, self.src, stride, &self.offsets, x, y, z, n, &mut f);
             }
-            sound &= self.collide_node(x, y, z, n, &f);
+            sound &= self.collide_node(x, y, z, n, &f, &mut fpost);
+            for i in 0..Q {
+                // SAFETY: node n is written by its row only.
+                unsafe { self.out.write(i * stride + n, T::store(fpost[i], W[i])) };
+            }
         }
         sound
     }
@@ -239,43 +239,58 @@ pub fn stream_collide(
     exchange: &mut [[[f64; 3]; MAX_COVER]],
 ) -> Option<Unstable> {
     let by_rows = collision.body_force == [0.0; 3] && matches!(grid.z_boundary, ZBoundary::Walls { .. });
-    sweep_rows(grid, collision, src, dst, solids, exchange, by_rows)
+    let kernel = by_rows.then(|| RowKernel::for_populations(src.bytes()));
+    stream_collide_with(kernel, grid, collision, src, dst, solids, exchange)
 }
 
-/// `stream_collide` node by node everywhere: the reference the row kernel is checked against
-/// (tests, `lb_bench`).
-pub fn stream_collide_by_nodes(
+/// `stream_collide` with the rows computed by `kernel`, or node by node everywhere for `None`
+/// (the reference the row kernel is checked against in tests and `lb_bench`). The row kernel
+/// needs walls along z and no body force.
+pub fn stream_collide_with(
+    kernel: Option<RowKernel>,
     grid: &Grid,
     collision: &Collision,
     src: &Populations,
     dst: &mut Populations,
     solids: &SolidField,
     exchange: &mut [[[f64; 3]; MAX_COVER]],
-) -> Option<Unstable> {
-    sweep_rows(grid, collision, src, dst, solids, exchange, false)
-}
-
-fn sweep_rows(
-    grid: &Grid,
-    collision: &Collision,
-    src: &Populations,
-    dst: &mut Populations,
-    solids: &SolidField,
-    exchange: &mut [[[f64; 3]; MAX_COVER]],
-    by_rows: bool,
 ) -> Option<Unstable> {
     assert_eq!(src.n_nodes, grid.n_nodes());
-    assert_eq!(dst.n_nodes, grid.n_nodes());
+    assert_eq!((dst.n_nodes, dst.stride), (src.n_nodes, src.stride));
+    if kernel.is_some() {
+        assert!(collision.body_force == [0.0; 3] && matches!(grid.z_boundary, ZBoundary::Walls { .. }));
+    }
+    let stride = src.stride;
+    match (&src.data, &mut dst.data) {
+        (Storage::Double(s), Storage::Double(d)) => sweep_rows(grid, collision, s, d, stride, solids, exchange, kernel),
+        (Storage::Single(s), Storage::Single(d)) => sweep_rows(grid, collision, s, d, stride, solids, exchange, kernel),
+        _ => panic!("the sweep's source and destination populations differ in precision"),
+    }
+}
+
+#[allow(clippy::too_many_arguments)]
+fn sweep_rows<T: Stored>(
+    grid: &Grid,
+    collision: &Collision,
+    src: &[T],
+    dst: &mut [T],
+    stride: usize,
+    solids: &SolidField,
+    exchange: &mut [[[f64; 3]; MAX_COVER]],
+    kernel: Option<RowKernel>,
+) -> Option<Unstable> {
     assert_eq!(exchange.len(), solids.covers.len());
+    assert!(src.len() >= Q * stride && dst.len() >= Q * stride);
     let offsets = source_offsets(grid);
     let max_u2 = (MAX_LATTICE_MACH * MAX_LATTICE_MACH) * CS2;
     let sweep = Sweep {
         grid,
         collision,
         src,
+        stride,
         solids,
         offsets,
-        out: SharedMut::new(&mut dst.data),
+        out: SharedMut::new(dst),
         exchange: SharedMut::new(exchange),
         max_u2,
         omega: 1.0 / collision.tau,
@@ -284,25 +299,25 @@ fn sweep_rows(
     let (ny, nz) = (grid.n[1], grid.n[2]);
     let mut row_flags = vec![false; nz * ny];
     let flags = SharedMut::new(&mut row_flags);
-    for_each_row(
-        nz * ny,
-        || RowScratch::new(grid.n[0]),
-        |scratch, row| {
-            let (z, y) = (row / ny, row % ny + 1);
-            let sound = if by_rows { row_kernel(&sweep, y, z, scratch) } else { sweep.scalar_row(y, z) };
-            // SAFETY: each row writes its own flag.
-            unsafe { flags.write(row, !sound) };
-        },
-    );
+    for_each_row(nz * ny, RowScratch::new, |scratch, row| {
+        let (z, y) = (row / ny, row % ny + 1);
+        let sound = match kernel {
+            Some(kernel) => kernel.run(&sweep, y, z, scratch),
+            None => sweep.scalar_row(y, z),
+        };
+        // SAFETY: each row writes its own flag.
+        unsafe { flags.write(row, !sound) };
+    });
     let row = row_flags.iter().position(|&bad| bad)?;
-    Some(locate_unstable(grid, collision, src, &offsets, row, max_u2))
+    Some(locate_unstable(grid, collision, src, stride, &offsets, row, max_u2))
 }
 
 /// The first unstable node of `row` (rare: only when the sweep flagged the row).
-fn locate_unstable(
+fn locate_unstable<T: Stored>(
     grid: &Grid,
     collision: &Collision,
-    src: &Populations,
+    src: &[T],
+    stride: usize,
     offsets: &[isize; Q],
     row: usize,
     max_u2: f64,
@@ -312,7 +327,7 @@ fn locate_unstable(
     let mut first = None;
     for x in 1..=grid.n[0] {
         let n = grid.index(x, y, z);
-        gather(grid, src, offsets, x, y, z, n, &mut f);
+        gather(grid, src, stride, offsets, x, y, z, n, &mut f);
         let (rho, j) = moments(&f);
         let u = [0, 1, 2].map(|k| (j[k] + 0.5 * collision.body_force[k]) / rho);
         let u2 = u[0] * u[0] + u[1] * u[1] + u[2] * u[2];

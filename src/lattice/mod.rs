@@ -7,4 +7,4 @@ mod populations;
 
 pub use d3q19::{equilibrium, moments, C, CS2, OPPOSITE, Q, W};
 pub use grid::{Grid, ZBoundary};
-pub use populations::Populations;
+pub use populations::{Populations, Precision, Storage, Stored};

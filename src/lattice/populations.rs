@@ -1,29 +1,162 @@
-//! Populations f_i of every node, structure of arrays: plane `i` holds f_i of all nodes.
+//! Populations f_i of every node, structure of arrays: plane `i` holds f_i of all nodes, at
+//! `i * stride + node`. Planes are padded to whole 64-byte cache lines (`stride` is a multiple
+//! of 16 values), so the rows of all 19 planes start at the same offset within a line and the
+//! sweep can write them with streaming stores.
+//!
+//! Storage is double precision, or single precision of `f_i - w_i` (`Precision::Single`): the
+//! deviation from the rest equilibrium keeps its relative precision where f_i itself would lose
+//! three digits to the weight. Every computation is in double either way; only the stored
+//! values are rounded.
 
-use super::{equilibrium, Grid, Q};
+use super::{equilibrium, Grid, Q, W};
+
+/// How the populations are stored (keyword `precision`).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum Precision {
+    /// f_i as f64: 304 B read and written per node update.
+    #[default]
+    Double,
+    /// f_i - w_i as f32: 152 B per node update.
+    Single,
+}
+
+/// A stored population value: f64 holds f_i, f32 holds f_i - w_i.
+pub trait Stored: Copy + Default + Send + Sync + 'static {
+    const PRECISION: Precision;
+    /// f_i from the stored value of a direction of weight `w`.
+    fn load(self, w: f64) -> f64;
+    /// The stored value of f_i.
+    fn store(f: f64, w: f64) -> Self;
+    /// The stored value itself, widened (exact): what a restart record holds.
+    fn raw(self) -> f64;
+    /// A stored value from `raw` (exact for values `raw` gave).
+    fn from_raw(raw: f64) -> Self;
+}
+
+impl Stored for f64 {
+    const PRECISION: Precision = Precision::Double;
+    #[inline(always)]
+    fn load(self, _w: f64) -> f64 {
+        self
+    }
+    #[inline(always)]
+    fn store(f: f64, _w: f64) -> f64 {
+        f
+    }
+    #[inline(always)]
+    fn raw(self) -> f64 {
+        self
+    }
+    #[inline(always)]
+    fn from_raw(raw: f64) -> f64 {
+        raw
+    }
+}
+
+impl Stored for f32 {
+    const PRECISION: Precision = Precision::Single;
+    #[inline(always)]
+    fn load(self, w: f64) -> f64 {
+        self as f64 + w
+    }
+    #[inline(always)]
+    fn store(f: f64, w: f64) -> f32 {
+        (f - w) as f32
+    }
+    #[inline(always)]
+    fn raw(self) -> f64 {
+        self as f64
+    }
+    #[inline(always)]
+    fn from_raw(raw: f64) -> f32 {
+        raw as f32
+    }
+}
+
+/// The stored values of all planes.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Storage {
+    Double(Vec<f64>),
+    Single(Vec<f32>),
+}
 
 #[derive(Clone, Debug)]
 pub struct Populations {
+    /// Nodes of the grid, halo included.
     pub n_nodes: usize,
-    pub data: Vec<f64>,
+    /// Distance between planes i and i + 1, in values (`n_nodes` rounded up to 16).
+    pub stride: usize,
+    pub data: Storage,
+}
+
+/// Apply `$body` to the storage vector whatever its type (bound to `$v`).
+#[macro_export]
+macro_rules! with_storage {
+    ($storage:expr, $v:ident => $body:expr) => {
+        match $storage {
+            $crate::lattice::Storage::Double($v) => $body,
+            $crate::lattice::Storage::Single($v) => $body,
+        }
+    };
 }
 
 impl Populations {
     /// Every node at rest at density `rho`.
-    pub fn at_rest(grid: &Grid, rho: f64) -> Populations {
+    pub fn at_rest(grid: &Grid, rho: f64, precision: Precision) -> Populations {
         let n_nodes = grid.n_nodes();
-        let mut data = vec![0.0; Q * n_nodes];
+        let stride = n_nodes.next_multiple_of(16);
+        let len = Q * stride;
+        let data = match precision {
+            Precision::Double => Storage::Double(vec![0.0; len]),
+            Precision::Single => Storage::Single(vec![0.0; len]),
+        };
+        let mut f = Populations { n_nodes, stride, data };
         let mut feq = [0.0; Q];
         equilibrium(rho, [0.0; 3], &mut feq);
-        for i in 0..Q {
-            data[i * n_nodes..(i + 1) * n_nodes].fill(feq[i]);
-        }
-        Populations { n_nodes, data }
+        with_storage!(&mut f.data, v => {
+            for i in 0..Q {
+                v[i * stride..(i + 1) * stride].fill(Stored::store(feq[i], W[i]));
+            }
+        });
+        f
     }
 
+    pub fn precision(&self) -> Precision {
+        match self.data {
+            Storage::Double(_) => Precision::Double,
+            Storage::Single(_) => Precision::Single,
+        }
+    }
+
+    /// f_i of node `node`.
     #[inline(always)]
     pub fn get(&self, i: usize, node: usize) -> f64 {
-        self.data[i * self.n_nodes + node]
+        let k = i * self.stride + node;
+        with_storage!(&self.data, v => v[k].load(W[i]))
+    }
+
+    /// Set f_i of node `node` (rounded to the storage precision).
+    #[inline(always)]
+    pub fn set(&mut self, i: usize, node: usize, f: f64) {
+        let k = i * self.stride + node;
+        with_storage!(&mut self.data, v => v[k] = Stored::store(f, W[i]))
+    }
+
+    /// The stored value of direction i of node `node`, widened exactly (restart records).
+    pub fn raw(&self, i: usize, node: usize) -> f64 {
+        let k = i * self.stride + node;
+        with_storage!(&self.data, v => v[k].raw())
+    }
+
+    /// Set the stored value from `raw` (the inverse of `raw`).
+    pub fn set_raw(&mut self, i: usize, node: usize, raw: f64) {
+        let k = i * self.stride + node;
+        with_storage!(&mut self.data, v => v[k] = Stored::from_raw(raw))
+    }
+
+    /// Bytes of the stored values.
+    pub fn bytes(&self) -> usize {
+        with_storage!(&self.data, v => std::mem::size_of_val(v.as_slice()))
     }
 
     /// Set node `node` to the equilibrium at (rho, u).
@@ -31,7 +164,32 @@ impl Populations {
         let mut feq = [0.0; Q];
         equilibrium(rho, u, &mut feq);
         for (i, f) in feq.iter().enumerate() {
-            self.data[i * self.n_nodes + node] = *f;
+            self.set(i, node, *f);
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::lattice::ZBoundary;
+
+    #[test]
+    fn single_precision_keeps_the_deviation_from_the_weight() {
+        let grid = Grid::single([3, 3, 3], ZBoundary::Periodic);
+        let mut f = Populations::at_rest(&grid, 1.0, Precision::Single);
+        assert_eq!(f.stride % 16, 0);
+        // at rest the stored deviations are exactly zero and f_i = w_i exactly
+        for i in 0..Q {
+            assert_eq!(f.get(i, 5), W[i]);
+        }
+        // a deviation of 1e-7 of f_1 keeps 7 digits (f32 of f_1 itself would keep 1)
+        let value = W[1] * (1.0 + 1e-7);
+        f.set(1, 5, value);
+        assert!(((f.get(1, 5) - W[1]) / (W[1] * 1e-7) - 1.0).abs() < 1e-6);
+        // raw values round-trip exactly
+        let raw = f.raw(1, 5);
+        f.set_raw(1, 6, raw);
+        assert_eq!(f.get(1, 6).to_bits(), f.get(1, 5).to_bits());
     }
 }

@@ -187,14 +187,13 @@ fn threads_do_not_change_the_results() {
 
 /// The row kernel (every fix run: walls, no forcing) gives bitwise the populations and the
 /// momentum exchange of the node-by-node sweep, with spinning, moving spheres and a moving top
-/// wall, from a disturbed state: on every instruction set this CPU has, with and without
+/// wall (or periodic z), from a disturbed state: on every instruction set this CPU has, with and without
 /// streaming stores, in both storage precisions. The rows are long enough for whole chunks.
 #[test]
 fn the_row_kernel_equals_the_node_by_node_sweep_bitwise() {
     use lbspinner::fluid::{stream_collide_with, Isa, RowKernel};
     use lbspinner::lattice::{Precision, Q};
     use lbspinner::psm::{map_spheres, SolidField, MAX_COVER};
-    let grid = Grid::single([151, 14, 12], walls([0.01, -0.004]));
     let spheres = [
         LatticeSphere { centre: [4.3, 5.1, 2.0], radius: 2.0, velocity: [0.01, 0.0, 0.0], omega: [0.0, 0.0, -0.004] },
         LatticeSphere {
@@ -207,7 +206,12 @@ fn the_row_kernel_equals_the_node_by_node_sweep_bitwise() {
         LatticeSphere { centre: [70.0, 3.0, 6.0], radius: 2.0, velocity: [0.003; 3], omega: [0.0, 0.0, 0.002] },
     ];
     let mut checked = 0;
-    for precision in [Precision::Double, Precision::Single] {
+    for (boundary, precision) in [
+        (walls([0.01, -0.004]), Precision::Double),
+        (walls([0.01, -0.004]), Precision::Single),
+        (ZBoundary::Periodic, Precision::Double),
+    ] {
+        let grid = Grid::single([151, 14, 12], boundary);
         for solid in [SolidOperator::Superposition, SolidOperator::NonEquilibriumBounceBack] {
             let mut c = collision(0.68, [0.0; 3]);
             c.solid = solid;
@@ -249,5 +253,5 @@ fn the_row_kernel_equals_the_node_by_node_sweep_bitwise() {
             assert!(!solids.covers.is_empty());
         }
     }
-    assert!(checked >= 8);
+    assert!(checked >= 12);
 }

@@ -86,6 +86,38 @@ fn random_monolayer(nx: usize, ny: usize, r: f64, phi: f64, seed: u64) -> Vec<La
     out
 }
 
+/// The plain sweep (no spheres, no halo exchange) in each storage precision, with each
+/// instruction set this CPU has, with and without streaming stores: MLUPS and the fraction of
+/// the bandwidth limit at the precision's bytes per update (304 B double, 152 B single).
+fn kernel_variants(grid: &Grid, collision: &Collision, steps: usize, bw: f64) {
+    use lbspinner::fluid::{stream_collide_with, Isa, RowKernel};
+    use lbspinner::lattice::Precision;
+    let nodes = grid.n_interior() as f64;
+    let solids = lbspinner::psm::SolidField::empty(grid.n_nodes());
+    for (precision, bytes) in [(Precision::Double, 304.0), (Precision::Single, 152.0)] {
+        let fluid = LbFluid::with_precision(grid.clone(), *collision, precision);
+        let (mut a, mut b) = (fluid.f.clone(), fluid.f.clone());
+        for isa in Isa::available() {
+            for streaming in [false, true] {
+                let kernel = RowKernel { isa, streaming };
+                let mut best = f64::INFINITY;
+                for _ in 0..steps {
+                    let t = Instant::now();
+                    stream_collide_with(Some(kernel), grid, collision, &a, &mut b, &solids, &mut []);
+                    best = best.min(t.elapsed().as_secs_f64());
+                    std::mem::swap(&mut a, &mut b);
+                }
+                let mlups = nodes / best / 1e6;
+                println!(
+                    "  sweep {precision:?} {isa:?}{}: {mlups:6.2} MLUPS, {:.1}% of the {bytes} B limit (best of {steps})",
+                    if streaming { " streaming" } else { "" },
+                    100.0 * mlups / (bw / bytes / 1e6)
+                );
+            }
+        }
+    }
+}
+
 /// Command-line options: `--steps N`, `--size NX NY NZ`, `--phi PHI`.
 struct Options {
     steps: usize,
@@ -168,6 +200,7 @@ fn main() {
             100.0 * mlups / (bw / 304e6)
         );
     }
+    kernel_variants(&grid, &collision, steps, bw);
     let mut lb_step_with_spheres = 0.0;
     for (label, with_spheres) in [("fluid only", false), ("with spheres", true)] {
         let mut fluid = LbFluid::new(grid.clone(), collision);
@@ -202,6 +235,15 @@ fn main() {
             1e3 * t_map / steps as f64,
             1e3 * t_step / steps as f64,
             1e3 * t_sum / steps as f64
+        );
+        let per = |t: f64| 1e3 * t / fluid.steps as f64;
+        println!(
+            "{:>13}  of which halo {:.1} ms, sweep {:.1} ms; {} covered nodes ({:.1}% of the lattice)",
+            "",
+            per(fluid.halo_seconds),
+            per(fluid.sweep_seconds),
+            fluid.solids.covers.len(),
+            100.0 * fluid.solids.covers.len() as f64 / nodes
         );
         if with_spheres {
             lb_step_with_spheres = total / steps as f64;

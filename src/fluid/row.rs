@@ -1,9 +1,9 @@
-//! The row kernel of the sweep: one row of nodes along x between the walls, without forcing,
-//! in chunks of `CHUNK` nodes.
+//! The row kernel of the sweep: one row of nodes along x, without forcing, in chunks of
+//! `CHUNK` nodes.
 //!
 //! Each direction's streamed-in populations of a row are one contiguous run of the source (the
 //! row shifted by c_i) or, through a wall, the opposite direction's run of the row itself
-//! (half-way bounce-back). Per chunk the kernel loads the 19 runs into an L1-resident block
+//! (half-way bounce-back), or with periodic z the row of the wrapped plane. Per chunk the kernel loads the 19 runs into an L1-resident block
 //! (converting single-precision storage to f64), computes density and velocity in one pass
 //! and the BGK relaxation direction pair by direction pair (f^eq of -c_i shares all but the
 //! sign of c_i.u with f^eq of c_i), then redoes the covered nodes with the PSM operators and
@@ -18,6 +18,7 @@
 
 use super::sweep::Sweep;
 use crate::lattice::{Stored, ZBoundary, C, OPPOSITE, Q, W};
+use crate::psm::{add_superposition, weighting, SolidOperator, MAX_COVER};
 
 /// Nodes per chunk: a multiple of 16, so full chunks are whole cache lines in either precision.
 pub const CHUNK: usize = 64;
@@ -139,21 +140,30 @@ fn row<T: Stored>(sweep: &Sweep<T>, y: usize, z: usize, s: &mut RowScratch, stre
     let nz = grid.n[2] as isize;
     let stride = sweep.stride;
     let start = grid.index(1, y, z);
-    let ZBoundary::Walls { top_velocity } = grid.z_boundary else {
-        unreachable!("the row kernel runs between walls only");
+    let top_velocity = match grid.z_boundary {
+        ZBoundary::Walls { top_velocity } => Some(top_velocity),
+        ZBoundary::Periodic => None,
     };
     let mut sources = [Source { start: 0, w: 0.0, wall: None }; Q];
     for (i, source) in sources.iter_mut().enumerate() {
         let zs = z as isize - C[i][2] as isize;
-        *source = if zs >= 0 && zs < nz {
-            Source { start: ((i * stride + start) as isize - sweep.offsets[i]) as usize, w: W[i], wall: None }
-        } else {
-            let o = OPPOSITE[i];
-            let wall = (zs >= nz).then(|| {
-                let cu = C[i][0] as f64 * top_velocity[0] + C[i][1] as f64 * top_velocity[1];
-                6.0 * W[i] * cu
-            });
-            Source { start: o * stride + start, w: W[o], wall }
+        *source = match top_velocity {
+            _ if zs >= 0 && zs < nz => {
+                Source { start: ((i * stride + start) as isize - sweep.offsets[i]) as usize, w: W[i], wall: None }
+            }
+            // periodic along z: the row of the wrapped plane
+            None => {
+                let (xs, ys) = ((1 - C[i][0]) as usize, (y as isize - C[i][1] as isize) as usize);
+                Source { start: i * stride + grid.index(xs, ys, zs.rem_euclid(nz) as usize), w: W[i], wall: None }
+            }
+            Some(top) => {
+                let o = OPPOSITE[i];
+                let wall = (zs >= nz).then(|| {
+                    let cu = C[i][0] as f64 * top[0] + C[i][1] as f64 * top[1];
+                    6.0 * W[i] * cu
+                });
+                Source { start: o * stride + start, w: W[o], wall }
+            }
         };
     }
     // chunks: up to the first cache line of the output rows, whole chunks, the rest
@@ -201,19 +211,11 @@ fn chunk<T: Stored>(
     relax(s, len, sweep.omega);
 
     // covered nodes: the PSM path, node by node, over what `relax` wrote
-    let mut f = [0.0; Q];
-    let mut fpost = [0.0; Q];
     let mut covered_sound = true;
     for x in 0..len {
         let n = start + x0 + x;
-        if sweep.solids.cover_of(n).is_some() {
-            for i in 0..Q {
-                f[i] = s.f[i][x];
-            }
-            covered_sound &= sweep.collide_node(x0 + x + 1, y, z, n, &f, &mut fpost);
-            for i in 0..Q {
-                s.post[i][x] = fpost[i];
-            }
+        if let Some(c) = sweep.solids.cover_of(n) {
+            covered_sound &= covered_node(sweep, s, x, (x0 + x + 1, y, z), n, c);
         }
     }
 
@@ -233,6 +235,49 @@ fn chunk<T: Stored>(
         }
     }
     sound && covered_sound
+}
+
+/// Covered node `n` (chunk position `x`, lattice position `at`, cover `c`): with the
+/// superposition operator the relaxed populations plus each sphere's
+/// `B_s (f^eq(u_s) - f^eq(u))`, from the chunk's density and velocity, as `psm_collide` adds
+/// them; with the other operators `collide_node` from the streamed-in populations.
+#[inline(always)]
+fn covered_node<T: Stored>(
+    sweep: &Sweep<T>,
+    s: &mut RowScratch,
+    x: usize,
+    at: (usize, usize, usize),
+    n: usize,
+    c: usize,
+) -> bool {
+    let collision = sweep.collision;
+    let mut post = [0.0; Q];
+    if collision.solid == SolidOperator::Superposition {
+        let cover = &sweep.solids.covers[c];
+        let velocity = sweep.solids.solid_velocities(cover, sweep.grid.position(at.0, at.1, at.2));
+        let u = [s.u[0][x], s.u[1][x], s.u[2][x]];
+        for i in 0..Q {
+            post[i] = s.post[i][x];
+        }
+        let mut momentum = [[0.0; 3]; MAX_COVER];
+        for k in 0..cover.count {
+            let b = weighting(collision.weighting, cover.eps[k], collision.tau);
+            momentum[k] = add_superposition(b, s.rho[x], u, velocity[k], &mut post);
+        }
+        // SAFETY: cover c belongs to node n alone, and node n to one row alone.
+        unsafe { sweep.exchange.write(c, momentum) };
+        // sound: the chunk's moments checked this node already
+        for i in 0..Q {
+            s.post[i][x] = post[i];
+        }
+        return true;
+    }
+    let f: [f64; Q] = std::array::from_fn(|i| s.f[i][x]);
+    let sound = sweep.collide_node(at.0, at.1, at.2, n, &f, &mut post);
+    for i in 0..Q {
+        s.post[i][x] = post[i];
+    }
+    sound
 }
 
 /// Density, velocity and 3/2 u^2 of the chunk, as `moments` and `collide_node` compute them:

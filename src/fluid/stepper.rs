@@ -74,7 +74,7 @@ impl LbFluid {
     /// first node of this rank the sweep found unstable, if any (the step is taken anyway).
     pub fn step(&mut self, transport: &mut dyn Transport) -> Result<Option<Unstable>> {
         timed(&mut self.halo_seconds, || exchange_halo(&self.grid, &mut self.f, transport))?;
-        self.exchange.clear();
+        // every cover's entry is written by the sweep: only the length needs setting
         self.exchange.resize(self.solids.covers.len(), [[0.0; 3]; MAX_COVER]);
         let unstable = timed(&mut self.sweep_seconds, || {
             stream_collide(&self.grid, &self.collision, &self.f, &mut self.scratch, &self.solids, &mut self.exchange)

@@ -175,6 +175,7 @@ impl<T: Stored> Sweep<'_, T> {
                     collision.tau,
                     f,
                     rho,
+                    u,
                     &feq,
                     cover,
                     &solid_velocity,
@@ -226,7 +227,7 @@ impl<T: Stored> Sweep<'_, T> {
 /// `-B_s sum_i c_i Omega^s_i`) is written to `exchange[cover]`. Returns the first unstable
 /// node (see `Unstable`), if any; the check costs two comparisons per node.
 ///
-/// Rows between walls without forcing (every fix run) take the row kernel of `row.rs`, which
+/// Rows without forcing (every fix run) take the row kernel of `row.rs`, which
 /// computes the fluid nodes of a row with loops over x that vectorise, in the same arithmetic
 /// order as `collide_node`, so the result is the same to the bit; covered nodes and the other
 /// cases go node by node.
@@ -238,14 +239,14 @@ pub fn stream_collide(
     solids: &SolidField,
     exchange: &mut [[[f64; 3]; MAX_COVER]],
 ) -> Option<Unstable> {
-    let by_rows = collision.body_force == [0.0; 3] && matches!(grid.z_boundary, ZBoundary::Walls { .. });
+    let by_rows = collision.body_force == [0.0; 3];
     let kernel = by_rows.then(|| RowKernel::for_populations(src.bytes()));
     stream_collide_with(kernel, grid, collision, src, dst, solids, exchange)
 }
 
 /// `stream_collide` with the rows computed by `kernel`, or node by node everywhere for `None`
 /// (the reference the row kernel is checked against in tests and `lb_bench`). The row kernel
-/// needs walls along z and no body force.
+/// has no body force.
 pub fn stream_collide_with(
     kernel: Option<RowKernel>,
     grid: &Grid,
@@ -258,7 +259,7 @@ pub fn stream_collide_with(
     assert_eq!(src.n_nodes, grid.n_nodes());
     assert_eq!((dst.n_nodes, dst.stride), (src.n_nodes, src.stride));
     if kernel.is_some() {
-        assert!(collision.body_force == [0.0; 3] && matches!(grid.z_boundary, ZBoundary::Walls { .. }));
+        assert!(collision.body_force == [0.0; 3], "the row kernel has no forcing");
     }
     let stride = src.stride;
     match (&src.data, &mut dst.data) {

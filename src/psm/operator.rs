@@ -6,7 +6,7 @@
 //! The momentum the node gives sphere s is `-B_s sum_i c_i Omega^s_i`.
 
 use super::{SolidOperator, Weighting};
-use crate::lattice::{equilibrium, C, OPPOSITE, Q};
+use crate::lattice::{equilibrium, C, OPPOSITE, Q, W};
 use crate::psm::{Cover, MAX_COVER};
 
 /// Weighting B(eps, tau): Noble & Torczynski (1998) eq. 8
@@ -39,17 +39,19 @@ fn solid_operator(op: SolidOperator, omega: f64, f: &[f64; Q], feq_u: &[f64; Q],
     }
 }
 
-/// Collide one covered node whose spheres move at `solid_velocity` there. Writes the
+/// Collide one covered node (density `rho`, velocity `u`, equilibrium `feq_u` of both) whose
+/// spheres move at `solid_velocity` there. Writes the
 /// post-collision populations to `fpost`, the momentum
 /// given to each covering sphere to `momentum` (lattice units), and returns B_n.
 #[allow(clippy::too_many_arguments)]
-#[inline]
+#[inline(always)]
 pub fn psm_collide(
     op: SolidOperator,
     kind: Weighting,
     tau: f64,
     f: &[f64; Q],
     rho: f64,
+    u: [f64; 3],
     feq_u: &[f64; Q],
     cover: &Cover,
     solid_velocity: &[[f64; 3]; MAX_COVER],
@@ -62,6 +64,17 @@ pub fn psm_collide(
     for s in 0..cover.count {
         b[s] = weighting(kind, cover.eps[s], tau);
         b_n += b[s];
+    }
+    if op == SolidOperator::Superposition {
+        // eq. 28 with the superposition Omega^s (eq. 30): the f_i terms cancel, leaving BGK
+        // plus sum_s B_s (f^eq(rho, u_s) - f^eq(rho, u))
+        for i in 0..Q {
+            fpost[i] = f[i] - omega * (f[i] - feq_u[i]);
+        }
+        for s in 0..cover.count {
+            momentum[s] = add_superposition(b[s], rho, u, solid_velocity[s], fpost);
+        }
+        return b_n;
     }
     for i in 0..Q {
         fpost[i] = f[i] - (1.0 - b_n) * omega * (f[i] - feq_u[i]);
@@ -82,6 +95,48 @@ pub fn psm_collide(
     }
     b_n
 }
+
+/// Add one sphere's superposition term `B (f^eq_i(rho, u_s) - f^eq_i(rho, u))` to `post` and
+/// return the momentum the sphere receives, `-B sum_i c_i (f^eq_i(rho, u_s) - f^eq_i(rho, u))`
+/// (= -B rho (u_s - u)). With Delta = u_s - u and Sigma = u_s + u,
+/// `f^eq_i(u_s) - f^eq_i(u) = w_i rho (3 c_i.Delta + 9/2 (c_i.Delta)(c_i.Sigma) - 3/2 (u_s^2 - u^2))`,
+/// and -c_i flips only the first term, so the directions go by opposite pairs.
+#[inline(always)]
+pub fn add_superposition(b: f64, rho: f64, u: [f64; 3], us: [f64; 3], post: &mut [f64; Q]) -> [f64; 3] {
+    let [dx, dy, dz] = [us[0] - u[0], us[1] - u[1], us[2] - u[2]];
+    let [sx, sy, sz] = [us[0] + u[0], us[1] + u[1], us[2] + u[2]];
+    let dq = 1.5 * ((us[0] * us[0] + us[1] * us[1] + us[2] * us[2]) - (u[0] * u[0] + u[1] * u[1] + u[2] * u[2]));
+    let br = b * rho;
+    post[0] -= br * W[0] * dq;
+    // the pair (i, i + 1) = (c, -c): c.Delta and c.Sigma written out; returns 6 w B rho c.Delta
+    let mut pair = |i: usize, a: f64, s: f64| -> f64 {
+        let bw = br * W[i];
+        let even = bw * (4.5 * a * s - dq);
+        let odd = bw * (3.0 * a);
+        post[i] += even + odd;
+        post[i + 1] += even - odd;
+        2.0 * odd
+    };
+    let p1 = pair(1, dx, sx);
+    let p3 = pair(3, dy, sy);
+    let p5 = pair(5, dz, sz);
+    let p7 = pair(7, dx + dy, sx + sy);
+    let p9 = pair(9, dx - dy, sx - sy);
+    let p11 = pair(11, dx + dz, sx + sz);
+    let p13 = pair(13, dx - dz, sx - sz);
+    let p15 = pair(15, dy + dz, sy + sz);
+    let p17 = pair(17, dy - dz, sy - sz);
+    // sum_i c_i (f^eq_i(u_s) - f^eq_i(u)) over the pairs' c
+    let px = p1 + p7 + p9 + p11 + p13;
+    let py = p3 + p7 - p9 + p15 + p17;
+    let pz = p5 + p11 - p13 + p15 - p17;
+    [-px, -py, -pz]
+}
+
+/// The directions `add_superposition` writes out, as the pairs (c, -c) of the table.
+#[cfg(test)]
+const PAIRS: [[i32; 3]; 9] =
+    [[1, 0, 0], [0, 1, 0], [0, 0, 1], [1, 1, 0], [1, -1, 0], [1, 0, 1], [1, 0, -1], [0, 1, 1], [0, 1, -1]];
 
 #[cfg(test)]
 mod tests {
@@ -123,14 +178,14 @@ mod tests {
 
     #[test]
     fn covered_node_conserves_mass_and_momentum_with_its_spheres() {
-        let (f, rho, _, feq_u) = state();
+        let (f, rho, u, feq_u) = state();
         let cover = Cover { count: 2, sphere: [0, 1, 0, 0], eps: [0.6, 0.3, 0.0, 0.0] };
         let velocity = [[0.01, 0.0, 0.0], [0.0, -0.02, 0.0], [0.0; 3], [0.0; 3]];
         for op in [SolidOperator::Superposition, SolidOperator::NonEquilibriumBounceBack] {
             for kind in [Weighting::NobleTorczynski, Weighting::SolidFraction] {
                 let mut fpost = [0.0; Q];
                 let mut m = [[0.0; 3]; MAX_COVER];
-                let b_n = psm_collide(op, kind, 0.68, &f, rho, &feq_u, &cover, &velocity, &mut fpost, &mut m);
+                let b_n = psm_collide(op, kind, 0.68, &f, rho, u, &feq_u, &cover, &velocity, &mut fpost, &mut m);
                 assert!(b_n > 0.0 && b_n <= 0.9 + 1e-15);
                 let (m0, p0) = moments(&f);
                 let (m1, p1) = moments(&fpost);
@@ -141,6 +196,27 @@ mod tests {
                     assert!(((p1[k] - p0[k]) + spheres).abs() < 1e-14);
                 }
             }
+        }
+    }
+
+    /// `add_superposition` adds B (f^eq(rho, u_s) - f^eq(rho, u)) and returns minus its momentum.
+    #[test]
+    fn superposition_term_is_the_equilibrium_difference() {
+        for (k, c) in PAIRS.iter().enumerate() {
+            assert_eq!(C[2 * k + 1], *c);
+            assert_eq!(OPPOSITE[2 * k + 1], 2 * k + 2);
+        }
+        let (rho, u, us, b) = (1.03, [0.02, -0.01, 0.005], [-0.03, 0.04, 0.01], 0.7);
+        let (mut a, mut e, mut post) = ([0.0; Q], [0.0; Q], [0.0; Q]);
+        equilibrium(rho, us, &mut a);
+        equilibrium(rho, u, &mut e);
+        let m = add_superposition(b, rho, u, us, &mut post);
+        for i in 0..Q {
+            assert!((post[i] - b * (a[i] - e[i])).abs() < 2e-16, "direction {i}");
+        }
+        for k in 0..3 {
+            let p: f64 = (0..Q).map(|i| C[i][k] as f64 * post[i]).sum();
+            assert!((m[k] + p).abs() < 1e-17 && (m[k] + b * rho * (us[k] - u[k])).abs() < 1e-15);
         }
     }
 

@@ -6,6 +6,7 @@
 
 use crate::error::{g, Error, Result};
 use crate::fix_error;
+use crate::lattice::Precision;
 use crate::lubrication::LubricationCutoffs;
 use crate::psm::{SolidOperator, Weighting};
 use std::collections::HashSet;
@@ -73,6 +74,10 @@ pub struct FixParams {
     pub stiffness: Option<f64>,
     /// `model lb|drag gamma gamma_r`: hydrodynamic model. Default lb.
     pub model: Model,
+    /// `precision double|single`: storage of the populations. Single stores f_i - w_i as f32
+    /// (half the memory traffic of the sweep; every computation stays in double); its effect
+    /// on alpha, drag, Poiseuille flow and mass drift is in docs/RESULTS.md. Default double.
+    pub precision: Precision,
 }
 
 impl Default for FixParams {
@@ -95,6 +100,7 @@ impl Default for FixParams {
             vtk: None,
             stiffness: None,
             model: Model::LatticeBoltzmann,
+            precision: Precision::Double,
         }
     }
 }
@@ -131,6 +137,7 @@ const KEYWORDS: &[(&str, usize)] = &[
     ("vtk", 2),
     ("stiffness", 1),
     ("model", 1),
+    ("precision", 1),
 ];
 
 /// A real number as typed, finite.
@@ -291,6 +298,13 @@ impl FixParams {
                         other => return Err(fix_error!("model must be lb or drag, got {other}")),
                     }
                 }
+                "precision" => {
+                    p.precision = match v[0] {
+                        "double" => Precision::Double,
+                        "single" => Precision::Single,
+                        other => return Err(fix_error!("precision must be double or single, got {other}")),
+                    }
+                }
                 _ => unreachable!("keyword {key} is in KEYWORDS"),
             }
         }
@@ -315,7 +329,7 @@ impl FixParams {
             cut.rotation = rotation;
         }
         if let Model::Drag { .. } = p.model {
-            for keyword in ["solid", "weighting", "output", "vtk"] {
+            for keyword in ["solid", "weighting", "output", "vtk", "precision"] {
                 if seen.contains(keyword) {
                     return Err(fix_error!("keyword {keyword} applies to model lb only, not to model drag"));
                 }
@@ -353,6 +367,8 @@ mod tests {
         assert_eq!(p.solid, SolidOperator::Superposition);
         assert_eq!(p.weighting, Weighting::SolidFraction);
         assert_eq!(p.model, Model::LatticeBoltzmann);
+        assert_eq!(p.precision, Precision::Double);
+        assert_eq!(parse(&format!("{BASE} precision single")).unwrap().precision, Precision::Single);
         assert!((p.kinematic_viscosity() - 0.1).abs() < 1e-15);
         let p = parse(&format!("{BASE} lubrication 0.001 0.25 output 20 out/slice 0.5 stiffness 1e4")).unwrap();
         assert_eq!(p.lubrication, Some(LubricationCutoffs::new(0.001, 0.25)));
@@ -388,6 +404,8 @@ mod tests {
             ("dx 0.25 density 1 viscosity 1 nevery x", "nevery: expected an integer, got 'x'"),
             (&format!("{BASE} solid foo"), "solid must be superposition or nebb"),
             (&format!("{BASE} weighting foo"), "weighting must be nt or eps"),
+            (&format!("{BASE} precision half"), "precision must be double or single, got half"),
+            (&format!("{BASE} model drag 1 0 precision single"), "precision applies to model lb only"),
             (&format!("{BASE} model foo"), "model must be lb or drag"),
             (&format!("{BASE} model drag -1 0"), "model drag gamma must be a number >= 0"),
             (&format!("{BASE} model drag 1 0 solid nebb"), "solid applies to model lb only"),

@@ -124,6 +124,13 @@ pub fn setup_report(params: &FixParams, units: &LatticeUnits, stats: &SphereStat
     row("lattice viscosity nu dt_LB / dx^2", sig(units.nu_lattice, 6));
     row("relaxation time tau", sig(units.tau, 6));
     row("sound speed c_s", sig(units.sound_speed(), 6));
+    if params.has_fluid() {
+        let storage = match params.precision {
+            crate::lattice::Precision::Double => "double (f_i as f64)",
+            crate::lattice::Precision::Single => "single (f_i - w_i as f32; keyword precision)",
+        };
+        row("population storage", storage.into());
+    }
     let (threads, cores) = (threads_per_rank(), cores_allowed());
     row("threads per rank (RAYON_NUM_THREADS), cores allowed", format!("{threads}, {cores}"));
     warnings.extend(thread_warning(threads, cores));

@@ -255,6 +255,7 @@ impl Solver {
             Some(Hydro::Lb(lb)) => lb.restart_header(self.last_coupled),
             _ => RecordHeader {
                 has_fluid: false,
+                precision: crate::lattice::Precision::Double,
                 last_coupled: self.last_coupled,
                 dt_lb: 1.0,
                 nodes: [0; 3],

@@ -193,3 +193,62 @@ fn restarted_run_continues_exactly() {
         }
     }
 }
+
+/// `precision single`: 1 and 2 ranks (split along x) give the same trajectories to 1e-10 and
+/// the same fluid mass, and a restart written and read on 1 rank continues exactly, as in
+/// double precision (the stored f_i - w_i travel through the halo and the restart file as
+/// they are).
+#[test]
+fn single_precision_keeps_the_rank_and_restart_equalities() {
+    let single = |input: String| input.replace("nevery 10 torque", "nevery 10 precision single torque");
+    let atoms = [[0.3, 3.0], [2.9, 1.2], [3.1, 4.6], [4.4, 2.8]];
+    let mut spec = String::new();
+    let mut cols = String::from("thermo_style custom step f_hydro[9]");
+    for i in 1..=atoms.len() {
+        spec.push_str(&format!(
+            "variable x{i} equal x[{i}]\nvariable y{i} equal y[{i}]\nvariable w{i} equal c_omz[{i}]\n"
+        ));
+        cols.push_str(&format!(" v_x{i} v_y{i} v_w{i}"));
+    }
+    spec.push_str(&cols);
+    spec.push_str("\nthermo 300");
+    let one = run_lammps(&scratch("single_ranks1"), 0, &single(lb_input(6.0, &atoms, -0.41, "", &spec, 600)), &[]);
+    let two = run_lammps(
+        &scratch("single_ranks2"),
+        2,
+        &single(lb_input(6.0, &atoms, -0.41, "processors 2 1 1", &spec, 600)),
+        &[],
+    );
+    assert!(one.ok && two.ok, "{}\n{}", one.text, two.text);
+    assert!(one.log.contains("single (f_i - w_i as f32"), "the setup table names the storage");
+    let (a, b) = (thermo(&one.log), thermo(&two.log));
+    assert_eq!((a.len(), b.len()), (3, 3));
+    for (p, q) in a.iter().zip(&b) {
+        assert_close(p[1], q[1], 1e-13, "fluid mass");
+        for (k, (x, y)) in p[2..].iter().zip(&q[2..]).enumerate() {
+            let scale = if k % 3 < 2 { 1.0 } else { x.abs().max(1e-3) };
+            assert!((x - y).abs() <= 1e-10 * scale, "column {k} at step {}: {x} vs {y}", p[0]);
+        }
+    }
+    assert!(a[2][4].abs() > 1e-2, "sphere 1 spun up");
+
+    let dir = scratch("single_restart");
+    let first = single(lb_input(6.0, &atoms, -0.41, "", &spec, 300)) + "write_restart state.restart\n";
+    let run1 = run_lammps(&dir, 0, &first, &[]);
+    assert!(run1.ok, "{}", run1.text);
+    let second = format!(
+        "read_restart state.restart\ncomm_modify vel yes cutoff 1.5\npair_style zero 1.0\npair_coeff * *\n\
+         fix nve all nve/sphere\n\
+         fix hydro all lb/spinner dx 0.25 density 1.0 viscosity 1.0 nevery 10 precision single torque 0 0 -0.41\n\
+         fix plane all setforce NULL NULL 0.0\ncompute omz all property/atom omegaz\n{spec}\n\
+         thermo_modify format float %.17g\ntimestep 0.000375\nrun 300\n"
+    );
+    let run2 = run_lammps(&dir, 0, &second, &[]);
+    assert!(run2.ok, "{}", run2.text);
+    let c = thermo(&run2.log);
+    let (end_a, end_c) = (&a[a.len() - 1], &c[c.len() - 1]);
+    assert_eq!(end_c[0], 600.0);
+    for (k, (p, q)) in end_a.iter().zip(end_c).enumerate().skip(1) {
+        assert_eq!(p.to_bits(), q.to_bits(), "column {k}: {p} (one run) vs {q} (restarted)");
+    }
+}

@@ -9,7 +9,7 @@ use crate::error::{g, Error, Result};
 use crate::fluid::{summarize, Collision, FluidSummary, LbFluid, Unstable, MAX_LATTICE_MACH};
 use crate::io::restart::{check_fluid, fluid_values, RecordHeader, HEADER_LEN};
 use crate::io::{gather_planes, interpolate_plane, write_slice_csv, write_vtk};
-use crate::lattice::{Grid, Q};
+use crate::lattice::{Grid, Precision, Q, W};
 use crate::params::FixParams;
 use crate::psm::LatticeSphere;
 use crate::units::{LatticeUnits, CS_LATTICE};
@@ -38,7 +38,7 @@ impl LbCoupling {
         let collision =
             Collision { tau: units.tau, body_force: [0.0; 3], solid: params.solid, weighting: params.weighting };
         LbCoupling {
-            fluid: LbFluid::new(grid, collision),
+            fluid: LbFluid::with_precision(grid, collision, params.precision),
             units,
             lo,
             transport,
@@ -88,6 +88,7 @@ impl LbCoupling {
     pub fn restart_header(&self, last_coupled: Option<i64>) -> RecordHeader {
         RecordHeader {
             has_fluid: true,
+            precision: self.fluid.f.precision(),
             last_coupled,
             dt_lb: self.units.dt_lb,
             nodes: self.fluid.grid.global,
@@ -95,7 +96,7 @@ impl LbCoupling {
         }
     }
 
-    /// The populations of global plane `z`, direction by direction, x fastest, on rank 0
+    /// The stored populations of global plane `z`, direction by direction, x fastest, on rank 0
     /// (collective; `None` on the other ranks). One plane at a time keeps a restart write
     /// near each rank's own sub-grid in memory.
     pub fn restart_plane(&self, z: usize) -> Option<Vec<f64>> {
@@ -116,16 +117,25 @@ impl LbCoupling {
     }
 
     /// Load this rank's part of the fluid from a whole restart record (checked here first).
+    /// A record of the fix's own precision loads exactly; one of the other precision is
+    /// converted (f_i = value + w_i from single, rounded to single from double).
     pub fn restore(&mut self, header: &RecordHeader, record: &[f64]) -> Result<()> {
         check_fluid(header, record)?;
         let g = &self.fluid.grid;
         let [nx, ny, _] = g.global;
         debug_assert_eq!(record.len(), HEADER_LEN + fluid_values(g.global) + 2);
         let body = &record[HEADER_LEN..];
+        let f = &mut self.fluid.f;
+        let same = header.precision == f.precision();
         for (x, y, z, node) in g.interior() {
             let (gx, gy) = g.global_xy(x, y);
             for i in 0..Q {
-                self.fluid.f.set_raw(i, node, body[((z * Q + i) * ny + gy) * nx + gx]);
+                let value = body[((z * Q + i) * ny + gy) * nx + gx];
+                match header.precision {
+                    _ if same => f.set_raw(i, node, value),
+                    Precision::Single => f.set(i, node, value + W[i]),
+                    Precision::Double => f.set(i, node, value),
+                }
             }
         }
         self.fluid.steps = header.lb_steps;

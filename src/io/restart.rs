@@ -1,6 +1,7 @@
 //! The fix's global record in a LAMMPS restart file, as f64 values:
 //!
-//! - header (`HEADER_LEN`): magic, format version, 1 if a fluid follows (model lb) else 0, the
+//! - header (`HEADER_LEN`): magic, format version, 0 without fluid, 1 if a fluid of f_i follows
+//!   (model lb, `precision double`), 2 if one of f_i - w_i follows (`precision single`), the
 //!   record's length in values, the timestep of the last coupling (-1: none), the LB time step
 //!   dt_LB it was written with, the global lattice nx ny nz, the LB steps taken;
 //! - for model lb, the interior populations plane by plane: for each z, for each direction i,
@@ -12,7 +13,7 @@
 
 use crate::error::{g, Result};
 use crate::fix_error;
-use crate::lattice::Q;
+use crate::lattice::{Precision, Q};
 
 /// First value: marks the record as this fix's (format 2).
 pub const MAGIC: f64 = 7_041_979.002;
@@ -26,6 +27,8 @@ const MAX_BYTES: f64 = i32::MAX as f64;
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct RecordHeader {
     pub has_fluid: bool,
+    /// How the fluid's values were stored (and are written: the stored values, exactly).
+    pub precision: Precision,
     pub last_coupled: Option<i64>,
     pub dt_lb: f64,
     pub nodes: [usize; 3],
@@ -59,7 +62,11 @@ impl RecordHeader {
         [
             MAGIC,
             VERSION,
-            if self.has_fluid { 1.0 } else { 0.0 },
+            match (self.has_fluid, self.precision) {
+                (false, _) => 0.0,
+                (true, Precision::Double) => 1.0,
+                (true, Precision::Single) => 2.0,
+            },
             self.total() as f64,
             self.last_coupled.map_or(-1.0, |s| s as f64),
             self.dt_lb,
@@ -89,9 +96,10 @@ impl RecordHeader {
                 Err(bad(&format!("{what} = {}", g(v))))
             }
         };
-        let has_fluid = match head[2] {
-            0.0 => false,
-            1.0 => true,
+        let (has_fluid, precision) = match head[2] {
+            0.0 => (false, Precision::Double),
+            1.0 => (true, Precision::Double),
+            2.0 => (true, Precision::Single),
             other => return Err(bad(&format!("fluid flag {}", g(other)))),
         };
         let total = whole(head[3], "record length", MAX_BYTES / 8.0)? as usize;
@@ -108,7 +116,7 @@ impl RecordHeader {
             nodes[k] = whole(head[6 + k], "lattice size", 1.0e9)? as usize;
         }
         let lb_steps = whole(head[9], "LB step count", 9.0e15)? as u64;
-        let header = RecordHeader { has_fluid, last_coupled, dt_lb, nodes, lb_steps };
+        let header = RecordHeader { has_fluid, precision, last_coupled, dt_lb, nodes, lb_steps };
         if has_fluid && nodes != expected_nodes {
             return Err(fix_error!(
                 "restart: the restart file's fluid ({} x {} x {} nodes) does not fit this lattice ({} x {} x {})",
@@ -179,7 +187,14 @@ mod tests {
     use super::*;
 
     fn header() -> RecordHeader {
-        RecordHeader { has_fluid: true, last_coupled: Some(300), dt_lb: 3.75e-3, nodes: [4, 3, 2], lb_steps: 30 }
+        RecordHeader {
+            has_fluid: true,
+            precision: Precision::Double,
+            last_coupled: Some(300),
+            dt_lb: 3.75e-3,
+            nodes: [4, 3, 2],
+            lb_steps: 30,
+        }
     }
 
     fn record() -> Vec<f64> {
@@ -199,6 +214,8 @@ mod tests {
         let h = RecordHeader::decode(&r[..HEADER_LEN], [4, 3, 2]).unwrap();
         assert_eq!(h, header());
         check_fluid(&h, &r).unwrap();
+        let single = RecordHeader { precision: Precision::Single, ..header() };
+        assert_eq!(RecordHeader::decode(&single.encode(), [4, 3, 2]).unwrap(), single);
     }
 
     #[test]

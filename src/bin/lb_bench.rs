@@ -11,7 +11,7 @@
 
 use lbspinner::decomposition::LocalTransport;
 use lbspinner::fluid::{Collision, LbFluid};
-use lbspinner::lattice::{Grid, ZBoundary};
+use lbspinner::lattice::{Grid, Precision, ZBoundary};
 use lbspinner::psm::LatticeSphere;
 use lbspinner::psm::{SolidOperator, Weighting};
 use std::time::Instant;
@@ -91,7 +91,6 @@ fn random_monolayer(nx: usize, ny: usize, r: f64, phi: f64, seed: u64) -> Vec<La
 /// the bandwidth limit at the precision's bytes per update (304 B double, 152 B single).
 fn kernel_variants(grid: &Grid, collision: &Collision, steps: usize, bw: f64) {
     use lbspinner::fluid::{stream_collide_with, Isa, RowKernel};
-    use lbspinner::lattice::Precision;
     let nodes = grid.n_interior() as f64;
     let solids = lbspinner::psm::SolidField::empty(grid.n_nodes());
     for (precision, bytes) in [(Precision::Double, 304.0), (Precision::Single, 152.0)] {
@@ -201,52 +200,53 @@ fn main() {
         );
     }
     kernel_variants(&grid, &collision, steps, bw);
-    let mut lb_step_with_spheres = 0.0;
-    for (label, with_spheres) in [("fluid only", false), ("with spheres", true)] {
-        let mut fluid = LbFluid::new(grid.clone(), collision);
-        let mut t = LocalTransport;
-        let list: &[LatticeSphere] = if with_spheres { &spheres } else { &[] };
-        let centres: Vec<[f64; 3]> = list.iter().map(|s| s.centre).collect();
-        for _ in 0..2 {
-            fluid.map(list);
-            fluid.step(&mut t).unwrap();
-        }
-        let (mut t_map, mut t_step, mut t_sum) = (0.0, 0.0, 0.0);
-        for _ in 0..steps {
-            let a = Instant::now();
-            fluid.map(list);
-            let b = Instant::now();
-            fluid.step(&mut t).unwrap();
-            let c = Instant::now();
-            let m = fluid.sphere_momentum(&centres);
-            std::hint::black_box(&m);
-            t_map += (b - a).as_secs_f64();
-            t_step += (c - b).as_secs_f64();
-            t_sum += c.elapsed().as_secs_f64();
-        }
-        let total = t_map + t_step + t_sum;
-        let mlups = nodes * steps as f64 / total / 1e6;
-        let per_sphere = if list.is_empty() { 0.0 } else { 1e6 * t_map / steps as f64 / list.len() as f64 };
-        println!(
-            "{label:>13}: {mlups:6.2} MLUPS ({} spheres, {:.1}% of the 304 B limit, {:.1}% of the 456 B limit); per step: map {:.1} ms ({per_sphere:.2} us per sphere), halo + sweep {:.1} ms, forces {:.1} ms",
-            list.len(),
-            100.0 * mlups / (bw / 304e6),
-            100.0 * mlups / (bw / 456e6),
-            1e3 * t_map / steps as f64,
-            1e3 * t_step / steps as f64,
-            1e3 * t_sum / steps as f64
-        );
-        let per = |t: f64| 1e3 * t / fluid.steps as f64;
-        println!(
-            "{:>13}  of which halo {:.1} ms, sweep {:.1} ms; {} covered nodes ({:.1}% of the lattice)",
-            "",
-            per(fluid.halo_seconds),
-            per(fluid.sweep_seconds),
-            fluid.solids.covers.len(),
-            100.0 * fluid.solids.covers.len() as f64 / nodes
-        );
-        if with_spheres {
-            lb_step_with_spheres = total / steps as f64;
+    // (precision, LB step with spheres in seconds)
+    let mut lb_step_with_spheres = Vec::new();
+    for (precision, bytes) in [(Precision::Double, 304.0), (Precision::Single, 152.0)] {
+        let limit = bw / bytes / 1e6;
+        for (label, with_spheres) in [("fluid only", false), ("with spheres", true)] {
+            let mut fluid = LbFluid::with_precision(grid.clone(), collision, precision);
+            let mut t = LocalTransport;
+            let list: &[LatticeSphere] = if with_spheres { &spheres } else { &[] };
+            let centres: Vec<[f64; 3]> = list.iter().map(|s| s.centre).collect();
+            for _ in 0..2 {
+                fluid.map(list);
+                fluid.step(&mut t).unwrap();
+            }
+            let (halo0, sweep0, steps0) = (fluid.halo_seconds, fluid.sweep_seconds, fluid.steps);
+            let (mut t_map, mut t_step, mut t_sum) = (0.0, 0.0, 0.0);
+            for _ in 0..steps {
+                let a = Instant::now();
+                fluid.map(list);
+                let b = Instant::now();
+                fluid.step(&mut t).unwrap();
+                let c = Instant::now();
+                let m = fluid.sphere_momentum(&centres);
+                std::hint::black_box(&m);
+                t_map += (b - a).as_secs_f64();
+                t_step += (c - b).as_secs_f64();
+                t_sum += c.elapsed().as_secs_f64();
+            }
+            let total = t_map + t_step + t_sum;
+            let mlups = nodes * steps as f64 / total / 1e6;
+            let n = (fluid.steps - steps0) as f64;
+            let (halo, sweep) = ((fluid.halo_seconds - halo0) / n, (fluid.sweep_seconds - sweep0) / n);
+            let sweep_mlups = nodes / sweep / 1e6;
+            let per_sphere = if list.is_empty() { 0.0 } else { 1e6 * t_map / steps as f64 / list.len() as f64 };
+            println!(
+                "{precision:?} {label}: {mlups:.2} MLUPS per LB step ({} spheres, {} covered nodes = {:.1}%): map {:.1} ms ({per_sphere:.2} us per sphere), halo {:.1} ms, sweep {:.1} ms = {sweep_mlups:.2} MLUPS = {:.1}% of the {bytes} B limit, forces {:.1} ms",
+                list.len(),
+                fluid.solids.covers.len(),
+                100.0 * fluid.solids.covers.len() as f64 / nodes,
+                1e3 * t_map / steps as f64,
+                1e3 * halo,
+                1e3 * sweep,
+                100.0 * sweep_mlups / limit,
+                1e3 * t_sum / steps as f64
+            );
+            if with_spheres {
+                lb_step_with_spheres.push((precision, total / steps as f64));
+            }
         }
     }
 
@@ -272,10 +272,12 @@ fn main() {
 
     // the paper's run: 50 laps at Re = 0.1 are 8.4e5 LB steps; at nevery = 10, 8.4e6 DEM steps
     let (lb_steps, dem_steps) = (8.4e5, 8.4e6);
-    let hours = (lb_steps * lb_step_with_spheres + dem_steps * lubrication) / 3600.0;
-    println!(
-        "projected 50-lap paper run on this lattice and {threads} thread(s), nevery 10: {:.1} h of LB + {:.1} h of lubrication = {hours:.1} h (LAMMPS's own DEM not included)",
-        lb_steps * lb_step_with_spheres / 3600.0,
-        dem_steps * lubrication / 3600.0
-    );
+    for (precision, lb_step) in lb_step_with_spheres {
+        let hours = (lb_steps * lb_step + dem_steps * lubrication) / 3600.0;
+        println!(
+            "projected 50-lap paper run, {precision:?} storage, {threads} thread(s), nevery 10: {:.1} h of LB + {:.1} h of lubrication = {hours:.1} h (LAMMPS's own DEM not included)",
+            lb_steps * lb_step / 3600.0,
+            dem_steps * lubrication / 3600.0
+        );
+    }
 }

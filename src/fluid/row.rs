@@ -18,7 +18,7 @@
 
 use super::sweep::Sweep;
 use crate::lattice::{Stored, ZBoundary, C, OPPOSITE, Q, W};
-use crate::psm::{add_superposition, weighting, SolidOperator, MAX_COVER};
+use crate::psm::{add_superposition, superposition_terms, weighting, SolidOperator, MAX_COVER};
 
 /// Nodes per chunk: a multiple of 16, so full chunks are whole cache lines in either precision.
 pub const CHUNK: usize = 64;
@@ -27,7 +27,7 @@ pub const CHUNK: usize = 64;
 /// from one step to the next, so reading the written lines first (write-allocate) is waste.
 pub const STREAMING_BYTES: usize = 64 << 20;
 
-/// Per-thread scratch of the row kernel (about 22 KB: stays in L1).
+/// Per-thread scratch of the row kernel (about 26 KB: stays in L1).
 pub struct RowScratch {
     /// Streamed-in populations of the chunk, direction-major.
     f: [[f64; CHUNK]; Q],
@@ -36,6 +36,11 @@ pub struct RowScratch {
     rho: [f64; CHUNK],
     u: [[f64; CHUNK]; 3],
     usq: [f64; CHUNK],
+    /// Weight B and solid velocity of each node's first sphere (0 on fluid nodes), and the
+    /// momentum it receives.
+    b: [f64; CHUNK],
+    us: [[f64; CHUNK]; 3],
+    p: [[f64; CHUNK]; 3],
 }
 
 impl RowScratch {
@@ -46,6 +51,9 @@ impl RowScratch {
             rho: [0.0; CHUNK],
             u: [[0.0; CHUNK]; 3],
             usq: [0.0; CHUNK],
+            b: [0.0; CHUNK],
+            us: [[0.0; CHUNK]; 3],
+            p: [[0.0; CHUNK]; 3],
         })
     }
 }
@@ -170,11 +178,12 @@ fn row<T: Stored>(sweep: &Sweep<T>, y: usize, z: usize, s: &mut RowScratch, stre
     let line = 64 / std::mem::size_of::<T>();
     let misaligned = (sweep.out.address(start) % 64) / std::mem::size_of::<T>();
     let head = if misaligned == 0 { 0 } else { (line - misaligned).min(nx) };
+    let covered = sweep.covered_rows[z * grid.n[1] + y - 1];
     let mut sound = true;
     let mut x0 = 0;
     while x0 < nx {
         let len = if x0 == 0 && head > 0 { head } else { CHUNK.min(nx - x0) };
-        sound &= chunk(sweep, &sources, y, z, start, x0, len, s, streaming && len == CHUNK);
+        sound &= chunk(sweep, &sources, (y, z, covered), start, x0, len, s, streaming && len == CHUNK);
         x0 += len;
     }
     if streaming {
@@ -183,14 +192,14 @@ fn row<T: Stored>(sweep: &Sweep<T>, y: usize, z: usize, s: &mut RowScratch, stre
     sound
 }
 
-/// Stream and collide nodes `x0 .. x0 + len` (0-based) of the row starting at `start`.
+/// Stream and collide nodes `x0 .. x0 + len` (0-based) of the row starting at `start`
+/// (`covered`: whether the row has covered nodes).
 #[inline(always)]
 #[allow(clippy::too_many_arguments)]
 fn chunk<T: Stored>(
     sweep: &Sweep<T>,
     sources: &[Source; Q],
-    y: usize,
-    z: usize,
+    (y, z, covered): (usize, usize, bool),
     start: usize,
     x0: usize,
     len: usize,
@@ -210,14 +219,7 @@ fn chunk<T: Stored>(
     let sound = moments(s, len, sweep.max_u2);
     relax(s, len, sweep.omega);
 
-    // covered nodes: the PSM path, node by node, over what `relax` wrote
-    let mut covered_sound = true;
-    for x in 0..len {
-        let n = start + x0 + x;
-        if let Some(c) = sweep.solids.cover_of(n) {
-            covered_sound &= covered_node(sweep, s, x, (x0 + x + 1, y, z), n, c);
-        }
-    }
+    let covered_sound = !covered || covered_nodes(sweep, s, (y, z), start + x0, x0, len);
 
     // store
     let stride = sweep.stride;
@@ -237,47 +239,91 @@ fn chunk<T: Stored>(
     sound && covered_sound
 }
 
-/// Covered node `n` (chunk position `x`, lattice position `at`, cover `c`): with the
-/// superposition operator the relaxed populations plus each sphere's
-/// `B_s (f^eq(u_s) - f^eq(u))`, from the chunk's density and velocity, as `psm_collide` adds
-/// them; with the other operators `collide_node` from the streamed-in populations.
+/// The covered nodes of the chunk (first node `first`, x offset `x0`). With the superposition
+/// operator: the relaxed populations plus each sphere's `B_s (f^eq(u_s) - f^eq(u))` from the
+/// chunk's density and velocity, in slot order as `psm_collide` adds them; each node's first
+/// sphere as vectors across the chunk (B = 0 on the fluid nodes, which adds zero), further
+/// spheres node by node. With the other operators `collide_node` from the streamed-in
+/// populations. Returns whether those nodes are sound (the chunk's moments checked the rest).
 #[inline(always)]
-fn covered_node<T: Stored>(
+fn covered_nodes<T: Stored>(
     sweep: &Sweep<T>,
     s: &mut RowScratch,
-    x: usize,
-    at: (usize, usize, usize),
-    n: usize,
-    c: usize,
+    (y, z): (usize, usize),
+    first: usize,
+    x0: usize,
+    len: usize,
 ) -> bool {
-    let collision = sweep.collision;
-    let mut post = [0.0; Q];
-    if collision.solid == SolidOperator::Superposition {
-        let cover = &sweep.solids.covers[c];
-        let velocity = sweep.solids.solid_velocities(cover, sweep.grid.position(at.0, at.1, at.2));
-        let u = [s.u[0][x], s.u[1][x], s.u[2][x]];
-        for i in 0..Q {
-            post[i] = s.post[i][x];
+    let (solids, collision) = (sweep.solids, sweep.collision);
+    if collision.solid != SolidOperator::Superposition {
+        let mut sound = true;
+        for x in 0..len {
+            if solids.cover_of(first + x).is_some() {
+                let f: [f64; Q] = std::array::from_fn(|i| s.f[i][x]);
+                let mut post = [0.0; Q];
+                sound &= sweep.collide_node(x0 + x + 1, y, z, first + x, &f, &mut post);
+                for i in 0..Q {
+                    s.post[i][x] = post[i];
+                }
+            }
         }
-        let mut momentum = [[0.0; 3]; MAX_COVER];
-        for k in 0..cover.count {
-            let b = weighting(collision.weighting, cover.eps[k], collision.tau);
-            momentum[k] = add_superposition(b, s.rho[x], u, velocity[k], &mut post);
+        return sound;
+    }
+    // each node's first sphere: weight and solid velocity per lane
+    let mut covered = 0;
+    for x in 0..len {
+        let (b, us) = match solids.cover_of(first + x) {
+            Some(c) => {
+                covered += 1;
+                let cover = &solids.covers[c];
+                let velocity = solids.solid_velocities(cover, sweep.grid.position(x0 + x + 1, y, z));
+                (weighting(collision.weighting, cover.eps[0], collision.tau), velocity[0])
+            }
+            None => (0.0, [0.0; 3]),
+        };
+        s.b[x] = b;
+        for k in 0..3 {
+            s.us[k][x] = us[k];
         }
-        // SAFETY: cover c belongs to node n alone, and node n to one row alone.
-        unsafe { sweep.exchange.write(c, momentum) };
-        // sound: the chunk's moments checked this node already
-        for i in 0..Q {
-            s.post[i][x] = post[i];
-        }
+    }
+    if covered == 0 {
         return true;
     }
-    let f: [f64; Q] = std::array::from_fn(|i| s.f[i][x]);
-    let sound = sweep.collide_node(at.0, at.1, at.2, n, &f, &mut post);
-    for i in 0..Q {
-        s.post[i][x] = post[i];
+    {
+        let RowScratch { post, rho, u, b, us, p, .. } = &mut *s;
+        for x in 0..len {
+            let (terms, m) =
+                superposition_terms(b[x], rho[x], [u[0][x], u[1][x], u[2][x]], [us[0][x], us[1][x], us[2][x]]);
+            for i in 0..Q {
+                post[i][x] += terms[i];
+            }
+            for k in 0..3 {
+                p[k][x] = m[k];
+            }
+        }
     }
-    sound
+    // the momentum exchange, and the further spheres of shared nodes
+    for x in 0..len {
+        let Some(c) = solids.cover_of(first + x) else { continue };
+        let cover = &solids.covers[c];
+        let mut momentum = [[0.0; 3]; MAX_COVER];
+        momentum[0] = [s.p[0][x], s.p[1][x], s.p[2][x]];
+        if cover.count > 1 {
+            let velocity = solids.solid_velocities(cover, sweep.grid.position(x0 + x + 1, y, z));
+            let u = [s.u[0][x], s.u[1][x], s.u[2][x]];
+            let mut post: [f64; Q] = std::array::from_fn(|i| s.post[i][x]);
+            for k in 1..cover.count {
+                let b = weighting(collision.weighting, cover.eps[k], collision.tau);
+                momentum[k] = add_superposition(b, s.rho[x], u, velocity[k], &mut post);
+            }
+            for i in 0..Q {
+                s.post[i][x] = post[i];
+            }
+        }
+        // SAFETY: cover c belongs to node `first + x` alone, and that node to one row alone.
+        unsafe { sweep.exchange.write(c, momentum) };
+    }
+    true
 }
 
 /// Density, velocity and 3/2 u^2 of the chunk, as `moments` and `collide_node` compute them:
@@ -312,7 +358,7 @@ fn moments(s: &mut RowScratch, len: usize, max_u2: f64) -> bool {
 /// BGK relaxation of the chunk towards the equilibrium, direction pair by direction pair.
 #[inline(always)]
 fn relax(s: &mut RowScratch, len: usize, omega: f64) {
-    let RowScratch { f, post, rho, u, usq } = s;
+    let RowScratch { f, post, rho, u, usq, .. } = s;
     let [ux, uy, uz] = &*u;
     // rest: c.u = 0
     let w0 = W[0];

@@ -133,6 +133,8 @@ pub(super) struct Sweep<'a, T> {
     /// 1 / tau, and whether a body force acts (computed once per sweep).
     pub omega: f64,
     pub forced: bool,
+    /// Whether row `z ny + y - 1` has covered nodes (rows without skip the PSM pass).
+    pub covered_rows: Vec<bool>,
 }
 
 impl<T: Stored> Sweep<'_, T> {
@@ -296,6 +298,7 @@ fn sweep_rows<T: Stored>(
         max_u2,
         omega: 1.0 / collision.tau,
         forced: collision.body_force != [0.0; 3],
+        covered_rows: covered_rows(grid, solids),
     };
     let (ny, nz) = (grid.n[1], grid.n[2]);
     let mut row_flags = vec![false; nz * ny];
@@ -311,6 +314,17 @@ fn sweep_rows<T: Stored>(
     });
     let row = row_flags.iter().position(|&bad| bad)?;
     Some(locate_unstable(grid, collision, src, stride, &offsets, row, max_u2))
+}
+
+/// For each row (z, y) of the sweep, whether any of its nodes is covered.
+fn covered_rows(grid: &Grid, solids: &SolidField) -> Vec<bool> {
+    let (sx, ny) = (grid.sx(), grid.n[1]);
+    let mut rows = vec![false; grid.n[2] * ny];
+    for &n in &solids.nodes {
+        let (y, z) = ((n / sx) % (ny + 2), n / grid.sz());
+        rows[z * ny + y - 1] = true;
+    }
+    rows
 }
 
 /// The first unstable node of `row` (rare: only when the sweep flagged the row).

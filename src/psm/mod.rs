@@ -12,6 +12,6 @@ mod solid_field;
 pub use fraction::solid_fraction;
 pub use mapping::{map_spheres, LatticeSphere};
 pub use momentum::{momentum_exchange, SphereMomentum};
-pub use operator::{add_superposition, psm_collide, weighting};
+pub use operator::{add_superposition, psm_collide, superposition_terms, weighting};
 pub use scheme::{SolidOperator, Weighting};
 pub use solid_field::{Cover, SolidField, MAX_COVER};

@@ -97,24 +97,37 @@ pub fn psm_collide(
 }
 
 /// Add one sphere's superposition term `B (f^eq_i(rho, u_s) - f^eq_i(rho, u))` to `post` and
-/// return the momentum the sphere receives, `-B sum_i c_i (f^eq_i(rho, u_s) - f^eq_i(rho, u))`
-/// (= -B rho (u_s - u)). With Delta = u_s - u and Sigma = u_s + u,
-/// `f^eq_i(u_s) - f^eq_i(u) = w_i rho (3 c_i.Delta + 9/2 (c_i.Delta)(c_i.Sigma) - 3/2 (u_s^2 - u^2))`,
-/// and -c_i flips only the first term, so the directions go by opposite pairs.
+/// return the momentum the sphere receives (see `superposition_terms`).
 #[inline(always)]
 pub fn add_superposition(b: f64, rho: f64, u: [f64; 3], us: [f64; 3], post: &mut [f64; Q]) -> [f64; 3] {
+    let (terms, momentum) = superposition_terms(b, rho, u, us);
+    for i in 0..Q {
+        post[i] += terms[i];
+    }
+    momentum
+}
+
+/// One sphere's superposition term `B (f^eq_i(rho, u_s) - f^eq_i(rho, u))` of each direction,
+/// and the momentum the sphere receives, `-B sum_i c_i (f^eq_i(rho, u_s) - f^eq_i(rho, u))`
+/// (= -B rho (u_s - u)). With Delta = u_s - u and Sigma = u_s + u,
+/// `f^eq_i(u_s) - f^eq_i(u) = w_i rho (3 c_i.Delta + 9/2 (c_i.Delta)(c_i.Sigma) - 3/2 (u_s^2 - u^2))`,
+/// and -c_i flips only the first term, so the directions go by opposite pairs. Branch-free
+/// straight-line arithmetic: the row kernel runs it across the nodes of a chunk as vectors.
+#[inline(always)]
+pub fn superposition_terms(b: f64, rho: f64, u: [f64; 3], us: [f64; 3]) -> ([f64; Q], [f64; 3]) {
     let [dx, dy, dz] = [us[0] - u[0], us[1] - u[1], us[2] - u[2]];
     let [sx, sy, sz] = [us[0] + u[0], us[1] + u[1], us[2] + u[2]];
     let dq = 1.5 * ((us[0] * us[0] + us[1] * us[1] + us[2] * us[2]) - (u[0] * u[0] + u[1] * u[1] + u[2] * u[2]));
     let br = b * rho;
-    post[0] -= br * W[0] * dq;
+    let mut terms = [0.0; Q];
+    terms[0] = -(br * W[0] * dq);
     // the pair (i, i + 1) = (c, -c): c.Delta and c.Sigma written out; returns 6 w B rho c.Delta
     let mut pair = |i: usize, a: f64, s: f64| -> f64 {
         let bw = br * W[i];
         let even = bw * (4.5 * a * s - dq);
         let odd = bw * (3.0 * a);
-        post[i] += even + odd;
-        post[i + 1] += even - odd;
+        terms[i] = even + odd;
+        terms[i + 1] = even - odd;
         2.0 * odd
     };
     let p1 = pair(1, dx, sx);
@@ -130,7 +143,7 @@ pub fn add_superposition(b: f64, rho: f64, u: [f64; 3], us: [f64; 3], post: &mut
     let px = p1 + p7 + p9 + p11 + p13;
     let py = p3 + p7 - p9 + p15 + p17;
     let pz = p5 + p11 - p13 + p15 - p17;
-    [-px, -py, -pz]
+    (terms, [-px, -py, -pz])
 }
 
 /// The directions `add_superposition` writes out, as the pairs (c, -c) of the table.

@@ -1,0 +1,56 @@
+#!/usr/bin/env bash
+# Where the time of the paper's full-size run goes (issue "Speed"): lammps-inputs/spinner_gel.in at
+# the paper's size (L = 120 d: 480 x 480 x 12 nodes, 7334 spinners at phi = 0.4, Re = 0.1,
+# lubrication on, nevery 10) for a few LB updates after the push-off start, in each layout of the
+# machine's cores: serial (1 rank x 1 thread), 1 rank x N threads, N ranks x 1 thread; and in both
+# storage precisions for the layout given as BEST (default 1xN). Prints, per case, the fix's own
+# timing table (per LB update and per DEM step) and LAMMPS's task breakdown, and keeps the logs.
+#
+#   bash lammps-inputs/paper_timing.sh [OUT]        LB=20 (LB updates timed) N=$(nproc) L=120
+#
+# Not a test: run it on a quiet machine. docs/RESULTS.md ("Speed") records its numbers.
+set -euo pipefail
+source "$(dirname "$0")/../scripts/prepare.sh"
+out=${1:-out/paper_timing}
+LB=${LB:-20}
+L=${L:-120}   # box side in d (the paper: 120)
+N=${N:-$(nproc)}
+mkdir -p "$out"
+# laps such that LB updates of 10 DEM steps each fill the run: 167552 DEM steps per lap at Re = 0.1
+laps=$(/usr/bin/python3 -c "print(f'{$LB * 10 / 167552:.8f}')")
+run_case() { # name ranks threads precision
+  local name=$1 np=$2 threads=$3 precision=$4 dir="$out/$1"
+  mkdir -p "$dir"
+  echo "== $name: $np rank(s) x $threads thread(s), precision $precision, $LB LB updates"
+  RAYON_NUM_THREADS=$threads mpirun -np "$np" --bind-to none --oversubscribe target/release/lmp_spinner \
+    -in lammps-inputs/spinner_gel.in -log none -screen none \
+    -var outdir "$dir" -var L "$L" -var Re 0.1 -var laps "$laps" -var precision "$precision" \
+    -var thermo_laps 1 -var dump_laps 1
+  # the fix's table and LAMMPS's breakdown of the timed (last) run
+  /usr/bin/python3 - "$dir/log.lammps" <<'PY'
+import sys
+lines = open(sys.argv[1]).read().splitlines()
+def last_block(first, stop):
+    starts = [k for k, l in enumerate(lines) if l.startswith(first)]
+    if not starts:
+        return []
+    block = []
+    for l in lines[starts[-1]:]:
+        if block and stop(l):
+            break
+        block.append(l)
+    return block
+print("\n".join(last_block("fix lb/spinner timing", lambda l: not l.strip())))
+print("\n".join(last_block("Loop time", lambda l: l.startswith("Nlocal"))))
+PY
+}
+run_case serial 1 1 double
+run_case "1x$N" 1 "$N" double
+run_case "${N}x1" "$N" 1 double
+best=${BEST:-1xN}
+case $best in
+  1xN) run_case "1x$N-single" 1 "$N" single ;;
+  Nx1) run_case "${N}x1-single" "$N" 1 single ;;
+  *) echo "paper_timing.sh: BEST must be 1xN or Nx1, not $best" >&2; exit 2 ;;
+esac
+echo "paper_timing.sh: logs in $out/*/log.lammps"

@@ -38,7 +38,8 @@ def last_block(first, stop):
     for l in lines[starts[-1]:]:
         if block and stop(l):
             break
-        block.append(l)
+        if not block or l != block[-1]:
+            block.append(l)
     return block
 print("\n".join(last_block("fix lb/spinner timing", lambda l: not l.strip())))
 print("\n".join(last_block("Loop time", lambda l: l.startswith("Nlocal"))))

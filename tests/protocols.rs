@@ -451,10 +451,13 @@ fn sweep_lists_one_case_per_re_and_phi_with_its_own_run_directory() {
     assert!(!bad.status.success() && String::from_utf8_lossy(&bad.stderr).contains("no input file nope.in"));
 }
 
+/// An input, its `-var` settings and the message the run must stop with.
+type BadCase<'a> = (&'a str, Vec<(&'a str, String)>, &'a str);
+
 #[test]
 fn bad_protocol_variables_stop_the_run_with_a_message_naming_them() {
     let base = scratch_dir("bad");
-    let cases: [(&str, Vec<(&str, String)>, &str); 4] = [
+    let cases: [BadCase; 4] = [
         ("colloid_gel.in", vec![v("kT", 0)], "ERROR: colloid_gel.in: need kT > 0"),
         ("counter_spinners.in", vec![v("x_plus", 1.5)], "x_plus = 1.5"),
         (

@@ -406,7 +406,7 @@ unsafe fn stream_lines<T: Copy>(out: &mut [T], buf: &[T; CHUNK]) {
     {
         use std::arch::x86_64::{__m128i, _mm_loadu_si128, _mm_stream_si128};
         let bytes = std::mem::size_of_val(buf);
-        debug_assert!(out.len() == CHUNK && out.as_ptr() as usize % 64 == 0 && bytes % 64 == 0);
+        debug_assert!(out.len() == CHUNK && (out.as_ptr() as usize).is_multiple_of(64) && bytes.is_multiple_of(64));
         let (d, s) = (out.as_mut_ptr() as *mut __m128i, buf.as_ptr() as *const __m128i);
         for k in 0..bytes / 16 {
             _mm_stream_si128(d.add(k), _mm_loadu_si128(s.add(k)));

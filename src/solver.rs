@@ -7,11 +7,12 @@ use crate::decomposition::{local_grid, LocalTransport, MpiTransport, Subdomain, 
 use crate::error::{g, warning, Error, Result};
 use crate::fix_error;
 use crate::io::restart::{Checksum, RecordHeader};
+use crate::lubrication::NearPairs;
 use crate::params::{FixParams, Model};
 use crate::setup::{admit, setup_report, BoxChecks, SetupReport};
 use crate::timing::{timed, RunTimes};
 use crate::units::{BoxGeometry, LatticeUnits, SphereStats};
-use std::cell::Cell;
+use std::cell::{Cell, RefCell};
 
 /// The box, this rank's part of it and what MPI needs, at setup (or at a restart read).
 #[derive(Clone, Copy, Debug)]
@@ -50,6 +51,8 @@ pub struct Solver {
     updates: u64,
     lubrication_steps: Cell<u64>,
     run_start: RunTimes,
+    /// The Verlet list of near pairs, kept across DEM steps (its content never changes a result).
+    near_pairs: RefCell<NearPairs>,
 }
 
 impl Solver {
@@ -66,6 +69,7 @@ impl Solver {
             updates: 0,
             lubrication_steps: Cell::new(0),
             run_start: RunTimes::default(),
+            near_pairs: RefCell::new(NearPairs::new()),
         }
     }
 
@@ -211,12 +215,13 @@ impl Solver {
         Ok(warnings)
     }
 
-    /// Lubrication corrections of one DEM step (see `crate::lubrication`).
+    /// Lubrication corrections of one DEM step (see `crate::lubrication`), from the list of near
+    /// pairs kept across steps.
     pub fn lubricate(&self, spheres: &Spheres, loads: &mut SphereLoads) -> Result<()> {
         let cut = self.params.lubrication.ok_or_else(|| Error::Internal("lubrication is off".into()))?;
         let mut seconds = self.lubrication_seconds.get();
         let result = timed(&mut seconds, || -> Result<()> {
-            crate::lubrication::lubricate(spheres, self.params.viscosity, cut, loads)?;
+            self.near_pairs.borrow_mut().lubricate(spheres, self.params.viscosity, cut, loads)?;
             if self.params.lubrication_wall {
                 let b = self.built_box.ok_or_else(|| Error::Internal("lubricate called before setup".into()))?;
                 if b.periodic[2] {

@@ -3,10 +3,12 @@
 //! analytic resistance minus its value at the outer cutoff, so the lattice carries the rest;
 //! optionally also between each sphere and the walls at zlo and zhi.
 
+mod near_pairs;
 mod pair;
 mod pairs;
 mod wall;
 
+pub use near_pairs::{NearPairs, SKIN_PER_RADIUS};
 pub use pair::{pair_lubrication, LubricationCutoffs, PairLoad};
 pub use pairs::{lubricate, lubricate_walls};
 pub use wall::wall_lubrication;

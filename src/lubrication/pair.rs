@@ -44,7 +44,9 @@ impl LubricationCutoffs {
     /// matrix stays symmetric and its dissipation non-negative (L_c^2 <= L_s L_r).
     pub fn logs(&self, h: f64) -> (f64, f64, f64) {
         let log = |cut: f64| (cut / h).ln().max(0.0);
-        (log(self.sliding), log(self.rotation), log(self.sliding.min(self.rotation)))
+        let slide = log(self.sliding);
+        let spin = if self.rotation == self.sliding { slide } else { log(self.rotation) };
+        (slide, spin, if self.sliding <= self.rotation { slide } else { spin })
     }
 }
 
@@ -56,16 +58,74 @@ pub struct PairLoad {
     pub torque2: [f64; 3],
 }
 
-type V3 = nalgebra::Vector3<f64>;
+/// a . b
+#[inline(always)]
+fn dot(a: [f64; 3], b: [f64; 3]) -> f64 {
+    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
+}
 
-/// The component of `v` perpendicular to the unit vector `n`.
-fn perp(v: V3, n: V3) -> V3 {
-    v - n * v.dot(&n)
+/// a x b
+#[inline(always)]
+fn cross(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
+    [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]]
+}
+
+/// The unit vector from sphere 1 to sphere 2 and the (held) gap h = max(gap, inner) of two
+/// spheres of radius `a` at `x1`, `x2`; `None` when the gap is at or beyond the outer cutoff.
+#[inline(always)]
+pub(crate) fn pair_geometry(a: f64, x1: [f64; 3], x2: [f64; 3], cut: &LubricationCutoffs) -> Option<([f64; 3], f64)> {
+    let r = [x2[0] - x1[0], x2[1] - x1[1], x2[2] - x1[2]];
+    let dist = dot(r, r).sqrt();
+    let gap = dist - 2.0 * a;
+    if gap >= cut.outer || dist == 0.0 {
+        return None;
+    }
+    let inv = 1.0 / dist;
+    Some(([r[0] * inv, r[1] * inv, r[2] * inv], gap.max(cut.inner)))
+}
+
+/// The load of a pair at the unit vector `n` and held gap `h`, given the mode logarithms
+/// `(slide, spin, couple)` of `LubricationCutoffs::logs` at `h`, the velocity difference
+/// `du = u1 - u2` and the spins.
+#[allow(clippy::too_many_arguments)]
+#[inline(always)]
+pub(crate) fn pair_load(
+    a: f64,
+    n: [f64; 3],
+    h: f64,
+    (slide, spin, couple): (f64, f64, f64),
+    du: [f64; 3],
+    w1: [f64; 3],
+    w2: [f64; 3],
+    eta: f64,
+    outer: f64,
+) -> PairLoad {
+    // pi eta a, pi eta a^2, pi eta a^3
+    let k1 = PI * eta * a;
+    let (k2, k3) = (k1 * a, k1 * a * a);
+    let squeeze = -1.5 * k2 * (1.0 / h - 1.0 / outer) * dot(du, n);
+    let (c_slide, c_couple, rot) = (k1 * slide, k2 * couple, -1.6 * k3 * spin);
+    let ws = [w1[0] + w2[0], w1[1] + w2[1], w1[2] + w2[2]];
+    let (n_x_ws, n_x_du) = (cross(n, ws), cross(n, du));
+    // the perpendicular parts of du, w1 + w2 / 4 and w2 + w1 / 4
+    let (du_n, w1_n, w2_n) = (dot(du, n), dot(w1, n), dot(w2, n));
+    let mut load = PairLoad::default();
+    for k in 0..3 {
+        let du_perp = du[k] - n[k] * du_n;
+        let (w1_perp, w2_perp) = (w1[k] - n[k] * w1_n, w2[k] - n[k] * w2_n);
+        load.force[k] = n[k] * squeeze - du_perp * c_slide + n_x_ws[k] * c_couple;
+        let slide_torque = -n_x_du[k] * c_couple;
+        load.torque1[k] = slide_torque + (w1_perp + 0.25 * w2_perp) * rot;
+        load.torque2[k] = slide_torque + (w2_perp + 0.25 * w1_perp) * rot;
+    }
+    load
 }
 
 /// Lubrication between two spheres of radius `a`, centres `x1`, `x2`, velocities `u1`, `u2`,
 /// angular velocities `w1`, `w2`, in a fluid of dynamic viscosity `eta`. `None` when the gap is
-/// at or beyond the outer cutoff.
+/// at or beyond the outer cutoff. Plain f64 arithmetic; the logarithm is taken once when the
+/// modes share their cutoff. (The pass over many pairs, `NearPairs`, runs the same two steps
+/// over all pairs in turn, with the same arithmetic.)
 #[allow(clippy::too_many_arguments)]
 pub fn pair_lubrication(
     a: f64,
@@ -78,32 +138,20 @@ pub fn pair_lubrication(
     eta: f64,
     cut: LubricationCutoffs,
 ) -> Option<PairLoad> {
-    let (x1, x2, u1, u2, w1, w2) = (V3::from(x1), V3::from(x2), V3::from(u1), V3::from(u2), V3::from(w1), V3::from(w2));
-    let r = x2 - x1;
-    let dist = r.norm();
-    let gap = dist - 2.0 * a;
-    if gap >= cut.outer || dist == 0.0 {
-        return None;
-    }
-    let h = gap.max(cut.inner);
-    let n = r / dist;
-    let (slide, spin, couple) = cut.logs(h);
-    let du = u1 - u2;
-    let ws = w1 + w2;
-
-    let squeeze = -1.5 * PI * eta * a * a * (1.0 / h - 1.0 / cut.outer) * du.dot(&n);
-    let force = n * squeeze - perp(du, n) * (PI * eta * a * slide) + n.cross(&ws) * (PI * eta * a * a * couple);
-    let slide_torque = n.cross(&du) * (-PI * eta * a * a * couple);
-    let rot = -1.6 * PI * eta * a * a * a * spin;
-    let torque1 = slide_torque + perp(w1 + w2 * 0.25, n) * rot;
-    let torque2 = slide_torque + perp(w2 + w1 * 0.25, n) * rot;
-    let (force, torque1, torque2) = (force.into(), torque1.into(), torque2.into());
-    Some(PairLoad { force, torque1, torque2 })
+    let (n, h) = pair_geometry(a, x1, x2, &cut)?;
+    let du = [u1[0] - u2[0], u1[1] - u2[1], u1[2] - u2[2]];
+    Some(pair_load(a, n, h, cut.logs(h), du, w1, w2, eta, cut.outer))
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    type V3 = nalgebra::Vector3<f64>;
+
+    fn perp(v: V3, n: V3) -> V3 {
+        v - n * v.dot(&n)
+    }
 
     const CUT: LubricationCutoffs = LubricationCutoffs { inner: 1e-3, outer: 0.25, sliding: 0.25, rotation: 0.25 };
     const ETA: f64 = 2.0;

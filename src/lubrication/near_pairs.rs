@@ -1,0 +1,464 @@
+//! A Verlet list of the near pairs: every pair of entries whose surface gap was below the outer
+//! cutoff plus a skin when the list was built, found by a cell search. It stays valid while no
+//! entry has moved more than half the skin since then (two spheres then close their gap by at
+//! most one skin), so the lubrication pass of a DEM step walks the list instead of searching.
+//! It is rebuilt when an entry moved further, or when the entries are not the ones of the build
+//! (their number, owned count, tags or radii differ: LAMMPS reorders atoms and makes new
+//! ghosts when it reneighbours), or when the cutoff changed.
+//!
+//! The pairs are kept sorted by (i, j), and the loads are added in that order, so the result is
+//! the same to the bit as that of any complete search visiting the pairs in the same order.
+
+use crate::coupling::{SphereLoads, Spheres};
+use crate::error::Result;
+
+use super::pair::{pair_geometry, pair_load};
+use super::LubricationCutoffs;
+
+/// The skin, in sphere radii. The spheres of the runs this fix is for move slowly on the DEM
+/// time scale (a spinner moves ~1e-6 d per DEM step), so a thin skin costs few rebuilds, while
+/// the list's extra pairs (gap between the outer cutoff and outer + skin) are walked every step:
+/// 0.1 a adds a fifth to the pairs at the default outer cutoff of d/4. Rebuilds are more often
+/// forced by LAMMPS reneighbouring (new ghosts) than by this skin. Internal: it changes the
+/// cost only, never a result.
+pub const SKIN_PER_RADIUS: f64 = 0.1;
+
+/// Rebuild when an entry has moved this fraction of the skin: just under half, so that round-off
+/// in the distances cannot hide a pair that came within the cutoff.
+const MOVE_LIMIT: f64 = 0.49;
+
+/// Should this rank compute the pair of entries `i < j`? Owned-owned: yes. Owned-ghost: only on
+/// the rank where the owned sphere has the smaller ID (the other rank sees the mirror case).
+/// Ghost-ghost, or a sphere and its own periodic image: no.
+pub(crate) fn computes_pair(spheres: &Spheres, i: usize, j: usize) -> bool {
+    let (owned_i, owned_j) = (i < spheres.n_owned, j < spheres.n_owned);
+    let (ti, tj) = (spheres.tag[i], spheres.tag[j]);
+    if ti == tj {
+        return false;
+    }
+    match (owned_i, owned_j) {
+        (true, true) => true,
+        (true, false) => ti < tj,
+        (false, true) => tj < ti,
+        (false, false) => false,
+    }
+}
+
+/// The persistent list of near pairs and what it was built for.
+#[derive(Debug, Default)]
+pub struct NearPairs {
+    /// Entry pairs i < j this rank computes, sorted.
+    pairs: Vec<[u32; 2]>,
+    /// Positions, tags and radii of the entries at the build, and the owned count.
+    built_x: Vec<f64>,
+    built_tag: Vec<i64>,
+    built_radius: Vec<f64>,
+    built_owned: usize,
+    /// The outer cutoff and skin of the build (NaN: never built).
+    built_outer: f64,
+    skin: f64,
+    builds: u64,
+    passes: u64,
+    scratch: PassScratch,
+}
+
+impl NearPairs {
+    pub fn new() -> NearPairs {
+        NearPairs { built_outer: f64::NAN, ..NearPairs::default() }
+    }
+
+    /// Lists built so far, and lubrication passes made.
+    pub fn builds(&self) -> u64 {
+        self.builds
+    }
+
+    pub fn passes(&self) -> u64 {
+        self.passes
+    }
+
+    /// Pairs in the list now.
+    pub fn len(&self) -> usize {
+        self.pairs.len()
+    }
+
+    pub fn is_empty(&self) -> bool {
+        self.pairs.is_empty()
+    }
+
+    /// Add the lubrication corrections of every pair of `spheres` (equal radii) closer than the
+    /// outer cutoff to `loads`, in a fluid of dynamic viscosity `eta`, rebuilding the list first
+    /// if it is stale.
+    pub fn lubricate(
+        &mut self,
+        spheres: &Spheres,
+        eta: f64,
+        cut: LubricationCutoffs,
+        loads: &mut SphereLoads,
+    ) -> Result<()> {
+        if self.stale(spheres, cut.outer) {
+            let a_max = spheres.radius.iter().cloned().fold(0.0, f64::max);
+            self.build(spheres, cut.outer, SKIN_PER_RADIUS * a_max)?;
+        }
+        self.passes += 1;
+        add_pairs(&self.pairs, spheres, eta, cut, loads, &mut self.scratch);
+        Ok(())
+    }
+
+    /// Whether the list was built for other entries or another cutoff, or an entry has moved
+    /// more than `MOVE_LIMIT` skins since the build.
+    fn stale(&self, spheres: &Spheres, outer: f64) -> bool {
+        if self.built_outer != outer
+            || spheres.n_owned != self.built_owned
+            || spheres.tag != self.built_tag.as_slice()
+            || spheres.radius != self.built_radius.as_slice()
+        {
+            return true;
+        }
+        let limit = (MOVE_LIMIT * self.skin).powi(2);
+        let mut moved = 0.0f64;
+        for (x, b) in spheres.x.chunks_exact(3).zip(self.built_x.chunks_exact(3)) {
+            let d = [x[0] - b[0], x[1] - b[1], x[2] - b[2]];
+            moved = moved.max(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+        }
+        // NaN positions: rebuild (the search then finds what it finds; the loads carry the NaN)
+        !(moved <= limit)
+    }
+
+    /// Build the list of pairs with a gap below `outer + skin` by a cell search.
+    fn build(&mut self, spheres: &Spheres, outer: f64, skin: f64) -> Result<()> {
+        self.pairs = search_pairs(spheres, outer + skin)?;
+        self.built_x.clear();
+        self.built_x.extend_from_slice(spheres.x);
+        self.built_tag.clear();
+        self.built_tag.extend_from_slice(spheres.tag);
+        self.built_radius.clear();
+        self.built_radius.extend_from_slice(spheres.radius);
+        self.built_owned = spheres.n_owned;
+        self.built_outer = outer;
+        self.skin = skin;
+        self.builds += 1;
+        Ok(())
+    }
+}
+
+/// The pairs i < j this rank computes whose surface gap is below `reach`, sorted, by a cell
+/// search (cells of side 2 a_max + reach). Refuses unequal radii within reach.
+pub(crate) fn search_pairs(spheres: &Spheres, reach: f64) -> Result<Vec<[u32; 2]>> {
+    let n = spheres.len();
+    let mut pairs = Vec::new();
+    if n < 2 {
+        return Ok(pairs);
+    }
+    if n > u32::MAX as usize {
+        return Err(crate::fix_error!("lubrication: {n} sphere entries on one rank is more than the list holds"));
+    }
+    let a_max = spheres.radius.iter().cloned().fold(0.0, f64::max);
+    let cell = 2.0 * a_max + reach;
+    let mut lo = [f64::INFINITY; 3];
+    let mut hi = [f64::NEG_INFINITY; 3];
+    for i in 0..n {
+        let x = spheres.position(i);
+        for k in 0..3 {
+            lo[k] = lo[k].min(x[k]);
+            hi[k] = hi[k].max(x[k]);
+        }
+    }
+    let dims: [usize; 3] = [0, 1, 2].map(|k| (((hi[k] - lo[k]) / cell).floor() as usize + 1).max(1));
+    let cell_of =
+        |x: [f64; 3]| -> [usize; 3] { [0, 1, 2].map(|k| (((x[k] - lo[k]) / cell) as usize).min(dims[k] - 1)) };
+    let flat = |c: [usize; 3]| (c[2] * dims[1] + c[1]) * dims[0] + c[0];
+    // head of each cell's list, next entry in the same cell
+    let mut head = vec![usize::MAX; dims[0] * dims[1] * dims[2]];
+    let mut next = vec![usize::MAX; n];
+    for i in (0..n).rev() {
+        let c = flat(cell_of(spheres.position(i)));
+        next[i] = head[c];
+        head[c] = i;
+    }
+    for i in 0..n {
+        let xi = spheres.position(i);
+        let ci = cell_of(xi);
+        let first = pairs.len();
+        let span = |c: usize, d: usize| c.saturating_sub(1)..=(c + 1).min(d - 1);
+        for cz in span(ci[2], dims[2]) {
+            for cy in span(ci[1], dims[1]) {
+                for cx in span(ci[0], dims[0]) {
+                    let mut j = head[flat([cx, cy, cz])];
+                    while j != usize::MAX {
+                        if j > i && computes_pair(spheres, i, j) && within(spheres, i, j, reach)? {
+                            pairs.push([i as u32, j as u32]);
+                        }
+                        j = next[j];
+                    }
+                }
+            }
+        }
+        pairs[first..].sort_unstable();
+    }
+    debug_assert!(pairs.windows(2).all(|w| w[0] < w[1]));
+    Ok(pairs)
+}
+
+/// Whether entries `i` and `j` have a surface gap below `reach`; refuses unequal radii there.
+fn within(spheres: &Spheres, i: usize, j: usize, reach: f64) -> Result<bool> {
+    let (xi, xj) = (spheres.position(i), spheres.position(j));
+    let d = [xj[0] - xi[0], xj[1] - xi[1], xj[2] - xi[2]];
+    let (ai, aj) = (spheres.radius[i], spheres.radius[j]);
+    let near = (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt() - ai - aj < reach;
+    if near && (ai - aj).abs() > 1e-9 * ai.max(aj) {
+        return Err(crate::fix_error!(
+            "lubrication supports equal spheres only: spheres {} and {} have radii {ai} and {aj}",
+            spheres.tag[i],
+            spheres.tag[j]
+        ));
+    }
+    Ok(near)
+}
+
+/// Work space of a pass: the listed pairs within the cutoff, their unit vectors, held gaps and
+/// mode logarithms (kept between passes to save the allocations).
+#[derive(Debug, Default)]
+pub(crate) struct PassScratch {
+    near: Vec<[u32; 2]>,
+    geometry: Vec<([f64; 3], f64)>,
+    logs: Vec<(f64, f64, f64)>,
+}
+
+/// Add the corrections of the listed pairs (in their order) to `loads`. Three sweeps over the
+/// pairs: geometry (which are within the cutoff), the logarithms, the loads; each sweep's pairs
+/// are independent, so the square roots and logarithms of successive pairs overlap.
+pub(crate) fn add_pairs(
+    pairs: &[[u32; 2]],
+    spheres: &Spheres,
+    eta: f64,
+    cut: LubricationCutoffs,
+    loads: &mut SphereLoads,
+    scratch: &mut PassScratch,
+) {
+    let PassScratch { near, geometry, logs } = scratch;
+    near.clear();
+    geometry.clear();
+    for &[i, j] in pairs {
+        let (i, j) = (i as usize, j as usize);
+        if let Some(g) = pair_geometry(spheres.radius[i], spheres.position(i), spheres.position(j), &cut) {
+            near.push([i as u32, j as u32]);
+            geometry.push(g);
+        }
+    }
+    logs.clear();
+    logs.extend(geometry.iter().map(|&(_, h)| cut.logs(h)));
+    for ((&[i, j], &(n, h)), &l) in near.iter().zip(geometry.iter()).zip(logs.iter()) {
+        let (i, j) = (i as usize, j as usize);
+        let (ui, uj) = (spheres.velocity(i), spheres.velocity(j));
+        let du = [ui[0] - uj[0], ui[1] - uj[1], ui[2] - uj[2]];
+        let p = pair_load(
+            spheres.radius[i],
+            n,
+            h,
+            l,
+            du,
+            spheres.angular_velocity(i),
+            spheres.angular_velocity(j),
+            eta,
+            cut.outer,
+        );
+        let (fi, ti) = (&mut loads.force[3 * i..3 * i + 3], &mut loads.torque[3 * i..3 * i + 3]);
+        for k in 0..3 {
+            fi[k] += p.force[k];
+            ti[k] += p.torque1[k];
+        }
+        let (fj, tj) = (&mut loads.force[3 * j..3 * j + 3], &mut loads.torque[3 * j..3 * j + 3]);
+        for k in 0..3 {
+            fj[k] -= p.force[k];
+            tj[k] += p.torque2[k];
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const A: f64 = 0.5;
+    const L: f64 = 12.0;
+    const CUT: LubricationCutoffs = LubricationCutoffs { inner: 1e-3, outer: 0.25, sliding: 0.25, rotation: 0.25 };
+
+    struct Rng(u64);
+    impl Rng {
+        fn next(&mut self) -> f64 {
+            self.0 ^= self.0 << 13;
+            self.0 ^= self.0 >> 7;
+            self.0 ^= self.0 << 17;
+            (self.0 >> 11) as f64 / (1u64 << 53) as f64 - 0.5
+        }
+    }
+
+    /// A monolayer of owned spheres (tag, centre) in a periodic L x L box, dense enough that many
+    /// pairs sit near the cutoff; spheres near x = 0 also appear as ghosts at x + L.
+    struct Layer {
+        tag: Vec<i64>,
+        x: Vec<[f64; 3]>,
+        v: Vec<[f64; 3]>,
+        w: Vec<[f64; 3]>,
+    }
+
+    impl Layer {
+        fn new(rng: &mut Rng) -> Layer {
+            let mut x: Vec<[f64; 3]> = Vec::new();
+            while x.len() < 70 {
+                let p = [(rng.next() + 0.5) * L, (rng.next() + 0.5) * L, 0.5 + 0.05 * rng.next()];
+                let free = x.iter().all(|q| {
+                    let d: Vec<f64> = (0..3).map(|k| p[k] - q[k]).collect();
+                    (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt() > 2.0 * A + 0.02
+                });
+                if free {
+                    x.push(p);
+                }
+            }
+            let n = x.len();
+            let mut r3 = || [rng.next(), rng.next(), rng.next()];
+            let v = (0..n).map(|_| r3()).collect();
+            let w = (0..n).map(|_| r3()).collect();
+            Layer { tag: (1..=n as i64).collect(), x, v, w }
+        }
+
+        /// Entries as LAMMPS hands them over: owned spheres in `order`, then the ghost images
+        /// (x + L) of those within `ghost_reach` of x = 0, in the same order.
+        fn entries(&self, order: &[usize], ghost_reach: f64) -> (usize, Vec<f64>, Vec<f64>, Vec<f64>, Vec<i64>) {
+            let ghosts: Vec<usize> = order.iter().cloned().filter(|&i| self.x[i][0] < ghost_reach).collect();
+            let (mut x, mut v, mut w, mut tag) = (Vec::new(), Vec::new(), Vec::new(), Vec::new());
+            for (k, &i) in order.iter().chain(&ghosts).enumerate() {
+                let shift = if k < order.len() { 0.0 } else { L };
+                x.extend_from_slice(&[self.x[i][0] + shift, self.x[i][1], self.x[i][2]]);
+                v.extend_from_slice(&self.v[i]);
+                w.extend_from_slice(&self.w[i]);
+                tag.push(self.tag[i]);
+            }
+            (order.len(), x, v, w, tag)
+        }
+    }
+
+    /// Every pair this rank computes, in the order (i, j), without any search.
+    fn all_pairs(s: &Spheres) -> Vec<[u32; 2]> {
+        let n = s.len();
+        (0..n)
+            .flat_map(|i| (i + 1..n).map(move |j| [i as u32, j as u32]))
+            .filter(|&[i, j]| computes_pair(s, i as usize, j as usize))
+            .collect()
+    }
+
+    /// The pairs within the cutoff now (entry tags, so they compare across reorders).
+    fn interacting(s: &Spheres) -> Vec<(i64, i64)> {
+        let mut p: Vec<(i64, i64)> = all_pairs(s)
+            .into_iter()
+            .filter(|&[i, j]| pair_geometry(A, s.position(i as usize), s.position(j as usize), &CUT).is_some())
+            .map(|[i, j]| (s.tag[i as usize].min(s.tag[j as usize]), s.tag[i as usize].max(s.tag[j as usize])))
+            .collect();
+        p.sort_unstable();
+        p
+    }
+
+    /// Over 80 DEM steps of moving spheres (each moves up to ~0.2 skin per step, mostly in a direction of its own, so the list
+    /// lives several steps and pairs cross the cutoff inside its life), a reorder of the entries,
+    /// a ghost that appears, and one sphere jumping two skins: the list gives
+    /// bitwise the loads of all pairs computed without a search, and of the fresh cell search.
+    #[test]
+    fn the_list_gives_the_loads_of_the_complete_search_bitwise() {
+        let mut rng = Rng(0x9e3779b97f4a7c15);
+        let mut layer = Layer::new(&mut rng);
+        let n_owned = layer.x.len();
+        let mut order: Vec<usize> = (0..n_owned).collect();
+        let mut ghost_reach = 1.5;
+        let mut list = NearPairs::new();
+        let (mut at_build, mut changed_inside_a_life, mut forced) = (Vec::new(), 0, 0);
+        let step_size = 0.3 * SKIN_PER_RADIUS * A;
+        let drift: Vec<[f64; 2]> = (0..n_owned).map(|_| [rng.next(), rng.next()]).collect();
+        for step in 0..80 {
+            let builds_before = list.builds();
+            let mut must_build = step == 0;
+            match step {
+                30 => {
+                    // LAMMPS reorders atoms: same positions, other entry order
+                    order.reverse();
+                    order.swap(3, 17);
+                    must_build = true;
+                }
+                50 => {
+                    // a new ghost: the entry count changes
+                    ghost_reach = 2.0;
+                    must_build = true;
+                }
+                65 => {
+                    // one sphere jumps two skins in a step
+                    layer.x[order[5]][1] += 2.0 * SKIN_PER_RADIUS * A;
+                    must_build = true;
+                }
+                _ => {
+                    // each sphere drifts its own way, with some noise
+                    for (p, d) in layer.x.iter_mut().zip(&drift) {
+                        for k in 0..2 {
+                            p[k] += step_size * (d[k] + 0.5 * rng.next());
+                        }
+                    }
+                }
+            }
+            for (c, _) in layer.v.iter_mut().zip(0..) {
+                c[0] += 0.1 * rng.next();
+            }
+            let (owned, x, v, w, tag) = layer.entries(&order, ghost_reach);
+            let radius = vec![A; tag.len()];
+            let s = Spheres::new(owned, &x, &v, &w, &radius, &tag).unwrap();
+            let n = s.len();
+            let (mut f, mut t) = (vec![0.0; 3 * n], vec![0.0; 3 * n]);
+            list.lubricate(&s, 1.3, CUT, &mut SphereLoads::new(n, &mut f, &mut t).unwrap()).unwrap();
+            let (mut f_all, mut t_all) = (vec![0.0; 3 * n], vec![0.0; 3 * n]);
+            let mut loads = SphereLoads::new(n, &mut f_all, &mut t_all).unwrap();
+            add_pairs(&all_pairs(&s), &s, 1.3, CUT, &mut loads, &mut PassScratch::default());
+            let (mut f_cell, mut t_cell) = (vec![0.0; 3 * n], vec![0.0; 3 * n]);
+            super::super::lubricate(&s, 1.3, CUT, &mut SphereLoads::new(n, &mut f_cell, &mut t_cell).unwrap()).unwrap();
+            assert!(f.iter().any(|&v| v != 0.0), "step {step}: no pair acts");
+            assert_eq!(f, f_all, "step {step}: forces");
+            assert_eq!(t, t_all, "step {step}: torques");
+            assert_eq!((&f, &t), (&f_cell, &t_cell), "step {step}: against the cell search");
+            let built = list.builds() > builds_before;
+            if must_build {
+                assert!(built, "step {step}: the list must be rebuilt");
+                forced += 1;
+            }
+            let now = interacting(&s);
+            if built {
+                at_build = now;
+            } else if now != at_build {
+                changed_inside_a_life += 1;
+            }
+        }
+        eprintln!("{} builds, pairs changed inside a life {changed_inside_a_life} times", list.builds());
+        assert_eq!(forced, 4);
+        // the list is reused, and pairs came within (or left) the cutoff while it was
+        assert!(list.builds() < 40, "{} builds in 80 steps", list.builds());
+        assert!(changed_inside_a_life >= 5, "pairs changed inside a list's life only {changed_inside_a_life} times");
+        assert_eq!(list.passes(), 80);
+    }
+
+    /// Spheres that do not move: one build, however many passes; a changed cutoff rebuilds.
+    #[test]
+    fn a_still_configuration_is_searched_once() {
+        let mut rng = Rng(7);
+        let layer = Layer::new(&mut rng);
+        let order: Vec<usize> = (0..layer.x.len()).collect();
+        let (owned, x, v, w, tag) = layer.entries(&order, 1.5);
+        let radius = vec![A; tag.len()];
+        let s = Spheres::new(owned, &x, &v, &w, &radius, &tag).unwrap();
+        let n = s.len();
+        let mut list = NearPairs::new();
+        let (mut f, mut t) = (vec![0.0; 3 * n], vec![0.0; 3 * n]);
+        for _ in 0..10 {
+            list.lubricate(&s, 1.0, CUT, &mut SphereLoads::new(n, &mut f, &mut t).unwrap()).unwrap();
+        }
+        assert_eq!(list.builds(), 1);
+        assert!(!list.is_empty());
+        let wider = LubricationCutoffs::new(1e-3, 0.3);
+        list.lubricate(&s, 1.0, wider, &mut SphereLoads::new(n, &mut f, &mut t).unwrap()).unwrap();
+        assert_eq!(list.builds(), 2);
+    }
+}

@@ -53,6 +53,8 @@ struct FixLbSpinner::Impl {
   size_t n_owned = 0;
   std::vector<double> x, v, omega, radius, force, torque;
   std::vector<int64_t> tag;
+  // the entries are all owned and ghost atoms in LAMMPS's order (group all): entry j is atom j
+  bool all_atoms = false;
 
   // the packed data as the bridge's view (valid until the buffers are resized)
   lbspinner::SphereData view()
@@ -284,6 +286,7 @@ void FixLbSpinner::pack_spheres()
   int *mask = atom->mask;
   Impl &m = *impl;
 
+  m.all_atoms = false;
   m.index.clear();
   for (int i = 0; i < nall; i++)
     if (mask[i] & groupbit) m.index.push_back(i);
@@ -318,13 +321,22 @@ void FixLbSpinner::scatter_loads(int column)
 {
   Impl &m = *impl;
   int nall = atom->nlocal + atom->nghost;
-  for (int i = 0; i < nall; i++)
-    for (int k = 0; k < NLOAD; k++) loads[i][column + k] = 0.0;
-  for (size_t j = 0; j < m.index.size(); j++) {
-    int i = m.index[j];
-    for (int k = 0; k < 3; k++) {
-      loads[i][column + k] = m.force[3 * j + k];
-      loads[i][column + 3 + k] = m.torque[3 * j + k];
+  if (m.all_atoms) {
+    // every atom is an entry: each row is written, none needs clearing
+    for (int i = 0; i < nall; i++)
+      for (int k = 0; k < 3; k++) {
+        loads[i][column + k] = m.force[3 * i + k];
+        loads[i][column + 3 + k] = m.torque[3 * i + k];
+      }
+  } else {
+    for (int i = 0; i < nall; i++)
+      for (int k = 0; k < NLOAD; k++) loads[i][column + k] = 0.0;
+    for (size_t j = 0; j < m.index.size(); j++) {
+      int i = m.index[j];
+      for (int k = 0; k < 3; k++) {
+        loads[i][column + k] = m.force[3 * j + k];
+        loads[i][column + 3 + k] = m.torque[3 * j + k];
+      }
     }
   }
   reverse_column = column;
@@ -355,10 +367,32 @@ void FixLbSpinner::couple()
 
 void FixLbSpinner::lubricate()
 {
-  pack_spheres();
   Impl &m = *impl;
+  int nlocal = atom->nlocal;
+  int nall = nlocal + atom->nghost;
+  lbspinner::SphereData view;
+  if (igroup == 0 && nall > 0) {
+    // group all, every DEM step: hand Rust LAMMPS's own arrays (contiguous, 3 per atom), no copy
+    m.all_atoms = true;
+    m.n_owned = nlocal;
+    m.tag.resize(nall);
+    for (int i = 0; i < nall; i++) m.tag[i] = atom->tag[i];
+    m.force.resize(3 * nall);
+    m.torque.resize(3 * nall);
+    view = lbspinner::SphereData{m.n_owned,
+                                 rust::Slice<const double>(atom->x[0], 3 * (size_t) nall),
+                                 rust::Slice<const double>(atom->v[0], 3 * (size_t) nall),
+                                 rust::Slice<const double>(atom->omega[0], 3 * (size_t) nall),
+                                 rust::Slice<const double>(atom->radius, (size_t) nall),
+                                 rust::Slice<const int64_t>(m.tag.data(), m.tag.size()),
+                                 rust::Slice<double>(m.force.data(), m.force.size()),
+                                 rust::Slice<double>(m.torque.data(), m.torque.size())};
+  } else {
+    pack_spheres();
+    view = m.view();
+  }
   try {
-    m.solver->lubricate(m.view());
+    m.solver->lubricate(view);
   } catch (rust::Error &e) {
     error->one(FLERR, std::string(e.what()));
   }
@@ -440,13 +474,17 @@ void FixLbSpinner::apply_loads()
   double **torque = atom->torque;
   int *mask = atom->mask;
   int nlocal = atom->nlocal;
-  double t[3];
+  bool per_atom = false;
+  for (int k = 0; k < 3; k++)
+    per_atom = per_atom || (torque_var_index[k] >= 0 && torque_atom && input->variable->atomstyle(torque_var_index[k]));
+  double t[3] = {active_torque[0], active_torque[1], active_torque[2]};
   for (int i = 0; i < nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
-    active_torque_of(i, t);
+    if (per_atom) active_torque_of(i, t);
+    const double *held = loads[i] + HYDRO;
     for (int k = 0; k < 3; k++) {
-      f[i][k] += loads[i][HYDRO + k];
-      torque[i][k] += loads[i][HYDRO + 3 + k] + t[k];
+      f[i][k] += held[k];
+      torque[i][k] += held[3 + k] + t[k];
     }
   }
 }

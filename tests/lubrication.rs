@@ -191,3 +191,61 @@ fn wall_corrections_match_the_formulas_and_are_off_by_default() {
     let off = loads("lubrication_wall_off", 0, "");
     assert!(off.iter().all(|v| *v == 0.0), "no wall corrections by default: {off:?}");
 }
+
+/// Two rows of spheres sliding past each other at gap 0.1 (a row of 10 along x at y = 2 moving at
+/// vx = 1, a row at rest at y = 3.1, spacing 1.2, viscosity 0.05), 600 DEM steps: pairs come within and leave the
+/// cutoff, the moving row crosses the periodic and the rank boundary, LAMMPS reneighbours and
+/// sorts its atoms, and the fix's list of near pairs is rebuilt many times. The group `all`
+/// (the shim hands Rust LAMMPS's own arrays) and a group of the same spheres under another name
+/// (the shim packs copies) give the same trajectory to the bit, and 2 ranks agree with 1 to
+/// 1e-12.
+#[test]
+fn a_sliding_run_is_the_same_through_either_path_and_on_two_ranks() {
+    let text = |group: &str, procs: &str| {
+        let mut s = format!(
+            "units lj\natom_style sphere\natom_modify map array sort 20 1.0\nboundary p p f\n\
+             comm_modify vel yes cutoff 1.5\n{procs}\nregion box block 0 12 0 12 0 3\ncreate_box 1 box\n"
+        );
+        for k in 0..10 {
+            let x = 0.3 + 1.2 * k as f64;
+            s.push_str(&format!("create_atoms 1 single {x} 2.0 1.5\ncreate_atoms 1 single {} 3.1 1.5\n", x + 0.35));
+        }
+        s.push_str(&format!(
+            "set type 1 diameter 1.0 density 1.0\nvelocity all set 0 0 0\ngroup moving id <= 20\n\
+             group slider id 1:19:2\nvelocity slider set 1.0 0.05 0.0\ngroup spheres type 1\n\
+             pair_style zero 1.0\npair_coeff * *\nneighbor 0.1 bin\nneigh_modify every 1 delay 0 check yes\n\
+             fix nve all nve/sphere\n\
+             fix hydro {group} lb/spinner dx 0.25 density 1.0 viscosity 0.05 model drag 0 0 lubrication {H_IN} {H_C}\n\
+             thermo 600\n"
+        ));
+        let mut cols = String::from("thermo_style custom step");
+        for (k, q) in ["x[1]", "y[1]", "vx[1]", "vy[1]", "x[2]", "vx[2]", "vy[2]", "x[19]", "vy[19]", "x[20]", "vy[20]"]
+            .iter()
+            .enumerate()
+        {
+            s.push_str(&format!("variable q{k} equal {q}\n"));
+            cols.push_str(&format!(" v_q{k}"));
+        }
+        s + &cols + "\nthermo_modify format float %.17g\nrun 600\n"
+    };
+    let run = |name: &str, np: usize, group: &str| {
+        let procs = if np == 2 { "processors 2 1 1" } else { "" };
+        let run = run_lammps(&scratch(name), np, &text(group, procs), &[]);
+        assert!(run.ok, "{}", run.text);
+        let rows = thermo(&run.log);
+        (rows.last().unwrap()[1..].to_vec(), run.log)
+    };
+    let (all, log) = run("lubrication_slide_all", 0, "all");
+    let (copied, _) = run("lubrication_slide_group", 0, "spheres");
+    assert_eq!(all, copied, "group all vs a named group of the same spheres");
+    // the moving row was slowed by the sliding corrections and pulled the row at rest along
+    assert!(all[2] < 1.0 && all[5] > 0.0, "vx of 1 and 2: {all:?}");
+    // and slid more than one spacing past it: pairs came within the cutoff and left it
+    let slid = (all[0] - all[4]) - (0.3 - 0.65);
+    assert!(slid > 1.2, "sphere 1 slid {slid} past sphere 2: {all:?}");
+    assert!(log.contains("Neighbor list builds"), "{log}");
+    let (two, _) = run("lubrication_slide_2", 2, "all");
+    for (k, (a, b)) in all.iter().zip(&two).enumerate() {
+        assert_close(*a, *b, 1e-12, &format!("column {k}, 1 vs 2 ranks"));
+    }
+}

@@ -78,6 +78,7 @@ impl Solver {
         let mut t = RunTimes {
             updates: self.updates,
             lubrication_steps: self.lubrication_steps.get(),
+            lubrication_builds: self.near_pairs.borrow().builds(),
             output: self.output_seconds,
             lubrication: self.lubrication_seconds.get(),
             ..RunTimes::default()
@@ -98,6 +99,7 @@ impl Solver {
         let run = RunTimes {
             updates: now.updates - start.updates,
             lubrication_steps: now.lubrication_steps - start.lubrication_steps,
+            lubrication_builds: now.lubrication_builds - start.lubrication_builds,
             ..RunTimes::default()
         };
         let phases: [f64; 6] = std::array::from_fn(|k| now.phases()[k] - start.phases()[k]);

@@ -9,6 +9,8 @@ pub struct RunTimes {
     /// LB updates (coupling calls) and DEM steps with lubrication.
     pub updates: u64,
     pub lubrication_steps: u64,
+    /// Builds of the list of near pairs (`crate::lubrication::NearPairs`).
+    pub lubrication_builds: u64,
     /// Mapping the spheres onto the lattice.
     pub map: f64,
     /// Halo exchange of the populations.
@@ -52,7 +54,11 @@ impl RunTimes {
         for (k, name) in NAMES.iter().enumerate() {
             let per = match k {
                 5 if self.lubrication_steps > 0 => {
-                    format!("{:10.4} ms per DEM step", 1e3 * slowest[k] / self.lubrication_steps as f64)
+                    format!(
+                        "{:10.4} ms per DEM step ({} builds of the pair list on this rank)",
+                        1e3 * slowest[k] / self.lubrication_steps as f64,
+                        self.lubrication_builds
+                    )
                 }
                 5 => String::new(),
                 _ if self.updates > 0 => format!("{:10.4} ms per LB update", 1e3 * slowest[k] / self.updates as f64),
@@ -83,14 +89,14 @@ mod tests {
 
     #[test]
     fn report_lists_every_phase_with_per_step_costs() {
-        let times = RunTimes { updates: 10, lubrication_steps: 100, ..Default::default() };
+        let times = RunTimes { updates: 10, lubrication_steps: 100, lubrication_builds: 3, ..Default::default() };
         let slowest = [0.1, 0.02, 0.5, 0.05, 0.0, 0.2];
         let report = times.report(&slowest, &slowest, 0.01, 100, 10);
         assert!(report.contains("100 steps, 10 LB updates at nevery 10"), "{report}");
         let sweep = report.lines().find(|l| l.contains("sweep")).unwrap();
         assert!(sweep.contains("50.0000 ms per LB update") && sweep.contains("56.8%"), "{sweep}");
         let lub = report.lines().find(|l| l.contains("lubrication")).unwrap();
-        assert!(lub.contains("2.0000 ms per DEM step"), "{lub}");
+        assert!(lub.contains("2.0000 ms per DEM step (3 builds of the pair list"), "{lub}");
         let mut acc = 0.0;
         assert_eq!(timed(&mut acc, || 7), 7);
         assert!(acc >= 0.0);

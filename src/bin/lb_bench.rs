@@ -1,7 +1,8 @@
 //! `lb_bench`: the machine's memory copy bandwidth and the LB update rate (MLUPS) of the paper's
 //! 480 x 480 x 12 lattice, without spheres and with 7334 spheres at area fraction 0.4 (d = 4 dx),
 //! and the fraction of the bandwidth limit each reaches; the node-by-node reference sweep beside
-//! the row kernel; mapping per sphere; the lubrication pass per DEM step; and the projected time
+//! the row kernel; mapping per sphere; the lubrication pass per DEM step (a cell search every
+//! step, and the Verlet list over moving steps with its rebuilds); and the projected time
 //! of the paper's 50-lap run. Not a test: run it on a quiet machine.
 //!
 //!   cargo run --release --bin lb_bench [-- --steps N --size NX NY NZ --phi PHI]
@@ -217,14 +218,47 @@ fn main() {
         let mut loads = lbspinner::coupling::SphereLoads::new(n, &mut f, &mut t).unwrap();
         lbspinner::lubrication::lubricate(&spheres_lammps, 1.0, cut, &mut loads).unwrap();
     }
-    let lubrication = a.elapsed().as_secs_f64() / reps as f64;
-    println!("  lubrication pass: {:.3} ms per DEM step ({n} spheres, cell search every step)", 1e3 * lubrication);
+    let searched = a.elapsed().as_secs_f64() / reps as f64;
+    println!("  lubrication pass, cell search every step: {:.3} ms per DEM step ({n} spheres)", 1e3 * searched);
+    // the Verlet list over moving steps: each sphere drifts its own way in the plane by `step`
+    // (units of d) per DEM step; best of 3 rounds of 200 steps, each round from the start
+    let drift: Vec<[f64; 2]> = (0..n).map(|i| (i as f64 * 2.399963).sin_cos().into()).collect();
+    let mut lubrication = 0.0;
+    for step in [0.0, 1e-4, 1e-3] {
+        let (mut best, mut builds, mut passes) = (f64::INFINITY, 0, 0);
+        for _ in 0..3 {
+            let mut list = lbspinner::lubrication::NearPairs::new();
+            let mut xs = x.clone();
+            let mut seconds = 0.0;
+            for _ in 0..200 {
+                for (p, d) in xs.chunks_exact_mut(3).zip(&drift) {
+                    p[0] += step * d[0];
+                    p[1] += step * d[1];
+                }
+                let s = lbspinner::coupling::Spheres::new(n, &xs, &v, &w, &radius, &tag).unwrap();
+                let a = Instant::now();
+                let mut loads = lbspinner::coupling::SphereLoads::new(n, &mut f, &mut t).unwrap();
+                list.lubricate(&s, 1.0, cut, &mut loads).unwrap();
+                seconds += a.elapsed().as_secs_f64();
+            }
+            best = f64::min(best, seconds / 200.0);
+            (builds, passes) = (list.builds(), list.passes());
+        }
+        println!(
+            "  lubrication pass, Verlet list (skin {} a), spheres moving {step:.0e} d per step: {:.3} ms per DEM step, {builds} builds in {passes} steps",
+            lbspinner::lubrication::SKIN_PER_RADIUS,
+            1e3 * best
+        );
+        if step == 1e-4 {
+            lubrication = best;
+        }
+    }
 
     // the paper's run: 50 laps at Re = 0.1 are 8.4e5 LB steps; at nevery = 10, 8.4e6 DEM steps
     let (lb_steps, dem_steps) = (8.4e5, 8.4e6);
     let hours = (lb_steps * lb_step_with_spheres + dem_steps * lubrication) / 3600.0;
     println!(
-        "projected 50-lap paper run on this lattice and {threads} thread(s), nevery 10: {:.1} h of LB + {:.1} h of lubrication = {hours:.1} h (LAMMPS's own DEM not included)",
+        "projected 50-lap paper run on this lattice and {threads} thread(s), nevery 10: {:.1} h of LB + {:.1} h of lubrication (Verlet list, 1e-4 d per step) = {hours:.1} h (LAMMPS's own DEM not included)",
         lb_steps * lb_step_with_spheres / 3600.0,
         dem_steps * lubrication / 3600.0
     );

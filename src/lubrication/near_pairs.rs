@@ -115,13 +115,24 @@ impl NearPairs {
             return true;
         }
         let limit = (MOVE_LIMIT * self.skin).powi(2);
-        let mut moved = 0.0f64;
-        for (x, b) in spheres.x.chunks_exact(3).zip(self.built_x.chunks_exact(3)) {
-            let d = [x[0] - b[0], x[1] - b[1], x[2] - b[2]];
-            moved = moved.max(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+        // four entries at a time, without a chain of maxima or early exits (the loop
+        // vectorises); a NaN position counts as moved
+        let moved = |x: &[f64], b: &[f64]| -> bool {
+            let mut any = false;
+            for (x, b) in x.chunks_exact(3).zip(b.chunks_exact(3)) {
+                let d = [x[0] - b[0], x[1] - b[1], x[2] - b[2]];
+                let d2 = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
+                any |= d2 > limit || d2.is_nan();
+            }
+            any
+        };
+        let (x, b) = (spheres.x, self.built_x.as_slice());
+        let whole = x.len() - x.len() % 12;
+        let mut any = false;
+        for (x4, b4) in x[..whole].chunks_exact(12).zip(b[..whole].chunks_exact(12)) {
+            any |= moved(x4, b4);
         }
-        // NaN positions: rebuild (the search then finds what it finds; the loads carry the NaN)
-        !(moved <= limit)
+        any || moved(&x[whole..], &b[whole..])
     }
 
     /// Build the list of pairs with a gap below `outer + skin` by a cell search.
@@ -215,8 +226,8 @@ fn within(spheres: &Spheres, i: usize, j: usize, reach: f64) -> Result<bool> {
     Ok(near)
 }
 
-/// Work space of a pass: the listed pairs within the cutoff, their unit vectors, held gaps and
-/// mode logarithms (kept between passes to save the allocations).
+/// Work space of a pass: the pairs of a block within the cutoff, their unit vectors, held gaps
+/// and mode logarithms (kept between passes to save the allocations).
 #[derive(Debug, Default)]
 pub(crate) struct PassScratch {
     near: Vec<[u32; 2]>,
@@ -224,9 +235,13 @@ pub(crate) struct PassScratch {
     logs: Vec<(f64, f64, f64)>,
 }
 
-/// Add the corrections of the listed pairs (in their order) to `loads`. Three sweeps over the
-/// pairs: geometry (which are within the cutoff), the logarithms, the loads; each sweep's pairs
-/// are independent, so the square roots and logarithms of successive pairs overlap.
+/// Pairs per block of a pass: its work space stays in the first-level cache.
+const BLOCK: usize = 128;
+
+/// Add the corrections of the listed pairs (in their order) to `loads`. Block by block, three
+/// sweeps over the pairs: geometry (which are within the cutoff), the logarithms, the loads;
+/// each sweep's pairs are independent, so the square roots and logarithms of successive pairs
+/// overlap.
 pub(crate) fn add_pairs(
     pairs: &[[u32; 2]],
     spheres: &Spheres,
@@ -236,18 +251,33 @@ pub(crate) fn add_pairs(
     scratch: &mut PassScratch,
 ) {
     let PassScratch { near, geometry, logs } = scratch;
-    near.clear();
-    geometry.clear();
-    for &[i, j] in pairs {
-        let (i, j) = (i as usize, j as usize);
-        if let Some(g) = pair_geometry(spheres.radius[i], spheres.position(i), spheres.position(j), &cut) {
-            near.push([i as u32, j as u32]);
-            geometry.push(g);
+    for block in pairs.chunks(BLOCK) {
+        near.clear();
+        geometry.clear();
+        for &[i, j] in block {
+            let (i, j) = (i as usize, j as usize);
+            if let Some(g) = pair_geometry(spheres.radius[i], spheres.position(i), spheres.position(j), &cut) {
+                near.push([i as u32, j as u32]);
+                geometry.push(g);
+            }
         }
+        logs.clear();
+        logs.extend(geometry.iter().map(|&(_, h)| cut.logs(h)));
+        add_loads(near, geometry, logs, spheres, eta, cut.outer, loads);
     }
-    logs.clear();
-    logs.extend(geometry.iter().map(|&(_, h)| cut.logs(h)));
-    for ((&[i, j], &(n, h)), &l) in near.iter().zip(geometry.iter()).zip(logs.iter()) {
+}
+
+/// The loads of the pairs `near` at their geometry and logarithms, added in their order.
+fn add_loads(
+    near: &[[u32; 2]],
+    geometry: &[([f64; 3], f64)],
+    logs: &[(f64, f64, f64)],
+    spheres: &Spheres,
+    eta: f64,
+    outer: f64,
+    loads: &mut SphereLoads,
+) {
+    for ((&[i, j], &(n, h)), &l) in near.iter().zip(geometry).zip(logs) {
         let (i, j) = (i as usize, j as usize);
         let (ui, uj) = (spheres.velocity(i), spheres.velocity(j));
         let du = [ui[0] - uj[0], ui[1] - uj[1], ui[2] - uj[2]];
@@ -260,7 +290,7 @@ pub(crate) fn add_pairs(
             spheres.angular_velocity(i),
             spheres.angular_velocity(j),
             eta,
-            cut.outer,
+            outer,
         );
         let (fi, ti) = (&mut loads.force[3 * i..3 * i + 3], &mut loads.torque[3 * i..3 * i + 3]);
         for k in 0..3 {
@@ -278,6 +308,7 @@ pub(crate) fn add_pairs(
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::lubrication::pair_lubrication;
 
     const A: f64 = 0.5;
     const L: f64 = 12.0;
@@ -358,10 +389,11 @@ mod tests {
         p
     }
 
-    /// Over 80 DEM steps of moving spheres (each moves up to ~0.2 skin per step, mostly in a direction of its own, so the list
-    /// lives several steps and pairs cross the cutoff inside its life), a reorder of the entries,
-    /// a ghost that appears, and one sphere jumping two skins: the list gives
-    /// bitwise the loads of all pairs computed without a search, and of the fresh cell search.
+    /// Over 80 DEM steps of moving spheres (each moves up to ~0.2 skin per step, mostly in a
+    /// direction of its own, so the list lives several steps and pairs cross the cutoff inside
+    /// its life), a reorder of the entries, a ghost that appears, and one sphere jumping two
+    /// skins: the list gives bitwise the loads of all pairs computed without a search, of the
+    /// fresh cell search, and of `pair_lubrication` pair by pair.
     #[test]
     fn the_list_gives_the_loads_of_the_complete_search_bitwise() {
         let mut rng = Rng(0x9e3779b97f4a7c15);
@@ -416,6 +448,20 @@ mod tests {
             add_pairs(&all_pairs(&s), &s, 1.3, CUT, &mut loads, &mut PassScratch::default());
             let (mut f_cell, mut t_cell) = (vec![0.0; 3 * n], vec![0.0; 3 * n]);
             super::super::lubricate(&s, 1.3, CUT, &mut SphereLoads::new(n, &mut f_cell, &mut t_cell).unwrap()).unwrap();
+            // and pair by pair with `pair_lubrication` (whose modes the pair tests check)
+            let (mut f_pair, mut t_pair) = (vec![0.0; 3 * n], vec![0.0; 3 * n]);
+            for [i, j] in all_pairs(&s).into_iter().map(|p| p.map(|e| e as usize)) {
+                let (u, om) = ((s.velocity(i), s.velocity(j)), (s.angular_velocity(i), s.angular_velocity(j)));
+                if let Some(p) = pair_lubrication(A, s.position(i), s.position(j), u.0, u.1, om.0, om.1, 1.3, CUT) {
+                    for k in 0..3 {
+                        f_pair[3 * i + k] += p.force[k];
+                        t_pair[3 * i + k] += p.torque1[k];
+                        f_pair[3 * j + k] -= p.force[k];
+                        t_pair[3 * j + k] += p.torque2[k];
+                    }
+                }
+            }
+            assert_eq!((&f, &t), (&f_pair, &t_pair), "step {step}: against pair_lubrication");
             assert!(f.iter().any(|&v| v != 0.0), "step {step}: no pair acts");
             assert_eq!(f, f_all, "step {step}: forces");
             assert_eq!(t, t_all, "step {step}: torques");

@@ -103,20 +103,24 @@ pub(crate) fn pair_load(
     // pi eta a, pi eta a^2, pi eta a^3
     let k1 = PI * eta * a;
     let (k2, k3) = (k1 * a, k1 * a * a);
-    let squeeze = -1.5 * k2 * (1.0 / h - 1.0 / outer) * dot(du, n);
+    let du_n = dot(du, n);
+    let squeeze = -1.5 * k2 * (1.0 / h - 1.0 / outer) * du_n;
     let (c_slide, c_couple, rot) = (k1 * slide, k2 * couple, -1.6 * k3 * spin);
-    let ws = [w1[0] + w2[0], w1[1] + w2[1], w1[2] + w2[2]];
-    let (n_x_ws, n_x_du) = (cross(n, ws), cross(n, du));
-    // the perpendicular parts of du, w1 + w2 / 4 and w2 + w1 / 4
-    let (du_n, w1_n, w2_n) = (dot(du, n), dot(w1, n), dot(w2, n));
+    let (n_x_ws, n_x_du) = (cross(n, [w1[0] + w2[0], w1[1] + w2[1], w1[2] + w2[2]]), cross(n, du));
+    // F = n squeeze - (du - n du.n) c_slide + (n x ws) c_couple; the torques take the parts of
+    // s1 = w1 + w2 / 4 and s2 = w2 + w1 / 4 perpendicular to n
+    let f_n = squeeze + du_n * c_slide;
+    let (s1, s2) = (
+        [w1[0] + 0.25 * w2[0], w1[1] + 0.25 * w2[1], w1[2] + 0.25 * w2[2]],
+        [w2[0] + 0.25 * w1[0], w2[1] + 0.25 * w1[1], w2[2] + 0.25 * w1[2]],
+    );
+    let (s1_n, s2_n) = (dot(s1, n), dot(s2, n));
     let mut load = PairLoad::default();
     for k in 0..3 {
-        let du_perp = du[k] - n[k] * du_n;
-        let (w1_perp, w2_perp) = (w1[k] - n[k] * w1_n, w2[k] - n[k] * w2_n);
-        load.force[k] = n[k] * squeeze - du_perp * c_slide + n_x_ws[k] * c_couple;
+        load.force[k] = n[k] * f_n - du[k] * c_slide + n_x_ws[k] * c_couple;
         let slide_torque = -n_x_du[k] * c_couple;
-        load.torque1[k] = slide_torque + (w1_perp + 0.25 * w2_perp) * rot;
-        load.torque2[k] = slide_torque + (w2_perp + 0.25 * w1_perp) * rot;
+        load.torque1[k] = slide_torque + (s1[k] - n[k] * s1_n) * rot;
+        load.torque2[k] = slide_torque + (s2[k] - n[k] * s2_n) * rot;
     }
     load
 }

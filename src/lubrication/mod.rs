@@ -1,7 +1,8 @@
 //! Lubrication corrections (Nguyen & Ladd, Phys. Rev. E 66, 046708, 2002): the near-contact
 //! resistance a lattice of a few nodes per diameter cannot resolve, added pairwise as the
 //! analytic resistance minus its value at the outer cutoff, so the lattice carries the rest;
-//! optionally also between each sphere and the walls at zlo and zhi.
+//! optionally also between each sphere and the walls at zlo and zhi. The fix keeps a Verlet list
+//! of the near pairs across DEM steps (`NearPairs`); `lubricate` searches afresh (the reference).
 
 mod near_pairs;
 mod pair;

@@ -12,7 +12,7 @@
 use crate::coupling::{SphereLoads, Spheres};
 use crate::error::Result;
 
-use super::pair::{pair_geometry, pair_load};
+use super::pairs::{add_pairs, search_pairs, PassScratch};
 use super::LubricationCutoffs;
 
 /// The skin, in sphere radii. The spheres of the runs this fix is for move slowly on the DEM
@@ -26,23 +26,6 @@ pub const SKIN_PER_RADIUS: f64 = 0.1;
 /// Rebuild when an entry has moved this fraction of the skin: just under half, so that round-off
 /// in the distances cannot hide a pair that came within the cutoff.
 const MOVE_LIMIT: f64 = 0.49;
-
-/// Should this rank compute the pair of entries `i < j`? Owned-owned: yes. Owned-ghost: only on
-/// the rank where the owned sphere has the smaller ID (the other rank sees the mirror case).
-/// Ghost-ghost, or a sphere and its own periodic image: no.
-pub(crate) fn computes_pair(spheres: &Spheres, i: usize, j: usize) -> bool {
-    let (owned_i, owned_j) = (i < spheres.n_owned, j < spheres.n_owned);
-    let (ti, tj) = (spheres.tag[i], spheres.tag[j]);
-    if ti == tj {
-        return false;
-    }
-    match (owned_i, owned_j) {
-        (true, true) => true,
-        (true, false) => ti < tj,
-        (false, true) => tj < ti,
-        (false, false) => false,
-    }
-}
 
 /// The persistent list of near pairs and what it was built for.
 #[derive(Debug, Default)]
@@ -152,161 +135,10 @@ impl NearPairs {
     }
 }
 
-/// The pairs i < j this rank computes whose surface gap is below `reach`, sorted, by a cell
-/// search (cells of side 2 a_max + reach). Refuses unequal radii within reach.
-pub(crate) fn search_pairs(spheres: &Spheres, reach: f64) -> Result<Vec<[u32; 2]>> {
-    let n = spheres.len();
-    let mut pairs = Vec::new();
-    if n < 2 {
-        return Ok(pairs);
-    }
-    if n > u32::MAX as usize {
-        return Err(crate::fix_error!("lubrication: {n} sphere entries on one rank is more than the list holds"));
-    }
-    let a_max = spheres.radius.iter().cloned().fold(0.0, f64::max);
-    let cell = 2.0 * a_max + reach;
-    let mut lo = [f64::INFINITY; 3];
-    let mut hi = [f64::NEG_INFINITY; 3];
-    for i in 0..n {
-        let x = spheres.position(i);
-        for k in 0..3 {
-            lo[k] = lo[k].min(x[k]);
-            hi[k] = hi[k].max(x[k]);
-        }
-    }
-    let dims: [usize; 3] = [0, 1, 2].map(|k| (((hi[k] - lo[k]) / cell).floor() as usize + 1).max(1));
-    let cell_of =
-        |x: [f64; 3]| -> [usize; 3] { [0, 1, 2].map(|k| (((x[k] - lo[k]) / cell) as usize).min(dims[k] - 1)) };
-    let flat = |c: [usize; 3]| (c[2] * dims[1] + c[1]) * dims[0] + c[0];
-    // head of each cell's list, next entry in the same cell
-    let mut head = vec![usize::MAX; dims[0] * dims[1] * dims[2]];
-    let mut next = vec![usize::MAX; n];
-    for i in (0..n).rev() {
-        let c = flat(cell_of(spheres.position(i)));
-        next[i] = head[c];
-        head[c] = i;
-    }
-    for i in 0..n {
-        let xi = spheres.position(i);
-        let ci = cell_of(xi);
-        let first = pairs.len();
-        let span = |c: usize, d: usize| c.saturating_sub(1)..=(c + 1).min(d - 1);
-        for cz in span(ci[2], dims[2]) {
-            for cy in span(ci[1], dims[1]) {
-                for cx in span(ci[0], dims[0]) {
-                    let mut j = head[flat([cx, cy, cz])];
-                    while j != usize::MAX {
-                        if j > i && computes_pair(spheres, i, j) && within(spheres, i, j, reach)? {
-                            pairs.push([i as u32, j as u32]);
-                        }
-                        j = next[j];
-                    }
-                }
-            }
-        }
-        pairs[first..].sort_unstable();
-    }
-    debug_assert!(pairs.windows(2).all(|w| w[0] < w[1]));
-    Ok(pairs)
-}
-
-/// Whether entries `i` and `j` have a surface gap below `reach`; refuses unequal radii there.
-fn within(spheres: &Spheres, i: usize, j: usize, reach: f64) -> Result<bool> {
-    let (xi, xj) = (spheres.position(i), spheres.position(j));
-    let d = [xj[0] - xi[0], xj[1] - xi[1], xj[2] - xi[2]];
-    let (ai, aj) = (spheres.radius[i], spheres.radius[j]);
-    let near = (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt() - ai - aj < reach;
-    if near && (ai - aj).abs() > 1e-9 * ai.max(aj) {
-        return Err(crate::fix_error!(
-            "lubrication supports equal spheres only: spheres {} and {} have radii {ai} and {aj}",
-            spheres.tag[i],
-            spheres.tag[j]
-        ));
-    }
-    Ok(near)
-}
-
-/// Work space of a pass: the pairs of a block within the cutoff, their unit vectors, held gaps
-/// and mode logarithms (kept between passes to save the allocations).
-#[derive(Debug, Default)]
-pub(crate) struct PassScratch {
-    near: Vec<[u32; 2]>,
-    geometry: Vec<([f64; 3], f64)>,
-    logs: Vec<(f64, f64, f64)>,
-}
-
-/// Pairs per block of a pass: its work space stays in the first-level cache.
-const BLOCK: usize = 128;
-
-/// Add the corrections of the listed pairs (in their order) to `loads`. Block by block, three
-/// sweeps over the pairs: geometry (which are within the cutoff), the logarithms, the loads;
-/// each sweep's pairs are independent, so the square roots and logarithms of successive pairs
-/// overlap.
-pub(crate) fn add_pairs(
-    pairs: &[[u32; 2]],
-    spheres: &Spheres,
-    eta: f64,
-    cut: LubricationCutoffs,
-    loads: &mut SphereLoads,
-    scratch: &mut PassScratch,
-) {
-    let PassScratch { near, geometry, logs } = scratch;
-    for block in pairs.chunks(BLOCK) {
-        near.clear();
-        geometry.clear();
-        for &[i, j] in block {
-            let (i, j) = (i as usize, j as usize);
-            if let Some(g) = pair_geometry(spheres.radius[i], spheres.position(i), spheres.position(j), &cut) {
-                near.push([i as u32, j as u32]);
-                geometry.push(g);
-            }
-        }
-        logs.clear();
-        logs.extend(geometry.iter().map(|&(_, h)| cut.logs(h)));
-        add_loads(near, geometry, logs, spheres, eta, cut.outer, loads);
-    }
-}
-
-/// The loads of the pairs `near` at their geometry and logarithms, added in their order.
-fn add_loads(
-    near: &[[u32; 2]],
-    geometry: &[([f64; 3], f64)],
-    logs: &[(f64, f64, f64)],
-    spheres: &Spheres,
-    eta: f64,
-    outer: f64,
-    loads: &mut SphereLoads,
-) {
-    for ((&[i, j], &(n, h)), &l) in near.iter().zip(geometry).zip(logs) {
-        let (i, j) = (i as usize, j as usize);
-        let (ui, uj) = (spheres.velocity(i), spheres.velocity(j));
-        let du = [ui[0] - uj[0], ui[1] - uj[1], ui[2] - uj[2]];
-        let p = pair_load(
-            spheres.radius[i],
-            n,
-            h,
-            l,
-            du,
-            spheres.angular_velocity(i),
-            spheres.angular_velocity(j),
-            eta,
-            outer,
-        );
-        let (fi, ti) = (&mut loads.force[3 * i..3 * i + 3], &mut loads.torque[3 * i..3 * i + 3]);
-        for k in 0..3 {
-            fi[k] += p.force[k];
-            ti[k] += p.torque1[k];
-        }
-        let (fj, tj) = (&mut loads.force[3 * j..3 * j + 3], &mut loads.torque[3 * j..3 * j + 3]);
-        for k in 0..3 {
-            fj[k] -= p.force[k];
-            tj[k] += p.torque2[k];
-        }
-    }
-}
-
 #[cfg(test)]
 mod tests {
+    use super::super::pair::pair_geometry;
+    use super::super::pairs::computes_pair;
     use super::*;
     use crate::lubrication::pair_lubrication;
 

@@ -7,11 +7,12 @@ use crate::decomposition::{local_grid, LocalTransport, MpiTransport, Subdomain, 
 use crate::error::{g, warning, Error, Result};
 use crate::fix_error;
 use crate::io::restart::{Checksum, RecordHeader};
+use crate::lubrication::NearPairs;
 use crate::params::{FixParams, Model};
 use crate::setup::{admit, setup_report, BoxChecks, SetupReport};
 use crate::timing::{timed, RunTimes};
 use crate::units::{BoxGeometry, LatticeUnits, SphereStats};
-use std::cell::Cell;
+use std::cell::{Cell, RefCell};
 
 /// The box, this rank's part of it and what MPI needs, at setup (or at a restart read).
 #[derive(Clone, Copy, Debug)]
@@ -50,6 +51,8 @@ pub struct Solver {
     updates: u64,
     lubrication_steps: Cell<u64>,
     run_start: RunTimes,
+    /// The Verlet list of near pairs, kept across DEM steps (its content never changes a result).
+    near_pairs: RefCell<NearPairs>,
 }
 
 impl Solver {
@@ -66,6 +69,7 @@ impl Solver {
             updates: 0,
             lubrication_steps: Cell::new(0),
             run_start: RunTimes::default(),
+            near_pairs: RefCell::new(NearPairs::new()),
         }
     }
 
@@ -74,6 +78,7 @@ impl Solver {
         let mut t = RunTimes {
             updates: self.updates,
             lubrication_steps: self.lubrication_steps.get(),
+            lubrication_builds: self.near_pairs.borrow().builds(),
             output: self.output_seconds,
             lubrication: self.lubrication_seconds.get(),
             ..RunTimes::default()
@@ -94,6 +99,7 @@ impl Solver {
         let run = RunTimes {
             updates: now.updates - start.updates,
             lubrication_steps: now.lubrication_steps - start.lubrication_steps,
+            lubrication_builds: now.lubrication_builds - start.lubrication_builds,
             ..RunTimes::default()
         };
         let phases: [f64; 6] = std::array::from_fn(|k| now.phases()[k] - start.phases()[k]);
@@ -211,12 +217,13 @@ impl Solver {
         Ok(warnings)
     }
 
-    /// Lubrication corrections of one DEM step (see `crate::lubrication`).
+    /// Lubrication corrections of one DEM step (see `crate::lubrication`), from the list of near
+    /// pairs kept across steps.
     pub fn lubricate(&self, spheres: &Spheres, loads: &mut SphereLoads) -> Result<()> {
         let cut = self.params.lubrication.ok_or_else(|| Error::Internal("lubrication is off".into()))?;
         let mut seconds = self.lubrication_seconds.get();
         let result = timed(&mut seconds, || -> Result<()> {
-            crate::lubrication::lubricate(spheres, self.params.viscosity, cut, loads)?;
+            self.near_pairs.borrow_mut().lubricate(spheres, self.params.viscosity, cut, loads)?;
             if self.params.lubrication_wall {
                 let b = self.built_box.ok_or_else(|| Error::Internal("lubricate called before setup".into()))?;
                 if b.periodic[2] {

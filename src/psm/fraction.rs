@@ -1,6 +1,11 @@
 //! Solid fraction of a lattice cell covered by a sphere.
 
-const HALF_DIAGONAL: f64 = 0.866_025_403_784_438_6;
+pub(super) const HALF_DIAGONAL: f64 = 0.866_025_403_784_438_6;
+
+/// Columns per axis in a cell cut by a sphere surface (see `solid_fraction`): 8 x 8 give the
+/// volume of spheres of d = 4 to 8 dx to 0.2% at worst, and the spinner's alpha within 0.1% of
+/// 16 x 16 columns.
+pub const SAMPLES: usize = 8;
 
 /// Whether a cell at distance `d` from the centre is wholly inside (`Some(1.0)`), wholly
 /// outside (`Some(0.0)`) or cut by the surface (`None`).
@@ -35,6 +40,122 @@ pub fn column_chords(ox: f64, oy: f64, radius: f64, samples: usize, chords: &mut
         }
     }
     hits
+}
+
+/// The half-chords of one column's `SAMPLES`^2 sample lines (as `column_chords`), by rows: the
+/// lines `b` in `rows[a]` (a half-open range) of row `a` hit the sphere, with half-chord
+/// `root[a * SAMPLES + b]`. In column order these are `column_chords`'s, bitwise.
+pub struct ColumnChords {
+    pub root: [f64; SAMPLES * SAMPLES],
+    pub rows: [(usize, usize); SAMPLES],
+}
+
+impl Default for ColumnChords {
+    fn default() -> ColumnChords {
+        ColumnChords { root: [0.0; SAMPLES * SAMPLES], rows: [(0, 0); SAMPLES] }
+    }
+}
+
+/// `column_chords` with `SAMPLES` by rows, bitwise: the squares of the line offsets are taken
+/// once per axis, and along a row the lines that hit are one run (py^2 falls, then rises), so
+/// only their roots are taken.
+pub fn sampled_column_chords(ox: f64, oy: f64, radius: f64, chords: &mut ColumnChords) {
+    let r2 = radius * radius;
+    let step = 1.0 / SAMPLES as f64;
+    let (mut px2, mut py2) = ([0.0; SAMPLES], [0.0; SAMPLES]);
+    for a in 0..SAMPLES {
+        let px = ox - 0.5 + (a as f64 + 0.5) * step;
+        let py = oy - 0.5 + (a as f64 + 0.5) * step;
+        px2[a] = px * px;
+        py2[a] = py * py;
+    }
+    for a in 0..SAMPLES {
+        let mut h2 = [0.0; SAMPLES];
+        for b in 0..SAMPLES {
+            h2[b] = r2 - px2[a] - py2[b];
+        }
+        let first = (0..SAMPLES).find(|&b| h2[b] > 0.0).unwrap_or(SAMPLES);
+        let end = (first..SAMPLES).find(|&b| h2[b] <= 0.0).unwrap_or(SAMPLES);
+        debug_assert!((end..SAMPLES).all(|b| h2[b] <= 0.0), "the hits of a row are one run");
+        chords.rows[a] = (first, end);
+        for b in first..end {
+            chords.root[a * SAMPLES + b] = h2[b].sqrt();
+        }
+    }
+}
+
+/// `cut_fraction` of several cut cells of one column at once, bitwise: the cells at heights
+/// `oz` go four to a group, and each chord is clipped to every cell of the group (in SIMD
+/// lanes); a chord that misses a cell adds +0 to it, which leaves its sum unchanged.
+pub fn column_cut_fractions(chords: &ColumnChords, columns: usize, oz: &[f64], eps: &mut [f64]) {
+    for (oz, eps) in oz.chunks(4).zip(eps.chunks_mut(4)) {
+        // lanes past the last cell clip every chord to [0, 0]: nothing
+        let (mut z_lo, mut z_hi) = ([0.0; 4], [0.0; 4]);
+        for k in 0..oz.len() {
+            z_lo[k] = oz[k] - 0.5;
+            z_hi[k] = oz[k] + 0.5;
+        }
+        let covered =
+            if oz.len() <= 2 { clip_chords::<1>(chords, z_lo, z_hi) } else { clip_chords::<2>(chords, z_lo, z_hi) };
+        for k in 0..oz.len() {
+            eps[k] = covered[k] / columns as f64;
+        }
+    }
+}
+
+/// Sums over a column's chords of each chord clipped to cells [z_lo, z_hi] (the first
+/// `2 * PAIRS` of them), in chord order: `if top > bottom { covered += top - bottom }` as
+/// `covered += max(top - bottom, 0)`, two cells to an SSE2 register.
+#[cfg(target_arch = "x86_64")]
+#[inline(always)]
+fn clip_chords<const PAIRS: usize>(chords: &ColumnChords, z_lo: [f64; 4], z_hi: [f64; 4]) -> [f64; 4] {
+    use std::arch::x86_64::*;
+    // SAFETY: SSE2 is part of x86_64. _mm_min_pd(a, b) is `a < b ? a : b` and _mm_max_pd(a, b)
+    // is `a > b ? a : b`, lane by lane: the comparisons of the scalar code.
+    unsafe {
+        let zero = _mm_setzero_pd();
+        let sign = _mm_set1_pd(-0.0);
+        let mut lo = [zero; 2];
+        let mut hi = [zero; 2];
+        let mut covered = [zero; 2];
+        for p in 0..PAIRS {
+            lo[p] = _mm_loadu_pd(z_lo[2 * p..].as_ptr());
+            hi[p] = _mm_loadu_pd(z_hi[2 * p..].as_ptr());
+        }
+        for (a, &(first, end)) in chords.rows.iter().enumerate() {
+            for &h in &chords.root[a * SAMPLES + first..a * SAMPLES + end] {
+                let h = _mm_set1_pd(h);
+                let minus_h = _mm_xor_pd(h, sign);
+                for p in 0..PAIRS {
+                    let top = _mm_min_pd(h, hi[p]);
+                    let bottom = _mm_max_pd(minus_h, lo[p]);
+                    covered[p] = _mm_add_pd(covered[p], _mm_max_pd(_mm_sub_pd(top, bottom), zero));
+                }
+            }
+        }
+        let mut out = [0.0; 4];
+        for p in 0..PAIRS {
+            _mm_storeu_pd(out[2 * p..].as_mut_ptr(), covered[p]);
+        }
+        out
+    }
+}
+
+#[cfg(not(target_arch = "x86_64"))]
+#[inline(always)]
+fn clip_chords<const PAIRS: usize>(chords: &ColumnChords, z_lo: [f64; 4], z_hi: [f64; 4]) -> [f64; 4] {
+    let mut covered = [0.0; 4];
+    for (a, &(first, end)) in chords.rows.iter().enumerate() {
+        for &h in &chords.root[a * SAMPLES + first..a * SAMPLES + end] {
+            for k in 0..2 * PAIRS {
+                let top = if h < z_hi[k] { h } else { z_hi[k] };
+                let bottom = if -h > z_lo[k] { -h } else { z_lo[k] };
+                let length = top - bottom;
+                covered[k] += if length > 0.0 { length } else { 0.0 };
+            }
+        }
+    }
+    covered
 }
 
 /// Covered fraction of a cut cell at height `oz` from the sphere centre, from the half-chords
@@ -87,7 +208,7 @@ mod tests {
                     for j in -reach..=reach {
                         for k in -reach..=reach {
                             let o = [i as f64 - shift[0], j as f64 - shift[1], k as f64 - shift[2]];
-                            volume += solid_fraction(o, r, crate::psm::mapping::SAMPLES);
+                            volume += solid_fraction(o, r, SAMPLES);
                         }
                     }
                 }

@@ -2,10 +2,12 @@
 //! covers, with its solid fraction. A pass of its own, before the sweep; the solid velocity of
 //! a node is computed from the sphere where the sweep needs it.
 
-use super::fraction::{column_chords, cut_fraction, whole_cell};
+use super::fraction::{column_cut_fractions, sampled_column_chords, whole_cell, ColumnChords, HALF_DIAGONAL};
 use super::SolidField;
 use crate::lattice::Grid;
 use nalgebra::Vector3;
+
+pub use super::fraction::SAMPLES;
 
 /// A sphere in lattice units: position from the global lattice origin (box lo), velocity in
 /// dx per LB step, angular velocity in radians per LB step.
@@ -26,14 +28,9 @@ impl LatticeSphere {
     }
 }
 
-/// Columns per axis in a cell cut by a sphere surface (see `solid_fraction`): 8 x 8 give the
-/// volume of spheres of d = 4 to 8 dx to 0.2% at worst, and the spinner's alpha within 0.1% of
-/// 16 x 16 columns.
-pub const SAMPLES: usize = 8;
-
-/// Nodes of one sphere: (node index, eps).
-fn sphere_nodes(grid: &Grid, s: &LatticeSphere) -> Vec<(usize, f64)> {
-    let mut out = Vec::new();
+/// The lattice box a sphere can cover on this rank, as inclusive (first, last) node ranges
+/// (halo counting) in x, y and z; None where it misses this rank's interior.
+pub(super) fn node_box(grid: &Grid, s: &LatticeSphere) -> Option<[(usize, usize); 3]> {
     // local node x (halo counting) has global centre offset + x - 1/2
     let range = |k: usize, lo_local: usize, hi_local: usize| {
         let base = if k == 2 { grid.offset[k] as f64 + 0.5 } else { grid.offset[k] as f64 - 0.5 };
@@ -44,55 +41,109 @@ fn sphere_nodes(grid: &Grid, s: &LatticeSphere) -> Vec<(usize, f64)> {
         }
         (first, (last as usize).min(hi_local))
     };
-    let (x0, x1) = range(0, 1, grid.n[0]);
-    let (y0, y1) = range(1, 1, grid.n[1]);
-    let (z0, z1) = range(2, 0, grid.n[2] - 1);
-    if x0 > x1 || y0 > y1 || z0 > z1 {
-        return out;
-    }
-    // column by column: the cut cells of one (x, y) column share their chords
-    let mut chords = [0.0; SAMPLES * SAMPLES];
+    let b = [range(0, 1, grid.n[0]), range(1, 1, grid.n[1]), range(2, 0, grid.n[2] - 1)];
+    b.iter().all(|&(first, last)| first <= last).then_some(b)
+}
+
+/// One thread's scratch for `sphere_nodes`: the heights of a sphere's layers of nodes from its
+/// centre, its nodes layer by layer, and the chords and cut cells of one column.
+#[derive(Default)]
+struct BoxScratch {
+    heights: Vec<f64>,
+    layers: Vec<Vec<(usize, f64)>>,
+    chords: ColumnChords,
+    cut_layer: Vec<usize>,
+    cut_height: Vec<f64>,
+    cut_eps: Vec<f64>,
+}
+
+/// Nodes of one sphere, (node index, eps) in lattice order, into `out`: bitwise those of
+/// `reference_sphere_nodes`. Column by column (in lattice order within each layer) the cut cells
+/// share their chords and are clipped together; the layers are then joined (no sort).
+fn sphere_nodes(grid: &Grid, s: &LatticeSphere, scratch: &mut BoxScratch, out: &mut Vec<(usize, f64)>) {
+    out.clear();
+    let Some([(x0, x1), (y0, y1), (z0, z1)]) = node_box(grid, s) else { return };
+    let BoxScratch { heights, layers, chords, cut_layer, cut_height, cut_eps } = scratch;
+    let c = s.centre;
+    heights.clear();
+    heights.extend((z0..=z1).map(|z| grid.position(x0, y0, z)[2] - c[2]));
+    layers.resize_with(heights.len().max(layers.len()), Vec::new);
+    layers.iter_mut().for_each(Vec::clear);
+    let (inner, outer) = (s.radius - HALF_DIAGONAL, s.radius + HALF_DIAGONAL);
+    // squared distances safely inside whole_cell's bounds on the distance: a root is taken only
+    // between them, so every decision is whole_cell's own
+    let inner2 = if inner > 0.0 { inner * inner * (1.0 - 1e-12) } else { -1.0 };
+    let outer2 = outer * outer * (1.0 + 1e-12);
     for y in y0..=y1 {
         for x in x0..=x1 {
-            let mut hits = None;
-            for z in z0..=z1 {
-                let p = grid.position(x, y, z);
-                let r = [p[0] - s.centre[0], p[1] - s.centre[1], p[2] - s.centre[2]];
-                let d = (r[0] * r[0] + r[1] * r[1] + r[2] * r[2]).sqrt();
-                let eps = match whole_cell(d, s.radius) {
-                    Some(eps) => eps,
-                    None => {
-                        let n = *hits.get_or_insert_with(|| column_chords(r[0], r[1], s.radius, SAMPLES, &mut chords));
-                        cut_fraction(&chords[..n], SAMPLES * SAMPLES, r[2])
-                    }
+            let p = grid.position(x, y, z0);
+            let (ox, oy) = (p[0] - c[0], p[1] - c[1]);
+            let rho2 = ox * ox + oy * oy;
+            if rho2 > outer2 {
+                continue; // every cell of the column is outside
+            }
+            let node = |layer: usize| grid.index(x, y, z0 + layer);
+            cut_layer.clear();
+            cut_height.clear();
+            for (layer, &oz) in heights.iter().enumerate() {
+                let d2 = rho2 + oz * oz;
+                let whole = if d2 < inner2 {
+                    Some(1.0)
+                } else if d2 > outer2 {
+                    Some(0.0)
+                } else {
+                    whole_cell(d2.sqrt(), s.radius)
                 };
-                if eps > 0.0 {
-                    out.push((grid.index(x, y, z), eps));
+                match whole {
+                    Some(e) if e > 0.0 => layers[layer].push((node(layer), e)),
+                    Some(_) => {}
+                    None => {
+                        // a placeholder, filled in below
+                        cut_layer.push(layer);
+                        cut_height.push(oz);
+                        layers[layer].push((node(layer), 0.0));
+                    }
+                }
+            }
+            if !cut_layer.is_empty() {
+                sampled_column_chords(ox, oy, s.radius, chords);
+                cut_eps.resize(cut_layer.len(), 0.0);
+                column_cut_fractions(chords, SAMPLES * SAMPLES, cut_height, cut_eps);
+                for (&layer, &e) in cut_layer.iter().zip(cut_eps.iter()) {
+                    let list = &mut layers[layer];
+                    if e > 0.0 {
+                        list.last_mut().expect("the placeholder").1 = e;
+                    } else {
+                        list.pop();
+                    }
                 }
             }
         }
     }
-    // the field adds the nodes in lattice order (z, y, x), as before
-    out.sort_unstable_by_key(|&(n, _)| n);
-    out
+    for layer in &layers[..heights.len()] {
+        out.extend_from_slice(layer);
+    }
 }
 
-/// Map all spheres onto `field` (cleared first). Sphere `j` of `spheres` is entry `j`.
+/// Map all spheres onto `field` (cleared first). Sphere `j` of `spheres` is entry `j`. The
+/// field equals `reference_map_spheres`'s node by node and sphere by sphere, to the bit (the
+/// covers may come in another order).
 pub fn map_spheres(grid: &Grid, spheres: &[LatticeSphere], field: &mut SolidField) {
-    field.clear();
+    let mut mapped = field.take_mapped(spheres.len());
     #[cfg(feature = "parallel")]
-    let per_sphere: Vec<Vec<(usize, f64)>> = {
+    {
         use rayon::prelude::*;
-        spheres.par_iter().map(|s| sphere_nodes(grid, s)).collect()
-    };
-    #[cfg(not(feature = "parallel"))]
-    let per_sphere: Vec<Vec<(usize, f64)>> = spheres.iter().map(|s| sphere_nodes(grid, s)).collect();
-    for (j, nodes) in per_sphere.into_iter().enumerate() {
-        for (n, eps) in nodes {
-            field.add(n, j as u32, eps);
-        }
+        mapped
+            .par_iter_mut()
+            .zip(spheres)
+            .for_each_init(BoxScratch::default, |scratch, (out, s)| sphere_nodes(grid, s, scratch, out));
     }
-    field.cap_fractions();
+    #[cfg(not(feature = "parallel"))]
+    {
+        let mut scratch = BoxScratch::default();
+        mapped.iter_mut().zip(spheres).for_each(|(out, s)| sphere_nodes(grid, s, &mut scratch, out));
+    }
+    field.assemble(mapped);
     field.spheres.clear();
     field.spheres.extend_from_slice(spheres);
 }
@@ -101,6 +152,7 @@ pub fn map_spheres(grid: &Grid, spheres: &[LatticeSphere], field: &mut SolidFiel
 mod tests {
     use super::*;
     use crate::lattice::ZBoundary;
+    use crate::psm::Cover;
 
     #[test]
     fn mapped_volume_is_the_sphere_volume_and_velocity_rigid() {
@@ -127,27 +179,33 @@ mod tests {
     }
 
     /// Column by column with shared chords gives each node bitwise the fraction of the cell on
-    /// its own, in the same order.
+    /// its own, in the same order, and bitwise the reference mapping's nodes.
     #[test]
     fn shared_chords_give_the_cell_fractions_exactly() {
-        use crate::psm::solid_fraction;
+        use crate::psm::{reference_sphere_nodes, solid_fraction};
         let grid = Grid::single([16, 16, 12], ZBoundary::Walls { top_velocity: [0.0; 2] });
-        for centre in [[7.3, 8.1, 2.0], [0.2, 15.9, 5.55], [8.0, 8.0, 6.0]] {
-            let s = LatticeSphere { centre, radius: 2.0, velocity: [0.0; 3], omega: [0.0; 3] };
-            let mapped = sphere_nodes(&grid, &s);
-            let mut direct = Vec::new();
-            for (x, y, z, n) in grid.interior() {
-                let p = grid.position(x, y, z);
-                let eps = solid_fraction([p[0] - centre[0], p[1] - centre[1], p[2] - centre[2]], 2.0, SAMPLES);
-                if eps > 0.0 {
-                    direct.push((n, eps));
+        let mut scratch = BoxScratch::default();
+        for centre in [[7.3, 8.1, 2.0], [0.2, 15.9, 5.55], [8.0, 8.0, 6.0], [3.1, 4.7, 1.0]] {
+            for radius in [2.0, 2.65, 0.9] {
+                let s = LatticeSphere { centre, radius, velocity: [0.0; 3], omega: [0.0; 3] };
+                let mut mapped = Vec::new();
+                sphere_nodes(&grid, &s, &mut scratch, &mut mapped);
+                let mut direct = Vec::new();
+                for (x, y, z, n) in grid.interior() {
+                    let p = grid.position(x, y, z);
+                    let eps = solid_fraction([p[0] - centre[0], p[1] - centre[1], p[2] - centre[2]], radius, SAMPLES);
+                    if eps > 0.0 {
+                        direct.push((n, eps));
+                    }
                 }
-            }
-            // the lattice is not periodic here: nodes near the edges are those of this rank only
-            assert_eq!(mapped.len(), direct.len(), "centre {centre:?}");
-            for (a, b) in mapped.iter().zip(&direct) {
-                assert_eq!(a.0, b.0);
-                assert_eq!(a.1.to_bits(), b.1.to_bits());
+                // the lattice is not periodic here: nodes near the edges are those of this rank only
+                let reference = reference_sphere_nodes(&grid, &s);
+                assert_eq!(mapped.len(), direct.len(), "centre {centre:?}, radius {radius}");
+                assert_eq!(reference.len(), direct.len(), "centre {centre:?}, radius {radius}");
+                for ((a, b), c) in mapped.iter().zip(&direct).zip(&reference) {
+                    assert_eq!((a.0, a.1.to_bits()), (b.0, b.1.to_bits()));
+                    assert_eq!((a.0, a.1.to_bits()), (c.0, c.1.to_bits()));
+                }
             }
         }
     }
@@ -163,5 +221,81 @@ mod tests {
         for &n in &field.nodes {
             assert!(field.fraction(n) <= 1.0 + 1e-12);
         }
+    }
+
+    /// Node by node the same spheres with the same fractions in the same order, and sphere by
+    /// sphere the same (node, slot) list, to the bit.
+    fn assert_same_field(grid: &Grid, a: &SolidField, b: &SolidField, entries: usize) {
+        assert_eq!(a.covers.len(), b.covers.len());
+        for n in 0..grid.n_nodes() {
+            match (a.cover_of(n), b.cover_of(n)) {
+                (None, None) => {}
+                (Some(ca), Some(cb)) => {
+                    let (x, y) = (&a.covers[ca], &b.covers[cb]);
+                    assert_eq!((a.nodes[ca], b.nodes[cb]), (n, n));
+                    assert_eq!(x.count, y.count, "node {n}");
+                    assert_eq!(x.sphere[..x.count], y.sphere[..y.count], "node {n}");
+                    let bits = |c: &Cover| c.eps[..c.count].iter().map(|e| e.to_bits()).collect::<Vec<_>>();
+                    assert_eq!(bits(x), bits(y), "node {n}");
+                }
+                other => panic!("node {n}: covers {other:?}"),
+            }
+        }
+        for j in 0..entries {
+            let list = |f: &SolidField| {
+                f.sphere_slots.get(j).into_iter().flatten().map(|&(c, k)| (f.nodes[c as usize], k)).collect::<Vec<_>>()
+            };
+            assert_eq!(list(a), list(b), "entry {j}");
+        }
+    }
+
+    /// Random spheres: centres in `size`, radii in [r0, r0 + dr).
+    fn random_spheres(count: usize, size: [f64; 3], r0: f64, dr: f64, seed: u64) -> Vec<LatticeSphere> {
+        let mut state = seed;
+        let mut rand = move || {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            (state >> 11) as f64 / (1u64 << 53) as f64
+        };
+        (0..count)
+            .map(|_| LatticeSphere {
+                centre: [rand() * size[0], rand() * size[1], rand() * size[2]],
+                radius: r0 + dr * rand(),
+                velocity: [0.0; 3],
+                omega: [0.0; 3],
+            })
+            .collect()
+    }
+
+    /// The parallel assembly equals adding node by node in entry order: spheres overlapping
+    /// freely (nodes of two, three and more than MAX_COVER spheres, so fractions are capped and
+    /// entries left out), spheres past the lattice's edges, and one field remapped again and
+    /// again, by either path.
+    #[test]
+    fn fast_mapping_equals_the_reference_node_by_node() {
+        use crate::psm::reference_map_spheres;
+        let grid = Grid {
+            n: [20, 16, 12],
+            offset: [3, 5, 0],
+            global: [40, 40, 12],
+            z_boundary: ZBoundary::Walls { top_velocity: [0.0; 2] },
+        };
+        let mut fast = SolidField::empty(grid.n_nodes());
+        let mut slow = SolidField::empty(grid.n_nodes());
+        let mut evicted = 0;
+        for (seed, count, r0) in [(1, 40, 2.0), (2, 400, 1.5), (3, 5, 2.0), (4, 0, 2.0), (5, 120, 3.0)] {
+            let spheres = random_spheres(count, [30.0, 28.0, 12.0], r0, 1.0, seed);
+            map_spheres(&grid, &spheres, &mut fast);
+            reference_map_spheres(&grid, &spheres, &mut slow);
+            assert_same_field(&grid, &fast, &slow, spheres.len());
+            let pairs: usize = spheres.iter().map(|s| crate::psm::reference_sphere_nodes(&grid, s).len()).sum();
+            evicted += pairs - fast.covers.iter().map(|c| c.count).sum::<usize>();
+            // and the other way round on the same fields
+            reference_map_spheres(&grid, &spheres, &mut fast);
+            map_spheres(&grid, &spheres, &mut slow);
+            assert_same_field(&grid, &fast, &slow, spheres.len());
+        }
+        assert!(evicted > 0, "no node of more than MAX_COVER spheres: the test misses the eviction");
     }
 }

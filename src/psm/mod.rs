@@ -6,6 +6,7 @@ mod fraction;
 mod mapping;
 mod momentum;
 mod operator;
+mod reference_mapping;
 mod scheme;
 mod solid_field;
 
@@ -13,5 +14,6 @@ pub use fraction::solid_fraction;
 pub use mapping::{map_spheres, LatticeSphere};
 pub use momentum::{momentum_exchange, SphereMomentum};
 pub use operator::{psm_collide, weighting};
+pub use reference_mapping::{reference_map_spheres, reference_sphere_nodes};
 pub use scheme::{SolidOperator, Weighting};
 pub use solid_field::{Cover, SolidField, MAX_COVER};

@@ -2,6 +2,7 @@
 //! solid fractions and solid velocities. Uncovered nodes take the plain BGK path.
 
 use super::LatticeSphere;
+use std::sync::atomic::{AtomicU32, Ordering::Relaxed};
 
 /// At most this many spheres share one node; more (a rare triple junction) keep the largest.
 pub const MAX_COVER: usize = 4;
@@ -30,6 +31,10 @@ pub struct SolidField {
     pub sphere_slots: Vec<Vec<(u32, u8)>>,
     /// The mapped spheres; the solid velocity of a node is computed from them where needed.
     pub spheres: Vec<LatticeSphere>,
+    /// Each sphere entry's (node, eps) in lattice order from the last mapping (kept buffers).
+    mapped: Vec<Vec<(usize, f64)>>,
+    /// Each entry's nodes that other entries cover too (the assembly's scratch).
+    shared: Vec<Vec<SharedNode>>,
 }
 
 impl SolidField {
@@ -40,6 +45,8 @@ impl SolidField {
             nodes: Vec::new(),
             sphere_slots: Vec::new(),
             spheres: Vec::new(),
+            mapped: Vec::new(),
+            shared: Vec::new(),
         }
     }
 
@@ -91,26 +98,7 @@ impl SolidField {
                 self.covers.len() - 1
             }
         };
-        let cover = &mut self.covers[c];
-        let slot = if cover.count < MAX_COVER {
-            let k = cover.count;
-            cover.sphere[k] = sphere;
-            cover.eps[k] = eps;
-            cover.count += 1;
-            Some(k)
-        } else {
-            let (k, smallest) =
-                (0..MAX_COVER)
-                    .map(|k| (k, cover.eps[k]))
-                    .fold((0, f64::INFINITY), |a, b| if b.1 < a.1 { b } else { a });
-            if eps > smallest {
-                cover.sphere[k] = sphere;
-                cover.eps[k] = eps;
-                Some(k)
-            } else {
-                None
-            }
-        };
+        let slot = add_to_cover(&mut self.covers[c], sphere, eps);
         if let Some(k) = slot {
             self.reserve_spheres(sphere as usize + 1);
             self.sphere_slots[sphere as usize].push((c as u32, k as u8));
@@ -119,18 +107,220 @@ impl SolidField {
 
     /// Rescale the fractions of nodes whose spheres add up past 1.
     pub fn cap_fractions(&mut self) {
-        for cover in &mut self.covers {
-            let total: f64 = cover.eps[..cover.count].iter().sum();
-            if total > 1.0 {
-                for e in &mut cover.eps[..cover.count] {
-                    *e /= total;
-                }
-            }
-        }
+        self.covers.iter_mut().for_each(cap_fractions);
     }
 
     /// Total solid fraction of node `node`.
     pub fn fraction(&self, node: usize) -> f64 {
         self.cover_of(node).map_or(0.0, |c| self.covers[c].eps[..self.covers[c].count].iter().sum())
+    }
+}
+
+/// A node of one sphere entry that other entries cover too: its place in the entry's node list
+/// and where the entry ended up (`SHARED_REJECTED`: left out, MAX_COVER larger ones hold it).
+#[derive(Clone, Copy, Debug)]
+struct SharedNode {
+    index: u32,
+    cover: u32,
+    slot: u8,
+}
+
+const SHARED_REJECTED: u8 = u8::MAX;
+
+/// A view of a slice that threads write at disjoint indices.
+struct Disjoint<T> {
+    ptr: *mut T,
+    len: usize,
+}
+
+unsafe impl<T: Send> Sync for Disjoint<T> {}
+unsafe impl<T: Send> Send for Disjoint<T> {}
+
+impl<T> Disjoint<T> {
+    fn new(slice: &mut [T]) -> Disjoint<T> {
+        Disjoint { ptr: slice.as_mut_ptr(), len: slice.len() }
+    }
+
+    /// # Safety
+    /// No other thread may access index `i` while the view lives.
+    #[inline(always)]
+    unsafe fn write(&self, i: usize, value: T) {
+        assert!(i < self.len);
+        self.ptr.add(i).write(value);
+    }
+}
+
+/// `node_cover` as atomics: the assembly's threads claim nodes through it.
+fn atomic(node_cover: &mut [u32]) -> &[AtomicU32] {
+    // SAFETY: AtomicU32 has the size, alignment and bit validity of u32, and the exclusive
+    // borrow keeps every other access out while the view lives.
+    unsafe { &*(node_cover as *mut [u32] as *const [AtomicU32]) }
+}
+
+/// Run `f` on every element of `items` with its index, in parallel where built so.
+fn each_mut<T: Send, F: Fn(usize, &mut T) + Sync + Send>(items: &mut [T], f: F) {
+    #[cfg(feature = "parallel")]
+    {
+        use rayon::prelude::*;
+        items.par_iter_mut().enumerate().for_each(|(j, t)| f(j, t));
+    }
+    #[cfg(not(feature = "parallel"))]
+    items.iter_mut().enumerate().for_each(|(j, t)| f(j, t));
+}
+
+impl SolidField {
+    /// The per-entry node lists of the last mapping, `n` of them, for `map_spheres` to refill
+    /// (their buffers are kept from one mapping to the next).
+    pub(super) fn take_mapped(&mut self, n: usize) -> Vec<Vec<(usize, f64)>> {
+        let mut mapped = std::mem::take(&mut self.mapped);
+        mapped.resize_with(n, Vec::new);
+        mapped
+    }
+
+    /// Build the field from each sphere entry's (node, eps) list in lattice order: the same
+    /// covers, slots and capped fractions as adding the entries one by one in entry order
+    /// (`add`, then `cap_fractions`), with the nodes of one entry alone (nearly all) assembled in
+    /// parallel. A node that several entries cover is found by letting every entry claim its
+    /// nodes, then reading back who holds each: an entry that finds another holding one of its
+    /// nodes reports the pair, and those nodes are assembled serially, entry by entry in order.
+    pub(super) fn assemble(&mut self, mapped: Vec<Vec<(usize, f64)>>) {
+        let n_entries = mapped.len();
+        self.shared.resize_with(n_entries.max(self.shared.len()), Vec::new);
+        self.reserve_spheres(n_entries);
+        self.sphere_slots.truncate(n_entries);
+        let mut shared = std::mem::take(&mut self.shared);
+        {
+            let cover = atomic(&mut self.node_cover);
+            // the last mapping's nodes are free again
+            #[cfg(feature = "parallel")]
+            {
+                use rayon::prelude::*;
+                self.nodes.par_iter().for_each(|&n| cover[n].store(NONE, Relaxed));
+            }
+            #[cfg(not(feature = "parallel"))]
+            self.nodes.iter().for_each(|&n| cover[n].store(NONE, Relaxed));
+            // claim, then read back; the threads are joined between the two passes
+            each_mut(&mut shared[..n_entries], |j, _| {
+                for &(n, _) in &mapped[j] {
+                    cover[n].store(j as u32, Relaxed);
+                }
+            });
+            each_mut(&mut shared[..n_entries], |j, found| {
+                found.clear();
+                for (i, &(n, _)) in mapped[j].iter().enumerate() {
+                    let holder = cover[n].load(Relaxed);
+                    if holder != j as u32 {
+                        found.push(SharedNode { index: i as u32, cover: holder, slot: 0 });
+                    }
+                }
+            });
+        }
+        // every entry of each shared node: (node, entry, place in the entry's list)
+        let mut sharing: Vec<(usize, u32, u32)> = Vec::new();
+        for (j, found) in shared[..n_entries].iter().enumerate() {
+            for f in found {
+                let n = mapped[j][f.index as usize].0;
+                sharing.push((n, j as u32, f.index));
+                let holder = f.cover as usize;
+                let i = mapped[holder].binary_search_by_key(&n, |&(m, _)| m).expect("the holder covers the node");
+                sharing.push((n, holder as u32, i as u32));
+            }
+        }
+        sharing.sort_unstable();
+        sharing.dedup();
+        shared[..n_entries].iter_mut().for_each(Vec::clear);
+        let mut shared_covers: Vec<(usize, Cover)> = Vec::new();
+        for (k, &(n, j, i)) in sharing.iter().enumerate() {
+            if k == 0 || sharing[k - 1].0 != n {
+                shared_covers.push((n, Cover::default()));
+            }
+            let g = shared_covers.len() - 1;
+            let slot = add_to_cover(&mut shared_covers[g].1, j, mapped[j as usize][i as usize].1);
+            shared[j as usize].push(SharedNode {
+                index: i,
+                cover: g as u32,
+                slot: slot.map_or(SHARED_REJECTED, |k| k as u8),
+            });
+        }
+        for (_, c) in &mut shared_covers {
+            cap_fractions(c);
+        }
+        shared[..n_entries].iter_mut().for_each(|s| s.sort_unstable_by_key(|f| f.index));
+        // covers: each entry's own nodes in entry order, then the shared nodes
+        let mut start = Vec::with_capacity(n_entries + 1);
+        start.push(0usize);
+        for j in 0..n_entries {
+            start.push(start[j] + mapped[j].len() - shared[j].len());
+        }
+        let own = start[n_entries];
+        let total = own + shared_covers.len();
+        self.covers.resize(total, Cover::default());
+        self.nodes.resize(total, 0);
+        {
+            let covers = Disjoint::new(&mut self.covers);
+            let nodes = Disjoint::new(&mut self.nodes);
+            let cover = atomic(&mut self.node_cover);
+            each_mut(&mut self.sphere_slots[..n_entries], |j, slots| {
+                slots.clear();
+                let mut c = start[j];
+                let mut shared = shared[j].iter().peekable();
+                for (i, &(n, eps)) in mapped[j].iter().enumerate() {
+                    if let Some(f) = shared.next_if(|f| f.index as usize == i) {
+                        if f.slot != SHARED_REJECTED {
+                            slots.push(((own + f.cover as usize) as u32, f.slot));
+                        }
+                        continue;
+                    }
+                    let mut alone = Cover { count: 1, ..Cover::default() };
+                    alone.sphere[0] = j as u32;
+                    alone.eps[0] = eps;
+                    cap_fractions(&mut alone);
+                    // SAFETY: covers start[j]..start[j + 1] and their nodes are entry j's alone
+                    unsafe {
+                        covers.write(c, alone);
+                        nodes.write(c, n);
+                    }
+                    cover[n].store(c as u32, Relaxed);
+                    slots.push((c as u32, 0));
+                    c += 1;
+                }
+            });
+        }
+        for (g, &(n, c)) in shared_covers.iter().enumerate() {
+            self.covers[own + g] = c;
+            self.nodes[own + g] = n;
+            self.node_cover[n] = (own + g) as u32;
+        }
+        self.shared = shared;
+        self.mapped = mapped;
+    }
+}
+
+/// Add sphere `sphere` with fraction `eps` to `cover`: the slot it takes, or None where the
+/// cover is full of larger fractions (then the smallest gives way to a larger one).
+fn add_to_cover(cover: &mut Cover, sphere: u32, eps: f64) -> Option<usize> {
+    if cover.count < MAX_COVER {
+        let k = cover.count;
+        cover.sphere[k] = sphere;
+        cover.eps[k] = eps;
+        cover.count += 1;
+        return Some(k);
+    }
+    let (k, smallest) =
+        (0..MAX_COVER).map(|k| (k, cover.eps[k])).fold((0, f64::INFINITY), |a, b| if b.1 < a.1 { b } else { a });
+    (eps > smallest).then(|| {
+        cover.sphere[k] = sphere;
+        cover.eps[k] = eps;
+        k
+    })
+}
+
+/// Rescale the fractions of a cover whose spheres add up past 1.
+fn cap_fractions(cover: &mut Cover) {
+    let total: f64 = cover.eps[..cover.count].iter().sum();
+    if total > 1.0 {
+        for e in &mut cover.eps[..cover.count] {
+            *e /= total;
+        }
     }
 }

@@ -1,0 +1,92 @@
+//! `map_bench`: the mapping of lb_bench's monolayer (spheres of d = 4 dx at area fraction phi on
+//! an NX x NY x NZ lattice) alone, repeated, for timing and callgrind.
+//!
+//!   cargo run --release --example map_bench [-- NX NY NZ PHI REPEATS]
+
+use lbspinner::lattice::{Grid, ZBoundary};
+use lbspinner::psm::{map_spheres, reference_map_spheres, LatticeSphere, SolidField};
+use std::time::Instant;
+
+/// lb_bench's monolayer: random sequential addition of spheres of radius `r` at z = r.
+fn random_monolayer(nx: usize, ny: usize, r: f64, phi: f64, seed: u64) -> Vec<LatticeSphere> {
+    let count = (phi * (nx * ny) as f64 / (std::f64::consts::PI * r * r)).round() as usize;
+    let mut state = seed;
+    let mut rand = move || {
+        state ^= state << 13;
+        state ^= state >> 7;
+        state ^= state << 17;
+        (state >> 11) as f64 / (1u64 << 53) as f64
+    };
+    let cell = 2.0 * r;
+    let (cx, cy) = ((nx as f64 / cell) as usize, (ny as f64 / cell) as usize);
+    let mut cells: Vec<Vec<usize>> = vec![Vec::new(); cx * cy];
+    let mut out: Vec<LatticeSphere> = Vec::with_capacity(count);
+    let mut tries = 0usize;
+    while out.len() < count && tries < 200 * count {
+        tries += 1;
+        let p = [rand() * nx as f64, rand() * ny as f64];
+        let (ix, iy) = ((p[0] / cell) as usize % cx, (p[1] / cell) as usize % cy);
+        let free = [cx - 1, 0, 1].iter().all(|&dx| {
+            [cy - 1, 0, 1].iter().all(|&dy| {
+                cells[((ix + dx) % cx) * cy + (iy + dy) % cy].iter().all(|&j| {
+                    let q = out[j].centre;
+                    let (ddx, ddy) = ((p[0] - q[0]).abs(), (p[1] - q[1]).abs());
+                    let (ddx, ddy) = (ddx.min(nx as f64 - ddx), ddy.min(ny as f64 - ddy));
+                    ddx * ddx + ddy * ddy >= 4.0 * r * r
+                })
+            })
+        });
+        if free {
+            cells[ix * cy + iy].push(out.len());
+            out.push(LatticeSphere {
+                centre: [p[0], p[1], r],
+                radius: r,
+                velocity: [0.0; 3],
+                omega: [0.0, 0.0, -3.75e-4],
+            });
+        }
+    }
+    out
+}
+
+fn main() {
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    let arg = |k: usize, default: f64| args.get(k).map_or(default, |a| a.parse().expect("a number"));
+    let size = [arg(0, 480.0) as usize, arg(1, 480.0) as usize, arg(2, 12.0) as usize];
+    let (phi, repeats) = (arg(3, 0.4), arg(4, 10.0) as usize);
+    let grid = Grid::single(size, ZBoundary::Walls { top_velocity: [0.0; 2] });
+    let mut spheres = random_monolayer(size[0], size[1], 2.0, phi, 12345);
+    // SORTED=1: in the order of LAMMPS's spatial sort (bins of 2 dx, x fastest)
+    if std::env::var("SORTED").is_ok_and(|v| v == "1") {
+        spheres.sort_by_key(|s| ((s.centre[1] / 2.0) as usize, (s.centre[0] / 2.0) as usize));
+    }
+    // REFERENCE=1: only the reference path (for callgrind); else both, interleaved, best of each
+    let only_reference = std::env::var("REFERENCE").is_ok_and(|v| v == "1");
+    let only_fast = std::env::var("REFERENCE").is_ok_and(|v| v == "0");
+    let mut field = SolidField::empty(grid.n_nodes());
+    let mut best = [f64::INFINITY; 2];
+    for _ in 0..=repeats {
+        for (k, reference) in [(0, false), (1, true)] {
+            if (reference && only_fast) || (!reference && only_reference) {
+                continue;
+            }
+            let a = Instant::now();
+            if reference {
+                reference_map_spheres(&grid, &spheres, &mut field);
+            } else {
+                map_spheres(&grid, &spheres, &mut field);
+            }
+            best[k] = best[k].min(a.elapsed().as_secs_f64());
+        }
+    }
+    for (k, label) in [(0, "map_spheres"), (1, "reference")] {
+        println!(
+            "{label:>12}: {} spheres, {} covered nodes, {} threads: best {:.3} ms = {:.3} us per sphere",
+            spheres.len(),
+            field.covers.len(),
+            rayon::current_num_threads(),
+            1e3 * best[k],
+            1e6 * best[k] / spheres.len() as f64
+        );
+    }
+}

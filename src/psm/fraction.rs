@@ -58,7 +58,7 @@ impl Default for ColumnChords {
 
 /// `column_chords` with `SAMPLES` by rows, bitwise: the squares of the line offsets are taken
 /// once per axis, and along a row the lines that hit are one run (py^2 falls, then rises), so
-/// only their roots are taken.
+/// only their roots are taken: `(r2 - px^2) - py^2`, the same operations in the same order.
 pub fn sampled_column_chords(ox: f64, oy: f64, radius: f64, chords: &mut ColumnChords) {
     let r2 = radius * radius;
     let step = 1.0 / SAMPLES as f64;
@@ -70,36 +70,60 @@ pub fn sampled_column_chords(ox: f64, oy: f64, radius: f64, chords: &mut ColumnC
         py2[a] = py * py;
     }
     for a in 0..SAMPLES {
-        let mut h2 = [0.0; SAMPLES];
-        for b in 0..SAMPLES {
-            h2[b] = r2 - px2[a] - py2[b];
-        }
-        let first = (0..SAMPLES).find(|&b| h2[b] > 0.0).unwrap_or(SAMPLES);
-        let end = (first..SAMPLES).find(|&b| h2[b] <= 0.0).unwrap_or(SAMPLES);
-        debug_assert!((end..SAMPLES).all(|b| h2[b] <= 0.0), "the hits of a row are one run");
+        // a line hits where r2 - px^2 - py^2 > 0, that is where py^2 < r2 - px^2 (the sign of a
+        // difference is exact): a run of b
+        let reach = r2 - px2[a];
+        let hits = hit_mask(&py2, reach);
+        let (first, end) =
+            if hits == 0 { (0, 0) } else { (hits.trailing_zeros() as usize, 32 - hits.leading_zeros() as usize) };
+        debug_assert!(hits >> first == (1 << (end - first)) - 1, "the hits of a row are one run");
         chords.rows[a] = (first, end);
         for b in first..end {
-            chords.root[a * SAMPLES + b] = h2[b].sqrt();
+            chords.root[a * SAMPLES + b] = (reach - py2[b]).sqrt();
         }
     }
+}
+
+/// Bit b set where `py2[b] < reach`.
+#[inline(always)]
+fn hit_mask(py2: &[f64; SAMPLES], reach: f64) -> u32 {
+    #[cfg(target_arch = "x86_64")]
+    {
+        use std::arch::x86_64::*;
+        // SAFETY: SSE2 is part of x86_64; the loads stay inside py2.
+        unsafe {
+            let reach = _mm_set1_pd(reach);
+            let mut mask = 0u32;
+            for p in 0..SAMPLES / 2 {
+                let lanes = _mm_cmplt_pd(_mm_loadu_pd(py2[2 * p..].as_ptr()), reach);
+                mask |= (_mm_movemask_pd(lanes) as u32) << (2 * p);
+            }
+            mask
+        }
+    }
+    #[cfg(not(target_arch = "x86_64"))]
+    (0..SAMPLES).fold(0u32, |m, b| m | (((py2[b] < reach) as u32) << b))
 }
 
 /// `cut_fraction` of several cut cells of one column at once, bitwise: the cells at heights
 /// `oz` go four to a group, and each chord is clipped to every cell of the group (in SIMD
 /// lanes); a chord that misses a cell adds +0 to it, which leaves its sum unchanged.
 pub fn column_cut_fractions(chords: &ColumnChords, columns: usize, oz: &[f64], eps: &mut [f64]) {
-    for (oz, eps) in oz.chunks(4).zip(eps.chunks_mut(4)) {
+    let mut done = 0;
+    while done < oz.len() {
+        let group = (oz.len() - done).min(4);
         // lanes past the last cell clip every chord to [0, 0]: nothing
         let (mut z_lo, mut z_hi) = ([0.0; 4], [0.0; 4]);
-        for k in 0..oz.len() {
-            z_lo[k] = oz[k] - 0.5;
-            z_hi[k] = oz[k] + 0.5;
+        for k in 0..group {
+            z_lo[k] = oz[done + k] - 0.5;
+            z_hi[k] = oz[done + k] + 0.5;
         }
         let covered =
-            if oz.len() <= 2 { clip_chords::<1>(chords, z_lo, z_hi) } else { clip_chords::<2>(chords, z_lo, z_hi) };
-        for k in 0..oz.len() {
-            eps[k] = covered[k] / columns as f64;
+            if group <= 2 { clip_chords::<1>(chords, z_lo, z_hi) } else { clip_chords::<2>(chords, z_lo, z_hi) };
+        for k in 0..group {
+            eps[done + k] = covered[k] / columns as f64;
         }
+        done += group;
     }
 }
 

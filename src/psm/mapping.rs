@@ -97,6 +97,9 @@ fn sphere_nodes(grid: &Grid, s: &LatticeSphere, scratch: &mut BoxScratch, out: &
                 match whole {
                     Some(e) if e > 0.0 => layers[layer].push((node(layer), e)),
                     Some(_) => {}
+                    // no half-chord is longer than the radius (sqrt(fl(r^2)) = r): a cell from
+                    // the radius on is missed by every chord, and its fraction is +0
+                    None if oz - 0.5 >= s.radius || oz + 0.5 <= -s.radius => {}
                     None => {
                         // a placeholder, filled in below
                         cut_layer.push(layer);
@@ -125,25 +128,77 @@ fn sphere_nodes(grid: &Grid, s: &LatticeSphere, scratch: &mut BoxScratch, out: &
     }
 }
 
-/// Map all spheres onto `field` (cleared first). Sphere `j` of `spheres` is entry `j`. The
-/// field equals `reference_map_spheres`'s node by node and sphere by sphere, to the bit (the
-/// covers may come in another order).
+/// What a mapping did with one entry.
+#[derive(Clone, Copy, PartialEq)]
+enum Remap {
+    /// Not moved past the tolerance: its nodes and fractions are kept.
+    Kept,
+    /// Computed again, on the same nodes, each covered by this entry alone: new fractions in
+    /// place.
+    InPlace,
+    /// Computed again, and the field must be assembled again.
+    Changed,
+}
+
+/// Map all spheres onto `field`. Sphere `j` of `spheres` is entry `j`. An entry whose sphere
+/// has moved no more than the field's tolerance (`SolidField::set_map_tolerance`) along each
+/// axis since its fractions were computed, with the same radius, keeps them; the others are
+/// computed again (at tolerance 0, every sphere that moved at all). The field then equals
+/// `reference_map_spheres`'s for the spheres as they were when each entry was computed, node by
+/// node and sphere by sphere, to the bit (the covers may come in another order).
 pub fn map_spheres(grid: &Grid, spheres: &[LatticeSphere], field: &mut SolidField) {
-    let mut mapped = field.take_mapped(spheres.len());
+    let n = spheres.len();
+    let fresh = !field.from_mapped || field.mapped_at.len() != n;
+    let tolerance = field.tolerance;
+    let mut mapped = std::mem::take(&mut field.mapped);
+    let mut mapped_at = std::mem::take(&mut field.mapped_at);
+    mapped.resize_with(n, Vec::new);
+    mapped_at.resize(n, ([f64::NAN; 3], f64::NAN));
+    let old = &*field;
+    let remap = |j: usize,
+                 (list, at): (&mut Vec<(usize, f64)>, &mut ([f64; 3], f64)),
+                 (scratch, new): &mut (BoxScratch, Vec<(usize, f64)>)| {
+        let s = &spheres[j];
+        let moved = at.1 != s.radius || (0..3).any(|k| !((s.centre[k] - at.0[k]).abs() <= tolerance));
+        if !fresh && !moved {
+            return Remap::Kept;
+        }
+        *at = (s.centre, s.radius);
+        sphere_nodes(grid, s, scratch, new);
+        let outcome = if !fresh && old.alone_on_the_same_nodes(j, list, new) { Remap::InPlace } else { Remap::Changed };
+        std::mem::swap(list, new);
+        outcome
+    };
     #[cfg(feature = "parallel")]
-    {
+    let outcome: Vec<Remap> = {
         use rayon::prelude::*;
         mapped
             .par_iter_mut()
-            .zip(spheres)
-            .for_each_init(BoxScratch::default, |scratch, (out, s)| sphere_nodes(grid, s, scratch, out));
-    }
+            .zip(mapped_at.par_iter_mut())
+            .enumerate()
+            .map_init(|| (BoxScratch::default(), Vec::new()), |scratch, (j, entry)| remap(j, entry, scratch))
+            .collect()
+    };
     #[cfg(not(feature = "parallel"))]
-    {
-        let mut scratch = BoxScratch::default();
-        mapped.iter_mut().zip(spheres).for_each(|(out, s)| sphere_nodes(grid, s, &mut scratch, out));
+    let outcome: Vec<Remap> = {
+        let mut scratch = (BoxScratch::default(), Vec::new());
+        mapped
+            .iter_mut()
+            .zip(mapped_at.iter_mut())
+            .enumerate()
+            .map(|(j, entry)| remap(j, entry, &mut scratch))
+            .collect()
+    };
+    field.remapped = outcome.iter().filter(|&&o| o != Remap::Kept).count();
+    if fresh || outcome.contains(&Remap::Changed) {
+        field.assemble(mapped);
+    } else {
+        field.mapped = mapped;
+        let in_place: Vec<usize> = (0..n).filter(|&j| outcome[j] == Remap::InPlace).collect();
+        field.update_alone_in_place(&in_place);
     }
-    field.assemble(mapped);
+    field.mapped_at = mapped_at;
+    field.from_mapped = true;
     field.spheres.clear();
     field.spheres.extend_from_slice(spheres);
 }
@@ -297,5 +352,71 @@ mod tests {
             assert_same_field(&grid, &fast, &slow, spheres.len());
         }
         assert!(evicted > 0, "no node of more than MAX_COVER spheres: the test misses the eviction");
+    }
+
+    /// A field mapped again and again as spheres move (some by 1e-9, keeping their nodes; some
+    /// sharing nodes; some far enough to change nodes), are reordered, or come and go, equals a
+    /// fresh mapping of the spheres as they are, to the bit; only moved entries are computed.
+    #[test]
+    fn remapping_only_moved_spheres_equals_a_fresh_mapping() {
+        use crate::psm::reference_map_spheres;
+        let grid = Grid::single([40, 32, 12], ZBoundary::Walls { top_velocity: [0.0; 2] });
+        let at =
+            |x: f64, y: f64| LatticeSphere { centre: [x, y, 3.3], radius: 2.0, velocity: [0.0; 3], omega: [0.0; 3] };
+        // apart from one another, except entries 4 and 5, which share nodes
+        let mut spheres =
+            vec![at(5.2, 5.1), at(15.3, 5.7), at(25.1, 6.2), at(5.6, 16.4), at(15.2, 16.1), at(19.3, 16.2)];
+        let mut field = SolidField::empty(grid.n_nodes());
+        let mut fresh = SolidField::empty(grid.n_nodes());
+        map_spheres(&grid, &spheres, &mut field);
+        assert_eq!(field.remapped, 6);
+        let mut check = |spheres: &[LatticeSphere], field: &mut SolidField, remapped: usize| {
+            map_spheres(&grid, spheres, field);
+            reference_map_spheres(&grid, spheres, &mut fresh);
+            assert_same_field(&grid, field, &fresh, spheres.len());
+            assert_eq!(field.remapped, remapped);
+            assert_eq!(field.spheres, spheres);
+        };
+        check(&spheres, &mut field, 0);
+        spheres[0].centre[0] += 1e-9; // same nodes, alone: in place
+        spheres[2].centre[2] -= 1e-9;
+        check(&spheres, &mut field, 2);
+        spheres[4].centre[1] += 1e-9; // shares nodes with entry 5
+        check(&spheres, &mut field, 1);
+        spheres[1].centre[0] += 0.4; // new nodes
+        check(&spheres, &mut field, 1);
+        spheres.swap(0, 3); // reordered entries
+        check(&spheres, &mut field, 2);
+        spheres.pop();
+        check(&spheres, &mut field, 5);
+        // velocities alone change nothing but the velocities
+        spheres[2].velocity = [0.01, 0.0, 0.0];
+        check(&spheres, &mut field, 0);
+    }
+
+    /// With a tolerance, a sphere keeps its fractions until it has moved past it (along some
+    /// axis) from where they were computed, and is then mapped where it is.
+    #[test]
+    fn a_tolerance_keeps_fractions_until_a_sphere_has_moved_past_it() {
+        use crate::psm::reference_map_spheres;
+        let grid = Grid::single([24, 24, 12], ZBoundary::Walls { top_velocity: [0.0; 2] });
+        let first = [LatticeSphere { centre: [9.3, 10.1, 4.4], radius: 2.0, velocity: [0.0; 3], omega: [0.0; 3] }];
+        let mut field = SolidField::empty(grid.n_nodes());
+        field.set_map_tolerance(0.05);
+        map_spheres(&grid, &first, &mut field);
+        let mut then = SolidField::empty(grid.n_nodes());
+        reference_map_spheres(&grid, &first, &mut then);
+        let mut now = first;
+        for (dx, remapped) in [(0.02, 0), (0.02, 0), (0.02, 1)] {
+            now[0].centre[0] += dx;
+            map_spheres(&grid, &now, &mut field);
+            assert_eq!(field.remapped, remapped, "moved {}", now[0].centre[0] - first[0].centre[0]);
+            if remapped == 0 {
+                assert_same_field(&grid, &field, &then, 1);
+            }
+        }
+        reference_map_spheres(&grid, &now, &mut then);
+        assert_same_field(&grid, &field, &then, 1);
+        assert_eq!(field.spheres, now);
     }
 }

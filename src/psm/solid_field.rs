@@ -31,8 +31,17 @@ pub struct SolidField {
     pub sphere_slots: Vec<Vec<(u32, u8)>>,
     /// The mapped spheres; the solid velocity of a node is computed from them where needed.
     pub spheres: Vec<LatticeSphere>,
-    /// Each sphere entry's (node, eps) in lattice order from the last mapping (kept buffers).
-    mapped: Vec<Vec<(usize, f64)>>,
+    /// Each sphere entry's (node, eps) in lattice order, as last computed (kept buffers).
+    pub(super) mapped: Vec<Vec<(usize, f64)>>,
+    /// Each entry's sphere (centre, radius) where its nodes were last computed.
+    pub(super) mapped_at: Vec<([f64; 3], f64)>,
+    /// Whether the field is `map_spheres`'s from `mapped` (false where it was built otherwise,
+    /// with `add`: the next mapping then starts afresh).
+    pub(super) from_mapped: bool,
+    /// How far (lattice units, along each axis) a sphere may move before it is mapped again.
+    pub(super) tolerance: f64,
+    /// Entries whose fractions the last mapping computed afresh.
+    pub remapped: usize,
     /// Each entry's nodes that other entries cover too (the assembly's scratch).
     shared: Vec<Vec<SharedNode>>,
 }
@@ -46,6 +55,10 @@ impl SolidField {
             sphere_slots: Vec::new(),
             spheres: Vec::new(),
             mapped: Vec::new(),
+            mapped_at: Vec::new(),
+            from_mapped: false,
+            tolerance: 0.0,
+            remapped: 0,
             shared: Vec::new(),
         }
     }
@@ -57,6 +70,15 @@ impl SolidField {
         self.covers.clear();
         self.nodes.clear();
         self.sphere_slots.iter_mut().for_each(Vec::clear);
+        self.from_mapped = false;
+    }
+
+    /// How far (lattice units, along each axis) a sphere may move from where its fractions were
+    /// computed before `map_spheres` computes them again: 0 (the default) computes again every
+    /// sphere that moved at all, which leaves the field exactly a fresh mapping's.
+    pub fn set_map_tolerance(&mut self, tolerance: f64) {
+        assert!(tolerance >= 0.0, "map tolerance {tolerance} is negative");
+        self.tolerance = tolerance;
     }
 
     /// Make room for `n` sphere entries.
@@ -89,6 +111,7 @@ impl SolidField {
 
     /// Add sphere `sphere` with fraction `eps` to node `node`.
     pub fn add(&mut self, node: usize, sphere: u32, eps: f64) {
+        self.from_mapped = false;
         let c = match self.cover_of(node) {
             Some(c) => c,
             None => {
@@ -148,6 +171,15 @@ impl<T> Disjoint<T> {
         assert!(i < self.len);
         self.ptr.add(i).write(value);
     }
+
+    /// # Safety
+    /// No other thread may access index `i` while the reference lives.
+    #[inline(always)]
+    #[allow(clippy::mut_from_ref)]
+    unsafe fn get_mut(&self, i: usize) -> &mut T {
+        assert!(i < self.len);
+        &mut *self.ptr.add(i)
+    }
 }
 
 /// `node_cover` as atomics: the assembly's threads claim nodes through it.
@@ -169,12 +201,37 @@ fn each_mut<T: Send, F: Fn(usize, &mut T) + Sync + Send>(items: &mut [T], f: F) 
 }
 
 impl SolidField {
-    /// The per-entry node lists of the last mapping, `n` of them, for `map_spheres` to refill
-    /// (their buffers are kept from one mapping to the next).
-    pub(super) fn take_mapped(&mut self, n: usize) -> Vec<Vec<(usize, f64)>> {
-        let mut mapped = std::mem::take(&mut self.mapped);
-        mapped.resize_with(n, Vec::new);
-        mapped
+    /// Whether entry `j`, with node list `old` in this field, can take node list `new` in place:
+    /// the same nodes, each covered by entry `j` alone.
+    pub(super) fn alone_on_the_same_nodes(&self, j: usize, old: &[(usize, f64)], new: &[(usize, f64)]) -> bool {
+        let Some(slots) = self.sphere_slots.get(j) else { return false };
+        old.len() == new.len()
+            && slots.len() == old.len()
+            && old.iter().zip(new).all(|(a, b)| a.0 == b.0)
+            && slots.iter().all(|&(c, _)| self.covers[c as usize].count == 1)
+    }
+
+    /// Put the fractions of `entries` (each alone on the same nodes as before, see
+    /// `alone_on_the_same_nodes`) from their node lists into their covers, capped as `assemble`
+    /// caps them.
+    pub(super) fn update_alone_in_place(&mut self, entries: &[usize]) {
+        let covers = Disjoint::new(&mut self.covers);
+        let (mapped, slots) = (&self.mapped, &self.sphere_slots);
+        let update = |&j: &usize| {
+            for (&(c, _), &(_, eps)) in slots[j].iter().zip(&mapped[j]) {
+                // SAFETY: cover c is entry j's alone
+                let cover = unsafe { covers.get_mut(c as usize) };
+                cover.eps[0] = eps;
+                cap_fractions(cover);
+            }
+        };
+        #[cfg(feature = "parallel")]
+        {
+            use rayon::prelude::*;
+            entries.par_iter().for_each(update);
+        }
+        #[cfg(not(feature = "parallel"))]
+        entries.iter().for_each(update);
     }
 
     /// Build the field from each sphere entry's (node, eps) list in lattice order: the same

@@ -1,5 +1,6 @@
 //! `map_bench`: the mapping of lb_bench's monolayer (spheres of d = 4 dx at area fraction phi on
-//! an NX x NY x NZ lattice) alone, repeated, for timing and callgrind.
+//! an NX x NY x NZ lattice) alone, repeated with every sphere moved by 1e-3 dx each time (so
+//! every sphere is mapped again), for timing and callgrind.
 //!
 //!   cargo run --release --example map_bench [-- NX NY NZ PHI REPEATS]
 
@@ -66,6 +67,8 @@ fn main() {
     let mut field = SolidField::empty(grid.n_nodes());
     let mut best = [f64::INFINITY; 2];
     for _ in 0..=repeats {
+        // every sphere moves, so every sphere is mapped again
+        spheres.iter_mut().for_each(|s| s.centre[0] += 1e-3);
         for (k, reference) in [(0, false), (1, true)] {
             if (reference && only_fast) || (!reference && only_reference) {
                 continue;

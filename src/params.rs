@@ -73,6 +73,12 @@ pub struct FixParams {
     pub stiffness: Option<f64>,
     /// `model lb|drag gamma gamma_r`: hydrodynamic model. Default lb.
     pub model: Model,
+    /// `map_tolerance T`: how far a sphere may move (along each axis, in lattice spacings dx)
+    /// from where its solid fractions were computed before they are computed again, 0 to 0.5.
+    /// Default 0: every sphere that moved at all is mapped again, and the fluid is the same to
+    /// the bit as with a fresh mapping every LB step (docs/RESULTS.md gives the effect of
+    /// larger values on drag and torque).
+    pub map_tolerance: f64,
 }
 
 impl Default for FixParams {
@@ -95,6 +101,7 @@ impl Default for FixParams {
             vtk: None,
             stiffness: None,
             model: Model::LatticeBoltzmann,
+            map_tolerance: 0.0,
         }
     }
 }
@@ -131,6 +138,7 @@ const KEYWORDS: &[(&str, usize)] = &[
     ("vtk", 2),
     ("stiffness", 1),
     ("model", 1),
+    ("map_tolerance", 1),
 ];
 
 /// A real number as typed, finite.
@@ -281,6 +289,12 @@ impl FixParams {
                     p.vtk = Some(VtkOutput { every, prefix: v[1].to_string() });
                 }
                 "stiffness" => p.stiffness = Some(positive("stiffness", v[0])?),
+                "map_tolerance" => {
+                    p.map_tolerance = non_negative("map_tolerance", v[0])?;
+                    if p.map_tolerance > 0.5 {
+                        return Err(fix_error!("map_tolerance must be at most 0.5 (lattice spacings), got {}", v[0]));
+                    }
+                }
                 "model" => {
                     p.model = match v[0] {
                         "lb" => Model::LatticeBoltzmann,
@@ -315,7 +329,7 @@ impl FixParams {
             cut.rotation = rotation;
         }
         if let Model::Drag { .. } = p.model {
-            for keyword in ["solid", "weighting", "output", "vtk"] {
+            for keyword in ["solid", "weighting", "output", "vtk", "map_tolerance"] {
                 if seen.contains(keyword) {
                     return Err(fix_error!("keyword {keyword} applies to model lb only, not to model drag"));
                 }
@@ -353,7 +367,9 @@ mod tests {
         assert_eq!(p.solid, SolidOperator::Superposition);
         assert_eq!(p.weighting, Weighting::SolidFraction);
         assert_eq!(p.model, Model::LatticeBoltzmann);
+        assert_eq!(p.map_tolerance, 0.0);
         assert!((p.kinematic_viscosity() - 0.1).abs() < 1e-15);
+        assert_eq!(parse(&format!("{BASE} map_tolerance 0.05")).unwrap().map_tolerance, 0.05);
         let p = parse(&format!("{BASE} lubrication 0.001 0.25 output 20 out/slice 0.5 stiffness 1e4")).unwrap();
         assert_eq!(p.lubrication, Some(LubricationCutoffs::new(0.001, 0.25)));
         assert!(!p.lubrication_wall);
@@ -406,6 +422,9 @@ mod tests {
             ("dx 0.25 density 1 viscosity 1 torque 0 0 v_", "variable name missing"),
             (&format!("{BASE} model drag 1"), "keyword model needs 3 values"),
             (&format!("{BASE} stiffness -3"), "stiffness must be a positive number"),
+            (&format!("{BASE} map_tolerance -0.1"), "map_tolerance must be a number >= 0, got -0.1"),
+            (&format!("{BASE} map_tolerance 0.7"), "map_tolerance must be at most 0.5 (lattice spacings), got 0.7"),
+            (&format!("{BASE} model drag 1 0 map_tolerance 0.1"), "map_tolerance applies to model lb only"),
         ];
         for (args, needle) in cases {
             let err = parse(args).unwrap_err().to_string();

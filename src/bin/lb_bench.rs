@@ -86,6 +86,53 @@ fn random_monolayer(nx: usize, ny: usize, r: f64, phi: f64, seed: u64) -> Vec<La
     out
 }
 
+/// The mapping alone, per sphere and LB step, in three cases: every sphere moved (1e-3 dx along
+/// x per step: all mapped again, exactly); spheres at rest or turning in place (all kept); and
+/// map_tolerance 0.05 dx with each sphere drifting in its own direction at up to 2e-3 dx per
+/// step (mapped again once it has moved 0.05 dx), over 200 steps.
+fn map_cases(grid: &Grid, spheres: &[LatticeSphere], steps: usize) {
+    use lbspinner::psm::{map_spheres, SolidField};
+    let drift: Vec<[f64; 2]> = (0..spheres.len())
+        .map(|j| {
+            let (speed, angle) =
+                (2e-3 * (j as f64 * 0.618_034).fract(), std::f64::consts::TAU * (j as f64 * 0.754_878).fract());
+            [speed * angle.cos(), speed * angle.sin()]
+        })
+        .collect();
+    let mut line = Vec::new();
+    for (case, tolerance, moves, n_steps) in [
+        ("every sphere moved", 0.0, 1, steps),
+        ("at rest", 0.0, 0, steps),
+        ("map_tolerance 0.05, drifting", 0.05, 2, 200),
+    ] {
+        let mut field = SolidField::empty(grid.n_nodes());
+        field.set_map_tolerance(tolerance);
+        let mut list = spheres.to_vec();
+        map_spheres(grid, &list, &mut field);
+        let (mut seconds, mut remapped) = (0.0, 0);
+        for _ in 0..n_steps {
+            for (s, d) in list.iter_mut().zip(&drift) {
+                match moves {
+                    1 => s.centre[0] += 1e-3,
+                    2 => (s.centre[0], s.centre[1]) = (s.centre[0] + d[0], s.centre[1] + d[1]),
+                    _ => {}
+                }
+            }
+            let a = Instant::now();
+            map_spheres(grid, &list, &mut field);
+            seconds += a.elapsed().as_secs_f64();
+            remapped += field.remapped;
+        }
+        let per = n_steps as f64 * spheres.len() as f64;
+        line.push(format!(
+            "{:.2} us ({case}, {:.1}% mapped again)",
+            1e6 * seconds / per,
+            100.0 * remapped as f64 / per
+        ));
+    }
+    println!("  map per sphere and LB step: {}", line.join("; "));
+}
+
 /// Command-line options: `--steps N`, `--size NX NY NZ`, `--phi PHI`.
 struct Options {
     steps: usize,
@@ -164,16 +211,18 @@ fn main() {
     for (label, with_spheres) in [("fluid only", false), ("with spheres", true)] {
         let mut fluid = LbFluid::new(grid.clone(), collision);
         let mut t = LocalTransport;
-        let list: &[LatticeSphere] = if with_spheres { &spheres } else { &[] };
+        // every sphere moves (1e-3 dx per step along x), so every sphere is mapped again
+        let mut list: Vec<LatticeSphere> = if with_spheres { spheres.clone() } else { Vec::new() };
         let centres: Vec<[f64; 3]> = list.iter().map(|s| s.centre).collect();
         for _ in 0..2 {
-            fluid.map(list);
+            fluid.map(&list);
             fluid.step(&mut t).unwrap();
         }
         let (mut t_map, mut t_step, mut t_sum) = (0.0, 0.0, 0.0);
         for _ in 0..steps {
+            list.iter_mut().for_each(|s| s.centre[0] += 1e-3);
             let a = Instant::now();
-            fluid.map(list);
+            fluid.map(&list);
             let b = Instant::now();
             fluid.step(&mut t).unwrap();
             let c = Instant::now();
@@ -199,6 +248,8 @@ fn main() {
             lb_step_with_spheres = total / steps as f64;
         }
     }
+
+    map_cases(&grid, &spheres, steps);
 
     // per DEM step: the lubrication pass over the same spheres in LAMMPS units (d = 1, dx = d/4)
     let dx = 0.25;

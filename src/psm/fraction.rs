@@ -42,17 +42,17 @@ pub fn column_chords(ox: f64, oy: f64, radius: f64, samples: usize, chords: &mut
     hits
 }
 
-/// The half-chords of one column's `SAMPLES`^2 sample lines (as `column_chords`), by rows: the
-/// lines `b` in `rows[a]` (a half-open range) of row `a` hit the sphere, with half-chord
-/// `root[a * SAMPLES + b]`. In column order these are `column_chords`'s, bitwise.
+/// The half-chords of one column's `SAMPLES`^2 sample lines that hit the sphere, in column order
+/// (as `column_chords`): `root[..hits]`.
 pub struct ColumnChords {
-    pub root: [f64; SAMPLES * SAMPLES],
-    pub rows: [(usize, usize); SAMPLES],
+    /// padded for row_roots, which writes a whole row from any place
+    pub root: [f64; SAMPLES * SAMPLES + SAMPLES],
+    pub hits: usize,
 }
 
 impl Default for ColumnChords {
     fn default() -> ColumnChords {
-        ColumnChords { root: [0.0; SAMPLES * SAMPLES], rows: [(0, 0); SAMPLES] }
+        ColumnChords { root: [0.0; SAMPLES * SAMPLES + SAMPLES], hits: 0 }
     }
 }
 
@@ -62,31 +62,55 @@ impl Default for ColumnChords {
 pub fn sampled_column_chords(ox: f64, oy: f64, radius: f64, chords: &mut ColumnChords) {
     let r2 = radius * radius;
     let step = 1.0 / SAMPLES as f64;
-    let (mut px2, mut py2) = ([0.0; SAMPLES], [0.0; SAMPLES]);
+    // py2 is padded for row_roots, which reads a whole row from any first line
+    let (mut px2, mut py2) = ([0.0; SAMPLES], [0.0; 2 * SAMPLES]);
     for a in 0..SAMPLES {
         let px = ox - 0.5 + (a as f64 + 0.5) * step;
         let py = oy - 0.5 + (a as f64 + 0.5) * step;
         px2[a] = px * px;
         py2[a] = py * py;
     }
+    let mut hits = 0usize;
     for a in 0..SAMPLES {
         // a line hits where r2 - px^2 - py^2 > 0, that is where py^2 < r2 - px^2 (the sign of a
         // difference is exact): a run of b
         let reach = r2 - px2[a];
-        let hits = hit_mask(&py2, reach);
+        let row = hit_mask(&py2, reach);
         let (first, end) =
-            if hits == 0 { (0, 0) } else { (hits.trailing_zeros() as usize, 32 - hits.leading_zeros() as usize) };
-        debug_assert!(hits >> first == (1 << (end - first)) - 1, "the hits of a row are one run");
-        chords.rows[a] = (first, end);
-        for b in first..end {
-            chords.root[a * SAMPLES + b] = (reach - py2[b]).sqrt();
+            if row == 0 { (0, 0) } else { (row.trailing_zeros() as usize, 32 - row.leading_zeros() as usize) };
+        debug_assert!(row >> first == (1 << (end - first)) - 1, "the hits of a row are one run");
+        row_roots(reach, &py2, first, end, &mut chords.root[hits..]);
+        hits += end - first;
+    }
+    chords.hits = hits;
+}
+
+/// `out[b - first] = sqrt(reach - py2[b])` for b in first..end (more of `out` may be written).
+#[inline(always)]
+fn row_roots(reach: f64, py2: &[f64; 2 * SAMPLES], first: usize, end: usize, out: &mut [f64]) {
+    #[cfg(target_arch = "x86_64")]
+    {
+        use std::arch::x86_64::*;
+        assert!(first <= SAMPLES && out.len() >= SAMPLES);
+        // SAFETY: SSE2 is part of x86_64; py2[first..first + SAMPLES] and out[..SAMPLES] are in
+        // bounds (asserted)
+        unsafe {
+            let reach = _mm_set1_pd(reach);
+            for p in 0..(end - first).div_ceil(2) {
+                let py2 = _mm_loadu_pd(py2.as_ptr().add(first + 2 * p));
+                _mm_storeu_pd(out.as_mut_ptr().add(2 * p), _mm_sqrt_pd(_mm_sub_pd(reach, py2)));
+            }
         }
+    }
+    #[cfg(not(target_arch = "x86_64"))]
+    for b in first..end {
+        out[b - first] = (reach - py2[b]).sqrt();
     }
 }
 
 /// Bit b set where `py2[b] < reach`.
 #[inline(always)]
-fn hit_mask(py2: &[f64; SAMPLES], reach: f64) -> u32 {
+fn hit_mask(py2: &[f64; 2 * SAMPLES], reach: f64) -> u32 {
     #[cfg(target_arch = "x86_64")]
     {
         use std::arch::x86_64::*;
@@ -118,8 +142,19 @@ pub fn column_cut_fractions(chords: &ColumnChords, columns: usize, oz: &[f64], e
             z_lo[k] = oz[done + k] - 0.5;
             z_hi[k] = oz[done + k] + 0.5;
         }
-        let covered =
-            if group <= 2 { clip_chords::<1>(chords, z_lo, z_hi) } else { clip_chords::<2>(chords, z_lo, z_hi) };
+        let covered = if group <= 2 {
+            clip_chords::<1>(chords, z_lo, z_hi)
+        } else {
+            #[cfg(target_arch = "x86_64")]
+            if std::arch::is_x86_feature_detected!("avx") {
+                // SAFETY: the CPU has AVX
+                unsafe { clip_chords_avx(chords, z_lo, z_hi) }
+            } else {
+                clip_chords::<2>(chords, z_lo, z_hi)
+            }
+            #[cfg(not(target_arch = "x86_64"))]
+            clip_chords::<2>(chords, z_lo, z_hi)
+        };
         for k in 0..group {
             eps[done + k] = covered[k] / columns as f64;
         }
@@ -146,15 +181,13 @@ fn clip_chords<const PAIRS: usize>(chords: &ColumnChords, z_lo: [f64; 4], z_hi: 
             lo[p] = _mm_loadu_pd(z_lo[2 * p..].as_ptr());
             hi[p] = _mm_loadu_pd(z_hi[2 * p..].as_ptr());
         }
-        for (a, &(first, end)) in chords.rows.iter().enumerate() {
-            for &h in &chords.root[a * SAMPLES + first..a * SAMPLES + end] {
-                let h = _mm_set1_pd(h);
-                let minus_h = _mm_xor_pd(h, sign);
-                for p in 0..PAIRS {
-                    let top = _mm_min_pd(h, hi[p]);
-                    let bottom = _mm_max_pd(minus_h, lo[p]);
-                    covered[p] = _mm_add_pd(covered[p], _mm_max_pd(_mm_sub_pd(top, bottom), zero));
-                }
+        for &h in &chords.root[..chords.hits] {
+            let h = _mm_set1_pd(h);
+            let minus_h = _mm_xor_pd(h, sign);
+            for p in 0..PAIRS {
+                let top = _mm_min_pd(h, hi[p]);
+                let bottom = _mm_max_pd(minus_h, lo[p]);
+                covered[p] = _mm_add_pd(covered[p], _mm_max_pd(_mm_sub_pd(top, bottom), zero));
             }
         }
         let mut out = [0.0; 4];
@@ -165,18 +198,40 @@ fn clip_chords<const PAIRS: usize>(chords: &ColumnChords, z_lo: [f64; 4], z_hi: 
     }
 }
 
+/// `clip_chords::<2>` with the four cells in one AVX register: the same operations lane by lane.
+///
+/// # Safety
+/// The CPU must have AVX.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx")]
+unsafe fn clip_chords_avx(chords: &ColumnChords, z_lo: [f64; 4], z_hi: [f64; 4]) -> [f64; 4] {
+    use std::arch::x86_64::*;
+    let zero = _mm256_setzero_pd();
+    let sign = _mm256_set1_pd(-0.0);
+    let lo = _mm256_loadu_pd(z_lo.as_ptr());
+    let hi = _mm256_loadu_pd(z_hi.as_ptr());
+    let mut covered = zero;
+    for h in &chords.root[..chords.hits] {
+        let h = _mm256_broadcast_sd(h);
+        let top = _mm256_min_pd(h, hi);
+        let bottom = _mm256_max_pd(_mm256_xor_pd(h, sign), lo);
+        covered = _mm256_add_pd(covered, _mm256_max_pd(_mm256_sub_pd(top, bottom), zero));
+    }
+    let mut out = [0.0; 4];
+    _mm256_storeu_pd(out.as_mut_ptr(), covered);
+    out
+}
+
 #[cfg(not(target_arch = "x86_64"))]
 #[inline(always)]
 fn clip_chords<const PAIRS: usize>(chords: &ColumnChords, z_lo: [f64; 4], z_hi: [f64; 4]) -> [f64; 4] {
     let mut covered = [0.0; 4];
-    for (a, &(first, end)) in chords.rows.iter().enumerate() {
-        for &h in &chords.root[a * SAMPLES + first..a * SAMPLES + end] {
-            for k in 0..2 * PAIRS {
-                let top = if h < z_hi[k] { h } else { z_hi[k] };
-                let bottom = if -h > z_lo[k] { -h } else { z_lo[k] };
-                let length = top - bottom;
-                covered[k] += if length > 0.0 { length } else { 0.0 };
-            }
+    for &h in &chords.root[..chords.hits] {
+        for k in 0..2 * PAIRS {
+            let top = if h < z_hi[k] { h } else { z_hi[k] };
+            let bottom = if -h > z_lo[k] { -h } else { z_lo[k] };
+            let length = top - bottom;
+            covered[k] += if length > 0.0 { length } else { 0.0 };
         }
     }
     covered

@@ -129,15 +129,16 @@ fn sphere_nodes(grid: &Grid, s: &LatticeSphere, scratch: &mut BoxScratch, out: &
 }
 
 /// What a mapping did with one entry.
-#[derive(Clone, Copy, PartialEq)]
+#[derive(Clone, PartialEq)]
 enum Remap {
     /// Not moved past the tolerance: its nodes and fractions are kept.
     Kept,
     /// Computed again, on the same nodes, each covered by this entry alone: new fractions in
     /// place.
     InPlace,
-    /// Computed again, and the field must be assembled again.
-    Changed,
+    /// Computed again, otherwise: the field is patched (`SolidField::patch`, given the entry's
+    /// old nodes) or assembled again.
+    Changed(Vec<usize>),
 }
 
 /// Map all spheres onto `field`. Sphere `j` of `spheres` is entry `j`. An entry whose sphere
@@ -165,7 +166,13 @@ pub fn map_spheres(grid: &Grid, spheres: &[LatticeSphere], field: &mut SolidFiel
         }
         *at = (s.centre, s.radius);
         sphere_nodes(grid, s, scratch, new);
-        let outcome = if !fresh && old.alone_on_the_same_nodes(j, list, new) { Remap::InPlace } else { Remap::Changed };
+        let outcome = if fresh {
+            Remap::Changed(Vec::new())
+        } else if old.alone_on_the_same_nodes(j, list, new) {
+            Remap::InPlace
+        } else {
+            Remap::Changed(list.iter().map(|&(n, _)| n).collect())
+        };
         std::mem::swap(list, new);
         outcome
     };
@@ -189,13 +196,30 @@ pub fn map_spheres(grid: &Grid, spheres: &[LatticeSphere], field: &mut SolidFiel
             .map(|(j, entry)| remap(j, entry, &mut scratch))
             .collect()
     };
-    field.remapped = outcome.iter().filter(|&&o| o != Remap::Kept).count();
-    if fresh || outcome.contains(&Remap::Changed) {
+    field.remapped = outcome.iter().filter(|&o| *o != Remap::Kept).count();
+    let mut in_place = Vec::new();
+    let mut changed = Vec::new();
+    for (j, o) in outcome.into_iter().enumerate() {
+        match o {
+            Remap::Kept => {}
+            Remap::InPlace => in_place.push(j),
+            Remap::Changed(old_nodes) => changed.push((j, old_nodes)),
+        }
+    }
+    // a few changed entries are patched in, serially; many, or a fresh start, assembled again
+    field.patched = false;
+    if fresh || changed.len() > n / 32 {
         field.assemble(mapped);
     } else {
         field.mapped = mapped;
-        let in_place: Vec<usize> = (0..n).filter(|&j| outcome[j] == Remap::InPlace).collect();
         field.update_alone_in_place(&in_place);
+        if !changed.is_empty() {
+            field.patched = field.patch(&changed);
+            if !field.patched {
+                let mapped = std::mem::take(&mut field.mapped);
+                field.assemble(mapped);
+            }
+        }
     }
     field.mapped_at = mapped_at;
     field.from_mapped = true;
@@ -418,5 +442,45 @@ mod tests {
         reference_map_spheres(&grid, &now, &mut then);
         assert_same_field(&grid, &field, &then, 1);
         assert_eq!(field.spheres, now);
+    }
+
+    /// One sphere at a time moving among overlapping spheres (joining and leaving nodes that
+    /// others cover) is patched into the field, which stays equal to a fresh mapping's.
+    #[test]
+    fn patching_a_moved_sphere_in_equals_a_fresh_mapping() {
+        use crate::psm::reference_map_spheres;
+        let grid = Grid {
+            n: [24, 20, 12],
+            offset: [2, 3, 0],
+            global: [40, 40, 12],
+            z_boundary: ZBoundary::Walls { top_velocity: [0.0; 2] },
+        };
+        let mut spheres = random_spheres(40, [28.0, 24.0, 12.0], 1.5, 1.0, 7);
+        let mut field = SolidField::empty(grid.n_nodes());
+        let mut fresh = SolidField::empty(grid.n_nodes());
+        map_spheres(&grid, &spheres, &mut field);
+        let mut state = 99u64;
+        let mut rand = move || {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            (state >> 11) as f64 / (1u64 << 53) as f64
+        };
+        let mut patched = 0;
+        for _ in 0..200 {
+            let j = (rand() * spheres.len() as f64) as usize;
+            for k in 0..3 {
+                spheres[j].centre[k] += 0.8 * (rand() - 0.5);
+            }
+            map_spheres(&grid, &spheres, &mut field);
+            patched += field.patched as usize;
+            reference_map_spheres(&grid, &spheres, &mut fresh);
+            assert_same_field(&grid, &field, &fresh, spheres.len());
+            assert_eq!(field.nodes.len(), field.covers.len());
+            for (c, &n) in field.nodes.iter().enumerate() {
+                assert_eq!(field.cover_of(n), Some(c));
+            }
+        }
+        assert!(patched > 100, "patched {patched} of 200");
     }
 }

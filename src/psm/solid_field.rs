@@ -42,6 +42,8 @@ pub struct SolidField {
     pub(super) tolerance: f64,
     /// Entries whose fractions the last mapping computed afresh.
     pub remapped: usize,
+    /// Whether the last mapping patched entries with new nodes in (`patch`).
+    pub(super) patched: bool,
     /// Each entry's nodes that other entries cover too (the assembly's scratch).
     shared: Vec<Vec<SharedNode>>,
 }
@@ -59,6 +61,7 @@ impl SolidField {
             from_mapped: false,
             tolerance: 0.0,
             remapped: 0,
+            patched: false,
             shared: Vec::new(),
         }
     }
@@ -232,6 +235,116 @@ impl SolidField {
         }
         #[cfg(not(feature = "parallel"))]
         entries.iter().for_each(update);
+    }
+
+    /// Patch in `changed` entries (ascending, with their old nodes in lattice order) whose node
+    /// lists in `mapped` are new: each node an entry left or joined has its cover's spheres and
+    /// fractions rebuilt from the node lists, as `assemble` builds them (entries in order,
+    /// capped), empty covers are filled from the end, and the slots follow. False where a
+    /// cover would hold MAX_COVER entries or more (where `assemble` may leave some out): the
+    /// field is then half patched and must be assembled again.
+    pub(super) fn patch(&mut self, changed: &[(usize, Vec<usize>)]) -> bool {
+        let mut touched: Vec<usize> = Vec::new();
+        for (j, old) in changed {
+            let (j, new) = (*j as u32, &self.mapped[*j]);
+            let (mut a, mut b) = (0, 0);
+            while a < old.len() || b < new.len() {
+                let (o, m) = (old.get(a).copied(), new.get(b).map(|e| e.0));
+                if o.is_some() && o == m {
+                    touched.push(self.node_cover[o.unwrap()] as usize);
+                    (a, b) = (a + 1, b + 1);
+                } else if let Some(o) = o.filter(|&o| m.is_none_or(|m| o < m)) {
+                    // left node o
+                    let c = self.node_cover[o] as usize;
+                    let cover = &mut self.covers[c];
+                    let Some(k) = cover.sphere[..cover.count].iter().position(|&s| s == j) else { return false };
+                    if cover.count == MAX_COVER {
+                        return false;
+                    }
+                    cover.sphere.copy_within(k + 1..cover.count, k);
+                    cover.count -= 1;
+                    touched.push(c);
+                    a += 1;
+                } else {
+                    // joined node m
+                    let m = m.expect("a node of the new list");
+                    let c = match self.cover_of(m) {
+                        Some(c) => c,
+                        None => {
+                            self.node_cover[m] = self.covers.len() as u32;
+                            self.covers.push(Cover::default());
+                            self.nodes.push(m);
+                            self.covers.len() - 1
+                        }
+                    };
+                    let cover = &mut self.covers[c];
+                    if cover.count + 1 >= MAX_COVER {
+                        return false;
+                    }
+                    let k = cover.sphere[..cover.count].partition_point(|&s| s < j);
+                    cover.sphere.copy_within(k..cover.count, k + 1);
+                    cover.sphere[k] = j;
+                    cover.count += 1;
+                    touched.push(c);
+                    b += 1;
+                }
+            }
+        }
+        touched.sort_unstable();
+        touched.dedup();
+        let is_changed = |s: u32| changed.binary_search_by_key(&(s as usize), |e| e.0).is_ok();
+        let mut holes = Vec::new();
+        for &c in &touched {
+            let n = self.nodes[c];
+            let cover = &mut self.covers[c];
+            if cover.count == 0 {
+                holes.push(c);
+                continue;
+            }
+            for k in 0..cover.count {
+                let list = &self.mapped[cover.sphere[k] as usize];
+                let Ok(i) = list.binary_search_by_key(&n, |e| e.0) else { return false };
+                cover.eps[k] = list[i].1;
+            }
+            cap_fractions(cover);
+            let cover = *cover;
+            for k in 0..cover.count {
+                if !is_changed(cover.sphere[k]) {
+                    let slots = &mut self.sphere_slots[cover.sphere[k] as usize];
+                    let Ok(i) = slots.binary_search_by_key(&n, |&(c, _)| self.nodes[c as usize]) else { return false };
+                    slots[i] = (c as u32, k as u8);
+                }
+            }
+        }
+        for (j, _) in changed {
+            let slots = &mut self.sphere_slots[*j];
+            slots.clear();
+            for &(n, _) in &self.mapped[*j] {
+                let c = self.node_cover[n] as usize;
+                let k = self.covers[c].sphere[..self.covers[c].count].iter().position(|&s| s as usize == *j);
+                slots.push((c as u32, k.expect("entry j is in the cover of its node") as u8));
+            }
+        }
+        // fill the empty covers from the end, last first
+        for &hole in holes.iter().rev() {
+            self.node_cover[self.nodes[hole]] = NONE;
+            let last = self.covers.len() - 1;
+            if hole != last {
+                let (cover, n) = (self.covers[last], self.nodes[last]);
+                for k in 0..cover.count {
+                    let slots = &mut self.sphere_slots[cover.sphere[k] as usize];
+                    let i =
+                        slots.binary_search_by_key(&n, |&(c, _)| self.nodes[c as usize]).expect("a slot of the cover");
+                    slots[i].0 = hole as u32;
+                }
+                self.covers[hole] = cover;
+                self.nodes[hole] = n;
+                self.node_cover[n] = hole as u32;
+            }
+            self.covers.pop();
+            self.nodes.pop();
+        }
+        true
     }
 
     /// Build the field from each sphere entry's (node, eps) list in lattice order: the same

@@ -76,8 +76,10 @@ pub struct FixParams {
     /// `map_tolerance T`: how far a sphere may move (along each axis, in lattice spacings dx)
     /// from where its solid fractions were computed before they are computed again, 0 to 0.5.
     /// Default 0: every sphere that moved at all is mapped again, and the fluid is the same to
-    /// the bit as with a fresh mapping every LB step (docs/RESULTS.md gives the effect of
-    /// larger values on drag and torque).
+    /// the bit as with a fresh mapping every LB step. Above 0, fractions lag their sphere by up
+    /// to T: drag and torque of a moving sphere change by about 4e-3 T (relative, T in dx;
+    /// docs/RESULTS.md), and restarts and runs on other rank counts agree only to that level
+    /// (each rank and each restart maps afresh).
     pub map_tolerance: f64,
 }
 

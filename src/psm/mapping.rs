@@ -129,16 +129,16 @@ fn sphere_nodes(grid: &Grid, s: &LatticeSphere, scratch: &mut BoxScratch, out: &
 }
 
 /// What a mapping did with one entry.
-#[derive(Clone, PartialEq)]
+#[derive(Clone, Copy, PartialEq)]
 enum Remap {
     /// Not moved past the tolerance: its nodes and fractions are kept.
     Kept,
     /// Computed again, on the same nodes, each covered by this entry alone: new fractions in
     /// place.
     InPlace,
-    /// Computed again, otherwise: the field is patched (`SolidField::patch`, given the entry's
-    /// old nodes) or assembled again.
-    Changed(Vec<usize>),
+    /// Computed again, otherwise: the field is patched (`SolidField::patch`) or assembled
+    /// again.
+    Changed,
 }
 
 /// Map all spheres onto `field`. Sphere `j` of `spheres` is entry `j`. An entry whose sphere
@@ -166,13 +166,7 @@ pub fn map_spheres(grid: &Grid, spheres: &[LatticeSphere], field: &mut SolidFiel
         }
         *at = (s.centre, s.radius);
         sphere_nodes(grid, s, scratch, new);
-        let outcome = if fresh {
-            Remap::Changed(Vec::new())
-        } else if old.alone_on_the_same_nodes(j, list, new) {
-            Remap::InPlace
-        } else {
-            Remap::Changed(list.iter().map(|&(n, _)| n).collect())
-        };
+        let outcome = if !fresh && old.alone_on_the_same_nodes(j, list, new) { Remap::InPlace } else { Remap::Changed };
         std::mem::swap(list, new);
         outcome
     };
@@ -196,14 +190,14 @@ pub fn map_spheres(grid: &Grid, spheres: &[LatticeSphere], field: &mut SolidFiel
             .map(|(j, entry)| remap(j, entry, &mut scratch))
             .collect()
     };
-    field.remapped = outcome.iter().filter(|&o| *o != Remap::Kept).count();
+    field.remapped = outcome.iter().filter(|&&o| o != Remap::Kept).count();
     let mut in_place = Vec::new();
     let mut changed = Vec::new();
     for (j, o) in outcome.into_iter().enumerate() {
         match o {
             Remap::Kept => {}
             Remap::InPlace => in_place.push(j),
-            Remap::Changed(old_nodes) => changed.push((j, old_nodes)),
+            Remap::Changed => changed.push(j),
         }
     }
     // a few changed entries are patched in, serially; many, or a fresh start, assembled again

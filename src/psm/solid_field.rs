@@ -237,21 +237,26 @@ impl SolidField {
         entries.iter().for_each(update);
     }
 
-    /// Patch in `changed` entries (ascending, with their old nodes in lattice order) whose node
-    /// lists in `mapped` are new: each node an entry left or joined has its cover's spheres and
-    /// fractions rebuilt from the node lists, as `assemble` builds them (entries in order,
-    /// capped), empty covers are filled from the end, and the slots follow. False where a
-    /// cover would hold MAX_COVER entries or more (where `assemble` may leave some out): the
-    /// field is then half patched and must be assembled again.
-    pub(super) fn patch(&mut self, changed: &[(usize, Vec<usize>)]) -> bool {
+    /// Patch in `changed` entries (ascending) whose node lists in `mapped` are new (their old
+    /// nodes are those of their slots): each node an entry left, kept or joined has its cover's
+    /// spheres and fractions rebuilt from the node lists, as `assemble` builds them (entries in
+    /// order, capped), empty covers are filled from the end, and the slots follow. False where a
+    /// touched cover holds or would hold MAX_COVER entries (where `assemble` may leave some out):
+    /// the field is then half patched and must be assembled again.
+    pub(super) fn patch(&mut self, changed: &[usize]) -> bool {
         let mut touched: Vec<usize> = Vec::new();
-        for (j, old) in changed {
-            let (j, new) = (*j as u32, &self.mapped[*j]);
+        for &j in changed {
+            let old: Vec<usize> = self.sphere_slots[j].iter().map(|&(c, _)| self.nodes[c as usize]).collect();
+            let (j, new) = (j as u32, &self.mapped[j]);
             let (mut a, mut b) = (0, 0);
             while a < old.len() || b < new.len() {
                 let (o, m) = (old.get(a).copied(), new.get(b).map(|e| e.0));
                 if o.is_some() && o == m {
-                    touched.push(self.node_cover[o.unwrap()] as usize);
+                    let c = self.node_cover[o.unwrap()] as usize;
+                    if self.covers[c].count == MAX_COVER {
+                        return false;
+                    }
+                    touched.push(c);
                     (a, b) = (a + 1, b + 1);
                 } else if let Some(o) = o.filter(|&o| m.is_none_or(|m| o < m)) {
                     // left node o
@@ -292,7 +297,7 @@ impl SolidField {
         }
         touched.sort_unstable();
         touched.dedup();
-        let is_changed = |s: u32| changed.binary_search_by_key(&(s as usize), |e| e.0).is_ok();
+        let is_changed = |s: u32| changed.binary_search(&(s as usize)).is_ok();
         let mut holes = Vec::new();
         for &c in &touched {
             let n = self.nodes[c];
@@ -316,12 +321,12 @@ impl SolidField {
                 }
             }
         }
-        for (j, _) in changed {
-            let slots = &mut self.sphere_slots[*j];
+        for &j in changed {
+            let slots = &mut self.sphere_slots[j];
             slots.clear();
-            for &(n, _) in &self.mapped[*j] {
+            for &(n, _) in &self.mapped[j] {
                 let c = self.node_cover[n] as usize;
-                let k = self.covers[c].sphere[..self.covers[c].count].iter().position(|&s| s as usize == *j);
+                let k = self.covers[c].sphere[..self.covers[c].count].iter().position(|&s| s as usize == j);
                 slots.push((c as u32, k.expect("entry j is in the cover of its node") as u8));
             }
         }

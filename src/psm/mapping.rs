@@ -6,6 +6,7 @@ use super::fraction::{column_cut_fractions, sampled_column_chords, whole_cell, C
 use super::SolidField;
 use crate::lattice::Grid;
 use nalgebra::Vector3;
+use std::cmp::Ordering::{Equal, Less};
 
 pub use super::fraction::SAMPLES;
 
@@ -128,6 +129,9 @@ fn sphere_nodes(grid: &Grid, s: &LatticeSphere, scratch: &mut BoxScratch, out: &
     }
 }
 
+/// A sphere's (centre, radius) where its fractions were computed.
+type MappedAt = ([f64; 3], f64);
+
 /// What a mapping did with one entry.
 #[derive(Clone, Copy, PartialEq)]
 enum Remap {
@@ -157,10 +161,12 @@ pub fn map_spheres(grid: &Grid, spheres: &[LatticeSphere], field: &mut SolidFiel
     mapped_at.resize(n, ([f64::NAN; 3], f64::NAN));
     let old = &*field;
     let remap = |j: usize,
-                 (list, at): (&mut Vec<(usize, f64)>, &mut ([f64; 3], f64)),
+                 (list, at): (&mut Vec<(usize, f64)>, &mut MappedAt),
                  (scratch, new): &mut (BoxScratch, Vec<(usize, f64)>)| {
         let s = &spheres[j];
-        let moved = at.1 != s.radius || (0..3).any(|k| !((s.centre[k] - at.0[k]).abs() <= tolerance));
+        // NaN (a fresh entry) counts as moved
+        let within = |k: usize| matches!((s.centre[k] - at.0[k]).abs().partial_cmp(&tolerance), Some(Less | Equal));
+        let moved = at.1 != s.radius || !(0..3).all(within);
         if !fresh && !moved {
             return Remap::Kept;
         }

@@ -251,8 +251,8 @@ impl SolidField {
             let (mut a, mut b) = (0, 0);
             while a < old.len() || b < new.len() {
                 let (o, m) = (old.get(a).copied(), new.get(b).map(|e| e.0));
-                if o.is_some() && o == m {
-                    let c = self.node_cover[o.unwrap()] as usize;
+                if let Some(o) = o.filter(|&o| Some(o) == m) {
+                    let c = self.node_cover[o] as usize;
                     if self.covers[c].count == MAX_COVER {
                         return false;
                     }

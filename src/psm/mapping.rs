@@ -137,8 +137,7 @@ type MappedAt = ([f64; 3], f64);
 enum Remap {
     /// Not moved past the tolerance: its nodes and fractions are kept.
     Kept,
-    /// Computed again, on the same nodes, each covered by this entry alone: new fractions in
-    /// place.
+    /// Computed again, on the same nodes (none in a full cover): new fractions in place.
     InPlace,
     /// Computed again, otherwise: the field is patched (`SolidField::patch`) or assembled
     /// again.
@@ -172,7 +171,7 @@ pub fn map_spheres(grid: &Grid, spheres: &[LatticeSphere], field: &mut SolidFiel
         }
         *at = (s.centre, s.radius);
         sphere_nodes(grid, s, scratch, new);
-        let outcome = if !fresh && old.alone_on_the_same_nodes(j, list, new) { Remap::InPlace } else { Remap::Changed };
+        let outcome = if !fresh && old.on_the_same_nodes(j, list, new) { Remap::InPlace } else { Remap::Changed };
         std::mem::swap(list, new);
         outcome
     };
@@ -212,7 +211,7 @@ pub fn map_spheres(grid: &Grid, spheres: &[LatticeSphere], field: &mut SolidFiel
         field.assemble(mapped);
     } else {
         field.mapped = mapped;
-        field.update_alone_in_place(&in_place);
+        field.update_in_place(&in_place);
         if !changed.is_empty() {
             field.patched = field.patch(&changed);
             if !field.patched {
@@ -445,7 +444,8 @@ mod tests {
     }
 
     /// One sphere at a time moving among overlapping spheres (joining and leaving nodes that
-    /// others cover) is patched into the field, which stays equal to a fresh mapping's.
+    /// others cover) is patched into the field, and spheres moved a little get new fractions in
+    /// place, alone or shared; the field stays equal to a fresh mapping's.
     #[test]
     fn patching_a_moved_sphere_in_equals_a_fresh_mapping() {
         use crate::psm::reference_map_spheres;
@@ -467,10 +467,16 @@ mod tests {
             (state >> 11) as f64 / (1u64 << 53) as f64
         };
         let mut patched = 0;
-        for _ in 0..200 {
+        for step in 0..200 {
+            // one sphere far enough to change nodes, and every other step a few by 1e-6 (new
+            // fractions in place, in covers alone and shared)
             let j = (rand() * spheres.len() as f64) as usize;
             for k in 0..3 {
                 spheres[j].centre[k] += 0.8 * (rand() - 0.5);
+            }
+            for _ in 0..(step % 2) * 5 {
+                let i = (rand() * spheres.len() as f64) as usize;
+                spheres[i].centre[(rand() * 3.0) as usize] += 1e-6;
             }
             map_spheres(&grid, &spheres, &mut field);
             patched += field.patched as usize;
@@ -481,6 +487,6 @@ mod tests {
                 assert_eq!(field.cover_of(n), Some(c));
             }
         }
-        assert!(patched > 100, "patched {patched} of 200");
+        assert!(patched > 60, "patched {patched} of 200");
     }
 }

@@ -205,36 +205,65 @@ fn each_mut<T: Send, F: Fn(usize, &mut T) + Sync + Send>(items: &mut [T], f: F) 
 
 impl SolidField {
     /// Whether entry `j`, with node list `old` in this field, can take node list `new` in place:
-    /// the same nodes, each covered by entry `j` alone.
-    pub(super) fn alone_on_the_same_nodes(&self, j: usize, old: &[(usize, f64)], new: &[(usize, f64)]) -> bool {
+    /// the same nodes, none of them in a full cover (where `assemble` may leave some out, by
+    /// fraction).
+    pub(super) fn on_the_same_nodes(&self, j: usize, old: &[(usize, f64)], new: &[(usize, f64)]) -> bool {
         let Some(slots) = self.sphere_slots.get(j) else { return false };
         old.len() == new.len()
             && slots.len() == old.len()
             && old.iter().zip(new).all(|(a, b)| a.0 == b.0)
-            && slots.iter().all(|&(c, _)| self.covers[c as usize].count == 1)
+            && slots.iter().all(|&(c, _)| self.covers[c as usize].count < MAX_COVER)
     }
 
-    /// Put the fractions of `entries` (each alone on the same nodes as before, see
-    /// `alone_on_the_same_nodes`) from their node lists into their covers, capped as `assemble`
-    /// caps them.
-    pub(super) fn update_alone_in_place(&mut self, entries: &[usize]) {
+    /// Put the fractions of `entries` (each on the same nodes as before, see
+    /// `on_the_same_nodes`) from the node lists into their covers, capped as `assemble` caps
+    /// them: the nodes each entry covers alone in parallel, then every shared cover of these
+    /// entries rebuilt from the node lists of all its entries (but one that a changed entry
+    /// left, which `patch` rebuilds after).
+    pub(super) fn update_in_place(&mut self, entries: &[usize]) {
+        let mut shared: Vec<u32> = Vec::new();
+        for &j in entries {
+            shared.extend(self.sphere_slots[j].iter().map(|&(c, _)| c).filter(|&c| self.covers[c as usize].count > 1));
+        }
+        shared.sort_unstable();
+        shared.dedup();
         let covers = Disjoint::new(&mut self.covers);
-        let (mapped, slots) = (&self.mapped, &self.sphere_slots);
-        let update = |&j: &usize| {
+        let (mapped, slots, nodes) = (&self.mapped, &self.sphere_slots, &self.nodes);
+        let alone = |&j: &usize| {
             for (&(c, _), &(_, eps)) in slots[j].iter().zip(&mapped[j]) {
-                // SAFETY: cover c is entry j's alone
+                // SAFETY: a cover of one entry is that entry's alone
                 let cover = unsafe { covers.get_mut(c as usize) };
-                cover.eps[0] = eps;
-                cap_fractions(cover);
+                if cover.count == 1 {
+                    cover.eps[0] = eps;
+                    cap_fractions(cover);
+                }
             }
+        };
+        let rebuild = |&c: &u32| {
+            // SAFETY: each shared cover comes once
+            let cover = unsafe { covers.get_mut(c as usize) };
+            let n = nodes[c as usize];
+            for k in 0..cover.count {
+                let list = &mapped[cover.sphere[k] as usize];
+                match list.binary_search_by_key(&n, |e| e.0) {
+                    Ok(i) => cover.eps[k] = list[i].1,
+                    // an entry with new nodes has left this one: `patch` rebuilds the cover
+                    Err(_) => return,
+                }
+            }
+            cap_fractions(cover);
         };
         #[cfg(feature = "parallel")]
         {
             use rayon::prelude::*;
-            entries.par_iter().for_each(update);
+            entries.par_iter().for_each(alone);
+            shared.par_iter().for_each(rebuild);
         }
         #[cfg(not(feature = "parallel"))]
-        entries.iter().for_each(update);
+        {
+            entries.iter().for_each(alone);
+            shared.iter().for_each(rebuild);
+        }
     }
 
     /// Patch in `changed` entries (ascending) whose node lists in `mapped` are new (their old

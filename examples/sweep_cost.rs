@@ -15,9 +15,14 @@ fn main() {
     let n: usize = args.get(1).and_then(|a| a.parse().ok()).expect(usage);
     let steps: usize = args.get(2).and_then(|a| a.parse().ok()).expect(usage);
     let with_spheres = args.get(3).map(String::as_str) == Some("spheres");
-    let precision = if args.get(4).map(String::as_str) == Some("single") { Precision::Single } else { Precision::Double };
-    let collision =
-        Collision { tau: 0.68, body_force: [0.0; 3], solid: SolidOperator::Superposition, weighting: Weighting::SolidFraction };
+    let precision =
+        if args.get(4).map(String::as_str) == Some("single") { Precision::Single } else { Precision::Double };
+    let collision = Collision {
+        tau: 0.68,
+        body_force: [0.0; 3],
+        solid: SolidOperator::Superposition,
+        weighting: Weighting::SolidFraction,
+    };
     let grid = Grid::single([n, n, 12], ZBoundary::Walls { top_velocity: [0.0; 2] });
     let mut fluid = LbFluid::with_precision(grid, collision, precision);
     // sites 5.6 dx apart: pi 2^2 / 5.6^2 = 0.40

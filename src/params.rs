@@ -78,6 +78,14 @@ pub struct FixParams {
     /// (half the memory traffic of the sweep; every computation stays in double); its effect
     /// on alpha, drag, Poiseuille flow and mass drift is in docs/RESULTS.md. Default double.
     pub precision: Precision,
+    /// `map_tolerance T`: how far a sphere may move (along each axis, in lattice spacings dx)
+    /// from where its solid fractions were computed before they are computed again, 0 to 0.5.
+    /// Default 0: every sphere that moved at all is mapped again, and the fluid is the same to
+    /// the bit as with a fresh mapping every LB step. Above 0, fractions lag their sphere by up
+    /// to T: drag and torque of a moving sphere change by about 4e-3 T (relative, T in dx;
+    /// docs/RESULTS.md), and restarts and runs on other rank counts agree only to that level
+    /// (each rank and each restart maps afresh).
+    pub map_tolerance: f64,
 }
 
 impl Default for FixParams {
@@ -101,6 +109,7 @@ impl Default for FixParams {
             stiffness: None,
             model: Model::LatticeBoltzmann,
             precision: Precision::Double,
+            map_tolerance: 0.0,
         }
     }
 }
@@ -138,6 +147,7 @@ const KEYWORDS: &[(&str, usize)] = &[
     ("stiffness", 1),
     ("model", 1),
     ("precision", 1),
+    ("map_tolerance", 1),
 ];
 
 /// A real number as typed, finite.
@@ -288,6 +298,12 @@ impl FixParams {
                     p.vtk = Some(VtkOutput { every, prefix: v[1].to_string() });
                 }
                 "stiffness" => p.stiffness = Some(positive("stiffness", v[0])?),
+                "map_tolerance" => {
+                    p.map_tolerance = non_negative("map_tolerance", v[0])?;
+                    if p.map_tolerance > 0.5 {
+                        return Err(fix_error!("map_tolerance must be at most 0.5 (lattice spacings), got {}", v[0]));
+                    }
+                }
                 "model" => {
                     p.model = match v[0] {
                         "lb" => Model::LatticeBoltzmann,
@@ -329,7 +345,7 @@ impl FixParams {
             cut.rotation = rotation;
         }
         if let Model::Drag { .. } = p.model {
-            for keyword in ["solid", "weighting", "output", "vtk", "precision"] {
+            for keyword in ["solid", "weighting", "output", "vtk", "precision", "map_tolerance"] {
                 if seen.contains(keyword) {
                     return Err(fix_error!("keyword {keyword} applies to model lb only, not to model drag"));
                 }
@@ -369,7 +385,9 @@ mod tests {
         assert_eq!(p.model, Model::LatticeBoltzmann);
         assert_eq!(p.precision, Precision::Double);
         assert_eq!(parse(&format!("{BASE} precision single")).unwrap().precision, Precision::Single);
+        assert_eq!(p.map_tolerance, 0.0);
         assert!((p.kinematic_viscosity() - 0.1).abs() < 1e-15);
+        assert_eq!(parse(&format!("{BASE} map_tolerance 0.05")).unwrap().map_tolerance, 0.05);
         let p = parse(&format!("{BASE} lubrication 0.001 0.25 output 20 out/slice 0.5 stiffness 1e4")).unwrap();
         assert_eq!(p.lubrication, Some(LubricationCutoffs::new(0.001, 0.25)));
         assert!(!p.lubrication_wall);
@@ -424,6 +442,9 @@ mod tests {
             ("dx 0.25 density 1 viscosity 1 torque 0 0 v_", "variable name missing"),
             (&format!("{BASE} model drag 1"), "keyword model needs 3 values"),
             (&format!("{BASE} stiffness -3"), "stiffness must be a positive number"),
+            (&format!("{BASE} map_tolerance -0.1"), "map_tolerance must be a number >= 0, got -0.1"),
+            (&format!("{BASE} map_tolerance 0.7"), "map_tolerance must be at most 0.5 (lattice spacings), got 0.7"),
+            (&format!("{BASE} model drag 1 0 map_tolerance 0.1"), "map_tolerance applies to model lb only"),
         ];
         for (args, needle) in cases {
             let err = parse(args).unwrap_err().to_string();

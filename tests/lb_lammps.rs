@@ -252,3 +252,27 @@ fn single_precision_keeps_the_rank_and_restart_equalities() {
         assert_eq!(p.to_bits(), q.to_bits(), "column {k}: {p} (one run) vs {q} (restarted)");
     }
 }
+
+/// `map_tolerance` reaches the mapping: with 0.1 dx the spinners (moving ~1e-5 dx per LB step)
+/// keep their first fractions for the whole run, which changes the spin rates a little (not at
+/// all would mean the keyword is ignored; more than 1e-3 relative would be more than the
+/// tolerance's measured effect, docs/RESULTS.md "Mapping").
+#[test]
+fn map_tolerance_keeps_fractions_within_its_measured_effect() {
+    let atoms = [[1.2, 3.0], [2.3, 3.2], [4.0, 4.5]];
+    let spec = "variable w1 equal c_omz[1]\nvariable w3 equal c_omz[3]\nvariable x2 equal x[2]\n\
+                thermo_style custom step v_w1 v_w3 v_x2\nthermo 300";
+    let exact = run_lammps(&scratch("maptol_0"), 0, &lb_input(6.0, &atoms, -0.41, "", spec, 600), &[]);
+    let input =
+        lb_input(6.0, &atoms, -0.41, "", spec, 600).replace("nevery 10 torque", "nevery 10 map_tolerance 0.1 torque");
+    let kept = run_lammps(&scratch("maptol_01"), 0, &input, &[]);
+    assert!(exact.ok && kept.ok, "{}\n{}", exact.text, kept.text);
+    let (a, b) = (thermo(&exact.log), thermo(&kept.log));
+    let (p, q) = (&a[a.len() - 1], &b[b.len() - 1]);
+    let moved = (p[3] - 2.3f64).abs();
+    assert!(moved > 1e-6, "sphere 2 moved: {moved}");
+    for k in 1..3 {
+        let change = ((p[k] - q[k]) / p[k]).abs();
+        assert!(change > 0.0 && change < 1e-3, "column {k}: {} vs {} ({change:e})", p[k], q[k]);
+    }
+}

@@ -37,8 +37,10 @@ impl LbCoupling {
     ) -> LbCoupling {
         let collision =
             Collision { tau: units.tau, body_force: [0.0; 3], solid: params.solid, weighting: params.weighting };
+        let mut fluid = LbFluid::with_precision(grid, collision, params.precision);
+        fluid.solids.set_map_tolerance(params.map_tolerance);
         LbCoupling {
-            fluid: LbFluid::with_precision(grid, collision, params.precision),
+            fluid,
             units,
             lo,
             transport,

@@ -1,6 +1,11 @@
 //! Solid fraction of a lattice cell covered by a sphere.
 
-const HALF_DIAGONAL: f64 = 0.866_025_403_784_438_6;
+pub(super) const HALF_DIAGONAL: f64 = 0.866_025_403_784_438_6;
+
+/// Columns per axis in a cell cut by a sphere surface (see `solid_fraction`): 8 x 8 give the
+/// volume of spheres of d = 4 to 8 dx to 0.2% at worst, and the spinner's alpha within 0.1% of
+/// 16 x 16 columns.
+pub const SAMPLES: usize = 8;
 
 /// Whether a cell at distance `d` from the centre is wholly inside (`Some(1.0)`), wholly
 /// outside (`Some(0.0)`) or cut by the surface (`None`).
@@ -35,6 +40,201 @@ pub fn column_chords(ox: f64, oy: f64, radius: f64, samples: usize, chords: &mut
         }
     }
     hits
+}
+
+/// The half-chords of one column's `SAMPLES`^2 sample lines that hit the sphere, in column order
+/// (as `column_chords`): `root[..hits]`.
+pub struct ColumnChords {
+    /// padded for row_roots, which writes a whole row from any place
+    pub root: [f64; SAMPLES * SAMPLES + SAMPLES],
+    pub hits: usize,
+}
+
+impl Default for ColumnChords {
+    fn default() -> ColumnChords {
+        ColumnChords { root: [0.0; SAMPLES * SAMPLES + SAMPLES], hits: 0 }
+    }
+}
+
+/// `column_chords` with `SAMPLES` by rows, bitwise: the squares of the line offsets are taken
+/// once per axis, and along a row the lines that hit are one run (py^2 falls, then rises), so
+/// only their roots are taken: `(r2 - px^2) - py^2`, the same operations in the same order.
+pub fn sampled_column_chords(ox: f64, oy: f64, radius: f64, chords: &mut ColumnChords) {
+    let r2 = radius * radius;
+    let step = 1.0 / SAMPLES as f64;
+    // py2 is padded for row_roots, which reads a whole row from any first line
+    let (mut px2, mut py2) = ([0.0; SAMPLES], [0.0; 2 * SAMPLES]);
+    for a in 0..SAMPLES {
+        let px = ox - 0.5 + (a as f64 + 0.5) * step;
+        let py = oy - 0.5 + (a as f64 + 0.5) * step;
+        px2[a] = px * px;
+        py2[a] = py * py;
+    }
+    let mut hits = 0usize;
+    for a in 0..SAMPLES {
+        // a line hits where r2 - px^2 - py^2 > 0, that is where py^2 < r2 - px^2 (the sign of a
+        // difference is exact): a run of b
+        let reach = r2 - px2[a];
+        let row = hit_mask(&py2, reach);
+        let (first, end) =
+            if row == 0 { (0, 0) } else { (row.trailing_zeros() as usize, 32 - row.leading_zeros() as usize) };
+        debug_assert!(row >> first == (1 << (end - first)) - 1, "the hits of a row are one run");
+        row_roots(reach, &py2, first, end, &mut chords.root[hits..]);
+        hits += end - first;
+    }
+    chords.hits = hits;
+}
+
+/// `out[b - first] = sqrt(reach - py2[b])` for b in first..end (more of `out` may be written).
+#[inline(always)]
+fn row_roots(reach: f64, py2: &[f64; 2 * SAMPLES], first: usize, end: usize, out: &mut [f64]) {
+    #[cfg(target_arch = "x86_64")]
+    {
+        use std::arch::x86_64::*;
+        assert!(first <= SAMPLES && out.len() >= SAMPLES);
+        // SAFETY: SSE2 is part of x86_64; py2[first..first + SAMPLES] and out[..SAMPLES] are in
+        // bounds (asserted)
+        unsafe {
+            let reach = _mm_set1_pd(reach);
+            for p in 0..(end - first).div_ceil(2) {
+                let py2 = _mm_loadu_pd(py2.as_ptr().add(first + 2 * p));
+                _mm_storeu_pd(out.as_mut_ptr().add(2 * p), _mm_sqrt_pd(_mm_sub_pd(reach, py2)));
+            }
+        }
+    }
+    #[cfg(not(target_arch = "x86_64"))]
+    for b in first..end {
+        out[b - first] = (reach - py2[b]).sqrt();
+    }
+}
+
+/// Bit b set where `py2[b] < reach`.
+#[inline(always)]
+fn hit_mask(py2: &[f64; 2 * SAMPLES], reach: f64) -> u32 {
+    #[cfg(target_arch = "x86_64")]
+    {
+        use std::arch::x86_64::*;
+        // SAFETY: SSE2 is part of x86_64; the loads stay inside py2.
+        unsafe {
+            let reach = _mm_set1_pd(reach);
+            let mut mask = 0u32;
+            for p in 0..SAMPLES / 2 {
+                let lanes = _mm_cmplt_pd(_mm_loadu_pd(py2[2 * p..].as_ptr()), reach);
+                mask |= (_mm_movemask_pd(lanes) as u32) << (2 * p);
+            }
+            mask
+        }
+    }
+    #[cfg(not(target_arch = "x86_64"))]
+    (0..SAMPLES).fold(0u32, |m, b| m | (((py2[b] < reach) as u32) << b))
+}
+
+/// `cut_fraction` of several cut cells of one column at once, bitwise: the cells at heights
+/// `oz` go four to a group, and each chord is clipped to every cell of the group (in SIMD
+/// lanes); a chord that misses a cell adds +0 to it, which leaves its sum unchanged.
+pub fn column_cut_fractions(chords: &ColumnChords, columns: usize, oz: &[f64], eps: &mut [f64]) {
+    let mut done = 0;
+    while done < oz.len() {
+        let group = (oz.len() - done).min(4);
+        // lanes past the last cell clip every chord to [0, 0]: nothing
+        let (mut z_lo, mut z_hi) = ([0.0; 4], [0.0; 4]);
+        for k in 0..group {
+            z_lo[k] = oz[done + k] - 0.5;
+            z_hi[k] = oz[done + k] + 0.5;
+        }
+        let covered = if group <= 2 {
+            clip_chords::<1>(chords, z_lo, z_hi)
+        } else {
+            #[cfg(target_arch = "x86_64")]
+            if std::arch::is_x86_feature_detected!("avx") {
+                // SAFETY: the CPU has AVX
+                unsafe { clip_chords_avx(chords, z_lo, z_hi) }
+            } else {
+                clip_chords::<2>(chords, z_lo, z_hi)
+            }
+            #[cfg(not(target_arch = "x86_64"))]
+            clip_chords::<2>(chords, z_lo, z_hi)
+        };
+        for k in 0..group {
+            eps[done + k] = covered[k] / columns as f64;
+        }
+        done += group;
+    }
+}
+
+/// Sums over a column's chords of each chord clipped to cells [z_lo, z_hi] (the first
+/// `2 * PAIRS` of them), in chord order: `if top > bottom { covered += top - bottom }` as
+/// `covered += max(top - bottom, 0)`, two cells to an SSE2 register.
+#[cfg(target_arch = "x86_64")]
+#[inline(always)]
+fn clip_chords<const PAIRS: usize>(chords: &ColumnChords, z_lo: [f64; 4], z_hi: [f64; 4]) -> [f64; 4] {
+    use std::arch::x86_64::*;
+    // SAFETY: SSE2 is part of x86_64. _mm_min_pd(a, b) is `a < b ? a : b` and _mm_max_pd(a, b)
+    // is `a > b ? a : b`, lane by lane: the comparisons of the scalar code.
+    unsafe {
+        let zero = _mm_setzero_pd();
+        let sign = _mm_set1_pd(-0.0);
+        let mut lo = [zero; 2];
+        let mut hi = [zero; 2];
+        let mut covered = [zero; 2];
+        for p in 0..PAIRS {
+            lo[p] = _mm_loadu_pd(z_lo[2 * p..].as_ptr());
+            hi[p] = _mm_loadu_pd(z_hi[2 * p..].as_ptr());
+        }
+        for &h in &chords.root[..chords.hits] {
+            let h = _mm_set1_pd(h);
+            let minus_h = _mm_xor_pd(h, sign);
+            for p in 0..PAIRS {
+                let top = _mm_min_pd(h, hi[p]);
+                let bottom = _mm_max_pd(minus_h, lo[p]);
+                covered[p] = _mm_add_pd(covered[p], _mm_max_pd(_mm_sub_pd(top, bottom), zero));
+            }
+        }
+        let mut out = [0.0; 4];
+        for p in 0..PAIRS {
+            _mm_storeu_pd(out[2 * p..].as_mut_ptr(), covered[p]);
+        }
+        out
+    }
+}
+
+/// `clip_chords::<2>` with the four cells in one AVX register: the same operations lane by lane.
+///
+/// # Safety
+/// The CPU must have AVX.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx")]
+unsafe fn clip_chords_avx(chords: &ColumnChords, z_lo: [f64; 4], z_hi: [f64; 4]) -> [f64; 4] {
+    use std::arch::x86_64::*;
+    let zero = _mm256_setzero_pd();
+    let sign = _mm256_set1_pd(-0.0);
+    let lo = _mm256_loadu_pd(z_lo.as_ptr());
+    let hi = _mm256_loadu_pd(z_hi.as_ptr());
+    let mut covered = zero;
+    for h in &chords.root[..chords.hits] {
+        let h = _mm256_broadcast_sd(h);
+        let top = _mm256_min_pd(h, hi);
+        let bottom = _mm256_max_pd(_mm256_xor_pd(h, sign), lo);
+        covered = _mm256_add_pd(covered, _mm256_max_pd(_mm256_sub_pd(top, bottom), zero));
+    }
+    let mut out = [0.0; 4];
+    _mm256_storeu_pd(out.as_mut_ptr(), covered);
+    out
+}
+
+#[cfg(not(target_arch = "x86_64"))]
+#[inline(always)]
+fn clip_chords<const PAIRS: usize>(chords: &ColumnChords, z_lo: [f64; 4], z_hi: [f64; 4]) -> [f64; 4] {
+    let mut covered = [0.0; 4];
+    for &h in &chords.root[..chords.hits] {
+        for k in 0..2 * PAIRS {
+            let top = if h < z_hi[k] { h } else { z_hi[k] };
+            let bottom = if -h > z_lo[k] { -h } else { z_lo[k] };
+            let length = top - bottom;
+            covered[k] += if length > 0.0 { length } else { 0.0 };
+        }
+    }
+    covered
 }
 
 /// Covered fraction of a cut cell at height `oz` from the sphere centre, from the half-chords
@@ -87,7 +287,7 @@ mod tests {
                     for j in -reach..=reach {
                         for k in -reach..=reach {
                             let o = [i as f64 - shift[0], j as f64 - shift[1], k as f64 - shift[2]];
-                            volume += solid_fraction(o, r, crate::psm::mapping::SAMPLES);
+                            volume += solid_fraction(o, r, SAMPLES);
                         }
                     }
                 }

@@ -2,6 +2,7 @@
 //! solid fractions and solid velocities. Uncovered nodes take the plain BGK path.
 
 use super::LatticeSphere;
+use std::sync::atomic::{AtomicU32, Ordering::Relaxed};
 
 /// At most this many spheres share one node; more (a rare triple junction) keep the largest.
 pub const MAX_COVER: usize = 4;
@@ -30,6 +31,21 @@ pub struct SolidField {
     pub sphere_slots: Vec<Vec<(u32, u8)>>,
     /// The mapped spheres; the solid velocity of a node is computed from them where needed.
     pub spheres: Vec<LatticeSphere>,
+    /// Each sphere entry's (node, eps) in lattice order, as last computed (kept buffers).
+    pub(super) mapped: Vec<Vec<(usize, f64)>>,
+    /// Each entry's sphere (centre, radius) where its nodes were last computed.
+    pub(super) mapped_at: Vec<([f64; 3], f64)>,
+    /// Whether the field is `map_spheres`'s from `mapped` (false where it was built otherwise,
+    /// with `add`: the next mapping then starts afresh).
+    pub(super) from_mapped: bool,
+    /// How far (lattice units, along each axis) a sphere may move before it is mapped again.
+    pub(super) tolerance: f64,
+    /// Entries whose fractions the last mapping computed afresh.
+    pub remapped: usize,
+    /// Whether the last mapping patched entries with new nodes in (`patch`).
+    pub(super) patched: bool,
+    /// Each entry's nodes that other entries cover too (the assembly's scratch).
+    shared: Vec<Vec<SharedNode>>,
 }
 
 impl SolidField {
@@ -40,6 +56,13 @@ impl SolidField {
             nodes: Vec::new(),
             sphere_slots: Vec::new(),
             spheres: Vec::new(),
+            mapped: Vec::new(),
+            mapped_at: Vec::new(),
+            from_mapped: false,
+            tolerance: 0.0,
+            remapped: 0,
+            patched: false,
+            shared: Vec::new(),
         }
     }
 
@@ -50,6 +73,15 @@ impl SolidField {
         self.covers.clear();
         self.nodes.clear();
         self.sphere_slots.iter_mut().for_each(Vec::clear);
+        self.from_mapped = false;
+    }
+
+    /// How far (lattice units, along each axis) a sphere may move from where its fractions were
+    /// computed before `map_spheres` computes them again: 0 (the default) computes again every
+    /// sphere that moved at all, which leaves the field exactly a fresh mapping's.
+    pub fn set_map_tolerance(&mut self, tolerance: f64) {
+        assert!(tolerance >= 0.0, "map tolerance {tolerance} is negative");
+        self.tolerance = tolerance;
     }
 
     /// Make room for `n` sphere entries.
@@ -82,6 +114,7 @@ impl SolidField {
 
     /// Add sphere `sphere` with fraction `eps` to node `node`.
     pub fn add(&mut self, node: usize, sphere: u32, eps: f64) {
+        self.from_mapped = false;
         let c = match self.cover_of(node) {
             Some(c) => c,
             None => {
@@ -91,26 +124,7 @@ impl SolidField {
                 self.covers.len() - 1
             }
         };
-        let cover = &mut self.covers[c];
-        let slot = if cover.count < MAX_COVER {
-            let k = cover.count;
-            cover.sphere[k] = sphere;
-            cover.eps[k] = eps;
-            cover.count += 1;
-            Some(k)
-        } else {
-            let (k, smallest) =
-                (0..MAX_COVER)
-                    .map(|k| (k, cover.eps[k]))
-                    .fold((0, f64::INFINITY), |a, b| if b.1 < a.1 { b } else { a });
-            if eps > smallest {
-                cover.sphere[k] = sphere;
-                cover.eps[k] = eps;
-                Some(k)
-            } else {
-                None
-            }
-        };
+        let slot = add_to_cover(&mut self.covers[c], sphere, eps);
         if let Some(k) = slot {
             self.reserve_spheres(sphere as usize + 1);
             self.sphere_slots[sphere as usize].push((c as u32, k as u8));
@@ -119,18 +133,398 @@ impl SolidField {
 
     /// Rescale the fractions of nodes whose spheres add up past 1.
     pub fn cap_fractions(&mut self) {
-        for cover in &mut self.covers {
-            let total: f64 = cover.eps[..cover.count].iter().sum();
-            if total > 1.0 {
-                for e in &mut cover.eps[..cover.count] {
-                    *e /= total;
-                }
-            }
-        }
+        self.covers.iter_mut().for_each(cap_fractions);
     }
 
     /// Total solid fraction of node `node`.
     pub fn fraction(&self, node: usize) -> f64 {
         self.cover_of(node).map_or(0.0, |c| self.covers[c].eps[..self.covers[c].count].iter().sum())
+    }
+}
+
+/// A node of one sphere entry that other entries cover too: its place in the entry's node list
+/// and where the entry ended up (`SHARED_REJECTED`: left out, MAX_COVER larger ones hold it).
+#[derive(Clone, Copy, Debug)]
+struct SharedNode {
+    index: u32,
+    cover: u32,
+    slot: u8,
+}
+
+const SHARED_REJECTED: u8 = u8::MAX;
+
+/// A view of a slice that threads write at disjoint indices.
+struct Disjoint<T> {
+    ptr: *mut T,
+    len: usize,
+}
+
+unsafe impl<T: Send> Sync for Disjoint<T> {}
+unsafe impl<T: Send> Send for Disjoint<T> {}
+
+impl<T> Disjoint<T> {
+    fn new(slice: &mut [T]) -> Disjoint<T> {
+        Disjoint { ptr: slice.as_mut_ptr(), len: slice.len() }
+    }
+
+    /// # Safety
+    /// No other thread may access index `i` while the view lives.
+    #[inline(always)]
+    unsafe fn write(&self, i: usize, value: T) {
+        assert!(i < self.len);
+        self.ptr.add(i).write(value);
+    }
+
+    /// # Safety
+    /// No other thread may access index `i` while the reference lives.
+    #[inline(always)]
+    #[allow(clippy::mut_from_ref)]
+    unsafe fn get_mut(&self, i: usize) -> &mut T {
+        assert!(i < self.len);
+        &mut *self.ptr.add(i)
+    }
+}
+
+/// `node_cover` as atomics: the assembly's threads claim nodes through it.
+fn atomic(node_cover: &mut [u32]) -> &[AtomicU32] {
+    // SAFETY: AtomicU32 has the size, alignment and bit validity of u32, and the exclusive
+    // borrow keeps every other access out while the view lives.
+    unsafe { &*(node_cover as *mut [u32] as *const [AtomicU32]) }
+}
+
+/// Run `f` on every element of `items` with its index, in parallel where built so.
+fn each_mut<T: Send, F: Fn(usize, &mut T) + Sync + Send>(items: &mut [T], f: F) {
+    #[cfg(feature = "parallel")]
+    {
+        use rayon::prelude::*;
+        items.par_iter_mut().enumerate().for_each(|(j, t)| f(j, t));
+    }
+    #[cfg(not(feature = "parallel"))]
+    items.iter_mut().enumerate().for_each(|(j, t)| f(j, t));
+}
+
+impl SolidField {
+    /// Whether entry `j`, with node list `old` in this field, can take node list `new` in place:
+    /// the same nodes, none of them in a full cover (where `assemble` may leave some out, by
+    /// fraction).
+    pub(super) fn on_the_same_nodes(&self, j: usize, old: &[(usize, f64)], new: &[(usize, f64)]) -> bool {
+        let Some(slots) = self.sphere_slots.get(j) else { return false };
+        old.len() == new.len()
+            && slots.len() == old.len()
+            && old.iter().zip(new).all(|(a, b)| a.0 == b.0)
+            && slots.iter().all(|&(c, _)| self.covers[c as usize].count < MAX_COVER)
+    }
+
+    /// Put the fractions of `entries` (each on the same nodes as before, see
+    /// `on_the_same_nodes`) from the node lists into their covers, capped as `assemble` caps
+    /// them: the nodes each entry covers alone in parallel, then every shared cover of these
+    /// entries rebuilt from the node lists of all its entries (but one that a changed entry
+    /// left, which `patch` rebuilds after).
+    pub(super) fn update_in_place(&mut self, entries: &[usize]) {
+        let mut shared: Vec<u32> = Vec::new();
+        for &j in entries {
+            shared.extend(self.sphere_slots[j].iter().map(|&(c, _)| c).filter(|&c| self.covers[c as usize].count > 1));
+        }
+        shared.sort_unstable();
+        shared.dedup();
+        let covers = Disjoint::new(&mut self.covers);
+        let (mapped, slots, nodes) = (&self.mapped, &self.sphere_slots, &self.nodes);
+        let alone = |&j: &usize| {
+            for (&(c, _), &(_, eps)) in slots[j].iter().zip(&mapped[j]) {
+                // SAFETY: a cover of one entry is that entry's alone
+                let cover = unsafe { covers.get_mut(c as usize) };
+                if cover.count == 1 {
+                    cover.eps[0] = eps;
+                    cap_fractions(cover);
+                }
+            }
+        };
+        let rebuild = |&c: &u32| {
+            // SAFETY: each shared cover comes once
+            let cover = unsafe { covers.get_mut(c as usize) };
+            let n = nodes[c as usize];
+            for k in 0..cover.count {
+                let list = &mapped[cover.sphere[k] as usize];
+                match list.binary_search_by_key(&n, |e| e.0) {
+                    Ok(i) => cover.eps[k] = list[i].1,
+                    // an entry with new nodes has left this one: `patch` rebuilds the cover
+                    Err(_) => return,
+                }
+            }
+            cap_fractions(cover);
+        };
+        #[cfg(feature = "parallel")]
+        {
+            use rayon::prelude::*;
+            entries.par_iter().for_each(alone);
+            shared.par_iter().for_each(rebuild);
+        }
+        #[cfg(not(feature = "parallel"))]
+        {
+            entries.iter().for_each(alone);
+            shared.iter().for_each(rebuild);
+        }
+    }
+
+    /// Patch in `changed` entries (ascending) whose node lists in `mapped` are new (their old
+    /// nodes are those of their slots): each node an entry left, kept or joined has its cover's
+    /// spheres and fractions rebuilt from the node lists, as `assemble` builds them (entries in
+    /// order, capped), empty covers are filled from the end, and the slots follow. False where a
+    /// touched cover holds or would hold MAX_COVER entries (where `assemble` may leave some out):
+    /// the field is then half patched and must be assembled again.
+    pub(super) fn patch(&mut self, changed: &[usize]) -> bool {
+        let mut touched: Vec<usize> = Vec::new();
+        for &j in changed {
+            let old: Vec<usize> = self.sphere_slots[j].iter().map(|&(c, _)| self.nodes[c as usize]).collect();
+            let (j, new) = (j as u32, &self.mapped[j]);
+            let (mut a, mut b) = (0, 0);
+            while a < old.len() || b < new.len() {
+                let (o, m) = (old.get(a).copied(), new.get(b).map(|e| e.0));
+                if let Some(o) = o.filter(|&o| Some(o) == m) {
+                    let c = self.node_cover[o] as usize;
+                    if self.covers[c].count == MAX_COVER {
+                        return false;
+                    }
+                    touched.push(c);
+                    (a, b) = (a + 1, b + 1);
+                } else if let Some(o) = o.filter(|&o| m.is_none_or(|m| o < m)) {
+                    // left node o
+                    let c = self.node_cover[o] as usize;
+                    let cover = &mut self.covers[c];
+                    let Some(k) = cover.sphere[..cover.count].iter().position(|&s| s == j) else { return false };
+                    if cover.count == MAX_COVER {
+                        return false;
+                    }
+                    cover.sphere.copy_within(k + 1..cover.count, k);
+                    cover.count -= 1;
+                    touched.push(c);
+                    a += 1;
+                } else {
+                    // joined node m
+                    let m = m.expect("a node of the new list");
+                    let c = match self.cover_of(m) {
+                        Some(c) => c,
+                        None => {
+                            self.node_cover[m] = self.covers.len() as u32;
+                            self.covers.push(Cover::default());
+                            self.nodes.push(m);
+                            self.covers.len() - 1
+                        }
+                    };
+                    let cover = &mut self.covers[c];
+                    if cover.count + 1 >= MAX_COVER {
+                        return false;
+                    }
+                    let k = cover.sphere[..cover.count].partition_point(|&s| s < j);
+                    cover.sphere.copy_within(k..cover.count, k + 1);
+                    cover.sphere[k] = j;
+                    cover.count += 1;
+                    touched.push(c);
+                    b += 1;
+                }
+            }
+        }
+        touched.sort_unstable();
+        touched.dedup();
+        let is_changed = |s: u32| changed.binary_search(&(s as usize)).is_ok();
+        let mut holes = Vec::new();
+        for &c in &touched {
+            let n = self.nodes[c];
+            let cover = &mut self.covers[c];
+            if cover.count == 0 {
+                holes.push(c);
+                continue;
+            }
+            for k in 0..cover.count {
+                let list = &self.mapped[cover.sphere[k] as usize];
+                let Ok(i) = list.binary_search_by_key(&n, |e| e.0) else { return false };
+                cover.eps[k] = list[i].1;
+            }
+            cap_fractions(cover);
+            let cover = *cover;
+            for k in 0..cover.count {
+                if !is_changed(cover.sphere[k]) {
+                    let slots = &mut self.sphere_slots[cover.sphere[k] as usize];
+                    let Ok(i) = slots.binary_search_by_key(&n, |&(c, _)| self.nodes[c as usize]) else { return false };
+                    slots[i] = (c as u32, k as u8);
+                }
+            }
+        }
+        for &j in changed {
+            let slots = &mut self.sphere_slots[j];
+            slots.clear();
+            for &(n, _) in &self.mapped[j] {
+                let c = self.node_cover[n] as usize;
+                let k = self.covers[c].sphere[..self.covers[c].count].iter().position(|&s| s as usize == j);
+                slots.push((c as u32, k.expect("entry j is in the cover of its node") as u8));
+            }
+        }
+        // fill the empty covers from the end, last first
+        for &hole in holes.iter().rev() {
+            self.node_cover[self.nodes[hole]] = NONE;
+            let last = self.covers.len() - 1;
+            if hole != last {
+                let (cover, n) = (self.covers[last], self.nodes[last]);
+                for k in 0..cover.count {
+                    let slots = &mut self.sphere_slots[cover.sphere[k] as usize];
+                    let i =
+                        slots.binary_search_by_key(&n, |&(c, _)| self.nodes[c as usize]).expect("a slot of the cover");
+                    slots[i].0 = hole as u32;
+                }
+                self.covers[hole] = cover;
+                self.nodes[hole] = n;
+                self.node_cover[n] = hole as u32;
+            }
+            self.covers.pop();
+            self.nodes.pop();
+        }
+        true
+    }
+
+    /// Build the field from each sphere entry's (node, eps) list in lattice order: the same
+    /// covers, slots and capped fractions as adding the entries one by one in entry order
+    /// (`add`, then `cap_fractions`), with the nodes of one entry alone (nearly all) assembled in
+    /// parallel. A node that several entries cover is found by letting every entry claim its
+    /// nodes, then reading back who holds each: an entry that finds another holding one of its
+    /// nodes reports the pair, and those nodes are assembled serially, entry by entry in order.
+    pub(super) fn assemble(&mut self, mapped: Vec<Vec<(usize, f64)>>) {
+        let n_entries = mapped.len();
+        self.shared.resize_with(n_entries.max(self.shared.len()), Vec::new);
+        self.reserve_spheres(n_entries);
+        self.sphere_slots.truncate(n_entries);
+        let mut shared = std::mem::take(&mut self.shared);
+        {
+            let cover = atomic(&mut self.node_cover);
+            // the last mapping's nodes are free again
+            #[cfg(feature = "parallel")]
+            {
+                use rayon::prelude::*;
+                self.nodes.par_iter().for_each(|&n| cover[n].store(NONE, Relaxed));
+            }
+            #[cfg(not(feature = "parallel"))]
+            self.nodes.iter().for_each(|&n| cover[n].store(NONE, Relaxed));
+            // claim, then read back; the threads are joined between the two passes
+            each_mut(&mut shared[..n_entries], |j, _| {
+                for &(n, _) in &mapped[j] {
+                    cover[n].store(j as u32, Relaxed);
+                }
+            });
+            each_mut(&mut shared[..n_entries], |j, found| {
+                found.clear();
+                for (i, &(n, _)) in mapped[j].iter().enumerate() {
+                    let holder = cover[n].load(Relaxed);
+                    if holder != j as u32 {
+                        found.push(SharedNode { index: i as u32, cover: holder, slot: 0 });
+                    }
+                }
+            });
+        }
+        // every entry of each shared node: (node, entry, place in the entry's list)
+        let mut sharing: Vec<(usize, u32, u32)> = Vec::new();
+        for (j, found) in shared[..n_entries].iter().enumerate() {
+            for f in found {
+                let n = mapped[j][f.index as usize].0;
+                sharing.push((n, j as u32, f.index));
+                let holder = f.cover as usize;
+                let i = mapped[holder].binary_search_by_key(&n, |&(m, _)| m).expect("the holder covers the node");
+                sharing.push((n, holder as u32, i as u32));
+            }
+        }
+        sharing.sort_unstable();
+        sharing.dedup();
+        shared[..n_entries].iter_mut().for_each(Vec::clear);
+        let mut shared_covers: Vec<(usize, Cover)> = Vec::new();
+        for (k, &(n, j, i)) in sharing.iter().enumerate() {
+            if k == 0 || sharing[k - 1].0 != n {
+                shared_covers.push((n, Cover::default()));
+            }
+            let g = shared_covers.len() - 1;
+            let slot = add_to_cover(&mut shared_covers[g].1, j, mapped[j as usize][i as usize].1);
+            shared[j as usize].push(SharedNode {
+                index: i,
+                cover: g as u32,
+                slot: slot.map_or(SHARED_REJECTED, |k| k as u8),
+            });
+        }
+        for (_, c) in &mut shared_covers {
+            cap_fractions(c);
+        }
+        shared[..n_entries].iter_mut().for_each(|s| s.sort_unstable_by_key(|f| f.index));
+        // covers: each entry's own nodes in entry order, then the shared nodes
+        let mut start = Vec::with_capacity(n_entries + 1);
+        start.push(0usize);
+        for j in 0..n_entries {
+            start.push(start[j] + mapped[j].len() - shared[j].len());
+        }
+        let own = start[n_entries];
+        let total = own + shared_covers.len();
+        self.covers.resize(total, Cover::default());
+        self.nodes.resize(total, 0);
+        {
+            let covers = Disjoint::new(&mut self.covers);
+            let nodes = Disjoint::new(&mut self.nodes);
+            let cover = atomic(&mut self.node_cover);
+            each_mut(&mut self.sphere_slots[..n_entries], |j, slots| {
+                slots.clear();
+                let mut c = start[j];
+                let mut shared = shared[j].iter().peekable();
+                for (i, &(n, eps)) in mapped[j].iter().enumerate() {
+                    if let Some(f) = shared.next_if(|f| f.index as usize == i) {
+                        if f.slot != SHARED_REJECTED {
+                            slots.push(((own + f.cover as usize) as u32, f.slot));
+                        }
+                        continue;
+                    }
+                    let mut alone = Cover { count: 1, ..Cover::default() };
+                    alone.sphere[0] = j as u32;
+                    alone.eps[0] = eps;
+                    cap_fractions(&mut alone);
+                    // SAFETY: covers start[j]..start[j + 1] and their nodes are entry j's alone
+                    unsafe {
+                        covers.write(c, alone);
+                        nodes.write(c, n);
+                    }
+                    cover[n].store(c as u32, Relaxed);
+                    slots.push((c as u32, 0));
+                    c += 1;
+                }
+            });
+        }
+        for (g, &(n, c)) in shared_covers.iter().enumerate() {
+            self.covers[own + g] = c;
+            self.nodes[own + g] = n;
+            self.node_cover[n] = (own + g) as u32;
+        }
+        self.shared = shared;
+        self.mapped = mapped;
+    }
+}
+
+/// Add sphere `sphere` with fraction `eps` to `cover`: the slot it takes, or None where the
+/// cover is full of larger fractions (then the smallest gives way to a larger one).
+fn add_to_cover(cover: &mut Cover, sphere: u32, eps: f64) -> Option<usize> {
+    if cover.count < MAX_COVER {
+        let k = cover.count;
+        cover.sphere[k] = sphere;
+        cover.eps[k] = eps;
+        cover.count += 1;
+        return Some(k);
+    }
+    let (k, smallest) =
+        (0..MAX_COVER).map(|k| (k, cover.eps[k])).fold((0, f64::INFINITY), |a, b| if b.1 < a.1 { b } else { a });
+    (eps > smallest).then(|| {
+        cover.sphere[k] = sphere;
+        cover.eps[k] = eps;
+        k
+    })
+}
+
+/// Rescale the fractions of a cover whose spheres add up past 1.
+fn cap_fractions(cover: &mut Cover) {
+    let total: f64 = cover.eps[..cover.count].iter().sum();
+    if total > 1.0 {
+        for e in &mut cover.eps[..cover.count] {
+            *e /= total;
+        }
     }
 }

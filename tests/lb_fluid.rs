@@ -193,7 +193,7 @@ fn threads_do_not_change_the_results() {
 fn the_row_kernel_equals_the_node_by_node_sweep_bitwise() {
     use lbspinner::fluid::{stream_collide_with, Isa, RowKernel};
     use lbspinner::lattice::{Precision, Q};
-    use lbspinner::psm::{map_spheres, SolidField, MAX_COVER};
+    use lbspinner::psm::{map_spheres, MomentumExchange, SolidField};
     let spheres = [
         LatticeSphere { centre: [4.3, 5.1, 2.0], radius: 2.0, velocity: [0.01, 0.0, 0.0], omega: [0.0, 0.0, -0.004] },
         LatticeSphere {
@@ -227,13 +227,13 @@ fn the_row_kernel_equals_the_node_by_node_sweep_bitwise() {
             let mut solids = SolidField::empty(grid.n_nodes());
             map_spheres(&grid, &spheres, &mut solids);
             let mut nodes = fluid.f.clone();
-            let mut ex_nodes = vec![[[0.0; 3]; MAX_COVER]; solids.covers.len()];
+            let mut ex_nodes = MomentumExchange::for_covers(solids.covers.len());
             assert!(stream_collide_with(None, &grid, &c, &fluid.f, &mut nodes, &solids, &mut ex_nodes).is_none());
             for isa in Isa::available() {
                 for streaming in [false, true] {
                     let kernel = RowKernel { isa, streaming };
                     let mut rows = fluid.f.clone();
-                    let mut ex_rows = vec![[[0.0; 3]; MAX_COVER]; solids.covers.len()];
+                    let mut ex_rows = MomentumExchange::for_covers(solids.covers.len());
                     let sweep =
                         stream_collide_with(Some(kernel), &grid, &c, &fluid.f, &mut rows, &solids, &mut ex_rows);
                     assert!(sweep.is_none());

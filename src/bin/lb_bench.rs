@@ -103,7 +103,7 @@ fn kernel_variants(grid: &Grid, collision: &Collision, steps: usize, bw: f64) {
                 let mut best = f64::INFINITY;
                 for _ in 0..steps {
                     let t = Instant::now();
-                    stream_collide_with(Some(kernel), grid, collision, &a, &mut b, &solids, &mut []);
+                    stream_collide_with(Some(kernel), grid, collision, &a, &mut b, &solids, &mut Default::default());
                     best = best.min(t.elapsed().as_secs_f64());
                     std::mem::swap(&mut a, &mut b);
                 }
@@ -226,7 +226,7 @@ fn main() {
         let mut fluid = LbFluid::new(grid.clone(), collision);
         let mut other = fluid.f.clone();
         let solids = lbspinner::psm::SolidField::empty(grid.n_nodes());
-        let mut exchange = Vec::new();
+        let mut exchange = lbspinner::psm::MomentumExchange::default();
         let a = Instant::now();
         for _ in 0..steps {
             lbspinner::fluid::stream_collide_with(

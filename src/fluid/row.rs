@@ -321,7 +321,7 @@ fn covered_nodes<T: Stored>(
             }
         }
         // SAFETY: cover c belongs to node `first + x` alone, and that node to one row alone.
-        unsafe { sweep.exchange.write(c, momentum) };
+        unsafe { sweep.exchange.write(c, cover.count, &momentum) };
     }
     true
 }

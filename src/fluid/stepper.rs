@@ -6,7 +6,7 @@ use crate::error::Result;
 use super::{stream_collide, Collision, Unstable};
 use crate::decomposition::{exchange_halo, Transport};
 use crate::lattice::{Grid, Populations, Precision};
-use crate::psm::{map_spheres, momentum_exchange, LatticeSphere, SolidField, SphereMomentum, MAX_COVER};
+use crate::psm::{map_spheres, momentum_exchange, LatticeSphere, MomentumExchange, SolidField, SphereMomentum};
 use crate::timing::timed;
 
 pub struct LbFluid {
@@ -17,7 +17,7 @@ pub struct LbFluid {
     scratch: Populations,
     pub solids: SolidField,
     /// Momentum exchange of each covered node with each of its spheres, from the last sweep.
-    pub exchange: Vec<[[f64; 3]; MAX_COVER]>,
+    pub exchange: MomentumExchange,
     /// LB steps taken.
     pub steps: u64,
     /// Seconds in the halo exchange and in the sweep, accumulated over steps.
@@ -42,7 +42,7 @@ impl LbFluid {
             f,
             scratch,
             solids,
-            exchange: Vec::new(),
+            exchange: MomentumExchange::default(),
             steps: 0,
             halo_seconds: 0.0,
             sweep_seconds: 0.0,
@@ -75,7 +75,7 @@ impl LbFluid {
     pub fn step(&mut self, transport: &mut dyn Transport) -> Result<Option<Unstable>> {
         timed(&mut self.halo_seconds, || exchange_halo(&self.grid, &mut self.f, transport))?;
         // every cover's entry is written by the sweep: only the length needs setting
-        self.exchange.resize(self.solids.covers.len(), [[0.0; 3]; MAX_COVER]);
+        self.exchange.resize(self.solids.covers.len());
         let unstable = timed(&mut self.sweep_seconds, || {
             stream_collide(&self.grid, &self.collision, &self.f, &mut self.scratch, &self.solids, &mut self.exchange)
         });
@@ -89,7 +89,7 @@ impl LbFluid {
         let populations = self.f.bytes() + self.scratch.bytes();
         let covers = self.solids.covers.capacity() * std::mem::size_of::<crate::psm::Cover>();
         let nodes = self.grid.n_nodes() * std::mem::size_of::<u32>();
-        populations + covers + nodes + self.exchange.capacity() * std::mem::size_of::<[[f64; 3]; MAX_COVER]>()
+        populations + covers + nodes + self.exchange.bytes()
     }
 
     /// Force and torque (lattice units) of the last step on each mapped sphere entry.

@@ -7,7 +7,7 @@ pub use super::row::{Isa, RowKernel};
 use super::shared::SharedMut;
 use crate::lattice::{equilibrium, moments, C, CS2, OPPOSITE, Q, W};
 use crate::lattice::{Grid, Populations, Storage, Stored, ZBoundary};
-use crate::psm::{psm_collide, SolidField, SolidOperator, Weighting, MAX_COVER};
+use crate::psm::{psm_collide, MomentumExchange, SolidField, SolidOperator, Weighting, MAX_COVER};
 
 /// Fastest lattice speed a node may have before the sweep reports it unstable: Mach 0.5
 /// (`|u| / c_s`). Spinner runs stay below Mach 0.02; past 0.5 BGK is meaningless.
@@ -119,6 +119,24 @@ fn for_each_row<S>(rows: usize, init: impl Fn() -> S, body: impl Fn(&mut S, usiz
     (0..rows).for_each(|row| body(&mut scratch, row));
 }
 
+/// Where the rows write the momentum exchange (disjoint covers).
+pub(super) struct ExchangeOut {
+    first: SharedMut<[f64; 3]>,
+    further: SharedMut<[[f64; 3]; MAX_COVER - 1]>,
+}
+
+impl ExchangeOut {
+    /// # Safety
+    /// Cover `c` must be written by one thread only.
+    #[inline(always)]
+    pub unsafe fn write(&self, c: usize, count: usize, momentum: &[[f64; 3]; MAX_COVER]) {
+        self.first.write(c, momentum[0]);
+        if count > 1 {
+            self.further.write(c, std::array::from_fn(|k| momentum[k + 1]));
+        }
+    }
+}
+
 /// What every row of one sweep shares; `T` is the storage type of the populations.
 pub(super) struct Sweep<'a, T> {
     pub grid: &'a Grid,
@@ -128,7 +146,7 @@ pub(super) struct Sweep<'a, T> {
     pub solids: &'a SolidField,
     pub offsets: [isize; Q],
     pub out: SharedMut<T>,
-    pub exchange: SharedMut<[[f64; 3]; MAX_COVER]>,
+    pub exchange: ExchangeOut,
     pub max_u2: f64,
     /// 1 / tau, and whether a body force acts (computed once per sweep).
     pub omega: f64,
@@ -190,7 +208,7 @@ impl<T: Stored> Sweep<'_, T> {
                     }
                 }
                 // SAFETY: cover c belongs to node n alone, and node n to one row alone.
-                unsafe { self.exchange.write(c, momentum) };
+                unsafe { self.exchange.write(c, cover.count, &momentum) };
             }
         }
         sound
@@ -239,7 +257,7 @@ pub fn stream_collide(
     src: &Populations,
     dst: &mut Populations,
     solids: &SolidField,
-    exchange: &mut [[[f64; 3]; MAX_COVER]],
+    exchange: &mut MomentumExchange,
 ) -> Option<Unstable> {
     let by_rows = collision.body_force == [0.0; 3];
     let kernel = by_rows.then(|| RowKernel::for_populations(src.bytes()));
@@ -256,7 +274,7 @@ pub fn stream_collide_with(
     src: &Populations,
     dst: &mut Populations,
     solids: &SolidField,
-    exchange: &mut [[[f64; 3]; MAX_COVER]],
+    exchange: &mut MomentumExchange,
 ) -> Option<Unstable> {
     assert_eq!(src.n_nodes, grid.n_nodes());
     assert_eq!((dst.n_nodes, dst.stride), (src.n_nodes, src.stride));
@@ -279,7 +297,7 @@ fn sweep_rows<T: Stored>(
     dst: &mut [T],
     stride: usize,
     solids: &SolidField,
-    exchange: &mut [[[f64; 3]; MAX_COVER]],
+    exchange: &mut MomentumExchange,
     kernel: Option<RowKernel>,
 ) -> Option<Unstable> {
     assert_eq!(exchange.len(), solids.covers.len());
@@ -294,7 +312,10 @@ fn sweep_rows<T: Stored>(
         solids,
         offsets,
         out: SharedMut::new(dst),
-        exchange: SharedMut::new(exchange),
+        exchange: ExchangeOut {
+            first: SharedMut::new(&mut exchange.first),
+            further: SharedMut::new(&mut exchange.further),
+        },
         max_u2,
         omega: 1.0 / collision.tau,
         forced: collision.body_force != [0.0; 3],

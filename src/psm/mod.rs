@@ -12,7 +12,7 @@ mod solid_field;
 
 pub use fraction::solid_fraction;
 pub use mapping::{map_spheres, LatticeSphere};
-pub use momentum::{momentum_exchange, SphereMomentum};
+pub use momentum::{momentum_exchange, MomentumExchange, SphereMomentum};
 pub use operator::{add_superposition, psm_collide, superposition_terms, weighting};
 pub use reference_mapping::{reference_map_spheres, reference_sphere_nodes};
 pub use scheme::{SolidOperator, Weighting};

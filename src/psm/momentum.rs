@@ -12,13 +12,61 @@ pub struct SphereMomentum {
     pub torque: [f64; 3],
 }
 
+/// The momentum each covered node gives each of its spheres in one sweep (lattice units),
+/// indexed by cover: the first sphere's dense (the only sphere at most covered nodes), the
+/// further ones apart and written only where a node has them, so a sweep writes, and the sums
+/// read, 24 B per cover where one sphere covers the node (not 24 B times MAX_COVER).
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct MomentumExchange {
+    pub first: Vec<[f64; 3]>,
+    pub further: Vec<[[f64; 3]; MAX_COVER - 1]>,
+}
+
+impl MomentumExchange {
+    /// Room for `covers` covers (entries are written by the sweep, not cleared here).
+    pub fn resize(&mut self, covers: usize) {
+        self.first.resize(covers, [0.0; 3]);
+        self.further.resize(covers, [[0.0; 3]; MAX_COVER - 1]);
+    }
+
+    pub fn for_covers(covers: usize) -> MomentumExchange {
+        let mut m = MomentumExchange::default();
+        m.resize(covers);
+        m
+    }
+
+    pub fn len(&self) -> usize {
+        self.first.len()
+    }
+
+    pub fn is_empty(&self) -> bool {
+        self.first.is_empty()
+    }
+
+    /// Sphere slot `slot` of cover `cover`.
+    #[inline(always)]
+    pub fn get(&self, cover: usize, slot: usize) -> [f64; 3] {
+        if slot == 0 {
+            self.first[cover]
+        } else {
+            self.further[cover][slot - 1]
+        }
+    }
+
+    /// Bytes held.
+    pub fn bytes(&self) -> usize {
+        self.first.capacity() * std::mem::size_of::<[f64; 3]>()
+            + self.further.capacity() * std::mem::size_of::<[[f64; 3]; MAX_COVER - 1]>()
+    }
+}
+
 /// Sum the per-node momentum exchange of one sweep onto the spheres. `centres[j]` is entry j's
 /// centre in lattice units. Each node contributes `F` and `(x_node - X) x F`. Runs per sphere
 /// (over its own nodes, in mapping order), so the sums do not depend on the thread count.
 pub fn momentum_exchange(
     grid: &Grid,
     field: &SolidField,
-    exchange: &[[[f64; 3]; MAX_COVER]],
+    exchange: &MomentumExchange,
     centres: &[[f64; 3]],
     out: &mut [SphereMomentum],
 ) {
@@ -34,7 +82,7 @@ pub fn momentum_exchange(
             let (x, y, z) = grid.coords(field.nodes[cover]);
             let pos = grid.position(x, y, z);
             let lever = Vector3::from(pos) - Vector3::from(c);
-            let f = Vector3::from(exchange[cover][slot]);
+            let f = Vector3::from(exchange.get(cover, slot));
             let t = lever.cross(&f);
             for k in 0..3 {
                 m.force[k] += f[k];
@@ -62,7 +110,7 @@ mod tests {
         let mut field = SolidField::empty(grid.n_nodes());
         let n = grid.index(3, 2, 1); // position (2.5, 1.5, 1.5)
         field.add(n, 0, 1.0);
-        let exchange = vec![[[0.0, 2.0, 0.0], [0.0; 3], [0.0; 3], [0.0; 3]]];
+        let exchange = MomentumExchange { first: vec![[0.0, 2.0, 0.0]], further: vec![[[0.0; 3]; MAX_COVER - 1]] };
         let mut out = [SphereMomentum::default()];
         momentum_exchange(&grid, &field, &exchange, &[[1.5, 1.5, 1.5]], &mut out);
         assert_eq!(out[0].force, [0.0, 2.0, 0.0]);

@@ -72,10 +72,12 @@ impl Isa {
     pub fn detect() -> Isa {
         #[cfg(target_arch = "x86_64")]
         {
-            if std::arch::is_x86_feature_detected!("avx512f") {
+            use std::arch::is_x86_feature_detected as has;
+            // the features `row_avx512` is compiled with
+            if has!("avx512f") && has!("avx512dq") && has!("avx512vl") && has!("avx2") {
                 return Isa::Avx512;
             }
-            if std::arch::is_x86_feature_detected!("avx2") {
+            if has!("avx2") {
                 return Isa::Avx2;
             }
         }

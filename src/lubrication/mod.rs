@@ -4,6 +4,7 @@
 //! optionally also between each sphere and the walls at zlo and zhi. The fix keeps a Verlet list
 //! of the near pairs across DEM steps (`NearPairs`); `lubricate` searches afresh (the reference).
 
+mod block;
 mod near_pairs;
 mod pair;
 mod pairs;

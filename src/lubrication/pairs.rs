@@ -5,9 +5,10 @@
 
 use crate::error::Result;
 
-use super::pair::{pair_geometry, pair_load};
+use super::block::{add_pairs_with, BlockScratch};
 use super::{wall_lubrication, LubricationCutoffs};
 use crate::coupling::{SphereLoads, Spheres};
+use crate::fluid::Isa;
 
 /// Should this rank compute the pair of entries `i < j`? Owned-owned: yes. Owned-ghost: only on
 /// the rank where the owned sphere has the smaller ID (the other rank sees the mirror case).
@@ -134,22 +135,34 @@ fn within(spheres: &Spheres, i: usize, j: usize, reach: f64) -> Result<bool> {
     Ok(near)
 }
 
-/// Work space of a pass: the pairs of a block within the cutoff, their unit vectors, held gaps
-/// and mode logarithms (kept between passes to save the allocations).
-#[derive(Debug, Default)]
+/// Work space of a pass (kept between passes to save the allocations) and the instruction set
+/// its kernel runs (the widest this CPU has, unless set).
 pub(crate) struct PassScratch {
-    near: Vec<[u32; 2]>,
-    geometry: Vec<([f64; 3], f64)>,
-    logs: Vec<(f64, f64, f64)>,
+    pub(crate) isa: Isa,
+    block: Box<BlockScratch>,
 }
 
-/// Pairs per block of a pass: its work space stays in the first-level cache.
-const BLOCK: usize = 128;
+impl Default for PassScratch {
+    fn default() -> PassScratch {
+        PassScratch::with_isa(Isa::detect())
+    }
+}
 
-/// Add the corrections of the listed pairs (in their order) to `loads`. Block by block, three
-/// sweeps over the pairs: geometry (which are within the cutoff), the logarithms, the loads;
-/// each sweep's pairs are independent, so the square roots and logarithms of successive pairs
-/// overlap.
+impl PassScratch {
+    /// `isa` must be one `Isa::available` lists.
+    pub(crate) fn with_isa(isa: Isa) -> PassScratch {
+        PassScratch { isa, block: BlockScratch::new() }
+    }
+}
+
+impl std::fmt::Debug for PassScratch {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "PassScratch {{ isa: {:?} }}", self.isa)
+    }
+}
+
+/// Add the corrections of the listed pairs (in their order) to `loads`, block by block
+/// (`block.rs`: structure of arrays, vectorised across the pairs of a block).
 pub(crate) fn add_pairs(
     pairs: &[[u32; 2]],
     spheres: &Spheres,
@@ -158,59 +171,7 @@ pub(crate) fn add_pairs(
     loads: &mut SphereLoads,
     scratch: &mut PassScratch,
 ) {
-    let PassScratch { near, geometry, logs } = scratch;
-    for block in pairs.chunks(BLOCK) {
-        near.clear();
-        geometry.clear();
-        for &[i, j] in block {
-            let (i, j) = (i as usize, j as usize);
-            if let Some(g) = pair_geometry(spheres.radius[i], spheres.position(i), spheres.position(j), &cut) {
-                near.push([i as u32, j as u32]);
-                geometry.push(g);
-            }
-        }
-        logs.clear();
-        logs.extend(geometry.iter().map(|&(_, h)| cut.logs(h)));
-        add_loads(near, geometry, logs, spheres, eta, cut.outer, loads);
-    }
-}
-
-/// The loads of the pairs `near` at their geometry and logarithms, added in their order.
-fn add_loads(
-    near: &[[u32; 2]],
-    geometry: &[([f64; 3], f64)],
-    logs: &[(f64, f64, f64)],
-    spheres: &Spheres,
-    eta: f64,
-    outer: f64,
-    loads: &mut SphereLoads,
-) {
-    for ((&[i, j], &(n, h)), &l) in near.iter().zip(geometry).zip(logs) {
-        let (i, j) = (i as usize, j as usize);
-        let (ui, uj) = (spheres.velocity(i), spheres.velocity(j));
-        let du = [ui[0] - uj[0], ui[1] - uj[1], ui[2] - uj[2]];
-        let p = pair_load(
-            spheres.radius[i],
-            n,
-            h,
-            l,
-            du,
-            spheres.angular_velocity(i),
-            spheres.angular_velocity(j),
-            eta,
-            outer,
-        );
-        let (fi, ti) = (&mut loads.force[3 * i..3 * i + 3], &mut loads.torque[3 * i..3 * i + 3]);
-        for k in 0..3 {
-            fi[k] += p.force[k];
-            ti[k] += p.torque1[k];
-        }
-        let (fj, tj) = (&mut loads.force[3 * j..3 * j + 3], &mut loads.torque[3 * j..3 * j + 3]);
-        for k in 0..3 {
-            fj[k] -= p.force[k];
-            tj[k] += p.torque2[k];
-        }
-    }
+    add_pairs_with(scratch.isa, pairs, spheres, eta, cut, loads, &mut scratch.block);
 }
 
 #[cfg(test)]

@@ -274,33 +274,36 @@ fn main() {
     // (units of d) per DEM step; best of 3 rounds of 200 steps, each round from the start
     let drift: Vec<[f64; 2]> = (0..n).map(|i| (i as f64 * 2.399963).sin_cos().into()).collect();
     let mut lubrication = 0.0;
+    let best_isa = lbspinner::fluid::Isa::detect();
     for step in [0.0, 1e-4, 1e-3] {
-        let (mut best, mut builds, mut passes) = (f64::INFINITY, 0, 0);
-        for _ in 0..3 {
-            let mut list = lbspinner::lubrication::NearPairs::new();
-            let mut xs = x.clone();
-            let mut seconds = 0.0;
-            for _ in 0..200 {
-                for (p, d) in xs.chunks_exact_mut(3).zip(&drift) {
-                    p[0] += step * d[0];
-                    p[1] += step * d[1];
+        for isa in lbspinner::fluid::Isa::available() {
+            let (mut best, mut builds, mut passes) = (f64::INFINITY, 0, 0);
+            for _ in 0..3 {
+                let mut list = lbspinner::lubrication::NearPairs::with_isa(isa).unwrap();
+                let mut xs = x.clone();
+                let mut seconds = 0.0;
+                for _ in 0..200 {
+                    for (p, d) in xs.chunks_exact_mut(3).zip(&drift) {
+                        p[0] += step * d[0];
+                        p[1] += step * d[1];
+                    }
+                    let s = lbspinner::coupling::Spheres::new(n, &xs, &v, &w, &radius, &tag).unwrap();
+                    let a = Instant::now();
+                    let mut loads = lbspinner::coupling::SphereLoads::new(n, &mut f, &mut t).unwrap();
+                    list.lubricate(&s, 1.0, cut, &mut loads).unwrap();
+                    seconds += a.elapsed().as_secs_f64();
                 }
-                let s = lbspinner::coupling::Spheres::new(n, &xs, &v, &w, &radius, &tag).unwrap();
-                let a = Instant::now();
-                let mut loads = lbspinner::coupling::SphereLoads::new(n, &mut f, &mut t).unwrap();
-                list.lubricate(&s, 1.0, cut, &mut loads).unwrap();
-                seconds += a.elapsed().as_secs_f64();
+                best = f64::min(best, seconds / 200.0);
+                (builds, passes) = (list.builds(), list.passes());
             }
-            best = f64::min(best, seconds / 200.0);
-            (builds, passes) = (list.builds(), list.passes());
-        }
-        println!(
-            "  lubrication pass, Verlet list (skin {} a), spheres moving {step:.0e} d per step: {:.3} ms per DEM step, {builds} builds in {passes} steps",
-            lbspinner::lubrication::SKIN_PER_RADIUS,
-            1e3 * best
-        );
-        if step == 1e-4 {
-            lubrication = best;
+            println!(
+                "  lubrication pass, Verlet list (skin {} a), {isa:?} kernel, spheres moving {step:.0e} d per step: {:.3} ms per DEM step, {builds} builds in {passes} steps",
+                lbspinner::lubrication::SKIN_PER_RADIUS,
+                1e3 * best
+            );
+            if step == 1e-4 && isa == best_isa {
+                lubrication = best;
+            }
         }
     }
 

@@ -11,6 +11,7 @@
 
 use crate::coupling::{SphereLoads, Spheres};
 use crate::error::Result;
+use crate::fluid::Isa;
 
 use super::pairs::{add_pairs, search_pairs, PassScratch};
 use super::LubricationCutoffs;
@@ -48,6 +49,20 @@ pub struct NearPairs {
 impl NearPairs {
     pub fn new() -> NearPairs {
         NearPairs { built_outer: f64::NAN, ..NearPairs::default() }
+    }
+
+    /// A list whose pass runs the kernel of instruction set `isa` (`NearPairs::new` takes the
+    /// widest this CPU has); refused if this CPU lacks it. Every one gives the same loads.
+    pub fn with_isa(isa: Isa) -> Result<NearPairs> {
+        if !Isa::available().contains(&isa) {
+            return Err(crate::fix_error!("lubrication: this CPU cannot run the {isa:?} kernel"));
+        }
+        Ok(NearPairs { scratch: PassScratch::with_isa(isa), ..NearPairs::new() })
+    }
+
+    /// The instruction set of the pass.
+    pub fn isa(&self) -> Isa {
+        self.scratch.isa
     }
 
     /// Lists built so far, and lubrication passes made.
@@ -138,6 +153,7 @@ impl NearPairs {
 #[cfg(test)]
 mod tests {
     use super::super::pair::pair_geometry;
+    use super::super::block::BLOCK;
     use super::super::pairs::computes_pair;
     use super::*;
     use crate::lubrication::pair_lubrication;
@@ -316,6 +332,63 @@ mod tests {
         assert!(list.builds() < 40, "{} builds in 80 steps", list.builds());
         assert!(changed_inside_a_life >= 5, "pairs changed inside a list's life only {changed_inside_a_life} times");
         assert_eq!(list.passes(), 80);
+    }
+
+    /// The pass of every instruction set this CPU runs gives bitwise the loads of the baseline
+    /// kernel and of `pair_lubrication` pair by pair, on a layer with pairs in and beyond the
+    /// cutoff, overlapping pairs, a block that is not full, and per-mode cutoffs.
+    #[test]
+    fn every_instruction_set_gives_the_baseline_loads_bitwise() {
+        let mut rng = Rng(0x2545f4914f6cdd1d);
+        let mut layer = Layer::new(&mut rng);
+        // squeeze a few pairs into overlap and below the inner cutoff
+        for k in 0..6 {
+            let (p, q) = (layer.x[2 * k], &mut layer.x[2 * k + 1]);
+            *q = [p[0] + 2.0 * A - 0.01 + 0.003 * k as f64, p[1], p[2]];
+        }
+        let order: Vec<usize> = (0..layer.x.len()).collect();
+        let (owned, x, v, w, tag) = layer.entries(&order, 1.5);
+        let radius = vec![A; tag.len()];
+        let s = Spheres::new(owned, &x, &v, &w, &radius, &tag).unwrap();
+        let n = s.len();
+        let pairs = all_pairs(&s);
+        assert!(pairs.len() > 300 && pairs.len() % BLOCK != 0, "{} pairs", pairs.len());
+        let cuts = [CUT, LubricationCutoffs { inner: 1e-3, outer: 0.25, sliding: 0.12, rotation: 0.07 }];
+        let cuts = [cuts[0], cuts[1], LubricationCutoffs { sliding: 0.07, rotation: 0.12, ..cuts[1] }];
+        assert!(Isa::available().contains(&Isa::Baseline));
+        for cut in cuts {
+            let loads_of = |isa: Isa| {
+                let (mut f, mut t) = (vec![0.0; 3 * n], vec![0.0; 3 * n]);
+                let mut loads = SphereLoads::new(n, &mut f, &mut t).unwrap();
+                add_pairs(&pairs, &s, 1.3, cut, &mut loads, &mut PassScratch::with_isa(isa));
+                (f, t)
+            };
+            let (mut f_pair, mut t_pair) = (vec![0.0; 3 * n], vec![0.0; 3 * n]);
+            let mut acting = 0;
+            for &[i, j] in &pairs {
+                let (i, j) = (i as usize, j as usize);
+                let (u, om) = ((s.velocity(i), s.velocity(j)), (s.angular_velocity(i), s.angular_velocity(j)));
+                if let Some(p) = pair_lubrication(A, s.position(i), s.position(j), u.0, u.1, om.0, om.1, 1.3, cut) {
+                    acting += 1;
+                    for k in 0..3 {
+                        f_pair[3 * i + k] += p.force[k];
+                        t_pair[3 * i + k] += p.torque1[k];
+                        f_pair[3 * j + k] -= p.force[k];
+                        t_pair[3 * j + k] += p.torque2[k];
+                    }
+                }
+            }
+            assert!(acting >= 20 && acting < pairs.len(), "{acting} of {} pairs act", pairs.len());
+            let baseline = loads_of(Isa::Baseline);
+            assert_eq!(baseline, (f_pair, t_pair), "{cut:?}: baseline against pair_lubrication");
+            for isa in Isa::available() {
+                let (f, t) = loads_of(isa);
+                let same = |a: &[f64], b: &[f64]| a.iter().zip(b).all(|(x, y)| x.to_bits() == y.to_bits());
+                assert!(same(&f, &baseline.0) && same(&t, &baseline.1), "{isa:?}, {cut:?}: not the baseline loads");
+                assert_eq!(NearPairs::with_isa(isa).unwrap().isa(), isa);
+            }
+            eprintln!("{:?}: {acting} of {} pairs act, bitwise on {:?}", cut, pairs.len(), Isa::available());
+        }
     }
 
     /// Spheres that do not move: one build, however many passes; a changed cutoff rebuilds.

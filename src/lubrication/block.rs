@@ -22,6 +22,9 @@ type Lane = [f64; BLOCK];
 
 /// Work space of one block, structure of arrays (kept between passes to save allocations).
 pub(crate) struct BlockScratch {
+    /// The entries of each pair.
+    i: [u32; BLOCK],
+    j: [u32; BLOCK],
     /// Radius of sphere i, x_j - x_i, u_i - u_j, w_i, w_j.
     a: Lane,
     r: [Lane; 3],
@@ -45,6 +48,8 @@ impl BlockScratch {
     pub(crate) fn new() -> Box<BlockScratch> {
         const Z: Lane = [0.0; BLOCK];
         Box::new(BlockScratch {
+            i: [0; BLOCK],
+            j: [0; BLOCK],
             a: Z,
             r: [Z; 3],
             du: [Z; 3],
@@ -130,18 +135,39 @@ fn pass(
     }
 }
 
-/// The pairs' inputs into the block's arrays.
+/// The pairs' inputs into the block's arrays: the entry indices first, then one loop per
+/// array (on AVX2 and AVX-512 each takes the CPU's gather instructions).
 #[inline(always)]
 fn gather(block: &[[u32; 2]], spheres: &Spheres, s: &mut BlockScratch) {
-    let (x, v, w) = (spheres.x, spheres.v, spheres.omega);
+    let m = block.len();
+    assert!(m <= BLOCK);
+    let mut last = 0;
     for (p, &[i, j]) in block.iter().enumerate() {
-        let (i, j) = (i as usize, j as usize);
-        s.a[p] = spheres.radius[i];
-        for k in 0..3 {
-            s.r[k][p] = x[3 * j + k] - x[3 * i + k];
-            s.du[k][p] = v[3 * i + k] - v[3 * j + k];
-            s.w1[k][p] = w[3 * i + k];
-            s.w2[k][p] = w[3 * j + k];
+        s.i[p] = i;
+        s.j[p] = j;
+        last = last.max(i.max(j));
+    }
+    let (x, v, w, radius) = (spheres.x, spheres.v, spheres.omega, spheres.radius);
+    // every index below is 3 e + k with e <= last < the entry count
+    assert!((last as usize) < radius.len() && 3 * radius.len() == x.len() && x.len() == v.len() && v.len() == w.len());
+    let (ii, jj) = (&s.i, &s.j);
+    // SAFETY: the indices are in bounds by the assertion above.
+    let at = |a: &[f64], e: u32, k: usize| unsafe { *a.get_unchecked(3 * e as usize + k) };
+    for p in 0..m {
+        s.a[p] = unsafe { *radius.get_unchecked(ii[p] as usize) };
+    }
+    for k in 0..3 {
+        for p in 0..m {
+            s.r[k][p] = at(x, jj[p], k) - at(x, ii[p], k);
+        }
+        for p in 0..m {
+            s.du[k][p] = at(v, ii[p], k) - at(v, jj[p], k);
+        }
+        for p in 0..m {
+            s.w1[k][p] = at(w, ii[p], k);
+        }
+        for p in 0..m {
+            s.w2[k][p] = at(w, jj[p], k);
         }
     }
 }
@@ -217,20 +243,45 @@ fn block_loads(m: usize, eta: f64, cut: &LubricationCutoffs, s: &mut BlockScratc
 }
 
 /// Add the loads of the block's pairs within the cutoff to the spheres, in the block's order.
+/// The force and torque of entry i are held in registers while successive pairs share it (the
+/// list is sorted by i) and written back when i changes; a later pair's j can only be an entry
+/// already written back (or its i, which is no pair), so each value gets the same additions in
+/// the same order as adding pair by pair.
 #[inline(always)]
 fn scatter(block: &[[u32; 2]], s: &BlockScratch, loads: &mut SphereLoads) {
+    let (force, torque) = (&mut *loads.force, &mut *loads.torque);
+    const NONE: usize = usize::MAX;
+    let (mut held, mut acc) = (NONE, [0.0; 6]);
     for (p, &[i, j]) in block.iter().enumerate() {
         if !s.near[p] {
             continue;
         }
         let (i, j) = (i as usize, j as usize);
-        for k in 0..3 {
-            loads.force[3 * i + k] += s.force[k][p];
-            loads.torque[3 * i + k] += s.torque1[k][p];
+        if held != i || i == j {
+            if held != NONE {
+                force[3 * held..3 * held + 3].copy_from_slice(&acc[..3]);
+                torque[3 * held..3 * held + 3].copy_from_slice(&acc[3..]);
+            }
+            held = i;
+            acc = [0, 1, 2, 3, 4, 5].map(|k| if k < 3 { force[3 * i + k] } else { torque[3 * i + k - 3] });
         }
         for k in 0..3 {
-            loads.force[3 * j + k] -= s.force[k][p];
-            loads.torque[3 * j + k] += s.torque2[k][p];
+            acc[k] += s.force[k][p];
+            acc[3 + k] += s.torque1[k][p];
         }
+        if i == j {
+            // an entry paired with itself (never listed): write back before adding its j part
+            force[3 * i..3 * i + 3].copy_from_slice(&acc[..3]);
+            torque[3 * i..3 * i + 3].copy_from_slice(&acc[3..]);
+            held = NONE;
+        }
+        for k in 0..3 {
+            force[3 * j + k] -= s.force[k][p];
+            torque[3 * j + k] += s.torque2[k][p];
+        }
+    }
+    if held != NONE {
+        force[3 * held..3 * held + 3].copy_from_slice(&acc[..3]);
+        torque[3 * held..3 * held + 3].copy_from_slice(&acc[3..]);
     }
 }

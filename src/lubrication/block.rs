@@ -223,17 +223,8 @@ fn block_loads(m: usize, eta: f64, cut: &LubricationCutoffs, s: &mut BlockScratc
         let spin = if shared { slide } else { s.spin[p] };
         let couple = if couple_is_slide { slide } else { spin };
         let at = |v: &[Lane; 3]| [v[0][p], v[1][p], v[2][p]];
-        let load = pair_load(
-            s.a[p],
-            at(&s.n),
-            s.h[p],
-            (slide, spin, couple),
-            at(&s.du),
-            at(&s.w1),
-            at(&s.w2),
-            eta,
-            cut.outer,
-        );
+        let load =
+            pair_load(s.a[p], at(&s.n), s.h[p], (slide, spin, couple), at(&s.du), at(&s.w1), at(&s.w2), eta, cut.outer);
         for k in 0..3 {
             s.force[k][p] = load.force[k];
             s.torque1[k][p] = load.torque1[k];

@@ -152,8 +152,8 @@ impl NearPairs {
 
 #[cfg(test)]
 mod tests {
-    use super::super::pair::pair_geometry;
     use super::super::block::BLOCK;
+    use super::super::pair::pair_geometry;
     use super::super::pairs::computes_pair;
     use super::*;
     use crate::lubrication::pair_lubrication;
@@ -352,7 +352,7 @@ mod tests {
         let s = Spheres::new(owned, &x, &v, &w, &radius, &tag).unwrap();
         let n = s.len();
         let pairs = all_pairs(&s);
-        assert!(pairs.len() > 300 && pairs.len() % BLOCK != 0, "{} pairs", pairs.len());
+        assert!(pairs.len() > 300 && !pairs.len().is_multiple_of(BLOCK), "{} pairs", pairs.len());
         let cuts = [CUT, LubricationCutoffs { inner: 1e-3, outer: 0.25, sliding: 0.12, rotation: 0.07 }];
         let cuts = [cuts[0], cuts[1], LubricationCutoffs { sliding: 0.07, rotation: 0.12, ..cuts[1] }];
         assert!(Isa::available().contains(&Isa::Baseline));

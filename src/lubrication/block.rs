@@ -276,3 +276,53 @@ fn scatter(block: &[[u32; 2]], s: &BlockScratch, loads: &mut SphereLoads) {
         torque[3 * held..3 * held + 3].copy_from_slice(&acc[3..]);
     }
 }
+
+/// Whether an entry at `x` (3 values each) lies farther than sqrt(`limit2`) from its place in
+/// `built`, or at NaN: the Verlet list's move check, with the kernel of instruction set `isa`.
+pub(crate) fn moved_beyond(isa: Isa, x: &[f64], built: &[f64], limit2: f64) -> bool {
+    assert_eq!(x.len(), built.len());
+    match isa {
+        Isa::Baseline => moved(x, built, limit2),
+        // SAFETY: the caller's `isa` is one `Isa::detect` found on this CPU.
+        #[cfg(target_arch = "x86_64")]
+        Isa::Avx2 => unsafe { moved_avx2(x, built, limit2) },
+        #[cfg(target_arch = "x86_64")]
+        Isa::Avx512 => unsafe { moved_avx512(x, built, limit2) },
+        #[cfg(not(target_arch = "x86_64"))]
+        _ => moved(x, built, limit2),
+    }
+}
+
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+unsafe fn moved_avx2(x: &[f64], built: &[f64], limit2: f64) -> bool {
+    moved(x, built, limit2)
+}
+
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx512f,avx512dq,avx512vl,avx2")]
+unsafe fn moved_avx512(x: &[f64], built: &[f64], limit2: f64) -> bool {
+    moved(x, built, limit2)
+}
+
+/// Entries in groups of `MOVE_GROUP` without a chain of maxima or early exits (the loop
+/// vectorises).
+#[inline(always)]
+fn moved(x: &[f64], built: &[f64], limit2: f64) -> bool {
+    const MOVE_GROUP: usize = 16;
+    let group = |x: &[f64], b: &[f64]| -> bool {
+        let mut any = false;
+        for (x, b) in x.chunks_exact(3).zip(b.chunks_exact(3)) {
+            let d = [x[0] - b[0], x[1] - b[1], x[2] - b[2]];
+            let d2 = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
+            any |= d2 > limit2 || d2.is_nan();
+        }
+        any
+    };
+    let whole = x.len() - x.len() % (3 * MOVE_GROUP);
+    let mut any = false;
+    for (xg, bg) in x[..whole].chunks_exact(3 * MOVE_GROUP).zip(built[..whole].chunks_exact(3 * MOVE_GROUP)) {
+        any |= group(xg, bg);
+    }
+    any || group(&x[whole..], &built[whole..])
+}

@@ -13,6 +13,7 @@ use crate::coupling::{SphereLoads, Spheres};
 use crate::error::Result;
 use crate::fluid::Isa;
 
+use super::block::moved_beyond;
 use super::pairs::{add_pairs, search_pairs, PassScratch};
 use super::LubricationCutoffs;
 
@@ -112,25 +113,8 @@ impl NearPairs {
         {
             return true;
         }
-        let limit = (MOVE_LIMIT * self.skin).powi(2);
-        // four entries at a time, without a chain of maxima or early exits (the loop
-        // vectorises); a NaN position counts as moved
-        let moved = |x: &[f64], b: &[f64]| -> bool {
-            let mut any = false;
-            for (x, b) in x.chunks_exact(3).zip(b.chunks_exact(3)) {
-                let d = [x[0] - b[0], x[1] - b[1], x[2] - b[2]];
-                let d2 = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
-                any |= d2 > limit || d2.is_nan();
-            }
-            any
-        };
-        let (x, b) = (spheres.x, self.built_x.as_slice());
-        let whole = x.len() - x.len() % 12;
-        let mut any = false;
-        for (x4, b4) in x[..whole].chunks_exact(12).zip(b[..whole].chunks_exact(12)) {
-            any |= moved(x4, b4);
-        }
-        any || moved(&x[whole..], &b[whole..])
+        // a NaN position counts as moved
+        moved_beyond(self.scratch.isa, spheres.x, &self.built_x, (MOVE_LIMIT * self.skin).powi(2))
     }
 
     /// Build the list of pairs with a gap below `outer + skin` by a cell search.
@@ -388,6 +372,28 @@ mod tests {
                 assert_eq!(NearPairs::with_isa(isa).unwrap().isa(), isa);
             }
             eprintln!("{:?}: {acting} of {} pairs act, bitwise on {:?}", cut, pairs.len(), Isa::available());
+        }
+    }
+
+    /// The move check flags exactly the entries past the limit (or at NaN), wherever they sit in
+    /// the groups of its loop, on every instruction set.
+    #[test]
+    fn the_move_check_is_the_same_on_every_instruction_set() {
+        let mut rng = Rng(11);
+        let built: Vec<f64> = (0..3 * 37).map(|_| rng.next()).collect();
+        let limit: f64 = 0.02;
+        for isa in Isa::available() {
+            assert!(!moved_beyond(isa, &built, &built, limit * limit));
+            for entry in [0, 15, 16, 31, 32, 36] {
+                for (k, scale, expect) in [(0, 0.999, false), (1, 1.001, true), (2, 1.001, true)] {
+                    let mut x = built.clone();
+                    x[3 * entry + k] += scale * limit;
+                    assert_eq!(moved_beyond(isa, &x, &built, limit * limit), expect, "{isa:?} entry {entry}");
+                }
+                let mut x = built.clone();
+                x[3 * entry + 1] = f64::NAN;
+                assert!(moved_beyond(isa, &x, &built, limit * limit), "{isa:?} entry {entry} at NaN");
+            }
         }
     }
 

@@ -41,7 +41,7 @@ def last_block(first, stop):
         if not block or l != block[-1]:
             block.append(l)
     return block
-print("\n".join(last_block("fix lb/spinner timing", lambda l: not l.strip())))
+print("\n".join(last_block("fix lb/spinner timing", lambda l: not l.strip() or l.startswith("Loop time"))))
 print("\n".join(last_block("Loop time", lambda l: l.startswith("Nlocal"))))
 PY
 }

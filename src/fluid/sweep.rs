@@ -337,14 +337,26 @@ fn sweep_rows<T: Stored>(
     Some(locate_unstable(grid, collision, src, stride, &offsets, row, max_u2))
 }
 
-/// For each row (z, y) of the sweep, whether any of its nodes is covered.
+/// For each row (z, y) of the sweep, whether any of its nodes is covered: a scan of the rows'
+/// cover indices (4 B per node, stopping at the first covered node), in parallel, rather than
+/// the row of every covered node (integer divisions).
 fn covered_rows(grid: &Grid, solids: &SolidField) -> Vec<bool> {
-    let (sx, ny) = (grid.sx(), grid.n[1]);
-    let mut rows = vec![false; grid.n[2] * ny];
-    for &n in &solids.nodes {
-        let (y, z) = ((n / sx) % (ny + 2), n / grid.sz());
-        rows[z * ny + y - 1] = true;
+    let (nx, ny, nz) = (grid.n[0], grid.n[1], grid.n[2]);
+    let mut rows = vec![false; nz * ny];
+    if solids.covers.is_empty() {
+        return rows;
     }
+    let flags = SharedMut::new(&mut rows);
+    for_each_row(
+        nz * ny,
+        || (),
+        |_, row| {
+            let start = grid.index(1, row % ny + 1, row / ny);
+            let covered = (start..start + nx).any(|n| solids.cover_of(n).is_some());
+            // SAFETY: each row writes its own flag.
+            unsafe { flags.write(row, covered) };
+        },
+    );
     rows
 }
 

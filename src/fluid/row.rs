@@ -1,20 +1,20 @@
 //! The row kernel of the sweep: one row of nodes along x, without forcing, in chunks of
 //! `CHUNK` nodes.
 //!
-//! Each direction's streamed-in populations of a row are one contiguous run of the source (the
-//! row shifted by c_i) or, through a wall, the opposite direction's run of the row itself
-//! (half-way bounce-back), or with periodic z the row of the wrapped plane. Per chunk the kernel loads the 19 runs into an L1-resident block
-//! (converting single-precision storage to f64), computes density and velocity in one pass
-//! and the BGK relaxation direction pair by direction pair (f^eq of -c_i shares all but the
-//! sign of c_i.u with f^eq of c_i), then redoes the covered nodes with the PSM operators and
-//! writes the 19 runs out, with streaming (non-temporal) stores for whole cache lines when the
-//! populations are far larger than the caches. The loops run over x with the velocity
-//! components written out per direction, so they vectorise (AVX-512 or AVX2 where the CPU has
-//! them, chosen at run time) and skip the zero components of c_i.
+//! Each direction's streamed-in populations of a row are one contiguous run of the source: the
+//! row shifted by c_i; through a wall, the opposite direction's run of the row itself (half-way
+//! bounce-back); with periodic z, the row of the wrapped plane. Per chunk the kernel loads the
+//! 19 runs into an L1-resident block (converting single-precision storage to f64), computes
+//! density and velocity in one pass and the BGK relaxation direction pair by direction pair
+//! (f^eq of -c_i shares all but the sign of 3 c_i.u with f^eq of c_i), then adds the covered
+//! nodes' PSM terms and writes the 19 runs out, with streaming (non-temporal) stores for whole
+//! cache lines when the populations are far larger than the caches. The loops run over x with
+//! the velocity components written out per direction, so they vectorise (AVX-512 or AVX2 where
+//! the CPU has them, chosen at run time) and skip the zero components of c_i.
 //!
 //! Every expression is `moments`, `equilibrium` and `collide_node` with the terms of c_i = 0
 //! left out and +-1 products written as sums and differences, in the same order; the IEEE
-//! results are the same, so the fluid nodes come out bitwise as node by node.
+//! results are the same, so the nodes come out bitwise as node by node.
 
 use super::sweep::Sweep;
 use crate::lattice::{Stored, ZBoundary, C, OPPOSITE, Q, W};

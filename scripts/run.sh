@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The main job: set-up, build, then the spinner-gel protocol (lammps-inputs/spinner_gel.in) at a
-# size and Re that finish in about 10 minutes on 2 cores, with a progress line every 1/20 lap
+# size and Re that finish in about 3 minutes on 2 cores, with a progress line every 1/20 lap
 # (laps done, omega t, bonds, N_lc/N, seconds left), then the figures:
 #   out/spinner_gel/snapshot.png        last frame over the fluid speed at z = 0.5 d
 #   out/spinner_gel/gel_timeline.png    N_lc/N and bonds per sphere against omega t

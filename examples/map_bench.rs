@@ -5,50 +5,9 @@
 //!   cargo run --release --example map_bench [-- NX NY NZ PHI REPEATS]
 
 use lbspinner::lattice::{Grid, ZBoundary};
-use lbspinner::psm::{map_spheres, reference_map_spheres, LatticeSphere, SolidField};
+use lbspinner::psm::{map_spheres, reference_map_spheres, SolidField};
+use lbspinner::workload::random_monolayer;
 use std::time::Instant;
-
-/// lb_bench's monolayer: random sequential addition of spheres of radius `r` at z = r.
-fn random_monolayer(nx: usize, ny: usize, r: f64, phi: f64, seed: u64) -> Vec<LatticeSphere> {
-    let count = (phi * (nx * ny) as f64 / (std::f64::consts::PI * r * r)).round() as usize;
-    let mut state = seed;
-    let mut rand = move || {
-        state ^= state << 13;
-        state ^= state >> 7;
-        state ^= state << 17;
-        (state >> 11) as f64 / (1u64 << 53) as f64
-    };
-    let cell = 2.0 * r;
-    let (cx, cy) = ((nx as f64 / cell) as usize, (ny as f64 / cell) as usize);
-    let mut cells: Vec<Vec<usize>> = vec![Vec::new(); cx * cy];
-    let mut out: Vec<LatticeSphere> = Vec::with_capacity(count);
-    let mut tries = 0usize;
-    while out.len() < count && tries < 200 * count {
-        tries += 1;
-        let p = [rand() * nx as f64, rand() * ny as f64];
-        let (ix, iy) = ((p[0] / cell) as usize % cx, (p[1] / cell) as usize % cy);
-        let free = [cx - 1, 0, 1].iter().all(|&dx| {
-            [cy - 1, 0, 1].iter().all(|&dy| {
-                cells[((ix + dx) % cx) * cy + (iy + dy) % cy].iter().all(|&j| {
-                    let q = out[j].centre;
-                    let (ddx, ddy) = ((p[0] - q[0]).abs(), (p[1] - q[1]).abs());
-                    let (ddx, ddy) = (ddx.min(nx as f64 - ddx), ddy.min(ny as f64 - ddy));
-                    ddx * ddx + ddy * ddy >= 4.0 * r * r
-                })
-            })
-        });
-        if free {
-            cells[ix * cy + iy].push(out.len());
-            out.push(LatticeSphere {
-                centre: [p[0], p[1], r],
-                radius: r,
-                velocity: [0.0; 3],
-                omega: [0.0, 0.0, -3.75e-4],
-            });
-        }
-    }
-    out
-}
 
 fn main() {
     let args: Vec<String> = std::env::args().skip(1).collect();

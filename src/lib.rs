@@ -7,7 +7,8 @@
 //! model trait, the LB and drag models), `params` (the one parameter struct and its parser),
 //! `units` (lattice units and every conversion), `setup` (admission checks and the setup table),
 //! `error` (the one error type), `solver` (the object behind the fix) and `bridge` (the cxx
-//! bridge, the only module that sees the shared structs), and
+//! bridge, the only module that sees the shared structs), `workload` (the benchmark's sphere
+//! configurations), and
 //! `lammps_sys` (bindgen over LAMMPS's C library header, for the `lmp_spinner` driver).
 
 // The kernels index several per-direction arrays in lock step; index loops say that best.
@@ -29,3 +30,4 @@ pub mod setup;
 pub mod solver;
 pub mod timing;
 pub mod units;
+pub mod workload;

@@ -15,6 +15,7 @@ use lbspinner::fluid::{Collision, LbFluid};
 use lbspinner::lattice::{Grid, Precision, ZBoundary};
 use lbspinner::psm::LatticeSphere;
 use lbspinner::psm::{SolidOperator, Weighting};
+use lbspinner::workload::random_monolayer;
 use std::time::Instant;
 
 /// Best copy bandwidth (bytes read + written per second) over `reps` copies of `n` doubles,
@@ -35,56 +36,6 @@ fn copy_bandwidth(n: usize, reps: usize, threads: usize) -> f64 {
     }
     assert!(dst[n / 2] == 1.0);
     2.0 * (n * 8) as f64 / best
-}
-
-/// Random non-overlapping spheres of radius `r` (lattice units) at z = r above the wall,
-/// area fraction `phi`, by random sequential addition with a cell list.
-fn random_monolayer(nx: usize, ny: usize, r: f64, phi: f64, seed: u64) -> Vec<LatticeSphere> {
-    let area = (nx * ny) as f64;
-    let count = (phi * area / (std::f64::consts::PI * r * r)).round() as usize;
-    let mut state = seed;
-    let mut rand = move || {
-        state ^= state << 13;
-        state ^= state >> 7;
-        state ^= state << 17;
-        (state >> 11) as f64 / (1u64 << 53) as f64
-    };
-    let cell = 2.0 * r;
-    let (cx, cy) = ((nx as f64 / cell) as usize, (ny as f64 / cell) as usize);
-    let mut cells: Vec<Vec<usize>> = vec![Vec::new(); cx * cy];
-    let mut out: Vec<LatticeSphere> = Vec::with_capacity(count);
-    let mut tries = 0usize;
-    while out.len() < count && tries < 200 * count {
-        tries += 1;
-        let p = [rand() * nx as f64, rand() * ny as f64];
-        let (ix, iy) = ((p[0] / cell) as usize % cx, (p[1] / cell) as usize % cy);
-        let mut free = true;
-        'search: for dx in [cx - 1, 0, 1] {
-            for dy in [cy - 1, 0, 1] {
-                for &j in &cells[((ix + dx) % cx) * cy + (iy + dy) % cy] {
-                    let q = out[j].centre;
-                    let mut ddx = (p[0] - q[0]).abs();
-                    let mut ddy = (p[1] - q[1]).abs();
-                    ddx = ddx.min(nx as f64 - ddx);
-                    ddy = ddy.min(ny as f64 - ddy);
-                    if ddx * ddx + ddy * ddy < 4.0 * r * r {
-                        free = false;
-                        break 'search;
-                    }
-                }
-            }
-        }
-        if free {
-            cells[ix * cy + iy].push(out.len());
-            out.push(LatticeSphere {
-                centre: [p[0], p[1], r],
-                radius: r,
-                velocity: [0.0; 3],
-                omega: [0.0, 0.0, -3.75e-4],
-            });
-        }
-    }
-    out
 }
 
 /// The plain sweep (no spheres, no halo exchange) in each storage precision, with each

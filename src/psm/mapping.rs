@@ -329,13 +329,8 @@ mod tests {
 
     /// Random spheres: centres in `size`, radii in [r0, r0 + dr).
     fn random_spheres(count: usize, size: [f64; 3], r0: f64, dr: f64, seed: u64) -> Vec<LatticeSphere> {
-        let mut state = seed;
-        let mut rand = move || {
-            state ^= state << 13;
-            state ^= state >> 7;
-            state ^= state << 17;
-            (state >> 11) as f64 / (1u64 << 53) as f64
-        };
+        let mut stream = crate::workload::XorShift::new(seed);
+        let mut rand = move || stream.next_f64();
         (0..count)
             .map(|_| LatticeSphere {
                 centre: [rand() * size[0], rand() * size[1], rand() * size[2]],
@@ -459,13 +454,8 @@ mod tests {
         let mut field = SolidField::empty(grid.n_nodes());
         let mut fresh = SolidField::empty(grid.n_nodes());
         map_spheres(&grid, &spheres, &mut field);
-        let mut state = 99u64;
-        let mut rand = move || {
-            state ^= state << 13;
-            state ^= state >> 7;
-            state ^= state << 17;
-            (state >> 11) as f64 / (1u64 << 53) as f64
-        };
+        let mut stream = crate::workload::XorShift::new(99);
+        let mut rand = move || stream.next_f64();
         let mut patched = 0;
         for step in 0..200 {
             // one sphere far enough to change nodes, and every other step a few by 1e-6 (new

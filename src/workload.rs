@@ -1,0 +1,85 @@
+//! Reproducible workloads for the benchmark and the examples: a xorshift random stream and the
+//! paper's monolayer of spheres (random sequential addition), so `lb_bench`, `map_bench` and the
+//! tests measure the same configurations.
+
+use crate::psm::LatticeSphere;
+
+/// Marsaglia's xorshift64 (13, 7, 17): uniform numbers in [0, 1), the same stream for a seed
+/// on every machine.
+pub struct XorShift(u64);
+
+impl XorShift {
+    /// A stream from a non-zero seed.
+    pub fn new(seed: u64) -> XorShift {
+        assert!(seed != 0, "xorshift needs a non-zero seed");
+        XorShift(seed)
+    }
+
+    pub fn next_f64(&mut self) -> f64 {
+        self.0 ^= self.0 << 13;
+        self.0 ^= self.0 >> 7;
+        self.0 ^= self.0 << 17;
+        (self.0 >> 11) as f64 / (1u64 << 53) as f64
+    }
+}
+
+/// Random non-overlapping spheres of radius `r` (lattice units) at z = r above the wall,
+/// area fraction `phi` of an `nx` x `ny` periodic plane, by random sequential addition with a
+/// cell list; each spins at -3.75e-4 rad per step about z (Re 0.1 at d = 4 dx, tau 0.68).
+pub fn random_monolayer(nx: usize, ny: usize, r: f64, phi: f64, seed: u64) -> Vec<LatticeSphere> {
+    let count = (phi * (nx * ny) as f64 / (std::f64::consts::PI * r * r)).round() as usize;
+    let mut rand = XorShift::new(seed);
+    let cell = 2.0 * r;
+    let (cx, cy) = ((nx as f64 / cell) as usize, (ny as f64 / cell) as usize);
+    let mut cells: Vec<Vec<usize>> = vec![Vec::new(); cx * cy];
+    let mut out: Vec<LatticeSphere> = Vec::with_capacity(count);
+    let mut tries = 0usize;
+    while out.len() < count && tries < 200 * count {
+        tries += 1;
+        let p = [rand.next_f64() * nx as f64, rand.next_f64() * ny as f64];
+        let (ix, iy) = ((p[0] / cell) as usize % cx, (p[1] / cell) as usize % cy);
+        let free = [cx - 1, 0, 1].iter().all(|&dx| {
+            [cy - 1, 0, 1].iter().all(|&dy| {
+                cells[((ix + dx) % cx) * cy + (iy + dy) % cy].iter().all(|&j| {
+                    let q = out[j].centre;
+                    let (ddx, ddy) = ((p[0] - q[0]).abs(), (p[1] - q[1]).abs());
+                    let (ddx, ddy) = (ddx.min(nx as f64 - ddx), ddy.min(ny as f64 - ddy));
+                    ddx * ddx + ddy * ddy >= 4.0 * r * r
+                })
+            })
+        });
+        if free {
+            cells[ix * cy + iy].push(out.len());
+            out.push(LatticeSphere {
+                centre: [p[0], p[1], r],
+                radius: r,
+                velocity: [0.0; 3],
+                omega: [0.0, 0.0, -3.75e-4],
+            });
+        }
+    }
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_monolayer_has_its_area_fraction_and_no_overlaps() {
+        let spheres = random_monolayer(60, 60, 2.0, 0.4, 12345);
+        let phi = spheres.len() as f64 * std::f64::consts::PI * 4.0 / 3600.0;
+        assert!((phi - 0.4).abs() < 0.01, "phi {phi}");
+        for (a, s) in spheres.iter().enumerate() {
+            for t in &spheres[a + 1..] {
+                let d = |k: usize| {
+                    let v = (s.centre[k] - t.centre[k]).abs();
+                    v.min(60.0 - v)
+                };
+                assert!(d(0).hypot(d(1)) >= 4.0 - 1e-12);
+            }
+        }
+        let mut x = XorShift::new(7);
+        assert!((0..1000).map(|_| x.next_f64()).all(|v| (0.0..1.0).contains(&v)));
+    }
+}

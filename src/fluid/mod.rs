@@ -4,6 +4,7 @@
 
 mod fields;
 mod row;
+mod row_psm;
 mod shared;
 mod stepper;
 mod sweep;

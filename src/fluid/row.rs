@@ -176,7 +176,9 @@ fn row<T: Stored>(sweep: &Sweep<T>, y: usize, z: usize, s: &mut RowScratch, stre
             }
         };
     }
-    // chunks: up to the first cache line of the output rows, whole chunks, the rest
+    // chunks: up to the first cache line of the output rows, whole chunks, the rest; streaming
+    // stores need every plane's rows at the same offset in a line (`Populations::stride`)
+    let streaming = streaming && (stride * std::mem::size_of::<T>()).is_multiple_of(64);
     let line = 64 / std::mem::size_of::<T>();
     let misaligned = (sweep.out.address(start) % 64) / std::mem::size_of::<T>();
     let head = if misaligned == 0 { 0 } else { (line - misaligned).min(nx) };

@@ -319,7 +319,8 @@ fn sweep_rows<T: Stored>(
         max_u2,
         omega: 1.0 / collision.tau,
         forced: collision.body_force != [0.0; 3],
-        covered_rows: covered_rows(grid, solids),
+        // only the row kernel reads it
+        covered_rows: if kernel.is_some() { covered_rows(grid, solids) } else { Vec::new() },
     };
     let (ny, nz) = (grid.n[1], grid.n[2]);
     let mut row_flags = vec![false; nz * ny];

@@ -219,9 +219,10 @@ fn restarts_that_do_not_fit_or_are_corrupt_are_refused() {
 fn peak_rss_per_rank(name: &str, input: &str) -> Vec<u64> {
     let dir = scratch(name);
     std::fs::write(dir.join("in.test"), input).unwrap();
-    let wrapper = "import resource, subprocess, sys\n\
+    // one write(2) per rank, so mpirun cannot interleave the two ranks' lines
+    let wrapper = "import os, resource, subprocess, sys\n\
                    code = subprocess.run(sys.argv[1:]).returncode\n\
-                   print('MAXRSS', resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss, file=sys.stderr)\n\
+                   os.write(2, b'MAXRSS %d\\n' % resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss)\n\
                    sys.exit(code)\n";
     let out = Command::new("mpirun")
         .args(["-np", "2", "--oversubscribe", "/usr/bin/python3", "-c", wrapper, lmp(), "-in", "in.test"])

@@ -3,6 +3,7 @@
 //! and the macroscopic fields.
 
 mod fields;
+mod lanes;
 mod row;
 mod row_psm;
 mod shared;

@@ -16,9 +16,13 @@
 //! left out and +-1 products written as sums and differences, in the same order; the IEEE
 //! results are the same, so the nodes come out bitwise as node by node.
 
+use super::lanes::Lane;
+#[cfg(target_arch = "x86_64")]
+use super::lanes::{V2, V4, V8};
 use super::row_psm::covered_nodes;
 use super::sweep::Sweep;
 use crate::lattice::{Stored, ZBoundary, C, OPPOSITE, Q, W};
+use crate::psm::SolidOperator;
 
 /// Nodes per chunk: a multiple of 16, so full chunks are whole cache lines in either precision.
 pub const CHUNK: usize = 64;
@@ -108,14 +112,17 @@ impl RowKernel {
     /// Stream and collide row (y, z); returns whether every node is sound.
     pub(super) fn run<T: Stored>(self, sweep: &Sweep<T>, y: usize, z: usize, s: &mut RowScratch) -> bool {
         match self.isa {
-            Isa::Baseline => row(sweep, y, z, s, self.streaming),
+            // SAFETY: x86_64 has SSE2.
+            #[cfg(target_arch = "x86_64")]
+            Isa::Baseline => unsafe { row::<T, V2>(sweep, y, z, s, self.streaming) },
             // SAFETY: `Isa::detect` found the instruction set on this CPU.
             #[cfg(target_arch = "x86_64")]
             Isa::Avx2 => unsafe { row_avx2(sweep, y, z, s, self.streaming) },
             #[cfg(target_arch = "x86_64")]
             Isa::Avx512 => unsafe { row_avx512(sweep, y, z, s, self.streaming) },
             #[cfg(not(target_arch = "x86_64"))]
-            _ => row(sweep, y, z, s, self.streaming),
+            // SAFETY: f64 needs no instruction set.
+            _ => unsafe { row::<T, f64>(sweep, y, z, s, self.streaming) },
         }
     }
 }
@@ -123,13 +130,13 @@ impl RowKernel {
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2")]
 unsafe fn row_avx2<T: Stored>(sweep: &Sweep<T>, y: usize, z: usize, s: &mut RowScratch, streaming: bool) -> bool {
-    row(sweep, y, z, s, streaming)
+    row::<T, V4>(sweep, y, z, s, streaming)
 }
 
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx512f,avx512dq,avx512vl,avx2")]
 unsafe fn row_avx512<T: Stored>(sweep: &Sweep<T>, y: usize, z: usize, s: &mut RowScratch, streaming: bool) -> bool {
-    row(sweep, y, z, s, streaming)
+    row::<T, V8>(sweep, y, z, s, streaming)
 }
 
 /// Where direction i of a row streams in from.
@@ -143,8 +150,12 @@ struct Source {
     wall: Option<f64>,
 }
 
+/// Stream and collide row (y, z) in chunks, blocks of `V::N` nodes at a time.
+///
+/// # Safety
+/// The CPU has `V`'s instruction set.
 #[inline(always)]
-fn row<T: Stored>(sweep: &Sweep<T>, y: usize, z: usize, s: &mut RowScratch, streaming: bool) -> bool {
+unsafe fn row<T: Stored, V: Lane>(sweep: &Sweep<T>, y: usize, z: usize, s: &mut RowScratch, streaming: bool) -> bool {
     let grid = sweep.grid;
     let nx = grid.n[0];
     let nz = grid.n[2] as isize;
@@ -183,11 +194,15 @@ fn row<T: Stored>(sweep: &Sweep<T>, y: usize, z: usize, s: &mut RowScratch, stre
     let misaligned = (sweep.out.address(start) % 64) / std::mem::size_of::<T>();
     let head = if misaligned == 0 { 0 } else { (line - misaligned).min(nx) };
     let covered = sweep.covered_rows[z * grid.n[1] + y - 1];
+    // the blocks read each source's run of the row unchecked
+    assert!(sources.iter().all(|s| s.start + nx <= sweep.src.len()), "a source run leaves the populations");
     let mut sound = true;
     let mut x0 = 0;
     while x0 < nx {
         let len = if x0 == 0 && head > 0 { head } else { CHUNK.min(nx - x0) };
-        sound &= chunk(sweep, &sources, (y, z, covered), start, x0, len, s, streaming && len == CHUNK);
+        // SAFETY: the caller's promise.
+        sound &=
+            unsafe { chunk::<T, V>(sweep, &sources, (y, z, covered), start, x0, len, s, streaming && len == CHUNK) };
         x0 += len;
     }
     if streaming {
@@ -200,7 +215,7 @@ fn row<T: Stored>(sweep: &Sweep<T>, y: usize, z: usize, s: &mut RowScratch, stre
 /// (`covered`: whether the row has covered nodes).
 #[inline(always)]
 #[allow(clippy::too_many_arguments)]
-fn chunk<T: Stored>(
+unsafe fn chunk<T: Stored, V: Lane>(
     sweep: &Sweep<T>,
     sources: &[Source; Q],
     (y, z, covered): (usize, usize, bool),
@@ -210,19 +225,31 @@ fn chunk<T: Stored>(
     s: &mut RowScratch,
     whole_lines: bool,
 ) -> bool {
-    let data = sweep.src;
-    // load
-    for i in 0..Q {
-        let src = &data[sources[i].start + x0..sources[i].start + x0 + len];
-        let (w, dst) = (sources[i].w, &mut s.f[i][..len]);
-        match sources[i].wall {
-            None => dst.iter_mut().zip(src).for_each(|(d, v)| *d = v.load(w)),
-            Some(wall) => dst.iter_mut().zip(src).for_each(|(d, v)| *d = v.load(w) + wall),
-        }
+    // blocks of V::N nodes; the last may reach past the chunk into the row's next nodes (it
+    // computes them from their own sources, and the store below writes `len` nodes only), or
+    // start earlier and overlap the one before (it writes the same values again)
+    let keep_f = covered && sweep.collision.solid != SolidOperator::Superposition;
+    let (data, nx) = (sweep.src, sweep.grid.n[0]);
+    let constants = (sweep.omega, sweep.max_u2);
+    let mut sound = true;
+    let mut x = 0;
+    while x < len {
+        let at = if x0 + x + V::N <= nx {
+            x
+        } else if len >= V::N {
+            len - V::N
+        } else {
+            break;
+        };
+        // SAFETY: the caller's promises; nodes at..at + V::N are in the row.
+        sound &= unsafe { block::<T, V>(data, sources, (x0 + at, at), s, constants, (covered, keep_f)) };
+        x = at + V::N;
     }
-    let sound = moments(s, len, sweep.max_u2);
-    relax(s, len, sweep.omega);
-
+    // rows shorter than a block: node by node
+    for x in x..len {
+        // SAFETY: f64 needs no instruction set; node x is in the row.
+        sound &= unsafe { block::<T, f64>(data, sources, (x0 + x, x), s, constants, (covered, keep_f)) };
+    }
     let covered_sound = !covered || covered_nodes(sweep, s, (y, z), start + x0, x0, len);
 
     // store
@@ -243,75 +270,153 @@ fn chunk<T: Stored>(
     sound && covered_sound
 }
 
-/// Density, velocity and 3/2 u^2 of the chunk, as `moments` and `collide_node` compute them:
-/// j = sum_i c_i f_i in direction order with the zero terms left out. Returns whether every
-/// node is sound (positive density, speed within the limit).
+/// One block of `V::N` nodes at chunk offset `x` (row offset `xr`): the streamed-in f_i
+/// straight from the source into registers, density and velocity, and the BGK relaxation into
+/// the scratch's post-collision runs. A covered row (`keep`) also leaves the moments in the
+/// scratch for the PSM pass (and, `keep_f`, the streamed-in f_i for the operators that need
+/// them). Returns whether every node is sound.
+///
+/// # Safety
+/// The CPU has `V`'s instruction set, and each source holds the `V::N` values from `xr` on
+/// (`row` checks that each holds the row).
 #[inline(always)]
-fn moments(s: &mut RowScratch, len: usize, max_u2: f64) -> bool {
-    let f = &s.f;
-    let [ux, uy, uz] = &mut s.u;
-    let mut sound = true;
-    for x in 0..len {
-        let v = |i: usize| f[i][x];
-        let mut rho = v(0);
-        for i in 1..Q {
-            rho += v(i);
+unsafe fn block<T: Stored, V: Lane>(
+    data: &[T],
+    sources: &[Source; Q],
+    (xr, x): (usize, usize),
+    s: &mut RowScratch,
+    (omega, max_u2): (f64, f64),
+    (keep, keep_f): (bool, bool),
+) -> bool {
+    let load = |i: usize| {
+        let Source { start, w, wall } = sources[i];
+        // SAFETY: the caller's promises.
+        let v = unsafe { V::load(data.as_ptr().add(start + xr), w) };
+        match wall {
+            None => v,
+            Some(wall) => v + unsafe { V::splat(wall) },
         }
-        let jx = v(1) - v(2) + v(7) - v(8) + v(9) - v(10) + v(11) - v(12) + v(13) - v(14);
-        let jy = v(3) - v(4) + v(7) - v(8) - v(9) + v(10) + v(15) - v(16) + v(17) - v(18);
-        let jz = v(5) - v(6) + v(11) - v(12) - v(13) + v(14) + v(15) - v(16) - v(17) + v(18);
-        let (vx, vy, vz) = (jx / rho, jy / rho, jz / rho);
-        let u2 = vx * vx + vy * vy + vz * vz;
-        sound &= rho > 0.0 && u2 <= max_u2;
-        s.rho[x] = rho;
-        ux[x] = vx;
-        uy[x] = vy;
-        uz[x] = vz;
-        s.usq[x] = 1.5 * u2;
+    };
+    // written out: a loop over the directions would keep f in memory
+    let f: [V; Q] = [
+        load(0),
+        load(1),
+        load(2),
+        load(3),
+        load(4),
+        load(5),
+        load(6),
+        load(7),
+        load(8),
+        load(9),
+        load(10),
+        load(11),
+        load(12),
+        load(13),
+        load(14),
+        load(15),
+        load(16),
+        load(17),
+        load(18),
+    ];
+    let (rho, u, u2) = node_moments(|i| f[i]);
+    let sound = V::sound(rho, u2, max_u2);
+    let usq = V::splat(1.5) * u2;
+    if keep {
+        rho.store(&mut s.rho[x..]);
+        usq.store(&mut s.usq[x..]);
+        for d in 0..3 {
+            u[d].store(&mut s.u[d][x..]);
+        }
+        if keep_f {
+            for i in 0..Q {
+                f[i].store(&mut s.f[i][x..]);
+            }
+        }
     }
+    let (omega, post) = (V::splat(omega), &mut s.post);
+    bgk_rest(f[0], rho, usq, omega).store(&mut post[0][x..]);
+    macro_rules! pair {
+        ($i:literal) => {
+            let (a, b) = bgk_pair(W[$i], (f[$i], f[$i + 1]), rho, pair_cu::<$i, V>(u), usq, omega);
+            a.store(&mut post[$i][x..]);
+            b.store(&mut post[$i + 1][x..]);
+        };
+    }
+    for_each_pair!(pair);
     sound
 }
 
-/// BGK relaxation of the chunk towards the equilibrium, direction pair by direction pair.
+/// Density, velocity and u^2 of a lane of nodes, as `moments` and `collide_node` compute them:
+/// j = sum_i c_i f_i in direction order with the zero terms left out.
 #[inline(always)]
-fn relax(s: &mut RowScratch, len: usize, omega: f64) {
-    let RowScratch { f, post, rho, u, usq, .. } = s;
-    let [ux, uy, uz] = &*u;
-    // rest: c.u = 0
-    let w0 = W[0];
-    for x in 0..len {
-        let feq = w0 * rho[x] * (1.0 - usq[x]);
-        post[0][x] = f[0][x] - omega * (f[0][x] - feq);
+fn node_moments<V: Lane>(v: impl Fn(usize) -> V) -> (V, [V; 3], V) {
+    let mut rho = v(0);
+    for i in 1..Q {
+        rho = rho + v(i);
     }
-    // the pair (i, i + 1) = (c, -c), with c.u written out
-    macro_rules! pair {
-        ($i:literal, [$cx:literal, $cy:literal, $cz:literal], |$x:ident| $cu:expr) => {{
-            const _: () = assert!(C[$i][0] == $cx && C[$i][1] == $cy && C[$i][2] == $cz && OPPOSITE[$i] == $i + 1);
-            let w = W[$i];
-            let (fi, fo) = (&f[$i], &f[$i + 1]);
-            let (lo, hi) = post.split_at_mut($i + 1);
-            let (pi, po) = (&mut lo[$i], &mut hi[0]);
-            for $x in 0..len {
-                let cu = $cu;
-                let wr = w * rho[$x];
-                let (three, sq) = (3.0 * cu, 4.5 * cu * cu);
-                let feq_i = wr * (1.0 + three + sq - usq[$x]);
-                let feq_o = wr * (1.0 - three + sq - usq[$x]);
-                pi[$x] = fi[$x] - omega * (fi[$x] - feq_i);
-                po[$x] = fo[$x] - omega * (fo[$x] - feq_o);
-            }
-        }};
-    }
-    pair!(1, [1, 0, 0], |x| ux[x]);
-    pair!(3, [0, 1, 0], |x| uy[x]);
-    pair!(5, [0, 0, 1], |x| uz[x]);
-    pair!(7, [1, 1, 0], |x| ux[x] + uy[x]);
-    pair!(9, [1, -1, 0], |x| ux[x] - uy[x]);
-    pair!(11, [1, 0, 1], |x| ux[x] + uz[x]);
-    pair!(13, [1, 0, -1], |x| ux[x] - uz[x]);
-    pair!(15, [0, 1, 1], |x| uy[x] + uz[x]);
-    pair!(17, [0, 1, -1], |x| uy[x] - uz[x]);
+    let jx = v(1) - v(2) + v(7) - v(8) + v(9) - v(10) + v(11) - v(12) + v(13) - v(14);
+    let jy = v(3) - v(4) + v(7) - v(8) - v(9) + v(10) + v(15) - v(16) + v(17) - v(18);
+    let jz = v(5) - v(6) + v(11) - v(12) - v(13) + v(14) + v(15) - v(16) - v(17) + v(18);
+    let (vx, vy, vz) = (jx / rho, jy / rho, jz / rho);
+    (rho, [vx, vy, vz], vx * vx + vy * vy + vz * vz)
 }
+
+/// BGK relaxation of the rest population (c = 0).
+#[inline(always)]
+fn bgk_rest<V: Lane>(f: V, rho: V, usq: V, omega: V) -> V {
+    // SAFETY: a value of V exists, so the CPU has its instruction set.
+    let (w0, one) = unsafe { (V::splat(W[0]), V::splat(1.0)) };
+    let feq = w0 * rho * (one - usq);
+    f - omega * (f - feq)
+}
+
+/// BGK relaxation of the pair (c, -c) of weight `w`: f^eq of -c differs from f^eq of c only in
+/// the sign of 3 c.u.
+#[inline(always)]
+fn bgk_pair<V: Lane>(w: f64, (fi, fo): (V, V), rho: V, cu: V, usq: V, omega: V) -> (V, V) {
+    // SAFETY: as `bgk_rest`.
+    let [w, one, three, nine_halves] = [w, 1.0, 3.0, 4.5].map(|c| unsafe { V::splat(c) });
+    let wr = w * rho;
+    let (three, sq) = (three * cu, nine_halves * cu * cu);
+    let feq_i = wr * (one + three + sq - usq);
+    let feq_o = wr * (one - three + sq - usq);
+    (fi - omega * (fi - feq_i), fo - omega * (fo - feq_o))
+}
+
+/// c_i . u of the pair (i, i + 1) = (c, -c), written out (no products by 0 or +-1).
+#[inline(always)]
+fn pair_cu<const I: usize, V: Lane>([ux, uy, uz]: [V; 3]) -> V {
+    const { assert!(OPPOSITE[I] == I + 1) };
+    match I {
+        1 => ux,
+        3 => uy,
+        5 => uz,
+        7 => ux + uy,
+        9 => ux - uy,
+        11 => ux + uz,
+        13 => ux - uz,
+        15 => uy + uz,
+        17 => uy - uz,
+        _ => unreachable!("direction {I} does not start a pair"),
+    }
+}
+
+/// `$m!(i)` for the first direction i of each opposite pair (i, i + 1).
+macro_rules! for_each_pair {
+    ($m:ident) => {
+        $m!(1);
+        $m!(3);
+        $m!(5);
+        $m!(7);
+        $m!(9);
+        $m!(11);
+        $m!(13);
+        $m!(15);
+        $m!(17);
+    };
+}
+use for_each_pair;
 
 /// Copy `buf` to `out` (whole cache lines, `out` aligned to 64 bytes) with streaming stores.
 ///
@@ -346,7 +451,7 @@ fn fence() {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::lattice::moments as node_moments;
+    use crate::lattice::moments as lattice_moments;
 
     /// The chunk's moments are `moments` to the bit (the order of the sums is the same).
     #[test]
@@ -361,13 +466,13 @@ mod tests {
                 s.f[i][x] = W[i] * (1.0 + 0.1 * ((state >> 11) as f64 / (1u64 << 53) as f64 - 0.5));
             }
         }
-        assert!(moments(&mut s, CHUNK, 1.0));
         for x in 0..CHUNK {
             let f: [f64; Q] = std::array::from_fn(|i| s.f[i][x]);
-            let (rho, j) = node_moments(&f);
-            assert_eq!(rho.to_bits(), s.rho[x].to_bits());
+            let (rho, u, _) = node_moments(|i| f[i]);
+            let (rho_node, j) = lattice_moments(&f);
+            assert_eq!(rho.to_bits(), rho_node.to_bits());
             for k in 0..3 {
-                assert_eq!((j[k] / rho).to_bits(), s.u[k][x].to_bits(), "x {x} k {k}");
+                assert_eq!((j[k] / rho).to_bits(), u[k].to_bits(), "x {x} k {k}");
             }
         }
     }

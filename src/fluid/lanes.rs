@@ -1,0 +1,217 @@
+//! Arithmetic over lanes of nodes for the row kernel: `f64` for one node, and on x86_64 the
+//! vector types of 2 (SSE2), 4 (AVX2) and 8 (AVX-512) nodes. The BGK expressions are written
+//! once over `Lane` (`row.rs`), so every width computes the same IEEE operations in the same
+//! order (no fused multiply-adds) and gives bitwise the node-by-node results.
+//!
+//! A vector value can only be made by an `unsafe` constructor (`splat`, `load`), whose caller
+//! promises that the CPU has the instruction set; the arithmetic on a value that exists is then
+//! safe. The kernels that use them are compiled with the instruction set enabled and inline
+//! everything (`#[inline(always)]`).
+
+use crate::lattice::{Precision, Stored};
+use std::ops::{Add, Div, Mul, Sub};
+
+/// A number or a vector of numbers, one per node.
+pub(super) trait Lane:
+    Copy + Add<Output = Self> + Sub<Output = Self> + Mul<Output = Self> + Div<Output = Self>
+{
+    /// Nodes per value.
+    const N: usize;
+    /// Every lane `v`.
+    ///
+    /// # Safety
+    /// The CPU has the type's instruction set.
+    unsafe fn splat(v: f64) -> Self;
+    /// f_i of `N` consecutive nodes from their stored values at `src`, of a direction of
+    /// weight `w`.
+    ///
+    /// # Safety
+    /// The CPU has the type's instruction set, and `src` points to `N` readable values.
+    unsafe fn load<T: Stored>(src: *const T, w: f64) -> Self;
+    /// Write the lanes to `dst[..N]`.
+    fn store(self, dst: &mut [f64]);
+    /// Whether every lane has a positive density and a squared speed within `max_u2`
+    /// (false for NaN), as `is_sound` per node.
+    fn sound(rho: Self, u2: Self, max_u2: f64) -> bool;
+}
+
+impl Lane for f64 {
+    const N: usize = 1;
+    #[inline(always)]
+    unsafe fn splat(v: f64) -> f64 {
+        v
+    }
+    #[inline(always)]
+    unsafe fn load<T: Stored>(src: *const T, w: f64) -> f64 {
+        (*src).load(w)
+    }
+    #[inline(always)]
+    fn store(self, dst: &mut [f64]) {
+        dst[0] = self;
+    }
+    #[inline(always)]
+    fn sound(rho: f64, u2: f64, max_u2: f64) -> bool {
+        rho > 0.0 && u2 <= max_u2
+    }
+}
+
+/// Stored values as f64 or f32 (the two `Stored` types; `T::PRECISION` tells which).
+#[inline(always)]
+fn stored_ptr<T: Stored, U>(src: *const T) -> *const U {
+    debug_assert_eq!(std::mem::size_of::<T>(), std::mem::size_of::<U>());
+    src as *const U
+}
+
+#[cfg(target_arch = "x86_64")]
+pub(super) use x86::{V2, V4, V8};
+
+#[cfg(target_arch = "x86_64")]
+mod x86 {
+    use super::*;
+    use std::arch::x86_64::*;
+
+    /// Arithmetic operators of a vector type from its intrinsics.
+    macro_rules! ops {
+        ($v:ident, $add:ident, $sub:ident, $mul:ident, $div:ident) => {
+            impl Add for $v {
+                type Output = $v;
+                #[inline(always)]
+                fn add(self, o: $v) -> $v {
+                    // SAFETY: a value exists only where the CPU has the instruction set.
+                    $v(unsafe { $add(self.0, o.0) })
+                }
+            }
+            impl Sub for $v {
+                type Output = $v;
+                #[inline(always)]
+                fn sub(self, o: $v) -> $v {
+                    // SAFETY: as `add`.
+                    $v(unsafe { $sub(self.0, o.0) })
+                }
+            }
+            impl Mul for $v {
+                type Output = $v;
+                #[inline(always)]
+                fn mul(self, o: $v) -> $v {
+                    // SAFETY: as `add`.
+                    $v(unsafe { $mul(self.0, o.0) })
+                }
+            }
+            impl Div for $v {
+                type Output = $v;
+                #[inline(always)]
+                fn div(self, o: $v) -> $v {
+                    // SAFETY: as `add`.
+                    $v(unsafe { $div(self.0, o.0) })
+                }
+            }
+        };
+    }
+
+    /// 2 nodes, SSE2.
+    #[derive(Clone, Copy)]
+    pub struct V2(__m128d);
+    ops!(V2, _mm_add_pd, _mm_sub_pd, _mm_mul_pd, _mm_div_pd);
+
+    impl Lane for V2 {
+        const N: usize = 2;
+        #[inline(always)]
+        unsafe fn splat(v: f64) -> V2 {
+            V2(_mm_set1_pd(v))
+        }
+        #[inline(always)]
+        unsafe fn load<T: Stored>(src: *const T, w: f64) -> V2 {
+            match T::PRECISION {
+                Precision::Double => V2(_mm_loadu_pd(stored_ptr::<T, f64>(src))),
+                Precision::Single => {
+                    let pair = _mm_loadl_epi64(stored_ptr::<T, f32>(src) as *const __m128i);
+                    V2(_mm_cvtps_pd(_mm_castsi128_ps(pair))) + V2::splat(w)
+                }
+            }
+        }
+        #[inline(always)]
+        fn store(self, dst: &mut [f64]) {
+            assert!(dst.len() >= 2);
+            // SAFETY: two values in bounds; a value exists only where the CPU has SSE2.
+            unsafe { _mm_storeu_pd(dst.as_mut_ptr(), self.0) }
+        }
+        #[inline(always)]
+        fn sound(rho: V2, u2: V2, max_u2: f64) -> bool {
+            // SAFETY: as `store`.
+            unsafe {
+                let ok = _mm_and_pd(_mm_cmpgt_pd(rho.0, _mm_setzero_pd()), _mm_cmple_pd(u2.0, _mm_set1_pd(max_u2)));
+                _mm_movemask_pd(ok) == 0b11
+            }
+        }
+    }
+
+    /// 4 nodes, AVX2.
+    #[derive(Clone, Copy)]
+    pub struct V4(__m256d);
+    ops!(V4, _mm256_add_pd, _mm256_sub_pd, _mm256_mul_pd, _mm256_div_pd);
+
+    impl Lane for V4 {
+        const N: usize = 4;
+        #[inline(always)]
+        unsafe fn splat(v: f64) -> V4 {
+            V4(_mm256_set1_pd(v))
+        }
+        #[inline(always)]
+        unsafe fn load<T: Stored>(src: *const T, w: f64) -> V4 {
+            match T::PRECISION {
+                Precision::Double => V4(_mm256_loadu_pd(stored_ptr::<T, f64>(src))),
+                Precision::Single => V4(_mm256_cvtps_pd(_mm_loadu_ps(stored_ptr::<T, f32>(src)))) + V4::splat(w),
+            }
+        }
+        #[inline(always)]
+        fn store(self, dst: &mut [f64]) {
+            assert!(dst.len() >= 4);
+            // SAFETY: four values in bounds; a value exists only where the CPU has AVX2.
+            unsafe { _mm256_storeu_pd(dst.as_mut_ptr(), self.0) }
+        }
+        #[inline(always)]
+        fn sound(rho: V4, u2: V4, max_u2: f64) -> bool {
+            // SAFETY: as `store`.
+            unsafe {
+                let positive = _mm256_cmp_pd::<_CMP_GT_OQ>(rho.0, _mm256_setzero_pd());
+                let slow = _mm256_cmp_pd::<_CMP_LE_OQ>(u2.0, _mm256_set1_pd(max_u2));
+                _mm256_movemask_pd(_mm256_and_pd(positive, slow)) == 0b1111
+            }
+        }
+    }
+
+    /// 8 nodes, AVX-512.
+    #[derive(Clone, Copy)]
+    pub struct V8(__m512d);
+    ops!(V8, _mm512_add_pd, _mm512_sub_pd, _mm512_mul_pd, _mm512_div_pd);
+
+    impl Lane for V8 {
+        const N: usize = 8;
+        #[inline(always)]
+        unsafe fn splat(v: f64) -> V8 {
+            V8(_mm512_set1_pd(v))
+        }
+        #[inline(always)]
+        unsafe fn load<T: Stored>(src: *const T, w: f64) -> V8 {
+            match T::PRECISION {
+                Precision::Double => V8(_mm512_loadu_pd(stored_ptr::<T, f64>(src))),
+                Precision::Single => V8(_mm512_cvtps_pd(_mm256_loadu_ps(stored_ptr::<T, f32>(src)))) + V8::splat(w),
+            }
+        }
+        #[inline(always)]
+        fn store(self, dst: &mut [f64]) {
+            assert!(dst.len() >= 8);
+            // SAFETY: eight values in bounds; a value exists only where the CPU has AVX-512.
+            unsafe { _mm512_storeu_pd(dst.as_mut_ptr(), self.0) }
+        }
+        #[inline(always)]
+        fn sound(rho: V8, u2: V8, max_u2: f64) -> bool {
+            // SAFETY: as `store`.
+            unsafe {
+                let positive = _mm512_cmp_pd_mask::<_CMP_GT_OQ>(rho.0, _mm512_setzero_pd());
+                let slow = _mm512_cmp_pd_mask::<_CMP_LE_OQ>(u2.0, _mm512_set1_pd(max_u2));
+                positive & slow == 0xff
+            }
+        }
+    }
+}

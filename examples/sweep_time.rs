@@ -8,6 +8,56 @@ use lbspinner::lattice::{Grid, Precision, ZBoundary};
 use lbspinner::psm::{SolidOperator, Weighting};
 use std::time::Instant;
 
+/// The sweep of the paper's lattice with its 7334 spheres (d = 4 dx, phi = 0.4), spinning:
+/// ns per node, and per covered node the cost over the plain sweep.
+fn with_spheres(collision: &Collision, reps: usize) {
+    use lbspinner::psm::{MomentumExchange, SolidField};
+    let size = [480, 480, 12];
+    let grid = Grid::single(size, ZBoundary::Walls { top_velocity: [0.0; 2] });
+    let mut spheres = lbspinner::workload::random_monolayer(size[0], size[1], 2.0, 0.4, 12345);
+    for s in &mut spheres {
+        s.omega = [0.0, 0.0, 1e-3];
+    }
+    for precision in [Precision::Double, Precision::Single] {
+        let mut fluid = LbFluid::with_precision(grid.clone(), *collision, precision);
+        fluid.map(&spheres);
+        let covered = fluid.solids.covers.len() as f64;
+        {
+            let (mut seq, mut total, mut prev) = (0, 0, usize::MAX - 1);
+            for n in 0..grid.n_nodes() {
+                if let Some(c) = fluid.solids.cover_of(n) {
+                    total += 1;
+                    if c == prev + 1 {
+                        seq += 1;
+                    }
+                    prev = c;
+                }
+            }
+            println!("covers in node order: {seq} of {total} follow the previous one");
+        }
+        let empty = SolidField::empty(grid.n_nodes());
+        let (mut a, mut b) = (fluid.f.clone(), fluid.f.clone());
+        let kernel = RowKernel::for_populations(a.bytes());
+        let mut best = [f64::INFINITY; 2];
+        for _ in 0..reps {
+            for (k, solids) in [&empty, &fluid.solids].into_iter().enumerate() {
+                let mut exchange = MomentumExchange::for_covers(solids.covers.len());
+                let t = Instant::now();
+                stream_collide_with(Some(kernel), &grid, collision, &a, &mut b, solids, &mut exchange);
+                best[k] = best[k].min(t.elapsed().as_secs_f64());
+                std::mem::swap(&mut a, &mut b);
+            }
+        }
+        println!(
+            "{size:?} {precision:?} spheres: plain {:.1} ms, with {covered} covered nodes {:.1} ms: {:.1} ns per covered node over the plain sweep ({} threads)",
+            best[0] * 1e3,
+            best[1] * 1e3,
+            (best[1] - best[0]) / covered * 1e9,
+            rayon::current_num_threads()
+        );
+    }
+}
+
 fn main() {
     let collision = Collision {
         tau: 0.68,
@@ -16,6 +66,10 @@ fn main() {
         weighting: Weighting::SolidFraction,
     };
     let all = [[128, 2, 4], [480, 48, 12], [480, 480, 12]];
+    if std::env::args().any(|a| a == "spheres") {
+        let reps = std::env::var("REPS").ok().and_then(|r| r.parse().ok()).unwrap_or(10);
+        return with_spheres(&collision, reps);
+    }
     let which: Vec<usize> = std::env::args().skip(1).filter_map(|a| a.parse().ok()).collect();
     for (k, &size) in all.iter().enumerate() {
         if !which.is_empty() && !which.contains(&k) {

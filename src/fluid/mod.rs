@@ -3,7 +3,6 @@
 //! and the macroscopic fields.
 
 mod fields;
-mod lanes;
 mod row;
 mod row_psm;
 mod shared;

@@ -16,13 +16,13 @@
 //! left out and +-1 products written as sums and differences, in the same order; the IEEE
 //! results are the same, so the nodes come out bitwise as node by node.
 
-use super::lanes::Lane;
-#[cfg(target_arch = "x86_64")]
-use super::lanes::{V2, V4, V8};
-use super::row_psm::covered_nodes;
+use super::row_psm::{covered_nodes, first_spheres};
 use super::sweep::Sweep;
+use crate::lattice::lanes::Lane;
+#[cfg(target_arch = "x86_64")]
+use crate::lattice::lanes::{V2, V4, V8};
 use crate::lattice::{Stored, ZBoundary, C, OPPOSITE, Q, W};
-use crate::psm::SolidOperator;
+use crate::psm::{superposition_terms, SolidOperator};
 
 /// Nodes per chunk: a multiple of 16, so full chunks are whole cache lines in either precision.
 pub const CHUNK: usize = 64;
@@ -31,7 +31,7 @@ pub const CHUNK: usize = 64;
 /// from one step to the next, so reading the written lines first (write-allocate) is waste.
 pub const STREAMING_BYTES: usize = 64 << 20;
 
-/// Per-thread scratch of the row kernel (about 26 KB: stays in L1).
+/// Per-thread scratch of the row kernel (about 25 KB: stays in L1).
 pub struct RowScratch {
     /// Streamed-in populations of the chunk, direction-major.
     pub(super) f: [[f64; CHUNK]; Q],
@@ -39,7 +39,6 @@ pub struct RowScratch {
     pub(super) post: [[f64; CHUNK]; Q],
     pub(super) rho: [f64; CHUNK],
     pub(super) u: [[f64; CHUNK]; 3],
-    pub(super) usq: [f64; CHUNK],
     /// Weight B and solid velocity of each node's first sphere (0 on fluid nodes), and the
     /// momentum it receives.
     pub(super) b: [f64; CHUNK],
@@ -54,7 +53,6 @@ impl RowScratch {
             post: [[0.0; CHUNK]; Q],
             rho: [0.0; CHUNK],
             u: [[0.0; CHUNK]; 3],
-            usq: [0.0; CHUNK],
             b: [0.0; CHUNK],
             us: [[0.0; CHUNK]; 3],
             p: [[0.0; CHUNK]; 3],
@@ -228,7 +226,12 @@ unsafe fn chunk<T: Stored, V: Lane>(
     // blocks of V::N nodes; the last may reach past the chunk into the row's next nodes (it
     // computes them from their own sources, and the store below writes `len` nodes only), or
     // start earlier and overlap the one before (it writes the same values again)
-    let keep_f = covered && sweep.collision.solid != SolidOperator::Superposition;
+    let superposition = sweep.collision.solid == SolidOperator::Superposition;
+    let first = start + x0;
+    let pass = Covered {
+        first_sphere: covered && superposition && first_spheres(sweep, s, (y, z), (first, x0), len, V::N),
+        f: covered && !superposition,
+    };
     let (data, nx) = (sweep.src, sweep.grid.n[0]);
     let constants = (sweep.omega, sweep.max_u2);
     let mut sound = true;
@@ -242,15 +245,15 @@ unsafe fn chunk<T: Stored, V: Lane>(
             break;
         };
         // SAFETY: the caller's promises; nodes at..at + V::N are in the row.
-        sound &= unsafe { block::<T, V>(data, sources, (x0 + at, at), s, constants, (covered, keep_f)) };
+        sound &= unsafe { block::<T, V>(data, sources, (x0 + at, at), s, constants, pass) };
         x = at + V::N;
     }
     // rows shorter than a block: node by node
     for x in x..len {
         // SAFETY: f64 needs no instruction set; node x is in the row.
-        sound &= unsafe { block::<T, f64>(data, sources, (x0 + x, x), s, constants, (covered, keep_f)) };
+        sound &= unsafe { block::<T, f64>(data, sources, (x0 + x, x), s, constants, pass) };
     }
-    let covered_sound = !covered || covered_nodes(sweep, s, (y, z), start + x0, x0, len);
+    let covered_sound = !(pass.first_sphere || pass.f) || covered_nodes(sweep, s, (y, z), first, x0, len);
 
     // store
     let stride = sweep.stride;
@@ -270,11 +273,20 @@ unsafe fn chunk<T: Stored, V: Lane>(
     sound && covered_sound
 }
 
+/// What a chunk's blocks keep or add for its covered nodes.
+#[derive(Clone, Copy)]
+struct Covered {
+    /// Add each node's first sphere's superposition term (weights and solid velocities in the
+    /// scratch, `first_spheres`), and leave its momentum and the moments in the scratch.
+    first_sphere: bool,
+    /// Leave the streamed-in f_i in the scratch (the other solid operators).
+    f: bool,
+}
+
 /// One block of `V::N` nodes at chunk offset `x` (row offset `xr`): the streamed-in f_i
-/// straight from the source into registers, density and velocity, and the BGK relaxation into
-/// the scratch's post-collision runs. A covered row (`keep`) also leaves the moments in the
-/// scratch for the PSM pass (and, `keep_f`, the streamed-in f_i for the operators that need
-/// them). Returns whether every node is sound.
+/// straight from the source into registers, density and velocity, the BGK relaxation and (for
+/// covered chunks) the first sphere's superposition term, into the scratch's post-collision
+/// runs. Returns whether every node is sound.
 ///
 /// # Safety
 /// The CPU has `V`'s instruction set, and each source holds the `V::N` values from `xr` on
@@ -286,7 +298,7 @@ unsafe fn block<T: Stored, V: Lane>(
     (xr, x): (usize, usize),
     s: &mut RowScratch,
     (omega, max_u2): (f64, f64),
-    (keep, keep_f): (bool, bool),
+    pass: Covered,
 ) -> bool {
     let load = |i: usize| {
         let Source { start, w, wall } = sources[i];
@@ -322,28 +334,44 @@ unsafe fn block<T: Stored, V: Lane>(
     let (rho, u, u2) = node_moments(|i| f[i]);
     let sound = V::sound(rho, u2, max_u2);
     let usq = V::splat(1.5) * u2;
-    if keep {
-        rho.store(&mut s.rho[x..]);
-        usq.store(&mut s.usq[x..]);
-        for d in 0..3 {
-            u[d].store(&mut s.u[d][x..]);
-        }
-        if keep_f {
-            for i in 0..Q {
-                f[i].store(&mut s.f[i][x..]);
-            }
+    if pass.f {
+        for i in 0..Q {
+            f[i].store(&mut s.f[i][x..]);
         }
     }
-    let (omega, post) = (V::splat(omega), &mut s.post);
-    bgk_rest(f[0], rho, usq, omega).store(&mut post[0][x..]);
+    let omega = V::splat(omega);
+    let mut post = [V::splat(0.0); Q];
+    post[0] = bgk_rest(f[0], rho, usq, omega);
     macro_rules! pair {
         ($i:literal) => {
-            let (a, b) = bgk_pair(W[$i], (f[$i], f[$i + 1]), rho, pair_cu::<$i, V>(u), usq, omega);
-            a.store(&mut post[$i][x..]);
-            b.store(&mut post[$i + 1][x..]);
+            (post[$i], post[$i + 1]) = bgk_pair(W[$i], (f[$i], f[$i + 1]), rho, pair_cu::<$i, V>(u), usq, omega);
         };
     }
     for_each_pair!(pair);
+    if pass.first_sphere {
+        rho.store(&mut s.rho[x..]);
+        for d in 0..3 {
+            u[d].store(&mut s.u[d][x..]);
+        }
+        // a macro, not a closure: closures are not inlined into the instruction set's kernels
+        macro_rules! lanes {
+            ($v:expr) => {
+                V::load($v[x..x + V::N].as_ptr(), 0.0)
+            };
+        }
+        let b = lanes!(s.b);
+        let us = [lanes!(s.us[0]), lanes!(s.us[1]), lanes!(s.us[2])];
+        let (terms, momentum) = superposition_terms(b, rho, u, us);
+        for i in 0..Q {
+            post[i] = post[i] + terms[i];
+        }
+        for d in 0..3 {
+            momentum[d].store(&mut s.p[d][x..]);
+        }
+    }
+    for i in 0..Q {
+        post[i].store(&mut s.post[i][x..]);
+    }
     sound
 }
 

@@ -1,20 +1,60 @@
-//! The PSM pass of the row kernel: the covered nodes of one chunk, after the chunk's fluid
-//! relaxation (`row.rs`). With the superposition operator each covered node adds
-//! `B_s (f^eq(rho, u_s) - f^eq(rho, u))` per sphere to its relaxed populations (the chunk's
-//! density and velocity), the first sphere of every node as vectors across the chunk; the other
+//! The PSM passes of the row kernel around the chunk's blocks (`row.rs`). With the
+//! superposition operator each covered node adds `B_s (f^eq(rho, u_s) - f^eq(rho, u))` per
+//! sphere to its relaxed populations: the first sphere of every node inside the blocks, as
+//! vectors (its weight and solid velocity gathered here before them, `first_spheres`), further
+//! spheres and the momentum exchange node by node after them (`covered_nodes`); the other
 //! operators take `collide_node` node by node.
 
-use super::row::RowScratch;
+use super::row::{RowScratch, CHUNK};
 use super::sweep::Sweep;
 use crate::lattice::{Stored, Q};
-use crate::psm::{add_superposition, superposition_terms, weighting, SolidOperator, MAX_COVER};
+use crate::psm::{add_superposition, weighting, SolidOperator, MAX_COVER};
 
-/// The covered nodes of the chunk (first node `first`, x offset `x0`). With the superposition
-/// operator: the relaxed populations plus each sphere's `B_s (f^eq(u_s) - f^eq(u))` from the
-/// chunk's density and velocity, in slot order as `psm_collide` adds them; each node's first
-/// sphere as vectors across the chunk (B = 0 on the fluid nodes, which adds zero), further
-/// spheres node by node. With the other operators `collide_node` from the streamed-in
-/// populations. Returns whether those nodes are sound (the chunk's moments checked the rest).
+/// The weight B and solid velocity of each node's first sphere for nodes `0..len` of the
+/// chunk (first node `first`, x offset `x0`), 0 on fluid nodes, and 0 on up to `reach` nodes
+/// past the chunk (the last block may compute them). Returns whether the chunk has a covered
+/// node.
+#[inline(always)]
+pub(super) fn first_spheres<T: Stored>(
+    sweep: &Sweep<T>,
+    s: &mut RowScratch,
+    (y, z): (usize, usize),
+    (first, x0): (usize, usize),
+    len: usize,
+    reach: usize,
+) -> bool {
+    let (solids, collision) = (sweep.solids, sweep.collision);
+    let mut covered = false;
+    for x in 0..len {
+        let (b, us) = match solids.cover_of(first + x) {
+            Some(c) => {
+                covered = true;
+                let cover = &solids.covers[c];
+                let velocity = solids.solid_velocities(cover, sweep.grid.position(x0 + x + 1, y, z));
+                (weighting(collision.weighting, cover.eps[0], collision.tau), velocity[0])
+            }
+            None => (0.0, [0.0; 3]),
+        };
+        s.b[x] = b;
+        for k in 0..3 {
+            s.us[k][x] = us[k];
+        }
+    }
+    let end = (len + reach).min(CHUNK);
+    s.b[len..end].fill(0.0);
+    for k in 0..3 {
+        s.us[k][len..end].fill(0.0);
+    }
+    covered
+}
+
+/// The covered nodes of the chunk after its blocks (first node `first`, x offset `x0`).
+/// With the superposition operator the blocks added each node's first sphere
+/// `B_s (f^eq(u_s) - f^eq(u))` to the relaxed populations and left its momentum in the scratch;
+/// here each cover's momentum exchange is written and the further spheres of shared nodes are
+/// added node by node, in slot order as `psm_collide` adds them. With the other operators each
+/// covered node takes `collide_node` from the streamed-in populations. Returns whether those
+/// nodes are sound (the blocks checked the rest).
 #[inline(always)]
 pub(super) fn covered_nodes<T: Stored>(
     sweep: &Sweep<T>,
@@ -39,40 +79,6 @@ pub(super) fn covered_nodes<T: Stored>(
         }
         return sound;
     }
-    // each node's first sphere: weight and solid velocity per lane
-    let mut covered = 0;
-    for x in 0..len {
-        let (b, us) = match solids.cover_of(first + x) {
-            Some(c) => {
-                covered += 1;
-                let cover = &solids.covers[c];
-                let velocity = solids.solid_velocities(cover, sweep.grid.position(x0 + x + 1, y, z));
-                (weighting(collision.weighting, cover.eps[0], collision.tau), velocity[0])
-            }
-            None => (0.0, [0.0; 3]),
-        };
-        s.b[x] = b;
-        for k in 0..3 {
-            s.us[k][x] = us[k];
-        }
-    }
-    if covered == 0 {
-        return true;
-    }
-    {
-        let RowScratch { post, rho, u, b, us, p, .. } = &mut *s;
-        for x in 0..len {
-            let (terms, m) =
-                superposition_terms(b[x], rho[x], [u[0][x], u[1][x], u[2][x]], [us[0][x], us[1][x], us[2][x]]);
-            for i in 0..Q {
-                post[i][x] += terms[i];
-            }
-            for k in 0..3 {
-                p[k][x] = m[k];
-            }
-        }
-    }
-    // the momentum exchange, and the further spheres of shared nodes
     for x in 0..len {
         let Some(c) = solids.cover_of(first + x) else { continue };
         let cover = &solids.covers[c];

@@ -3,6 +3,7 @@
 
 mod d3q19;
 mod grid;
+pub(crate) mod lanes;
 mod populations;
 
 pub use d3q19::{equilibrium, moments, C, CS2, OPPOSITE, Q, W};

@@ -6,6 +6,7 @@
 //! The momentum the node gives sphere s is `-B_s sum_i c_i Omega^s_i`.
 
 use super::{SolidOperator, Weighting};
+use crate::lattice::lanes::Lane;
 use crate::lattice::{equilibrium, C, OPPOSITE, Q, W};
 use crate::psm::{Cover, MAX_COVER};
 
@@ -114,31 +115,41 @@ pub fn add_superposition(b: f64, rho: f64, u: [f64; 3], us: [f64; 3], post: &mut
 /// and -c_i flips only the first term, so the directions go by opposite pairs. Branch-free
 /// straight-line arithmetic: the row kernel runs it across the nodes of a chunk as vectors.
 #[inline(always)]
-pub fn superposition_terms(b: f64, rho: f64, u: [f64; 3], us: [f64; 3]) -> ([f64; Q], [f64; 3]) {
+pub(crate) fn superposition_terms<V: Lane>(b: V, rho: V, u: [V; 3], us: [V; 3]) -> ([V; Q], [V; 3]) {
+    // SAFETY: values of V exist, so the CPU has its instruction set (a macro, not a closure:
+    // closures are not inlined into the kernels compiled for the instruction set).
+    macro_rules! c {
+        ($v:expr) => {
+            unsafe { V::splat($v) }
+        };
+    }
     let [dx, dy, dz] = [us[0] - u[0], us[1] - u[1], us[2] - u[2]];
     let [sx, sy, sz] = [us[0] + u[0], us[1] + u[1], us[2] + u[2]];
-    let dq = 1.5 * ((us[0] * us[0] + us[1] * us[1] + us[2] * us[2]) - (u[0] * u[0] + u[1] * u[1] + u[2] * u[2]));
+    let dq = c!(1.5) * ((us[0] * us[0] + us[1] * us[1] + us[2] * us[2]) - (u[0] * u[0] + u[1] * u[1] + u[2] * u[2]));
     let br = b * rho;
-    let mut terms = [0.0; Q];
-    terms[0] = -(br * W[0] * dq);
-    // the pair (i, i + 1) = (c, -c): c.Delta and c.Sigma written out; returns 6 w B rho c.Delta
-    let mut pair = |i: usize, a: f64, s: f64| -> f64 {
-        let bw = br * W[i];
-        let even = bw * (4.5 * a * s - dq);
-        let odd = bw * (3.0 * a);
-        terms[i] = even + odd;
-        terms[i + 1] = even - odd;
-        2.0 * odd
-    };
-    let p1 = pair(1, dx, sx);
-    let p3 = pair(3, dy, sy);
-    let p5 = pair(5, dz, sz);
-    let p7 = pair(7, dx + dy, sx + sy);
-    let p9 = pair(9, dx - dy, sx - sy);
-    let p11 = pair(11, dx + dz, sx + sz);
-    let p13 = pair(13, dx - dz, sx - sz);
-    let p15 = pair(15, dy + dz, sy + sz);
-    let p17 = pair(17, dy - dz, sy - sz);
+    let mut terms = [c!(0.0); Q];
+    terms[0] = -(br * c!(W[0]) * dq);
+    // the pair (i, i + 1) = (c, -c): c.Delta and c.Sigma written out; gives 6 w B rho c.Delta
+    macro_rules! pair {
+        ($i:literal, $a:expr, $s:expr) => {{
+            let (a, s) = ($a, $s);
+            let bw = br * c!(W[$i]);
+            let even = bw * (c!(4.5) * a * s - dq);
+            let odd = bw * (c!(3.0) * a);
+            terms[$i] = even + odd;
+            terms[$i + 1] = even - odd;
+            c!(2.0) * odd
+        }};
+    }
+    let p1 = pair!(1, dx, sx);
+    let p3 = pair!(3, dy, sy);
+    let p5 = pair!(5, dz, sz);
+    let p7 = pair!(7, dx + dy, sx + sy);
+    let p9 = pair!(9, dx - dy, sx - sy);
+    let p11 = pair!(11, dx + dz, sx + sz);
+    let p13 = pair!(13, dx - dz, sx - sz);
+    let p15 = pair!(15, dy + dz, sy + sz);
+    let p17 = pair!(17, dy - dz, sy - sz);
     // sum_i c_i (f^eq_i(u_s) - f^eq_i(u)) over the pairs' c
     let px = p1 + p7 + p9 + p11 + p13;
     let py = p3 + p7 - p9 + p15 + p17;

@@ -1,19 +1,20 @@
-//! Arithmetic over lanes of nodes for the row kernel: `f64` for one node, and on x86_64 the
+//! Arithmetic over lanes of nodes for the row kernel and the PSM terms: `f64` for one node, and on x86_64 the
 //! vector types of 2 (SSE2), 4 (AVX2) and 8 (AVX-512) nodes. The BGK expressions are written
 //! once over `Lane` (`row.rs`), so every width computes the same IEEE operations in the same
-//! order (no fused multiply-adds) and gives bitwise the node-by-node results.
+//! order (no fused multiply-adds) and gives bitwise the node-by-node results; so do the PSM
+//! superposition terms (`psm::superposition_terms`).
 //!
 //! A vector value can only be made by an `unsafe` constructor (`splat`, `load`), whose caller
 //! promises that the CPU has the instruction set; the arithmetic on a value that exists is then
 //! safe. The kernels that use them are compiled with the instruction set enabled and inline
 //! everything (`#[inline(always)]`).
 
-use crate::lattice::{Precision, Stored};
-use std::ops::{Add, Div, Mul, Sub};
+use super::{Precision, Stored};
+use std::ops::{Add, Div, Mul, Neg, Sub};
 
 /// A number or a vector of numbers, one per node.
-pub(super) trait Lane:
-    Copy + Add<Output = Self> + Sub<Output = Self> + Mul<Output = Self> + Div<Output = Self>
+pub(crate) trait Lane:
+    Copy + Add<Output = Self> + Sub<Output = Self> + Mul<Output = Self> + Div<Output = Self> + Neg<Output = Self>
 {
     /// Nodes per value.
     const N: usize;
@@ -63,7 +64,7 @@ fn stored_ptr<T: Stored, U>(src: *const T) -> *const U {
 }
 
 #[cfg(target_arch = "x86_64")]
-pub(super) use x86::{V2, V4, V8};
+pub(crate) use x86::{V2, V4, V8};
 
 #[cfg(target_arch = "x86_64")]
 mod x86 {
@@ -72,7 +73,16 @@ mod x86 {
 
     /// Arithmetic operators of a vector type from its intrinsics.
     macro_rules! ops {
-        ($v:ident, $add:ident, $sub:ident, $mul:ident, $div:ident) => {
+        ($v:ident, $add:ident, $sub:ident, $mul:ident, $div:ident, $set1:ident) => {
+            impl Neg for $v {
+                type Output = $v;
+                /// -0 - x: the sign flipped, as f64's negation (also of zeros).
+                #[inline(always)]
+                fn neg(self) -> $v {
+                    // SAFETY: a value exists only where the CPU has the instruction set.
+                    $v(unsafe { $sub($set1(-0.0), self.0) })
+                }
+            }
             impl Add for $v {
                 type Output = $v;
                 #[inline(always)]
@@ -111,7 +121,7 @@ mod x86 {
     /// 2 nodes, SSE2.
     #[derive(Clone, Copy)]
     pub struct V2(__m128d);
-    ops!(V2, _mm_add_pd, _mm_sub_pd, _mm_mul_pd, _mm_div_pd);
+    ops!(V2, _mm_add_pd, _mm_sub_pd, _mm_mul_pd, _mm_div_pd, _mm_set1_pd);
 
     impl Lane for V2 {
         const N: usize = 2;
@@ -148,7 +158,7 @@ mod x86 {
     /// 4 nodes, AVX2.
     #[derive(Clone, Copy)]
     pub struct V4(__m256d);
-    ops!(V4, _mm256_add_pd, _mm256_sub_pd, _mm256_mul_pd, _mm256_div_pd);
+    ops!(V4, _mm256_add_pd, _mm256_sub_pd, _mm256_mul_pd, _mm256_div_pd, _mm256_set1_pd);
 
     impl Lane for V4 {
         const N: usize = 4;
@@ -183,7 +193,7 @@ mod x86 {
     /// 8 nodes, AVX-512.
     #[derive(Clone, Copy)]
     pub struct V8(__m512d);
-    ops!(V8, _mm512_add_pd, _mm512_sub_pd, _mm512_mul_pd, _mm512_div_pd);
+    ops!(V8, _mm512_add_pd, _mm512_sub_pd, _mm512_mul_pd, _mm512_div_pd, _mm512_set1_pd);
 
     impl Lane for V8 {
         const N: usize = 8;

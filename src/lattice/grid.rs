@@ -63,7 +63,18 @@ impl Grid {
     /// (x, y, z) of linear index `n` (halo counting).
     #[inline(always)]
     pub fn coords(&self, n: usize) -> (usize, usize, usize) {
-        (n % self.sx(), (n / self.sx()) % (self.n[1] + 2), n / self.sz())
+        // two divisions, in 32 bits where the index fits (the momentum sums call this per slot)
+        let (sx, sz) = (self.sx(), self.sz());
+        if let (Ok(n), Ok(sx), Ok(sz)) = (u32::try_from(n), u32::try_from(sx), u32::try_from(sz)) {
+            let z = n / sz;
+            let r = n - z * sz;
+            let y = r / sx;
+            return ((r - y * sx) as usize, y as usize, z as usize);
+        }
+        let z = n / sz;
+        let r = n - z * sz;
+        let y = r / sx;
+        (r - y * sx, y, z)
     }
 
     /// Global (x, y) lattice indices of local node (x, y) (halo counting).
@@ -83,5 +94,22 @@ impl Grid {
         (0..self.n[2]).flat_map(move |z| {
             (1..=self.n[1]).flat_map(move |y| (1..=self.n[0]).map(move |x| (x, y, z, self.index(x, y, z))))
         })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn coords_inverts_index() {
+        let grid = Grid::single([7, 5, 3], ZBoundary::Periodic);
+        for z in 0..3 {
+            for y in 0..7 {
+                for x in 0..9 {
+                    assert_eq!(grid.coords(grid.index(x, y, z)), (x, y, z));
+                }
+            }
+        }
     }
 }

@@ -229,7 +229,7 @@ unsafe fn chunk<T: Stored, V: Lane>(
     let superposition = sweep.collision.solid == SolidOperator::Superposition;
     let first = start + x0;
     let pass = Covered {
-        first_sphere: covered && superposition && first_spheres(sweep, s, first, len, V::N),
+        first_sphere: covered && superposition && first_spheres(sweep, s, (y, z), (first, x0), len, V::N),
         f: covered && !superposition,
     };
     let (data, nx) = (sweep.src, sweep.grid.n[0]);

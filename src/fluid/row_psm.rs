@@ -10,25 +10,28 @@ use super::sweep::Sweep;
 use crate::lattice::{Stored, Q};
 use crate::psm::{add_superposition, weighting, SolidOperator, MAX_COVER};
 
-/// The weight B and solid velocity of each node's first sphere (`Sweep::first_spheres`) for
-/// nodes `0..len` of the chunk (first node `first`), 0 on fluid nodes, and 0 on up to `reach` nodes
+/// The weight B and solid velocity of each node's first sphere for nodes `0..len` of the
+/// chunk (first node `first`, x offset `x0`), 0 on fluid nodes, and 0 on up to `reach` nodes
 /// past the chunk (the last block may compute them). Returns whether the chunk has a covered
 /// node.
 #[inline(always)]
 pub(super) fn first_spheres<T: Stored>(
     sweep: &Sweep<T>,
     s: &mut RowScratch,
-    first: usize,
+    (y, z): (usize, usize),
+    (first, x0): (usize, usize),
     len: usize,
     reach: usize,
 ) -> bool {
+    let (solids, collision) = (sweep.solids, sweep.collision);
     let mut covered = false;
     for x in 0..len {
-        let (b, us) = match sweep.solids.cover_of(first + x) {
+        let (b, us) = match solids.cover_of(first + x) {
             Some(c) => {
                 covered = true;
-                let sphere = sweep.first_spheres[c];
-                (sphere.b, sphere.us)
+                let cover = &solids.covers[c];
+                let velocity = solids.solid_velocities(cover, sweep.grid.position(x0 + x + 1, y, z));
+                (weighting(collision.weighting, cover.eps[0], collision.tau), velocity[0])
             }
             None => (0.0, [0.0; 3]),
         };
@@ -78,28 +81,23 @@ pub(super) fn covered_nodes<T: Stored>(
     }
     for x in 0..len {
         let Some(c) = solids.cover_of(first + x) else { continue };
-        let momentum = [s.p[0][x], s.p[1][x], s.p[2][x]];
-        if !sweep.first_spheres[c].shared {
-            // SAFETY: cover c belongs to node `first + x` alone, and that node to one row alone.
-            unsafe { sweep.exchange.write_first(c, momentum) };
-            continue;
-        }
-        // a shared node: the further spheres, in slot order
         let cover = &solids.covers[c];
-        let mut all = [[0.0; 3]; MAX_COVER];
-        all[0] = momentum;
-        let velocity = solids.solid_velocities(cover, sweep.grid.position(x0 + x + 1, y, z));
-        let u = [s.u[0][x], s.u[1][x], s.u[2][x]];
-        let mut post: [f64; Q] = std::array::from_fn(|i| s.post[i][x]);
-        for k in 1..cover.count {
-            let b = weighting(collision.weighting, cover.eps[k], collision.tau);
-            all[k] = add_superposition(b, s.rho[x], u, velocity[k], &mut post);
-        }
-        for i in 0..Q {
-            s.post[i][x] = post[i];
+        let mut momentum = [[0.0; 3]; MAX_COVER];
+        momentum[0] = [s.p[0][x], s.p[1][x], s.p[2][x]];
+        if cover.count > 1 {
+            let velocity = solids.solid_velocities(cover, sweep.grid.position(x0 + x + 1, y, z));
+            let u = [s.u[0][x], s.u[1][x], s.u[2][x]];
+            let mut post: [f64; Q] = std::array::from_fn(|i| s.post[i][x]);
+            for k in 1..cover.count {
+                let b = weighting(collision.weighting, cover.eps[k], collision.tau);
+                momentum[k] = add_superposition(b, s.rho[x], u, velocity[k], &mut post);
+            }
+            for i in 0..Q {
+                s.post[i][x] = post[i];
+            }
         }
         // SAFETY: cover c belongs to node `first + x` alone, and that node to one row alone.
-        unsafe { sweep.exchange.write(c, cover.count, &all) };
+        unsafe { sweep.exchange.write(c, cover.count, &momentum) };
     }
     true
 }

@@ -7,7 +7,7 @@ pub use super::row::{Isa, RowKernel};
 use super::shared::SharedMut;
 use crate::lattice::{equilibrium, moments, C, CS2, OPPOSITE, Q, W};
 use crate::lattice::{Grid, Populations, Storage, Stored, ZBoundary};
-use crate::psm::{psm_collide, weighting, MomentumExchange, SolidField, SolidOperator, Weighting, MAX_COVER};
+use crate::psm::{psm_collide, MomentumExchange, SolidField, SolidOperator, Weighting, MAX_COVER};
 
 /// Fastest lattice speed a node may have before the sweep reports it unstable: Mach 0.5
 /// (`|u| / c_s`). Spinner runs stay below Mach 0.02; past 0.5 BGK is meaningless.
@@ -129,13 +129,6 @@ impl ExchangeOut {
     /// # Safety
     /// Cover `c` must be written by one thread only.
     #[inline(always)]
-    pub unsafe fn write_first(&self, c: usize, momentum: [f64; 3]) {
-        self.first.write(c, momentum);
-    }
-
-    /// # Safety
-    /// Cover `c` must be written by one thread only.
-    #[inline(always)]
     pub unsafe fn write(&self, c: usize, count: usize, momentum: &[[f64; 3]; MAX_COVER]) {
         self.first.write(c, momentum[0]);
         if count > 1 {
@@ -160,40 +153,6 @@ pub(super) struct Sweep<'a, T> {
     pub forced: bool,
     /// Whether row `z ny + y - 1` has covered nodes (rows without skip the PSM pass).
     pub covered_rows: Vec<bool>,
-    /// Each cover's first sphere as the row kernel's superposition pass takes it (empty for the
-    /// other operators and node by node).
-    pub first_spheres: Vec<FirstSphere>,
-}
-
-/// The weight B and the solid velocity u_s of a cover's first sphere at its node.
-#[derive(Clone, Copy, Debug, Default)]
-pub(super) struct FirstSphere {
-    pub b: f64,
-    pub us: [f64; 3],
-    /// Whether other spheres share the node.
-    pub shared: bool,
-}
-
-/// Every cover's first sphere, in parallel over the covers in their order (each sphere's covers
-/// lie together, so its data stays in cache): the row kernel then reads 32 B per covered node
-/// in place of the cover, the sphere and the solid velocity's arithmetic.
-fn first_spheres(grid: &Grid, collision: &Collision, solids: &SolidField) -> Vec<FirstSphere> {
-    let mut first = vec![FirstSphere::default(); solids.covers.len()];
-    let one = |(c, out): (usize, &mut FirstSphere)| {
-        let cover = &solids.covers[c];
-        let (x, y, z) = grid.coords(solids.nodes[c]);
-        let us = solids.solid_velocities(cover, grid.position(x, y, z))[0];
-        *out =
-            FirstSphere { b: weighting(collision.weighting, cover.eps[0], collision.tau), us, shared: cover.count > 1 };
-    };
-    #[cfg(feature = "parallel")]
-    {
-        use rayon::prelude::*;
-        first.par_iter_mut().enumerate().with_min_len(4096).for_each(one);
-    }
-    #[cfg(not(feature = "parallel"))]
-    first.iter_mut().enumerate().for_each(one);
-    first
 }
 
 impl<T: Stored> Sweep<'_, T> {
@@ -360,12 +319,8 @@ fn sweep_rows<T: Stored>(
         max_u2,
         omega: 1.0 / collision.tau,
         forced: collision.body_force != [0.0; 3],
-        // only the row kernel reads them
+        // only the row kernel reads it
         covered_rows: if kernel.is_some() { covered_rows(grid, solids) } else { Vec::new() },
-        first_spheres: match kernel {
-            Some(_) if collision.solid == SolidOperator::Superposition => first_spheres(grid, collision, solids),
-            _ => Vec::new(),
-        },
     };
     let (ny, nz) = (grid.n[1], grid.n[2]);
     let mut row_flags = vec![false; nz * ny];

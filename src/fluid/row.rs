@@ -3,18 +3,20 @@
 //!
 //! Each direction's streamed-in populations of a row are one contiguous run of the source: the
 //! row shifted by c_i; through a wall, the opposite direction's run of the row itself (half-way
-//! bounce-back); with periodic z, the row of the wrapped plane. Per chunk the kernel loads the
-//! 19 runs into an L1-resident block (converting single-precision storage to f64), computes
-//! density and velocity in one pass and the BGK relaxation direction pair by direction pair
-//! (f^eq of -c_i shares all but the sign of 3 c_i.u with f^eq of c_i), then adds the covered
-//! nodes' PSM terms and writes the 19 runs out, with streaming (non-temporal) stores for whole
-//! cache lines when the populations are far larger than the caches. The loops run over x with
-//! the velocity components written out per direction, so they vectorise (AVX-512 or AVX2 where
-//! the CPU has them, chosen at run time) and skip the zero components of c_i.
+//! bounce-back); with periodic z, the row of the wrapped plane. The kernel takes a chunk's nodes
+//! in blocks of `V::N` (8 with AVX-512, 4 with AVX2, 2 with SSE2; `lattice::lanes`): a block
+//! loads its 19 runs into vector registers (converting single-precision storage to f64),
+//! computes density and velocity, relaxes direction pair by direction pair (f^eq of -c_i shares
+//! all but the sign of 3 c_i.u with f^eq of c_i), adds a covered node's first-sphere PSM term,
+//! and leaves the post-collision block in an L1-resident scratch. The chunk's further spheres
+//! and momentum exchange follow (`row_psm.rs`), then its 19 runs are written out, with streaming
+//! (non-temporal) stores for whole cache lines when the populations are far larger than the
+//! caches. The instruction set is chosen at run time.
 //!
-//! Every expression is `moments`, `equilibrium` and `collide_node` with the terms of c_i = 0
-//! left out and +-1 products written as sums and differences, in the same order; the IEEE
-//! results are the same, so the nodes come out bitwise as node by node.
+//! Every expression is `moments`, `equilibrium` and `collide_node`'s with the terms of c_i = 0
+//! left out and +-1 products written as sums and differences, in the same order, once over
+//! `Lane` for every width; the IEEE results are the same, so the nodes come out bitwise as node
+//! by node.
 
 use super::row_psm::{covered_nodes, first_spheres};
 use super::sweep::Sweep;
@@ -211,6 +213,9 @@ unsafe fn row<T: Stored, V: Lane>(sweep: &Sweep<T>, y: usize, z: usize, s: &mut 
 
 /// Stream and collide nodes `x0 .. x0 + len` (0-based) of the row starting at `start`
 /// (`covered`: whether the row has covered nodes).
+///
+/// # Safety
+/// The CPU has `V`'s instruction set, and each source holds the row's run (`row` checks).
 #[inline(always)]
 #[allow(clippy::too_many_arguments)]
 unsafe fn chunk<T: Stored, V: Lane>(

@@ -35,10 +35,12 @@ pub const STREAMING_BYTES: usize = 64 << 20;
 
 /// Per-thread scratch of the row kernel (about 25 KB: stays in L1).
 pub struct RowScratch {
-    /// Streamed-in populations of the chunk, direction-major.
+    /// Streamed-in populations of the chunk, direction-major (kept for covered nodes under the
+    /// solid operators other than superposition).
     pub(super) f: [[f64; CHUNK]; Q],
     /// Post-collision populations of the chunk.
     pub(super) post: [[f64; CHUNK]; Q],
+    /// Density and velocity of covered chunks (for the further spheres).
     pub(super) rho: [f64; CHUNK],
     pub(super) u: [[f64; CHUNK]; 3],
     /// Weight B and solid velocity of each node's first sphere (0 on fluid nodes), and the

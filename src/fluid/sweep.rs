@@ -5,6 +5,7 @@
 use super::row::RowScratch;
 pub use super::row::{Isa, RowKernel};
 use super::shared::SharedMut;
+use crate::lattice::lanes::Lane;
 use crate::lattice::{equilibrium, moments, C, CS2, OPPOSITE, Q, W};
 use crate::lattice::{Grid, Populations, Storage, Stored, ZBoundary};
 use crate::psm::{psm_collide, MomentumExchange, SolidField, SolidOperator, Weighting, MAX_COVER};
@@ -21,12 +22,6 @@ pub struct Unstable {
     pub node: [usize; 3],
     pub density: f64,
     pub speed: f64,
-}
-
-/// A positive density and a squared speed within the limit; false for NaN in either.
-#[inline(always)]
-fn is_sound(rho: f64, u2: f64, max_u2: f64) -> bool {
-    rho > 0.0 && u2 <= max_u2
 }
 
 /// Collision parameters of one sweep (lattice units).
@@ -172,7 +167,7 @@ impl<T: Stored> Sweep<'_, T> {
             }
             guo_source(collision.tau, collision.body_force, u, &mut source);
         }
-        let sound = is_sound(rho, u[0] * u[0] + u[1] * u[1] + u[2] * u[2], self.max_u2);
+        let sound = f64::sound(rho, u[0] * u[0] + u[1] * u[1] + u[2] * u[2], self.max_u2);
         equilibrium(rho, u, &mut feq);
         match self.solids.cover_of(n) {
             None => {
@@ -383,7 +378,7 @@ fn locate_unstable<T: Stored>(
         let (gx, gy) = grid.global_xy(x, y);
         let here = Unstable { node: [gx, gy, grid.offset[2] + z], density: rho, speed: u2.sqrt() };
         first.get_or_insert(here);
-        if !is_sound(rho, u2, max_u2) {
+        if !f64::sound(rho, u2, max_u2) {
             return here;
         }
     }

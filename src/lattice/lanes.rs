@@ -32,7 +32,7 @@ pub(crate) trait Lane:
     /// Write the lanes to `dst[..N]`.
     fn store(self, dst: &mut [f64]);
     /// Whether every lane has a positive density and a squared speed within `max_u2`
-    /// (false for NaN), as `is_sound` per node.
+    /// (false for NaN in either): the sweep's test of a sound node, for one node or a vector.
     fn sound(rho: Self, u2: Self, max_u2: f64) -> bool;
 }
 

@@ -129,6 +129,11 @@ fn sphere_nodes(grid: &Grid, s: &LatticeSphere, scratch: &mut BoxScratch, out: &
     }
 }
 
+/// The covers are put back in node order once more than this share of them (1 / this) have been
+/// patched in out of order: the sweep reads covers out of order at a cost of a cache miss each,
+/// and the ordering costs about as much as a sweep's covered nodes.
+const UNORDERED_SHARE: usize = 32;
+
 /// A sphere's (centre, radius) where its fractions were computed.
 type MappedAt = ([f64; 3], f64);
 
@@ -217,6 +222,8 @@ pub fn map_spheres(grid: &Grid, spheres: &[LatticeSphere], field: &mut SolidFiel
             if !field.patched {
                 let mapped = std::mem::take(&mut field.mapped);
                 field.assemble(mapped);
+            } else if field.unordered > field.covers.len() / UNORDERED_SHARE {
+                field.order_by_node();
             }
         }
     }
@@ -362,12 +369,14 @@ mod tests {
             map_spheres(&grid, &spheres, &mut fast);
             reference_map_spheres(&grid, &spheres, &mut slow);
             assert_same_field(&grid, &fast, &slow, spheres.len());
+            assert!(fast.nodes.windows(2).all(|w| w[0] < w[1]), "an assembled field's covers are in node order");
             let pairs: usize = spheres.iter().map(|s| crate::psm::reference_sphere_nodes(&grid, s).len()).sum();
             evicted += pairs - fast.covers.iter().map(|c| c.count).sum::<usize>();
             // and the other way round on the same fields
             reference_map_spheres(&grid, &spheres, &mut fast);
             map_spheres(&grid, &spheres, &mut slow);
             assert_same_field(&grid, &fast, &slow, spheres.len());
+            assert!(slow.nodes.windows(2).all(|w| w[0] < w[1]));
         }
         assert!(evicted > 0, "no node of more than MAX_COVER spheres: the test misses the eviction");
     }
@@ -456,7 +465,7 @@ mod tests {
         map_spheres(&grid, &spheres, &mut field);
         let mut stream = crate::workload::XorShift::new(99);
         let mut rand = move || stream.next_f64();
-        let mut patched = 0;
+        let (mut patched, mut reordered) = (0, 0);
         for step in 0..200 {
             // one sphere far enough to change nodes, and every other step a few by 1e-6 (new
             // fractions in place, in covers alone and shared)
@@ -468,15 +477,30 @@ mod tests {
                 let i = (rand() * spheres.len() as f64) as usize;
                 spheres[i].centre[(rand() * 3.0) as usize] += 1e-6;
             }
+            let unordered = field.unordered;
             map_spheres(&grid, &spheres, &mut field);
             patched += field.patched as usize;
+            reordered += (field.patched && field.unordered < unordered) as usize;
             reference_map_spheres(&grid, &spheres, &mut fresh);
             assert_same_field(&grid, &field, &fresh, spheres.len());
             assert_eq!(field.nodes.len(), field.covers.len());
             for (c, &n) in field.nodes.iter().enumerate() {
                 assert_eq!(field.cover_of(n), Some(c));
             }
+            // the count of covers out of order is honest (each breaks the order at most twice),
+            // and kept below its share
+            let descents = field.nodes.windows(2).filter(|w| w[0] > w[1]).count();
+            assert!(descents <= 2 * field.unordered, "step {step}: {descents} descents, {} unordered", field.unordered);
+            assert!(field.unordered <= field.covers.len() / UNORDERED_SHARE);
+            if step == 150 {
+                let before = field.clone();
+                field.order_by_node();
+                assert_same_field(&grid, &field, &before, spheres.len());
+                assert!(field.nodes.windows(2).all(|w| w[0] < w[1]));
+                assert_eq!(field.unordered, 0);
+            }
         }
         assert!(patched > 60, "patched {patched} of 200");
+        assert!(reordered > 2, "put in node order {reordered} times after a patch");
     }
 }

@@ -61,8 +61,11 @@ impl MomentumExchange {
 }
 
 /// Sum the per-node momentum exchange of one sweep onto the spheres. `centres[j]` is entry j's
-/// centre in lattice units. Each node contributes `F` and `(x_node - X) x F`. Runs per sphere
-/// (over its own nodes, in mapping order), so the sums do not depend on the thread count.
+/// centre in lattice units. Each node contributes `F` and `(x_node - X) x F`, added in node
+/// order (the order of each entry's slots), so the sums do not depend on the thread count. The
+/// lattice is read in node order too, in bands of rows (see `Bands`): each band sums the entries
+/// whose centres lie in it over the rows they can cover, reading the covers and the exchange
+/// as streams, as the sweep wrote them.
 pub fn momentum_exchange(
     grid: &Grid,
     field: &SolidField,
@@ -70,33 +73,101 @@ pub fn momentum_exchange(
     centres: &[[f64; 3]],
     out: &mut [SphereMomentum],
 ) {
-    let sum_one = |j: usize, m: &mut SphereMomentum| {
-        *m = SphereMomentum::default();
-        let Some(slots) = field.sphere_slots.get(j) else { return };
-        let c = centres[j];
-        for &(cover, slot) in slots {
-            let (cover, slot) = (cover as usize, slot as usize);
-            if field.covers[cover].sphere[slot] as usize != j {
-                continue; // evicted from a node shared by more than MAX_COVER spheres
-            }
-            let (x, y, z) = grid.coords(field.nodes[cover]);
-            let pos = grid.position(x, y, z);
-            let lever = Vector3::from(pos) - Vector3::from(c);
-            let f = Vector3::from(exchange.get(cover, slot));
-            let t = lever.cross(&f);
-            for k in 0..3 {
-                m.force[k] += f[k];
-                m.torque[k] += t[k];
-            }
+    out.fill(SphereMomentum::default());
+    let bands = Bands::new(grid, field, centres);
+    let sum_band = |b: usize| {
+        let mut sums = vec![SphereMomentum::default(); bands.owned[b].len()];
+        let (y0, y1) = bands.rows[b];
+        if y0 > y1 {
+            return sums;
         }
+        for z in 0..grid.n[2] {
+            // rows y0..=y1 of a plane are one run of nodes
+            field.each_covered(grid.index(0, y0, z), grid.index(0, y1 + 1, z), |n, c| {
+                let cover = &field.covers[c];
+                let (x, y, z) = grid.coords(n);
+                let pos = Vector3::from(grid.position(x, y, z));
+                for slot in 0..cover.count {
+                    let j = cover.sphere[slot] as usize;
+                    if bands.band.get(j) != Some(&(b as u32)) {
+                        continue;
+                    }
+                    let m = &mut sums[bands.local[j] as usize];
+                    let lever = pos - Vector3::from(centres[j]);
+                    let f = Vector3::from(exchange.get(c, slot));
+                    let t = lever.cross(&f);
+                    for k in 0..3 {
+                        m.force[k] += f[k];
+                        m.torque[k] += t[k];
+                    }
+                }
+            });
+        }
+        sums
     };
     #[cfg(feature = "parallel")]
-    {
+    let sums: Vec<Vec<SphereMomentum>> = {
         use rayon::prelude::*;
-        out.par_iter_mut().enumerate().for_each(|(j, m)| sum_one(j, m));
-    }
+        (0..bands.rows.len()).into_par_iter().map(sum_band).collect()
+    };
     #[cfg(not(feature = "parallel"))]
-    out.iter_mut().enumerate().for_each(|(j, m)| sum_one(j, m));
+    let sums: Vec<Vec<SphereMomentum>> = (0..bands.rows.len()).map(sum_band).collect();
+    for (owned, sums) in bands.owned.iter().zip(sums) {
+        for (&j, m) in owned.iter().zip(sums) {
+            out[j as usize] = m;
+        }
+    }
+}
+
+/// The entries split by the rows of their centres, for `momentum_exchange`: each band sums its
+/// own entries over the rows they can cover (its rows, widened by the radii and the mapping's
+/// reach, from where the entry's nodes were mapped); one band over every row where the field
+/// was not built by `map_spheres` and so cannot say where its entries' nodes are.
+struct Bands {
+    /// Each entry's band, and its place among that band's entries.
+    band: Vec<u32>,
+    local: Vec<u32>,
+    /// Each band's entries, and the (first, last) rows it reads.
+    owned: Vec<Vec<u32>>,
+    rows: Vec<(usize, usize)>,
+}
+
+impl Bands {
+    fn new(grid: &Grid, field: &SolidField, centres: &[[f64; 3]]) -> Bands {
+        let last_row = grid.n[1] + 1;
+        #[cfg(feature = "parallel")]
+        let threads = rayon::current_num_threads();
+        #[cfg(not(feature = "parallel"))]
+        let threads = 1;
+        // where each entry's nodes were computed (within the map tolerance of its centre)
+        let known = field.from_mapped && field.mapped_at.len() == centres.len();
+        let count = if known { threads.clamp(1, grid.n[1].div_ceil(16).max(1)) } else { 1 };
+        let mut bands = Bands {
+            band: Vec::with_capacity(centres.len()),
+            local: Vec::with_capacity(centres.len()),
+            owned: vec![Vec::new(); count],
+            rows: vec![(usize::MAX, 0); count],
+        };
+        for j in 0..centres.len() {
+            let (c, radius) = if known { field.mapped_at[j] } else { (centres[j], f64::INFINITY) };
+            // the centre's row, from position(_, y, _) = offset + y - 1/2 (NaN goes to row 0)
+            let row = (c[1] - grid.offset[1] as f64 + 0.5).clamp(0.0, last_row as f64);
+            let b = ((row * count as f64 / (last_row + 1) as f64) as usize).min(count - 1);
+            // the mapping's node box reaches radius + 1 from the centre, rounded outwards
+            let reach = radius + 2.0;
+            let (lo, hi) =
+                ((row - reach).floor().max(0.0) as usize, (row + reach).ceil().min(last_row as f64) as usize);
+            let rows = &mut bands.rows[b];
+            *rows = (rows.0.min(lo), rows.1.max(hi));
+            bands.band.push(b as u32);
+            bands.local.push(bands.owned[b].len() as u32);
+            bands.owned[b].push(j as u32);
+        }
+        if !known {
+            bands.rows[0] = (0, last_row);
+        }
+        bands
+    }
 }
 
 #[cfg(test)]
@@ -116,5 +187,93 @@ mod tests {
         assert_eq!(out[0].force, [0.0, 2.0, 0.0]);
         // r = (1, 0, 0), F = (0, 2, 0): T = r x F = (0, 0, 2)
         assert_eq!(out[0].torque, [0.0, 0.0, 2.0]);
+    }
+
+    /// Each entry's sums over its slots (its nodes in node order), entry by entry: what the
+    /// banded pass must give, to the bit.
+    fn sums_by_slots(
+        grid: &Grid,
+        field: &SolidField,
+        exchange: &MomentumExchange,
+        centres: &[[f64; 3]],
+    ) -> Vec<SphereMomentum> {
+        let mut out = vec![SphereMomentum::default(); centres.len()];
+        for (j, m) in out.iter_mut().enumerate() {
+            for &(cover, slot) in field.sphere_slots.get(j).into_iter().flatten() {
+                let (cover, slot) = (cover as usize, slot as usize);
+                if field.covers[cover].sphere[slot] as usize != j {
+                    continue; // evicted from a node of more than MAX_COVER entries
+                }
+                let (x, y, z) = grid.coords(field.nodes[cover]);
+                let lever = Vector3::from(grid.position(x, y, z)) - Vector3::from(centres[j]);
+                let f = Vector3::from(exchange.get(cover, slot));
+                let t = lever.cross(&f);
+                for k in 0..3 {
+                    m.force[k] += f[k];
+                    m.torque[k] += t[k];
+                }
+            }
+        }
+        out
+    }
+
+    /// Overlapping spheres (nodes of up to MAX_COVER and more entries), some centred off this
+    /// rank's lattice, on 1 to 3 bands; then a field patched out of node order: the banded
+    /// sums are the sums over each entry's slots, to the bit.
+    #[test]
+    fn the_banded_sums_are_the_sums_over_each_entrys_slots_bitwise() {
+        use crate::psm::{map_spheres, LatticeSphere};
+        use crate::workload::XorShift;
+        let grid = Grid {
+            n: [40, 36, 12],
+            offset: [3, 5, 0],
+            global: [60, 60, 12],
+            z_boundary: ZBoundary::Walls { top_velocity: [0.0; 2] },
+        };
+        let mut stream = XorShift::new(17);
+        let mut rand = move || stream.next_f64();
+        let mut spheres: Vec<LatticeSphere> = (0..150)
+            .map(|_| LatticeSphere {
+                centre: [rand() * 48.0, rand() * 46.0, 2.0 + rand() * 8.0],
+                radius: 1.5 + rand(),
+                velocity: [0.0; 3],
+                omega: [0.0; 3],
+            })
+            .collect();
+        let mut field = SolidField::empty(grid.n_nodes());
+        field.set_map_tolerance(0.05);
+        for round in 0..2 {
+            map_spheres(&grid, &spheres, &mut field);
+            if round == 1 {
+                // a sphere moved far enough to change nodes, patched in out of node order (one
+                // that shares no full cover: otherwise the field is assembled again, in order)
+                let mut k = 0;
+                while field.unordered == 0 {
+                    spheres[k].centre[0] += 0.7;
+                    map_spheres(&grid, &spheres, &mut field);
+                    k += 1;
+                }
+            }
+            let covers = field.covers.len();
+            let value =
+                |c: usize, k: usize| [(c * 7 + k) as f64 * 1e-3 - 0.5, 1.0 / (1 + c + k) as f64, (c % 13) as f64 - 6.0];
+            let exchange = MomentumExchange {
+                first: (0..covers).map(|c| value(c, 0)).collect(),
+                further: (0..covers).map(|c| std::array::from_fn(|k| value(c, k + 1))).collect(),
+            };
+            let centres: Vec<[f64; 3]> = spheres.iter().map(|s| s.centre).collect();
+            let expected = sums_by_slots(&grid, &field, &exchange, &centres);
+            assert!(expected.iter().filter(|m| m.force != [0.0; 3]).count() > 100);
+            assert!(field.covers.iter().any(|c| c.count == MAX_COVER), "no full cover: the test misses evictions");
+            for threads in [1, 2, 3] {
+                let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build().unwrap();
+                let mut out = vec![SphereMomentum::default(); centres.len()];
+                pool.install(|| momentum_exchange(&grid, &field, &exchange, &centres, &mut out));
+                assert_eq!(out, expected, "round {round}, {threads} threads");
+            }
+            if round == 0 {
+                assert_eq!(field.unordered, 0, "an assembled field is in node order");
+            }
+        }
     }
 }

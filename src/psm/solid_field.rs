@@ -46,6 +46,11 @@ pub struct SolidField {
     pub(super) patched: bool,
     /// Each entry's nodes that other entries cover too (the assembly's scratch).
     shared: Vec<Vec<SharedNode>>,
+    /// Covers out of node order: those `add` and `patch` put at the end or into a hole since
+    /// the covers were last in node order (`assemble`, `order_by_node`).
+    pub(super) unordered: usize,
+    /// The buffers `order_by_node` fills (kept, so their pages stay mapped).
+    spare: (Vec<Cover>, Vec<usize>),
 }
 
 impl SolidField {
@@ -63,6 +68,8 @@ impl SolidField {
             remapped: 0,
             patched: false,
             shared: Vec::new(),
+            unordered: 0,
+            spare: (Vec::new(), Vec::new()),
         }
     }
 
@@ -74,6 +81,7 @@ impl SolidField {
         self.nodes.clear();
         self.sphere_slots.iter_mut().for_each(Vec::clear);
         self.from_mapped = false;
+        self.unordered = 0;
     }
 
     /// How far (lattice units, along each axis) a sphere may move from where its fractions were
@@ -99,6 +107,32 @@ impl SolidField {
         }
     }
 
+    /// Call `f(node, cover)` for each covered node of nodes `first..end`, in node order: from
+    /// the run of covers in node order where they are all in it, else from a scan of the nodes.
+    #[inline]
+    pub fn each_covered(&self, first: usize, end: usize, mut f: impl FnMut(usize, usize)) {
+        if self.unordered == 0 {
+            let lo = self.nodes.partition_point(|&n| n < first);
+            let hi = lo + self.nodes[lo..].partition_point(|&n| n < end);
+            for c in lo..hi {
+                f(self.nodes[c], c);
+            }
+            return;
+        }
+        const SPAN: usize = 16;
+        let mut n = first;
+        for span in self.node_cover[first..end].chunks(SPAN) {
+            if span.iter().any(|&c| c != NONE) {
+                for (k, &c) in span.iter().enumerate() {
+                    if c != NONE {
+                        f(n + k, c as usize);
+                    }
+                }
+            }
+            n += span.len();
+        }
+    }
+
     /// Solid velocities u_s = v + omega x (x_node - X) of the spheres of `cover` at the node
     /// at `position` (lattice units).
     #[inline(always)]
@@ -121,6 +155,7 @@ impl SolidField {
                 self.node_cover[node] = self.covers.len() as u32;
                 self.covers.push(Cover::default());
                 self.nodes.push(node);
+                self.unordered += 1;
                 self.covers.len() - 1
             }
         };
@@ -201,6 +236,41 @@ fn each_mut<T: Send, F: Fn(usize, &mut T) + Sync + Send>(items: &mut [T], f: F) 
     }
     #[cfg(not(feature = "parallel"))]
     items.iter_mut().enumerate().for_each(|(j, t)| f(j, t));
+}
+
+/// Number the claimed nodes (those whose `node_cover` is not NONE) in node order, in place:
+/// each becomes its rank among them. Returns how many there are.
+fn number_in_node_order(node_cover: &mut [u32]) -> usize {
+    const SPAN: usize = 1 << 15;
+    let count = |span: &[u32]| span.iter().filter(|&&c| c != NONE).count();
+    let number = |(span, mut next): (&mut [u32], usize)| {
+        for c in span.iter_mut().filter(|c| **c != NONE) {
+            *c = next as u32;
+            next += 1;
+        }
+    };
+    #[cfg(feature = "parallel")]
+    let counts: Vec<usize> = {
+        use rayon::prelude::*;
+        node_cover.par_chunks(SPAN).map(count).collect()
+    };
+    #[cfg(not(feature = "parallel"))]
+    let counts: Vec<usize> = node_cover.chunks(SPAN).map(count).collect();
+    let mut firsts = Vec::with_capacity(counts.len());
+    let mut total = 0;
+    for n in counts {
+        firsts.push(total);
+        total += n;
+    }
+    assert!(total < NONE as usize, "{total} covered nodes do not fit a u32 index");
+    #[cfg(feature = "parallel")]
+    {
+        use rayon::prelude::*;
+        node_cover.par_chunks_mut(SPAN).zip(firsts).for_each(number);
+    }
+    #[cfg(not(feature = "parallel"))]
+    node_cover.chunks_mut(SPAN).zip(firsts).for_each(number);
+    total
 }
 
 impl SolidField {
@@ -308,6 +378,7 @@ impl SolidField {
                             self.node_cover[m] = self.covers.len() as u32;
                             self.covers.push(Cover::default());
                             self.nodes.push(m);
+                            self.unordered += 1;
                             self.covers.len() - 1
                         }
                     };
@@ -374,11 +445,50 @@ impl SolidField {
                 self.covers[hole] = cover;
                 self.nodes[hole] = n;
                 self.node_cover[n] = hole as u32;
+                self.unordered += 1;
             }
             self.covers.pop();
             self.nodes.pop();
         }
         true
+    }
+
+    /// Put the covers in node order, so that the sweep, which visits the nodes in order, reads
+    /// them as one stream: each cover moves to its node's rank among the covered nodes, and the
+    /// slots follow. Nothing else changes.
+    pub(super) fn order_by_node(&mut self) {
+        let total = number_in_node_order(&mut self.node_cover);
+        assert_eq!(total, self.covers.len(), "every cover has its own node");
+        let (mut covers, mut nodes) = std::mem::take(&mut self.spare);
+        covers.resize(total, Cover::default());
+        nodes.resize(total, 0);
+        {
+            let (to_covers, to_nodes) = (Disjoint::new(&mut covers), Disjoint::new(&mut nodes));
+            let (node_cover, from_covers, from_nodes) = (&self.node_cover, &self.covers, &self.nodes);
+            let place = |c: usize| {
+                let (n, k) = (from_nodes[c], node_cover[from_nodes[c]] as usize);
+                // SAFETY: each node has one cover, so each rank k comes once
+                unsafe {
+                    to_covers.write(k, from_covers[c]);
+                    to_nodes.write(k, n);
+                }
+            };
+            #[cfg(feature = "parallel")]
+            {
+                use rayon::prelude::*;
+                (0..total).into_par_iter().for_each(place);
+            }
+            #[cfg(not(feature = "parallel"))]
+            (0..total).for_each(place);
+            let (node_cover, old_nodes) = (&self.node_cover, &self.nodes);
+            each_mut(&mut self.sphere_slots, |_, slots| {
+                for slot in slots.iter_mut() {
+                    slot.0 = node_cover[old_nodes[slot.0 as usize]];
+                }
+            });
+        }
+        self.spare = (std::mem::replace(&mut self.covers, covers), std::mem::replace(&mut self.nodes, nodes));
+        self.unordered = 0;
     }
 
     /// Build the field from each sphere entry's (node, eps) list in lattice order: the same
@@ -387,6 +497,7 @@ impl SolidField {
     /// parallel. A node that several entries cover is found by letting every entry claim its
     /// nodes, then reading back who holds each: an entry that finds another holding one of its
     /// nodes reports the pair, and those nodes are assembled serially, entry by entry in order.
+    /// The covers come in node order.
     pub(super) fn assemble(&mut self, mapped: Vec<Vec<(usize, f64)>>) {
         let n_entries = mapped.len();
         self.shared.resize_with(n_entries.max(self.shared.len()), Vec::new);
@@ -450,28 +561,26 @@ impl SolidField {
             cap_fractions(c);
         }
         shared[..n_entries].iter_mut().for_each(|s| s.sort_unstable_by_key(|f| f.index));
-        // covers: each entry's own nodes in entry order, then the shared nodes
-        let mut start = Vec::with_capacity(n_entries + 1);
-        start.push(0usize);
-        for j in 0..n_entries {
-            start.push(start[j] + mapped[j].len() - shared[j].len());
-        }
-        let own = start[n_entries];
-        let total = own + shared_covers.len();
+        // covers in node order: every claimed node's cover is its rank among the claimed nodes
+        let total = number_in_node_order(&mut self.node_cover);
+        debug_assert_eq!(
+            total,
+            mapped.iter().zip(&shared).map(|(m, s)| m.len() - s.len()).sum::<usize>() + shared_covers.len()
+        );
         self.covers.resize(total, Cover::default());
         self.nodes.resize(total, 0);
         {
             let covers = Disjoint::new(&mut self.covers);
             let nodes = Disjoint::new(&mut self.nodes);
-            let cover = atomic(&mut self.node_cover);
+            let node_cover = &self.node_cover;
             each_mut(&mut self.sphere_slots[..n_entries], |j, slots| {
                 slots.clear();
-                let mut c = start[j];
                 let mut shared = shared[j].iter().peekable();
                 for (i, &(n, eps)) in mapped[j].iter().enumerate() {
+                    let c = node_cover[n];
                     if let Some(f) = shared.next_if(|f| f.index as usize == i) {
                         if f.slot != SHARED_REJECTED {
-                            slots.push(((own + f.cover as usize) as u32, f.slot));
+                            slots.push((c, f.slot));
                         }
                         continue;
                     }
@@ -479,22 +588,21 @@ impl SolidField {
                     alone.sphere[0] = j as u32;
                     alone.eps[0] = eps;
                     cap_fractions(&mut alone);
-                    // SAFETY: covers start[j]..start[j + 1] and their nodes are entry j's alone
+                    // SAFETY: the cover of a node of entry j's alone is written by entry j alone
                     unsafe {
-                        covers.write(c, alone);
-                        nodes.write(c, n);
+                        covers.write(c as usize, alone);
+                        nodes.write(c as usize, n);
                     }
-                    cover[n].store(c as u32, Relaxed);
-                    slots.push((c as u32, 0));
-                    c += 1;
+                    slots.push((c, 0));
                 }
             });
         }
-        for (g, &(n, c)) in shared_covers.iter().enumerate() {
-            self.covers[own + g] = c;
-            self.nodes[own + g] = n;
-            self.node_cover[n] = (own + g) as u32;
+        for &(n, c) in &shared_covers {
+            let k = self.node_cover[n] as usize;
+            self.covers[k] = c;
+            self.nodes[k] = n;
         }
+        self.unordered = 0;
         self.shared = shared;
         self.mapped = mapped;
     }

@@ -45,7 +45,7 @@ fn main() {
         println!(
             "{label:>12}: {} spheres, {} covered nodes, {} threads: best {:.3} ms = {:.3} us per sphere",
             spheres.len(),
-            field.covers.len(),
+            field.covered_nodes(),
             rayon::current_num_threads(),
             1e3 * best[k],
             1e6 * best[k] / spheres.len() as f64

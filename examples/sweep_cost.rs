@@ -43,5 +43,5 @@ fn main() {
     for _ in 0..steps {
         fluid.step(&mut t).unwrap();
     }
-    println!("{} covered nodes of {}; sweep {:.3} s", fluid.solids.covers.len(), n * n * 12, fluid.sweep_seconds);
+    println!("{} covered nodes of {}; sweep {:.3} s", fluid.solids.covered_nodes(), n * n * 12, fluid.sweep_seconds);
 }

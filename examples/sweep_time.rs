@@ -21,7 +21,7 @@ fn with_spheres(collision: &Collision, reps: usize) {
     for precision in [Precision::Double, Precision::Single] {
         let mut fluid = LbFluid::with_precision(grid.clone(), *collision, precision);
         fluid.map(&spheres);
-        let covered = fluid.solids.covers.len() as f64;
+        let covered = fluid.solids.covered_nodes() as f64;
         {
             let (mut seq, mut total, mut prev) = (0, 0, usize::MAX - 1);
             for n in 0..grid.n_nodes() {

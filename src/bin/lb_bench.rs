@@ -237,8 +237,8 @@ fn main() {
             println!(
                 "{precision:?} {label}: {mlups:.2} MLUPS per LB step ({} spheres, {} covered nodes = {:.1}%): map {:.1} ms ({per_sphere:.2} us per sphere), halo {:.1} ms, sweep {:.1} ms = {sweep_mlups:.2} MLUPS = {:.1}% of the {bytes} B limit, forces {:.1} ms",
                 list.len(),
-                fluid.solids.covers.len(),
-                100.0 * fluid.solids.covers.len() as f64 / nodes,
+                fluid.solids.covered_nodes(),
+                100.0 * fluid.solids.covered_nodes() as f64 / nodes,
                 1e3 * t_map / steps as f64,
                 1e3 * halo,
                 1e3 * sweep,

@@ -58,6 +58,9 @@ impl LbFluid {
     /// (start-up: the fluid inside a sphere moves with it).
     pub fn equilibrate_solid_nodes(&mut self) {
         for (cover, &n) in self.solids.covers.iter().zip(&self.solids.nodes) {
+            if cover.count == 0 {
+                continue; // a tombstone: its node is not covered
+            }
             let (x, y, z) = self.grid.coords(n);
             let solid = self.solids.solid_velocities(cover, self.grid.position(x, y, z));
             let mut u = [0.0; 3];

@@ -129,9 +129,9 @@ fn sphere_nodes(grid: &Grid, s: &LatticeSphere, scratch: &mut BoxScratch, out: &
     }
 }
 
-/// The covers are put back in node order once more than this share of them (1 / this) have been
-/// patched in out of order: the sweep reads covers out of order at a cost of a cache miss each,
-/// and the ordering costs about as much as a sweep's covered nodes.
+/// The covers are put back in node order once more than this share of them (1 / this) are out of
+/// it or tombstones (`SolidField::out_of_order`): the sweep reads a cover out of order at the
+/// cost of a cache miss, and the ordering costs about a fifth of a sweep.
 const UNORDERED_SHARE: usize = 32;
 
 /// A sphere's (centre, radius) where its fractions were computed.
@@ -222,7 +222,7 @@ pub fn map_spheres(grid: &Grid, spheres: &[LatticeSphere], field: &mut SolidFiel
             if !field.patched {
                 let mapped = std::mem::take(&mut field.mapped);
                 field.assemble(mapped);
-            } else if field.unordered > field.covers.len() / UNORDERED_SHARE {
+            } else if field.out_of_order() > field.covers.len() / UNORDERED_SHARE {
                 field.order_by_node();
             }
         }
@@ -311,7 +311,7 @@ mod tests {
     /// Node by node the same spheres with the same fractions in the same order, and sphere by
     /// sphere the same (node, slot) list, to the bit.
     fn assert_same_field(grid: &Grid, a: &SolidField, b: &SolidField, entries: usize) {
-        assert_eq!(a.covers.len(), b.covers.len());
+        assert_eq!(a.covered_nodes(), b.covered_nodes());
         for n in 0..grid.n_nodes() {
             match (a.cover_of(n), b.cover_of(n)) {
                 (None, None) => {}
@@ -465,7 +465,7 @@ mod tests {
         map_spheres(&grid, &spheres, &mut field);
         let mut stream = crate::workload::XorShift::new(99);
         let mut rand = move || stream.next_f64();
-        let (mut patched, mut reordered) = (0, 0);
+        let (mut patched, mut reordered, mut most_tombstones, mut most_unsorted) = (0, 0, 0, 0);
         for step in 0..200 {
             // one sphere far enough to change nodes, and every other step a few by 1e-6 (new
             // fractions in place, in covers alone and shared)
@@ -477,30 +477,42 @@ mod tests {
                 let i = (rand() * spheres.len() as f64) as usize;
                 spheres[i].centre[(rand() * 3.0) as usize] += 1e-6;
             }
-            let unordered = field.unordered;
+            let out_of_order = field.out_of_order();
             map_spheres(&grid, &spheres, &mut field);
             patched += field.patched as usize;
-            reordered += (field.patched && field.unordered < unordered) as usize;
+            reordered += (field.patched && field.out_of_order() < out_of_order) as usize;
             reference_map_spheres(&grid, &spheres, &mut fresh);
             assert_same_field(&grid, &field, &fresh, spheres.len());
             assert_eq!(field.nodes.len(), field.covers.len());
+            let mut tombstones = 0;
             for (c, &n) in field.nodes.iter().enumerate() {
-                assert_eq!(field.cover_of(n), Some(c));
+                if field.covers[c].count > 0 {
+                    assert_eq!(field.cover_of(n), Some(c));
+                } else {
+                    assert!(c < field.sorted && field.cover_of(n).is_none(), "cover {c} is a tombstone");
+                    tombstones += 1;
+                }
             }
-            // the count of covers out of order is honest (each breaks the order at most twice),
-            // and kept below its share
-            let descents = field.nodes.windows(2).filter(|w| w[0] > w[1]).count();
-            assert!(descents <= 2 * field.unordered, "step {step}: {descents} descents, {} unordered", field.unordered);
-            assert!(field.unordered <= field.covers.len() / UNORDERED_SHARE);
+            assert_eq!(tombstones, field.tombstones);
+            most_tombstones = most_tombstones.max(tombstones);
+            most_unsorted = most_unsorted.max(field.unsorted.len());
+            // the sorted run is in node order, and every covered node is visited once, in order
+            assert!(field.nodes[..field.sorted].windows(2).all(|w| w[0] < w[1]), "step {step}");
+            assert!(field.out_of_order() <= field.covers.len() / UNORDERED_SHARE);
+            let mut visited = Vec::new();
+            visited.extend(field.covered_in(0, grid.n_nodes()));
+            let covered: Vec<_> = (0..grid.n_nodes()).filter_map(|n| field.cover_of(n).map(|c| (n, c))).collect();
+            assert_eq!(visited, covered, "step {step}");
             if step == 150 {
                 let before = field.clone();
                 field.order_by_node();
                 assert_same_field(&grid, &field, &before, spheres.len());
                 assert!(field.nodes.windows(2).all(|w| w[0] < w[1]));
-                assert_eq!(field.unordered, 0);
+                assert_eq!(field.out_of_order(), 0);
             }
         }
         assert!(patched > 60, "patched {patched} of 200");
         assert!(reordered > 2, "put in node order {reordered} times after a patch");
+        assert!(most_tombstones > 0 && most_unsorted > 0, "tombstones {most_tombstones}, unsorted {most_unsorted}");
     }
 }

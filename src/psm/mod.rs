@@ -17,4 +17,4 @@ pub(crate) use operator::superposition_terms;
 pub use operator::{add_superposition, psm_collide, weighting};
 pub use reference_mapping::{reference_map_spheres, reference_sphere_nodes};
 pub use scheme::{SolidOperator, Weighting};
-pub use solid_field::{Cover, SolidField, MAX_COVER};
+pub use solid_field::{Cover, CoveredNodes, SolidField, MAX_COVER};

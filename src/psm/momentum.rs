@@ -82,11 +82,14 @@ pub fn momentum_exchange(
             return sums;
         }
         for z in 0..grid.n[2] {
-            // rows y0..=y1 of a plane are one run of nodes
-            field.each_covered(grid.index(0, y0, z), grid.index(0, y1 + 1, z), |n, c| {
+            // rows y0..=y1 of a plane are one run of nodes, whose row follows them
+            let (row_len, mut y, mut row) = (grid.n[0] + 2, y0, grid.index(0, y0, z));
+            for (n, c) in field.covered_in(row, grid.index(0, y1 + 1, z)) {
                 let cover = &field.covers[c];
-                let (x, y, z) = grid.coords(n);
-                let pos = Vector3::from(grid.position(x, y, z));
+                while n >= row + row_len {
+                    (y, row) = (y + 1, row + row_len);
+                }
+                let pos = Vector3::from(grid.position(n - row, y, z));
                 for slot in 0..cover.count {
                     let j = cover.sphere[slot] as usize;
                     if bands.band.get(j) != Some(&(b as u32)) {
@@ -101,7 +104,7 @@ pub fn momentum_exchange(
                         m.torque[k] += t[k];
                     }
                 }
-            });
+            }
         }
         sums
     };
@@ -245,10 +248,10 @@ mod tests {
         for round in 0..2 {
             map_spheres(&grid, &spheres, &mut field);
             if round == 1 {
-                // a sphere moved far enough to change nodes, patched in out of node order (one
-                // that shares no full cover: otherwise the field is assembled again, in order)
+                // spheres moved far enough to change nodes, patched in: tombstones and covers out
+                // of node order (a sphere that shares a full cover has the field assembled again)
                 let mut k = 0;
-                while field.unordered == 0 {
+                while field.unsorted.is_empty() || field.tombstones == 0 {
                     spheres[k].centre[0] += 0.7;
                     map_spheres(&grid, &spheres, &mut field);
                     k += 1;
@@ -272,7 +275,7 @@ mod tests {
                 assert_eq!(out, expected, "round {round}, {threads} threads");
             }
             if round == 0 {
-                assert_eq!(field.unordered, 0, "an assembled field is in node order");
+                assert_eq!(field.out_of_order(), 0, "an assembled field is in node order");
             }
         }
     }

@@ -22,7 +22,9 @@ const NONE: u32 = u32::MAX;
 #[derive(Clone, Debug, Default)]
 pub struct SolidField {
     node_cover: Vec<u32>,
-    /// The covers, one per covered node.
+    /// The covers, one per covered node: the first `sorted` in node order, the rest (patched in
+    /// since) in any order. A cover of the sorted run whose node lost its last sphere stays as
+    /// a tombstone (count 0, no node points to it), so the run stays in node order.
     pub covers: Vec<Cover>,
     /// Node index of each cover.
     pub nodes: Vec<usize>,
@@ -46,9 +48,13 @@ pub struct SolidField {
     pub(super) patched: bool,
     /// Each entry's nodes that other entries cover too (the assembly's scratch).
     shared: Vec<Vec<SharedNode>>,
-    /// Covers out of node order: those `add` and `patch` put at the end or into a hole since
-    /// the covers were last in node order (`assemble`, `order_by_node`).
-    pub(super) unordered: usize,
+    /// How many covers, from the first, are in node order (`assemble`, `order_by_node`); `add`
+    /// and `patch` put new ones after them.
+    pub(super) sorted: usize,
+    /// Tombstones among the sorted covers.
+    pub(super) tombstones: usize,
+    /// The covers after the sorted run, by node (`patch` keeps it; stale after `add`).
+    pub(super) unsorted: Vec<u32>,
     /// The buffers `order_by_node` fills (kept, so their pages stay mapped).
     spare: (Vec<Cover>, Vec<usize>),
 }
@@ -68,7 +74,9 @@ impl SolidField {
             remapped: 0,
             patched: false,
             shared: Vec::new(),
-            unordered: 0,
+            sorted: 0,
+            tombstones: 0,
+            unsorted: Vec::new(),
             spare: (Vec::new(), Vec::new()),
         }
     }
@@ -81,7 +89,8 @@ impl SolidField {
         self.nodes.clear();
         self.sphere_slots.iter_mut().for_each(Vec::clear);
         self.from_mapped = false;
-        self.unordered = 0;
+        (self.sorted, self.tombstones) = (0, 0);
+        self.unsorted.clear();
     }
 
     /// How far (lattice units, along each axis) a sphere may move from where its fractions were
@@ -107,30 +116,34 @@ impl SolidField {
         }
     }
 
-    /// Call `f(node, cover)` for each covered node of nodes `first..end`, in node order: from
-    /// the run of covers in node order where they are all in it, else from a scan of the nodes.
+    /// Covered nodes (covers less tombstones).
+    pub fn covered_nodes(&self) -> usize {
+        self.covers.len() - self.tombstones
+    }
+
+    /// Covers out of node order, and tombstones: what `order_by_node` would tidy.
+    pub fn out_of_order(&self) -> usize {
+        self.covers.len() - self.sorted + self.tombstones
+    }
+
+    /// The covered nodes of nodes `first..end` as (node, cover), in node order: the sorted
+    /// run's covers of these nodes merged with the later ones (where `unsorted` lists them, else
+    /// from a scan of the nodes).
     #[inline]
-    pub fn each_covered(&self, first: usize, end: usize, mut f: impl FnMut(usize, usize)) {
-        if self.unordered == 0 {
-            let lo = self.nodes.partition_point(|&n| n < first);
-            let hi = lo + self.nodes[lo..].partition_point(|&n| n < end);
-            for c in lo..hi {
-                f(self.nodes[c], c);
-            }
-            return;
+    pub fn covered_in(&self, first: usize, end: usize) -> CoveredNodes<'_> {
+        let nodes = &self.nodes;
+        if self.unsorted.len() != self.covers.len() - self.sorted {
+            return CoveredNodes { field: self, run: 0..0, later: &[], scan: first..end };
         }
-        const SPAN: usize = 16;
-        let mut n = first;
-        for span in self.node_cover[first..end].chunks(SPAN) {
-            if span.iter().any(|&c| c != NONE) {
-                for (k, &c) in span.iter().enumerate() {
-                    if c != NONE {
-                        f(n + k, c as usize);
-                    }
-                }
-            }
-            n += span.len();
-        }
+        let run = &nodes[..self.sorted];
+        let lo = run.partition_point(|&n| n < first);
+        let hi = lo + run[lo..].partition_point(|&n| n < end);
+        let later = &self.unsorted;
+        let (e, e_end) = (
+            later.partition_point(|&c| nodes[c as usize] < first),
+            later.partition_point(|&c| nodes[c as usize] < end),
+        );
+        CoveredNodes { field: self, run: lo..hi, later: &later[e..e_end], scan: 0..0 }
     }
 
     /// Solid velocities u_s = v + omega x (x_node - X) of the spheres of `cover` at the node
@@ -155,7 +168,6 @@ impl SolidField {
                 self.node_cover[node] = self.covers.len() as u32;
                 self.covers.push(Cover::default());
                 self.nodes.push(node);
-                self.unordered += 1;
                 self.covers.len() - 1
             }
         };
@@ -174,6 +186,45 @@ impl SolidField {
     /// Total solid fraction of node `node`.
     pub fn fraction(&self, node: usize) -> f64 {
         self.cover_of(node).map_or(0.0, |c| self.covers[c].eps[..self.covers[c].count].iter().sum())
+    }
+}
+
+/// `SolidField::covered_in`: (node, cover) in node order.
+pub struct CoveredNodes<'a> {
+    field: &'a SolidField,
+    /// What is left of the sorted run's covers, and of the later covers by node.
+    run: std::ops::Range<usize>,
+    later: &'a [u32],
+    /// What is left of the nodes to scan (where the later covers are not listed).
+    scan: std::ops::Range<usize>,
+}
+
+impl Iterator for CoveredNodes<'_> {
+    type Item = (usize, usize);
+
+    #[inline(always)]
+    fn next(&mut self) -> Option<(usize, usize)> {
+        let SolidField { nodes, covers, node_cover, .. } = self.field;
+        for n in self.scan.by_ref() {
+            if node_cover[n] != NONE {
+                return Some((n, node_cover[n] as usize));
+            }
+        }
+        loop {
+            let later = self.later.first().map(|&c| (nodes[c as usize], c as usize));
+            let Some(c) = self.run.clone().next() else {
+                self.later = self.later.get(1..).unwrap_or(&[]);
+                return later;
+            };
+            if let Some(l) = later.filter(|l| l.0 < nodes[c]) {
+                self.later = &self.later[1..];
+                return Some(l);
+            }
+            self.run.start += 1;
+            if covers[c].count > 0 {
+                return Some((nodes[c], c));
+            }
+        }
     }
 }
 
@@ -374,13 +425,21 @@ impl SolidField {
                     let m = m.expect("a node of the new list");
                     let c = match self.cover_of(m) {
                         Some(c) => c,
-                        None => {
-                            self.node_cover[m] = self.covers.len() as u32;
-                            self.covers.push(Cover::default());
-                            self.nodes.push(m);
-                            self.unordered += 1;
-                            self.covers.len() - 1
-                        }
+                        // a tombstone of the node, else a new cover after the others
+                        None => match self.nodes[..self.sorted].binary_search(&m) {
+                            Ok(c) => {
+                                debug_assert_eq!(self.covers[c].count, 0, "a node without a cover has a tombstone");
+                                self.tombstones -= 1;
+                                self.node_cover[m] = c as u32;
+                                c
+                            }
+                            Err(_) => {
+                                self.node_cover[m] = self.covers.len() as u32;
+                                self.covers.push(Cover::default());
+                                self.nodes.push(m);
+                                self.covers.len() - 1
+                            }
+                        },
                     };
                     let cover = &mut self.covers[c];
                     if cover.count + 1 >= MAX_COVER {
@@ -430,9 +489,14 @@ impl SolidField {
                 slots.push((c as u32, k.expect("entry j is in the cover of its node") as u8));
             }
         }
-        // fill the empty covers from the end, last first
+        // empty covers: tombstones in the sorted run, filled from the end after it (last first)
         for &hole in holes.iter().rev() {
             self.node_cover[self.nodes[hole]] = NONE;
+            if hole < self.sorted {
+                self.covers[hole] = Cover::default();
+                self.tombstones += 1;
+                continue;
+            }
             let last = self.covers.len() - 1;
             if hole != last {
                 let (cover, n) = (self.covers[last], self.nodes[last]);
@@ -445,11 +509,14 @@ impl SolidField {
                 self.covers[hole] = cover;
                 self.nodes[hole] = n;
                 self.node_cover[n] = hole as u32;
-                self.unordered += 1;
             }
             self.covers.pop();
             self.nodes.pop();
         }
+        self.unsorted.clear();
+        self.unsorted.extend(self.sorted as u32..self.covers.len() as u32);
+        let nodes = &self.nodes;
+        self.unsorted.sort_unstable_by_key(|&c| nodes[c as usize]);
         true
     }
 
@@ -458,7 +525,7 @@ impl SolidField {
     /// slots follow. Nothing else changes.
     pub(super) fn order_by_node(&mut self) {
         let total = number_in_node_order(&mut self.node_cover);
-        assert_eq!(total, self.covers.len(), "every cover has its own node");
+        assert_eq!(total, self.covered_nodes(), "every cover but the tombstones has its own node");
         let (mut covers, mut nodes) = std::mem::take(&mut self.spare);
         covers.resize(total, Cover::default());
         nodes.resize(total, 0);
@@ -466,8 +533,11 @@ impl SolidField {
             let (to_covers, to_nodes) = (Disjoint::new(&mut covers), Disjoint::new(&mut nodes));
             let (node_cover, from_covers, from_nodes) = (&self.node_cover, &self.covers, &self.nodes);
             let place = |c: usize| {
+                if from_covers[c].count == 0 {
+                    return; // a tombstone
+                }
                 let (n, k) = (from_nodes[c], node_cover[from_nodes[c]] as usize);
-                // SAFETY: each node has one cover, so each rank k comes once
+                // SAFETY: each covered node has one cover, so each rank k comes once
                 unsafe {
                     to_covers.write(k, from_covers[c]);
                     to_nodes.write(k, n);
@@ -476,10 +546,10 @@ impl SolidField {
             #[cfg(feature = "parallel")]
             {
                 use rayon::prelude::*;
-                (0..total).into_par_iter().for_each(place);
+                (0..from_covers.len()).into_par_iter().for_each(place);
             }
             #[cfg(not(feature = "parallel"))]
-            (0..total).for_each(place);
+            (0..from_covers.len()).for_each(place);
             let (node_cover, old_nodes) = (&self.node_cover, &self.nodes);
             each_mut(&mut self.sphere_slots, |_, slots| {
                 for slot in slots.iter_mut() {
@@ -488,7 +558,8 @@ impl SolidField {
             });
         }
         self.spare = (std::mem::replace(&mut self.covers, covers), std::mem::replace(&mut self.nodes, nodes));
-        self.unordered = 0;
+        (self.sorted, self.tombstones) = (total, 0);
+        self.unsorted.clear();
     }
 
     /// Build the field from each sphere entry's (node, eps) list in lattice order: the same
@@ -602,7 +673,8 @@ impl SolidField {
             self.covers[k] = c;
             self.nodes[k] = n;
         }
-        self.unordered = 0;
+        (self.sorted, self.tombstones) = (total, 0);
+        self.unsorted.clear();
         self.shared = shared;
         self.mapped = mapped;
     }

@@ -76,7 +76,8 @@ pub fn momentum_exchange(
     out.fill(SphereMomentum::default());
     let bands = Bands::new(grid, field, centres);
     let sum_band = |b: usize| {
-        let mut sums = vec![SphereMomentum::default(); bands.owned[b].len()];
+        // indexed by entry (zeroing 48 B per entry costs less than an index per slot)
+        let mut sums = vec![SphereMomentum::default(); centres.len()];
         let (y0, y1) = bands.rows[b];
         if y0 > y1 {
             return sums;
@@ -95,7 +96,7 @@ pub fn momentum_exchange(
                     if bands.band.get(j) != Some(&(b as u32)) {
                         continue;
                     }
-                    let m = &mut sums[bands.local[j] as usize];
+                    let m = &mut sums[j];
                     let lever = pos - Vector3::from(centres[j]);
                     let f = Vector3::from(exchange.get(c, slot));
                     let t = lever.cross(&f);
@@ -116,8 +117,8 @@ pub fn momentum_exchange(
     #[cfg(not(feature = "parallel"))]
     let sums: Vec<Vec<SphereMomentum>> = (0..bands.rows.len()).map(sum_band).collect();
     for (owned, sums) in bands.owned.iter().zip(sums) {
-        for (&j, m) in owned.iter().zip(sums) {
-            out[j as usize] = m;
+        for &j in owned {
+            out[j as usize] = sums[j as usize];
         }
     }
 }
@@ -127,9 +128,8 @@ pub fn momentum_exchange(
 /// reach, from where the entry's nodes were mapped); one band over every row where the field
 /// was not built by `map_spheres` and so cannot say where its entries' nodes are.
 struct Bands {
-    /// Each entry's band, and its place among that band's entries.
+    /// Each entry's band.
     band: Vec<u32>,
-    local: Vec<u32>,
     /// Each band's entries, and the (first, last) rows it reads.
     owned: Vec<Vec<u32>>,
     rows: Vec<(usize, usize)>,
@@ -147,7 +147,6 @@ impl Bands {
         let count = if known { threads.clamp(1, grid.n[1].div_ceil(16).max(1)) } else { 1 };
         let mut bands = Bands {
             band: Vec::with_capacity(centres.len()),
-            local: Vec::with_capacity(centres.len()),
             owned: vec![Vec::new(); count],
             rows: vec![(usize::MAX, 0); count],
         };
@@ -163,7 +162,6 @@ impl Bands {
             let rows = &mut bands.rows[b];
             *rows = (rows.0.min(lo), rows.1.max(hi));
             bands.band.push(b as u32);
-            bands.local.push(bands.owned[b].len() as u32);
             bands.owned[b].push(j as u32);
         }
         if !known {

@@ -7,6 +7,7 @@
 # timing table (per LB update and per DEM step) and LAMMPS's task breakdown, and keeps the logs.
 #
 #   bash lammps-inputs/paper_timing.sh [OUT]        LB=20 (LB updates timed) N=$(nproc) L=120
+#                                                   MAPTOL=0 (the fix's map_tolerance, dx)
 #
 # Not a test: run it on a quiet machine. docs/RESULTS.md ("Speed") records its numbers.
 set -euo pipefail
@@ -15,17 +16,18 @@ out=${1:-out/paper_timing}
 LB=${LB:-20}
 L=${L:-120}   # box side in d (the paper: 120)
 N=${N:-$(nproc)}
+MAPTOL=${MAPTOL:-0}
 mkdir -p "$out"
 # laps such that LB updates of 10 DEM steps each fill the run: 167552 DEM steps per lap at Re = 0.1
 laps=$(/usr/bin/python3 -c "print(f'{$LB * 10 / 167552:.8f}')")
 run_case() { # name ranks threads precision
   local name=$1 np=$2 threads=$3 precision=$4 dir="$out/$1"
   mkdir -p "$dir"
-  echo "== $name: $np rank(s) x $threads thread(s), precision $precision, $LB LB updates"
+  echo "== $name: $np rank(s) x $threads thread(s), precision $precision, map_tolerance $MAPTOL, $LB LB updates"
   RAYON_NUM_THREADS=$threads mpirun -np "$np" --bind-to none --oversubscribe target/release/lmp_spinner \
     -in lammps-inputs/spinner_gel.in -log none -screen none \
     -var outdir "$dir" -var L "$L" -var Re 0.1 -var laps "$laps" -var precision "$precision" \
-    -var thermo_laps 1 -var dump_laps 1
+    -var map_tolerance "$MAPTOL" -var thermo_laps 1 -var dump_laps 1
   # the fix's table and LAMMPS's breakdown of the timed (last) run
   /usr/bin/python3 - "$dir/log.lammps" <<'PY'
 import sys

@@ -28,8 +28,8 @@ pub struct SolidField {
     pub covers: Vec<Cover>,
     /// Node index of each cover.
     pub nodes: Vec<usize>,
-    /// For each sphere entry, the (cover, slot) pairs it occupies: the momentum sums run per
-    /// sphere, in parallel and in a fixed order.
+    /// For each sphere entry, the (cover, slot) pairs it occupies, in node order (the order in
+    /// which the momentum sums add its nodes' loads).
     pub sphere_slots: Vec<Vec<(u32, u8)>>,
     /// The mapped spheres; the solid velocity of a node is computed from them where needed.
     pub spheres: Vec<LatticeSphere>,

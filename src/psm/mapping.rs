@@ -234,7 +234,7 @@ pub fn map_spheres(grid: &Grid, spheres: &[LatticeSphere], field: &mut SolidFiel
 }
 
 #[cfg(test)]
-mod tests {
+pub(super) mod tests {
     use super::*;
     use crate::lattice::ZBoundary;
     use crate::psm::Cover;
@@ -335,7 +335,13 @@ mod tests {
     }
 
     /// Random spheres: centres in `size`, radii in [r0, r0 + dr).
-    fn random_spheres(count: usize, size: [f64; 3], r0: f64, dr: f64, seed: u64) -> Vec<LatticeSphere> {
+    pub(in crate::psm) fn random_spheres(
+        count: usize,
+        size: [f64; 3],
+        r0: f64,
+        dr: f64,
+        seed: u64,
+    ) -> Vec<LatticeSphere> {
         let mut stream = crate::workload::XorShift::new(seed);
         let mut rand = move || stream.next_f64();
         (0..count)

@@ -223,24 +223,14 @@ mod tests {
     /// sums are the sums over each entry's slots, to the bit.
     #[test]
     fn the_banded_sums_are_the_sums_over_each_entrys_slots_bitwise() {
-        use crate::psm::{map_spheres, LatticeSphere};
-        use crate::workload::XorShift;
+        use crate::psm::map_spheres;
         let grid = Grid {
             n: [40, 36, 12],
             offset: [3, 5, 0],
             global: [60, 60, 12],
             z_boundary: ZBoundary::Walls { top_velocity: [0.0; 2] },
         };
-        let mut stream = XorShift::new(17);
-        let mut rand = move || stream.next_f64();
-        let mut spheres: Vec<LatticeSphere> = (0..150)
-            .map(|_| LatticeSphere {
-                centre: [rand() * 48.0, rand() * 46.0, 2.0 + rand() * 8.0],
-                radius: 1.5 + rand(),
-                velocity: [0.0; 3],
-                omega: [0.0; 3],
-            })
-            .collect();
+        let mut spheres = crate::psm::mapping::tests::random_spheres(150, [48.0, 46.0, 12.0], 1.5, 1.0, 17);
         let mut field = SolidField::empty(grid.n_nodes());
         field.set_map_tolerance(0.05);
         for round in 0..2 {

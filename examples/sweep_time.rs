@@ -33,7 +33,8 @@ fn with_spheres(collision: &Collision, reps: usize) {
                     prev = c;
                 }
             }
-            println!("covers in node order: {seq} of {total} follow the previous one");
+            let shared = fluid.solids.covers.iter().filter(|c| c.count > 1).count();
+            println!("covers in node order: {seq} of {total} follow the previous one; {shared} shared by spheres");
         }
         let empty = SolidField::empty(grid.n_nodes());
         let (mut a, mut b) = (fluid.f.clone(), fluid.f.clone());
@@ -48,6 +49,23 @@ fn with_spheres(collision: &Collision, reps: usize) {
                 std::mem::swap(&mut a, &mut b);
             }
         }
+        // the momentum sums of the last sweep (the spheres' centres as mapped)
+        let centres: Vec<[f64; 3]> = spheres.iter().map(|s| s.centre).collect();
+        let mut exchange = MomentumExchange::for_covers(fluid.solids.covers.len());
+        stream_collide_with(Some(kernel), &grid, collision, &a, &mut b, &fluid.solids, &mut exchange);
+        let mut out = vec![lbspinner::psm::SphereMomentum::default(); centres.len()];
+        let mut sums = f64::INFINITY;
+        let sum_reps = std::env::var("SUM_REPS").ok().and_then(|r| r.parse().ok()).unwrap_or(reps);
+        for _ in 0..sum_reps {
+            let t = Instant::now();
+            lbspinner::psm::momentum_exchange(&grid, &fluid.solids, &exchange, &centres, &mut out);
+            sums = sums.min(t.elapsed().as_secs_f64());
+        }
+        println!(
+            "{size:?} {precision:?} momentum sums: {:.2} ms, {:.1} ns per covered node",
+            sums * 1e3,
+            sums / covered * 1e9
+        );
         println!(
             "{size:?} {precision:?} spheres: plain {:.1} ms, with {covered} covered nodes {:.1} ms: {:.1} ns per covered node over the plain sweep ({} threads)",
             best[0] * 1e3,

@@ -224,34 +224,44 @@ fn the_row_kernel_equals_the_node_by_node_sweep_bitwise() {
             }
             // one more sweep each way from the same (halo-filled) state
             lbspinner::decomposition::exchange_halo(&fluid.grid, &mut fluid.f, &mut t).unwrap();
-            let mut solids = SolidField::empty(grid.n_nodes());
-            map_spheres(&grid, &spheres, &mut solids);
-            let mut nodes = fluid.f.clone();
-            let mut ex_nodes = MomentumExchange::for_covers(solids.covers.len());
-            assert!(stream_collide_with(None, &grid, &c, &fluid.f, &mut nodes, &solids, &mut ex_nodes).is_none());
-            for isa in Isa::available() {
-                for streaming in [false, true] {
-                    let kernel = RowKernel { isa, streaming };
-                    let mut rows = fluid.f.clone();
-                    let mut ex_rows = MomentumExchange::for_covers(solids.covers.len());
-                    let sweep =
-                        stream_collide_with(Some(kernel), &grid, &c, &fluid.f, &mut rows, &solids, &mut ex_rows);
-                    assert!(sweep.is_none());
-                    for (_, _, _, n) in grid.interior() {
-                        for i in 0..Q {
-                            assert_eq!(
-                                rows.raw(i, n).to_bits(),
-                                nodes.raw(i, n).to_bits(),
-                                "{precision:?} {solid:?} {kernel:?}: node {n}, direction {i}"
-                            );
-                        }
-                    }
-                    assert_eq!(ex_rows, ex_nodes, "{precision:?} {solid:?} {kernel:?}: momentum exchange");
-                    checked += 1;
+            let mut mapped = SolidField::empty(grid.n_nodes());
+            map_spheres(&grid, &spheres, &mut mapped);
+            // the same covers added node by node from the last: stored against node order
+            let mut added = SolidField::empty(grid.n_nodes());
+            for n in (0..grid.n_nodes()).rev() {
+                if let Some(cover) = mapped.cover_of(n).map(|c| mapped.covers[c]) {
+                    (0..cover.count).for_each(|k| added.add(n, cover.sphere[k], cover.eps[k]));
                 }
             }
-            assert!(!solids.covers.is_empty());
+            added.spheres = mapped.spheres.clone();
+            for solids in [&mapped, &added] {
+                let mut nodes = fluid.f.clone();
+                let mut ex_nodes = MomentumExchange::for_covers(solids.covers.len());
+                assert!(stream_collide_with(None, &grid, &c, &fluid.f, &mut nodes, solids, &mut ex_nodes).is_none());
+                for isa in Isa::available() {
+                    for streaming in [false, true] {
+                        let kernel = RowKernel { isa, streaming };
+                        let mut rows = fluid.f.clone();
+                        let mut ex_rows = MomentumExchange::for_covers(solids.covers.len());
+                        let sweep =
+                            stream_collide_with(Some(kernel), &grid, &c, &fluid.f, &mut rows, solids, &mut ex_rows);
+                        assert!(sweep.is_none());
+                        for (_, _, _, n) in grid.interior() {
+                            for i in 0..Q {
+                                assert_eq!(
+                                    rows.raw(i, n).to_bits(),
+                                    nodes.raw(i, n).to_bits(),
+                                    "{precision:?} {solid:?} {kernel:?}: node {n}, direction {i}"
+                                );
+                            }
+                        }
+                        assert_eq!(ex_rows, ex_nodes, "{precision:?} {solid:?} {kernel:?}: momentum exchange");
+                        checked += 1;
+                    }
+                }
+                assert!(!solids.covers.is_empty());
+            }
         }
     }
-    assert!(checked >= 12);
+    assert!(checked >= 24);
 }

@@ -24,7 +24,7 @@ use crate::lattice::lanes::Lane;
 #[cfg(target_arch = "x86_64")]
 use crate::lattice::lanes::{V2, V4, V8};
 use crate::lattice::{Stored, ZBoundary, C, OPPOSITE, Q, W};
-use crate::psm::{superposition_terms, SolidOperator};
+use crate::psm::{superposition_terms, RowCovers, SolidOperator};
 
 /// Nodes per chunk: a multiple of 16, so full chunks are whole cache lines in either precision.
 pub const CHUNK: usize = 64;
@@ -195,7 +195,8 @@ unsafe fn row<T: Stored, V: Lane>(sweep: &Sweep<T>, y: usize, z: usize, s: &mut 
     let line = 64 / std::mem::size_of::<T>();
     let misaligned = (sweep.out.address(start) % 64) / std::mem::size_of::<T>();
     let head = if misaligned == 0 { 0 } else { (line - misaligned).min(nx) };
-    let covered = sweep.covered_rows[z * grid.n[1] + y - 1];
+    let cover_rows = sweep.cover_rows.as_ref().expect("the row kernel's sweep has the rows' covers");
+    let mut covers = cover_rows.row(z * grid.n[1] + y - 1);
     // the blocks read each source's run of the row unchecked
     assert!(sources.iter().all(|s| s.start + nx <= sweep.src.len()), "a source run leaves the populations");
     let mut sound = true;
@@ -203,8 +204,11 @@ unsafe fn row<T: Stored, V: Lane>(sweep: &Sweep<T>, y: usize, z: usize, s: &mut 
     while x0 < nx {
         let len = if x0 == 0 && head > 0 { head } else { CHUNK.min(nx - x0) };
         // SAFETY: the caller's promise.
-        sound &=
-            unsafe { chunk::<T, V>(sweep, &sources, (y, z, covered), start, x0, len, s, streaming && len == CHUNK) };
+        let chunk_covers =
+            if covers.is_empty() { RowCovers::default() } else { cover_rows.take(&mut covers, start + x0 + len) };
+        sound &= unsafe {
+            chunk::<T, V>(sweep, &sources, (y, z, &chunk_covers), start, x0, len, s, streaming && len == CHUNK)
+        };
         x0 += len;
     }
     if streaming {
@@ -214,7 +218,7 @@ unsafe fn row<T: Stored, V: Lane>(sweep: &Sweep<T>, y: usize, z: usize, s: &mut 
 }
 
 /// Stream and collide nodes `x0 .. x0 + len` (0-based) of the row starting at `start`
-/// (`covered`: whether the row has covered nodes).
+/// (`covers`: the covers of these nodes).
 ///
 /// # Safety
 /// The CPU has `V`'s instruction set, and each source holds the row's run (`row` checks).
@@ -223,7 +227,7 @@ unsafe fn row<T: Stored, V: Lane>(sweep: &Sweep<T>, y: usize, z: usize, s: &mut 
 unsafe fn chunk<T: Stored, V: Lane>(
     sweep: &Sweep<T>,
     sources: &[Source; Q],
-    (y, z, covered): (usize, usize, bool),
+    (y, z, covers): (usize, usize, &RowCovers),
     start: usize,
     x0: usize,
     len: usize,
@@ -235,8 +239,9 @@ unsafe fn chunk<T: Stored, V: Lane>(
     // start earlier and overlap the one before (it writes the same values again)
     let superposition = sweep.collision.solid == SolidOperator::Superposition;
     let first = start + x0;
+    let covered = !covers.is_empty();
     let pass = Covered {
-        first_sphere: covered && superposition && first_spheres(sweep, s, (y, z), (first, x0), len, V::N),
+        first_sphere: covered && superposition && first_spheres(sweep, s, (y, z), covers, (first, x0), len, V::N),
         f: covered && !superposition,
     };
     let (data, nx) = (sweep.src, sweep.grid.n[0]);
@@ -260,7 +265,7 @@ unsafe fn chunk<T: Stored, V: Lane>(
         // SAFETY: f64 needs no instruction set; node x is in the row.
         sound &= unsafe { block::<T, f64>(data, sources, (x0 + x, x), s, constants, pass) };
     }
-    let covered_sound = !(pass.first_sphere || pass.f) || covered_nodes(sweep, s, (y, z), first, x0, len);
+    let covered_sound = !(pass.first_sphere || pass.f) || covered_nodes(sweep, s, (y, z), covers, first, x0);
 
     // store
     let stride = sweep.stride;

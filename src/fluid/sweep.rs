@@ -8,7 +8,7 @@ use super::shared::SharedMut;
 use crate::lattice::lanes::Lane;
 use crate::lattice::{equilibrium, moments, C, CS2, OPPOSITE, Q, W};
 use crate::lattice::{Grid, Populations, Storage, Stored, ZBoundary};
-use crate::psm::{psm_collide, MomentumExchange, SolidField, SolidOperator, Weighting, MAX_COVER};
+use crate::psm::{psm_collide, CoverRows, MomentumExchange, SolidField, SolidOperator, Weighting, MAX_COVER};
 
 /// Fastest lattice speed a node may have before the sweep reports it unstable: Mach 0.5
 /// (`|u| / c_s`). Spinner runs stay below Mach 0.02; past 0.5 BGK is meaningless.
@@ -146,8 +146,9 @@ pub(super) struct Sweep<'a, T> {
     /// 1 / tau, and whether a body force acts (computed once per sweep).
     pub omega: f64,
     pub forced: bool,
-    /// Whether row `z ny + y - 1` has covered nodes (rows without skip the PSM pass).
-    pub covered_rows: Vec<bool>,
+    /// The covers of each row (row kernel only): rows without skip the PSM passes, which
+    /// visit the covered nodes only.
+    pub cover_rows: Option<CoverRows<'a>>,
 }
 
 impl<T: Stored> Sweep<'_, T> {
@@ -315,7 +316,7 @@ fn sweep_rows<T: Stored>(
         omega: 1.0 / collision.tau,
         forced: collision.body_force != [0.0; 3],
         // only the row kernel reads it
-        covered_rows: if kernel.is_some() { covered_rows(grid, solids) } else { Vec::new() },
+        cover_rows: kernel.map(|_| CoverRows::new(grid, solids)),
     };
     let (ny, nz) = (grid.n[1], grid.n[2]);
     let mut row_flags = vec![false; nz * ny];
@@ -331,29 +332,6 @@ fn sweep_rows<T: Stored>(
     });
     let row = row_flags.iter().position(|&bad| bad)?;
     Some(locate_unstable(grid, collision, src, stride, &offsets, row, max_u2))
-}
-
-/// For each row (z, y) of the sweep, whether any of its nodes is covered: a scan of the rows'
-/// cover indices (4 B per node, stopping at the first covered node), in parallel, rather than
-/// the row of every covered node (integer divisions).
-fn covered_rows(grid: &Grid, solids: &SolidField) -> Vec<bool> {
-    let (nx, ny, nz) = (grid.n[0], grid.n[1], grid.n[2]);
-    let mut rows = vec![false; nz * ny];
-    if solids.covers.is_empty() {
-        return rows;
-    }
-    let flags = SharedMut::new(&mut rows);
-    for_each_row(
-        nz * ny,
-        || (),
-        |_, row| {
-            let start = grid.index(1, row % ny + 1, row / ny);
-            let covered = (start..start + nx).any(|n| solids.cover_of(n).is_some());
-            // SAFETY: each row writes its own flag.
-            unsafe { flags.write(row, covered) };
-        },
-    );
-    rows
 }
 
 /// The first unstable node of `row` (rare: only when the sweep flagged the row).

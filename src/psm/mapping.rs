@@ -505,10 +505,8 @@ pub(super) mod tests {
             // the sorted run is in node order, and every covered node is visited once, in order
             assert!(field.nodes[..field.sorted].windows(2).all(|w| w[0] < w[1]), "step {step}");
             assert!(field.out_of_order() <= field.covers.len() / UNORDERED_SHARE);
-            let mut visited = Vec::new();
-            visited.extend(field.covered_in(0, grid.n_nodes()));
-            let covered: Vec<_> = (0..grid.n_nodes()).filter_map(|n| field.cover_of(n).map(|c| (n, c))).collect();
-            assert_eq!(visited, covered, "step {step}");
+            assert!(field.unsorted.len() == field.covers.len() - field.sorted);
+            crate::psm::cover_rows::tests::assert_rows_visit_every_cover(&grid, &field);
             if step == 150 {
                 let before = field.clone();
                 field.order_by_node();

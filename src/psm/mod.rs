@@ -2,6 +2,7 @@
 //! overlap, the mapping of spheres onto the lattice (separate from the sweep), the solid
 //! collision operators with their weighting, and the momentum exchange onto the spheres.
 
+mod cover_rows;
 mod fraction;
 mod mapping;
 mod momentum;
@@ -10,6 +11,7 @@ mod reference_mapping;
 mod scheme;
 mod solid_field;
 
+pub use cover_rows::{CoverRows, RowCovers};
 pub use fraction::solid_fraction;
 pub use mapping::{map_spheres, LatticeSphere};
 pub use momentum::{momentum_exchange, MomentumExchange, SphereMomentum};
@@ -17,4 +19,4 @@ pub(crate) use operator::superposition_terms;
 pub use operator::{add_superposition, psm_collide, weighting};
 pub use reference_mapping::{reference_map_spheres, reference_sphere_nodes};
 pub use scheme::{SolidOperator, Weighting};
-pub use solid_field::{Cover, CoveredNodes, SolidField, MAX_COVER};
+pub use solid_field::{Cover, SolidField, MAX_COVER};

@@ -1,7 +1,7 @@
 //! Momentum exchange: the force and torque on each sphere from the nodes it covers (lattice
 //! units; `units.rs` converts them).
 
-use super::{SolidField, MAX_COVER};
+use super::{Cover, CoverRows, SolidField, MAX_COVER};
 use crate::lattice::Grid;
 use nalgebra::Vector3;
 
@@ -64,8 +64,9 @@ impl MomentumExchange {
 /// centre in lattice units. Each node contributes `F` and `(x_node - X) x F`, added in node
 /// order (the order of each entry's slots), so the sums do not depend on the thread count. The
 /// lattice is read in node order too, in bands of rows (see `Bands`): each band sums the entries
-/// whose centres lie in it over the rows they can cover, reading the covers and the exchange
-/// as streams, as the sweep wrote them.
+/// whose centres lie in it over the rows they can cover, visiting each row's covers in node
+/// order (`CoverRows`), so the covers and the exchange are read as streams, as the sweep wrote
+/// them. Only interior nodes count: the sweep writes the exchange of no other.
 pub fn momentum_exchange(
     grid: &Grid,
     field: &SolidField,
@@ -75,35 +76,30 @@ pub fn momentum_exchange(
 ) {
     out.fill(SphereMomentum::default());
     let bands = Bands::new(grid, field, centres);
+    let cover_rows = CoverRows::new(grid, field);
+    let ny = grid.n[1];
     let sum_band = |b: usize| {
         // indexed by entry (zeroing 48 B per entry costs less than an index per slot)
         let mut sums = vec![SphereMomentum::default(); centres.len()];
-        let (y0, y1) = bands.rows[b];
-        if y0 > y1 {
-            return sums;
-        }
+        let band = Band { b: b as u32, of: &bands.band, centres, exchange };
+        // the covered rows are the interior ones
+        let (y0, y1) = (bands.rows[b].0.max(1), bands.rows[b].1.min(ny));
         for z in 0..grid.n[2] {
-            // rows y0..=y1 of a plane are one run of nodes, whose row follows them
-            let (row_len, mut y, mut row) = (grid.n[0] + 2, y0, grid.index(0, y0, z));
-            for (n, c) in field.covered_in(row, grid.index(0, y1 + 1, z)) {
-                let cover = &field.covers[c];
-                while n >= row + row_len {
-                    (y, row) = (y + 1, row + row_len);
-                }
-                let pos = Vector3::from(grid.position(n - row, y, z));
-                for slot in 0..cover.count {
-                    let j = cover.sphere[slot] as usize;
-                    if bands.band.get(j) != Some(&(b as u32)) {
-                        continue;
+            for y in y0..=y1 {
+                let row = grid.index(0, y, z);
+                let covers = cover_rows.row(z * ny + y - 1);
+                if covers.later.is_empty() {
+                    // (most rows) the run alone, without a closure per cover
+                    for c in covers.run {
+                        let cover = &field.covers[c];
+                        if cover.count > 0 {
+                            band.add(&mut sums, grid.position(field.nodes[c] - row, y, z), c, cover);
+                        }
                     }
-                    let m = &mut sums[j];
-                    let lever = pos - Vector3::from(centres[j]);
-                    let f = Vector3::from(exchange.get(c, slot));
-                    let t = lever.cross(&f);
-                    for k in 0..3 {
-                        m.force[k] += f[k];
-                        m.torque[k] += t[k];
-                    }
+                } else {
+                    cover_rows.for_each_in_node_order(&covers, |n, c, cover| {
+                        band.add(&mut sums, grid.position(n - row, y, z), c, cover);
+                    });
                 }
             }
         }
@@ -119,6 +115,36 @@ pub fn momentum_exchange(
     for (owned, sums) in bands.owned.iter().zip(sums) {
         for &j in owned {
             out[j as usize] = sums[j as usize];
+        }
+    }
+}
+
+/// What one band's sums read: the band's number, each entry's band, centre and the exchange.
+struct Band<'a> {
+    b: u32,
+    of: &'a [u32],
+    centres: &'a [[f64; 3]],
+    exchange: &'a MomentumExchange,
+}
+
+impl Band<'_> {
+    /// Add the loads of cover `c` (at `position`) to the band's entries among its spheres.
+    #[inline(always)]
+    fn add(&self, sums: &mut [SphereMomentum], position: [f64; 3], c: usize, cover: &Cover) {
+        let pos = Vector3::from(position);
+        for slot in 0..cover.count {
+            let j = cover.sphere[slot] as usize;
+            if self.of.get(j) != Some(&self.b) {
+                continue;
+            }
+            let m = &mut sums[j];
+            let lever = pos - Vector3::from(self.centres[j]);
+            let f = Vector3::from(self.exchange.get(c, slot));
+            let t = lever.cross(&f);
+            for k in 0..3 {
+                m.force[k] += f[k];
+                m.torque[k] += t[k];
+            }
         }
     }
 }

@@ -126,26 +126,6 @@ impl SolidField {
         self.covers.len() - self.sorted + self.tombstones
     }
 
-    /// The covered nodes of nodes `first..end` as (node, cover), in node order: the sorted
-    /// run's covers of these nodes merged with the later ones (where `unsorted` lists them, else
-    /// from a scan of the nodes).
-    #[inline]
-    pub fn covered_in(&self, first: usize, end: usize) -> CoveredNodes<'_> {
-        let nodes = &self.nodes;
-        if self.unsorted.len() != self.covers.len() - self.sorted {
-            return CoveredNodes { field: self, run: 0..0, later: &[], scan: first..end };
-        }
-        let run = &nodes[..self.sorted];
-        let lo = run.partition_point(|&n| n < first);
-        let hi = lo + run[lo..].partition_point(|&n| n < end);
-        let later = &self.unsorted;
-        let (e, e_end) = (
-            later.partition_point(|&c| nodes[c as usize] < first),
-            later.partition_point(|&c| nodes[c as usize] < end),
-        );
-        CoveredNodes { field: self, run: lo..hi, later: &later[e..e_end], scan: 0..0 }
-    }
-
     /// Solid velocities u_s = v + omega x (x_node - X) of the spheres of `cover` at the node
     /// at `position` (lattice units).
     #[inline(always)]
@@ -186,45 +166,6 @@ impl SolidField {
     /// Total solid fraction of node `node`.
     pub fn fraction(&self, node: usize) -> f64 {
         self.cover_of(node).map_or(0.0, |c| self.covers[c].eps[..self.covers[c].count].iter().sum())
-    }
-}
-
-/// `SolidField::covered_in`: (node, cover) in node order.
-pub struct CoveredNodes<'a> {
-    field: &'a SolidField,
-    /// What is left of the sorted run's covers, and of the later covers by node.
-    run: std::ops::Range<usize>,
-    later: &'a [u32],
-    /// What is left of the nodes to scan (where the later covers are not listed).
-    scan: std::ops::Range<usize>,
-}
-
-impl Iterator for CoveredNodes<'_> {
-    type Item = (usize, usize);
-
-    #[inline(always)]
-    fn next(&mut self) -> Option<(usize, usize)> {
-        let SolidField { nodes, covers, node_cover, .. } = self.field;
-        for n in self.scan.by_ref() {
-            if node_cover[n] != NONE {
-                return Some((n, node_cover[n] as usize));
-            }
-        }
-        loop {
-            let later = self.later.first().map(|&c| (nodes[c as usize], c as usize));
-            let Some(c) = self.run.clone().next() else {
-                self.later = self.later.get(1..).unwrap_or(&[]);
-                return later;
-            };
-            if let Some(l) = later.filter(|l| l.0 < nodes[c]) {
-                self.later = &self.later[1..];
-                return Some(l);
-            }
-            self.run.start += 1;
-            if covers[c].count > 0 {
-                return Some((nodes[c], c));
-            }
-        }
     }
 }
 

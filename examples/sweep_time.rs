@@ -2,6 +2,7 @@
 //! the paper's, in each precision: separates the kernel's compute cost from memory traffic.
 //!
 //!   RAYON_NUM_THREADS=1 cargo run --release --example sweep_time
+//!   REPS=10 cargo run --release --example sweep_time -- spheres     (the paper's spheres)
 
 use lbspinner::fluid::{stream_collide_with, Collision, Isa, LbFluid, RowKernel};
 use lbspinner::lattice::{Grid, Precision, ZBoundary};
@@ -9,7 +10,8 @@ use lbspinner::psm::{SolidOperator, Weighting};
 use std::time::Instant;
 
 /// The sweep of the paper's lattice with its 7334 spheres (d = 4 dx, phi = 0.4), spinning:
-/// ns per node, and per covered node the cost over the plain sweep.
+/// ns per node, per covered node the cost over the plain sweep, and the momentum sums of one
+/// sweep (best of `SUM_REPS`, default `REPS`).
 fn with_spheres(collision: &Collision, reps: usize) {
     use lbspinner::psm::{MomentumExchange, SolidField};
     let size = [480, 480, 12];

@@ -42,7 +42,7 @@ fn main() {
                 fluid.equilibrate_solid_nodes();
             }
             fluid.step(&mut t).unwrap();
-            let m = fluid.sphere_momentum(&[sphere.centre])[0];
+            let m = fluid.sphere_momentum()[0];
             if step >= steps / 2 {
                 f_sum += m.force[0];
                 t_sum += m.torque[2];

@@ -42,25 +42,23 @@ fn with_spheres(collision: &Collision, reps: usize) {
         let (mut a, mut b) = (fluid.f.clone(), fluid.f.clone());
         let kernel = RowKernel::for_populations(a.bytes());
         let mut best = [f64::INFINITY; 2];
+        let mut exchanges = [MomentumExchange::default(), MomentumExchange::default()];
         for _ in 0..reps {
             for (k, solids) in [&empty, &fluid.solids].into_iter().enumerate() {
-                let mut exchange = MomentumExchange::for_covers(solids.covers.len());
                 let t = Instant::now();
-                stream_collide_with(Some(kernel), &grid, collision, &a, &mut b, solids, &mut exchange);
+                stream_collide_with(Some(kernel), &grid, collision, &a, &mut b, solids, &mut exchanges[k]);
                 best[k] = best[k].min(t.elapsed().as_secs_f64());
                 std::mem::swap(&mut a, &mut b);
             }
         }
-        // the momentum sums of the last sweep (the spheres' centres as mapped)
-        let centres: Vec<[f64; 3]> = spheres.iter().map(|s| s.centre).collect();
-        let mut exchange = MomentumExchange::for_covers(fluid.solids.covers.len());
-        stream_collide_with(Some(kernel), &grid, collision, &a, &mut b, &fluid.solids, &mut exchange);
-        let mut out = vec![lbspinner::psm::SphereMomentum::default(); centres.len()];
+        // the momentum sums of the last sweep (the sweep sums each row's nodes)
+        let exchange = &exchanges[1];
+        let mut out = vec![lbspinner::psm::SphereMomentum::default(); spheres.len()];
         let mut sums = f64::INFINITY;
         let sum_reps = std::env::var("SUM_REPS").ok().and_then(|r| r.parse().ok()).unwrap_or(reps);
         for _ in 0..sum_reps {
             let t = Instant::now();
-            lbspinner::psm::momentum_exchange(&grid, &fluid.solids, &exchange, &centres, &mut out);
+            lbspinner::psm::momentum_exchange(exchange, &mut out);
             sums = sums.min(t.elapsed().as_secs_f64());
         }
         println!(

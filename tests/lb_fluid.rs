@@ -174,7 +174,7 @@ fn threads_do_not_change_the_results() {
                 fluid.map(&spheres);
                 fluid.step(&mut t).unwrap();
             }
-            let loads = fluid.sphere_momentum(&[spheres[0].centre, spheres[1].centre]);
+            let loads = fluid.sphere_momentum();
             (fluid.f.data.clone(), loads)
         })
     };
@@ -236,13 +236,13 @@ fn the_row_kernel_equals_the_node_by_node_sweep_bitwise() {
             added.spheres = mapped.spheres.clone();
             for solids in [&mapped, &added] {
                 let mut nodes = fluid.f.clone();
-                let mut ex_nodes = MomentumExchange::for_covers(solids.covers.len());
+                let mut ex_nodes = MomentumExchange::default();
                 assert!(stream_collide_with(None, &grid, &c, &fluid.f, &mut nodes, solids, &mut ex_nodes).is_none());
                 for isa in Isa::available() {
                     for streaming in [false, true] {
                         let kernel = RowKernel { isa, streaming };
                         let mut rows = fluid.f.clone();
-                        let mut ex_rows = MomentumExchange::for_covers(solids.covers.len());
+                        let mut ex_rows = MomentumExchange::default();
                         let sweep =
                             stream_collide_with(Some(kernel), &grid, &c, &fluid.f, &mut rows, solids, &mut ex_rows);
                         assert!(sweep.is_none());
@@ -264,4 +264,75 @@ fn the_row_kernel_equals_the_node_by_node_sweep_bitwise() {
         }
     }
     assert!(checked >= 24);
+}
+
+/// The loads the sweep sums onto the spheres, row by row, are what the fluid loses at the
+/// covered nodes: over every interior node, the change of momentum in the collision (the
+/// post-collision momentum less the streamed-in momentum) is minus the spheres' total force,
+/// and its moment about the origin minus the spheres' total `X x F + T` (a periodic box, no
+/// forcing: BGK conserves momentum at every node). Spheres overlapping and moving, the row
+/// kernel.
+#[test]
+fn sphere_loads_are_the_momentum_the_fluid_loses() {
+    use lbspinner::decomposition::exchange_halo;
+    use lbspinner::lattice::C;
+    let size = [40, 36, 8];
+    let grid = Grid::single(size, ZBoundary::Periodic);
+    let mut spheres = lbspinner::workload::random_monolayer(size[0], size[1], 2.0, 0.45, 11);
+    for (k, s) in spheres.iter_mut().enumerate() {
+        let a = k as f64;
+        s.centre[2] = 3.7 + 0.1 * (a % 5.0);
+        s.velocity = [1e-3 * (a % 3.0 - 1.0), 2e-3 * (a % 2.0 - 0.5), 5e-4];
+        s.omega = [1e-3 * (a % 4.0 - 1.5), 0.0, 2e-3 * (a % 3.0 - 1.0)];
+    }
+    // two spheres overlapping: nodes of two entries
+    spheres[1].centre = [spheres[0].centre[0] + 3.0, spheres[0].centre[1], spheres[0].centre[2]];
+    let mut fluid = LbFluid::new(grid.clone(), collision(0.7, [0.0; 3]));
+    let mut t = LocalTransport;
+    for _ in 0..5 {
+        fluid.map(&spheres);
+        fluid.step(&mut t).unwrap();
+    }
+    fluid.map(&spheres);
+    assert!(fluid.solids.covers.iter().any(|c| c.count > 1), "no shared node");
+    let mut src = fluid.f.clone();
+    exchange_halo(&grid, &mut src, &mut t).unwrap();
+    fluid.step(&mut t).unwrap();
+    let loads = fluid.sphere_momentum();
+    assert_eq!(loads.len(), spheres.len());
+    let cross =
+        |a: [f64; 3], b: [f64; 3]| [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]];
+    let (mut lost, mut lost_moment) = ([0.0; 3], [0.0; 3]);
+    for (x, y, z, n) in grid.interior() {
+        let mut delta = [0.0; 3];
+        for (i, c) in C.iter().enumerate() {
+            let from = grid.index(
+                (x as i32 - c[0]) as usize,
+                (y as i32 - c[1]) as usize,
+                (z as i32 - c[2]).rem_euclid(size[2] as i32) as usize,
+            );
+            for d in 0..3 {
+                delta[d] += c[d] as f64 * (fluid.f.get(i, n) - src.get(i, from));
+            }
+        }
+        let moment = cross(grid.position(x, y, z), delta);
+        for d in 0..3 {
+            lost[d] -= delta[d];
+            lost_moment[d] -= moment[d];
+        }
+    }
+    let (mut force, mut moment, mut scale) = ([0.0; 3], [0.0; 3], 0.0f64);
+    for (s, m) in spheres.iter().zip(&loads) {
+        let about_origin = cross(s.centre, m.force);
+        for d in 0..3 {
+            force[d] += m.force[d];
+            moment[d] += about_origin[d] + m.torque[d];
+            scale = scale.max(m.force[d].abs()).max(m.torque[d].abs());
+        }
+    }
+    assert!(scale > 1e-5, "the spheres feel no load: {scale}");
+    for d in 0..3 {
+        assert!((force[d] - lost[d]).abs() < 1e-10 * scale, "force {d}: {} vs {}", force[d], lost[d]);
+        assert!((moment[d] - lost_moment[d]).abs() < 1e-8 * scale, "moment {d}: {} vs {}", moment[d], lost_moment[d]);
+    }
 }

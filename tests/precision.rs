@@ -70,7 +70,7 @@ fn sphere_array_drag_in_single_precision() {
         for _ in 0..2000 {
             fluid.step(&mut t).unwrap();
         }
-        fluid.sphere_momentum(&[sphere.centre])[0].force[0]
+        fluid.sphere_momentum()[0].force[0]
     };
     let (single, double) = (drag(Precision::Single), drag(Precision::Double));
     println!("drag: single {single:.10e}, double {double:.10e}, relative {:.2e}", relative(single, double));
@@ -96,7 +96,7 @@ fn spinner_alpha_in_single_precision() {
         for _ in 0..1500 {
             fluid.step(&mut t).unwrap();
         }
-        let torque = fluid.sphere_momentum(&[sphere.centre])[0].torque[2];
+        let torque = fluid.sphere_momentum()[0].torque[2];
         torque.abs() / (PI * eta * 64.0 * omega)
     };
     let (single, double) = (alpha(Precision::Single), alpha(Precision::Double));

@@ -28,7 +28,7 @@ fn steady_load(fluid: &mut LbFluid, sphere: LatticeSphere, max_steps: usize) -> 
         for _ in 0..200 {
             fluid.step(&mut t).unwrap();
         }
-        let m = fluid.sphere_momentum(&[sphere.centre])[0];
+        let m = fluid.sphere_momentum()[0];
         let probe = if sphere.omega[2] != 0.0 { m.torque[2] } else { m.force[0] };
         if ((probe - last) / probe).abs() < 1e-4 {
             return (m.force, m.torque);

@@ -208,7 +208,6 @@ fn main() {
             let mut t = LocalTransport;
             // every sphere moves (1e-3 dx per step along x), so every sphere is mapped again
             let mut list: Vec<LatticeSphere> = if with_spheres { spheres.clone() } else { Vec::new() };
-            let centres: Vec<[f64; 3]> = list.iter().map(|s| s.centre).collect();
             for _ in 0..2 {
                 fluid.map(&list);
                 fluid.step(&mut t).unwrap();
@@ -222,7 +221,7 @@ fn main() {
                 let b = Instant::now();
                 fluid.step(&mut t).unwrap();
                 let c = Instant::now();
-                let m = fluid.sphere_momentum(&centres);
+                let m = fluid.sphere_momentum();
                 std::hint::black_box(&m);
                 t_map += (b - a).as_secs_f64();
                 t_step += (c - b).as_secs_f64();

@@ -21,7 +21,6 @@ pub struct LbCoupling {
     lo: [f64; 3],
     transport: Box<dyn Transport>,
     lattice_spheres: Vec<LatticeSphere>,
-    centres: Vec<[f64; 3]>,
     /// Seconds mapping the spheres and summing their loads, accumulated over calls.
     pub map_seconds: f64,
     pub forces_seconds: f64,
@@ -39,16 +38,7 @@ impl LbCoupling {
             Collision { tau: units.tau, body_force: [0.0; 3], solid: params.solid, weighting: params.weighting };
         let mut fluid = LbFluid::with_precision(grid, collision, params.precision);
         fluid.solids.set_map_tolerance(params.map_tolerance);
-        LbCoupling {
-            fluid,
-            units,
-            lo,
-            transport,
-            lattice_spheres: Vec::new(),
-            centres: Vec::new(),
-            map_seconds: 0.0,
-            forces_seconds: 0.0,
-        }
+        LbCoupling { fluid, units, lo, transport, lattice_spheres: Vec::new(), map_seconds: 0.0, forces_seconds: 0.0 }
     }
 
     pub fn units(&self) -> &LatticeUnits {
@@ -165,7 +155,6 @@ impl LbCoupling {
 
     fn load_spheres(&mut self, spheres: &Spheres) {
         self.lattice_spheres.clear();
-        self.centres.clear();
         for j in 0..spheres.len() {
             let s = self.units.sphere_to_lattice(
                 self.lo,
@@ -174,7 +163,6 @@ impl LbCoupling {
                 spheres.velocity(j),
                 spheres.angular_velocity(j),
             );
-            self.centres.push(s.centre);
             self.lattice_spheres.push(s);
         }
     }
@@ -226,7 +214,8 @@ impl HydroCoupling for LbCoupling {
         self.map_seconds += start.elapsed().as_secs_f64();
         let unstable = self.fluid.step(self.transport.as_mut())?;
         let start = std::time::Instant::now();
-        let momentum = self.fluid.sphere_momentum(&self.centres);
+        let momentum = self.fluid.sphere_momentum();
+        debug_assert_eq!(momentum.len(), spheres.len());
         for (j, m) in momentum.iter().enumerate() {
             let (f, t) = self.units.loads_to_lammps(m);
             loads.force[3 * j..3 * j + 3].copy_from_slice(&f);

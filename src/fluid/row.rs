@@ -24,7 +24,7 @@ use crate::lattice::lanes::Lane;
 #[cfg(target_arch = "x86_64")]
 use crate::lattice::lanes::{V2, V4, V8};
 use crate::lattice::{Stored, ZBoundary, C, OPPOSITE, Q, W};
-use crate::psm::{superposition_terms, RowCovers, SolidOperator};
+use crate::psm::{superposition_terms, RowCovers, RowLoads, SolidOperator};
 
 /// Nodes per chunk: a multiple of 16, so full chunks are whole cache lines in either precision.
 pub const CHUNK: usize = 64;
@@ -48,6 +48,8 @@ pub struct RowScratch {
     pub(super) b: [f64; CHUNK],
     pub(super) us: [[f64; CHUNK]; 3],
     pub(super) p: [[f64; CHUNK]; 3],
+    /// The loads of the row's covered nodes on their spheres.
+    pub(super) loads: RowLoads,
 }
 
 impl RowScratch {
@@ -60,6 +62,7 @@ impl RowScratch {
             b: [0.0; CHUNK],
             us: [[0.0; CHUNK]; 3],
             p: [[0.0; CHUNK]; 3],
+            loads: RowLoads::default(),
         })
     }
 }

@@ -6,7 +6,7 @@
 //! operators take `collide_node` node by node.
 
 use super::row::{RowScratch, CHUNK};
-use super::sweep::Sweep;
+use super::sweep::{add_node_loads, Sweep};
 use crate::lattice::{Stored, Q};
 use crate::psm::{add_superposition, weighting, CoverRows, RowCovers, SolidOperator, MAX_COVER};
 
@@ -52,8 +52,8 @@ fn cover_rows<'a, T>(sweep: &'a Sweep<T>) -> &'a CoverRows<'a> {
 /// The covered nodes of the chunk after its blocks (first node `first`, x offset `x0`; its
 /// covers `covers`). With the superposition operator the blocks added each node's first sphere
 /// `B_s (f^eq(u_s) - f^eq(u))` to the relaxed populations and left its momentum in the scratch;
-/// here each cover's momentum exchange is written and the further spheres of shared nodes are
-/// added node by node, in slot order as `psm_collide` adds them. With the other operators each
+/// here the further spheres of shared nodes are added node by node, in slot order as
+/// `psm_collide` adds them, and each node's momentum exchange is added to the row's loads. With the other operators each
 /// covered node takes `collide_node` from the streamed-in populations. Returns whether those
 /// nodes are sound (the blocks checked the rest).
 #[inline(always)]
@@ -67,25 +67,27 @@ pub(super) fn covered_nodes<T: Stored>(
 ) -> bool {
     let (solids, collision) = (sweep.solids, sweep.collision);
     let rows = cover_rows(sweep);
+    // in node order: the order in which each sphere's loads are summed
     if collision.solid != SolidOperator::Superposition {
         let mut sound = true;
-        rows.for_each(covers, |n, _, _| {
+        rows.for_each_in_node_order(covers, |n, _, _| {
             let x = n - first;
             let f: [f64; Q] = std::array::from_fn(|i| s.f[i][x]);
             let mut post = [0.0; Q];
-            sound &= sweep.collide_node(x0 + x + 1, y, z, n, &f, &mut post);
+            sound &= sweep.collide_node(x0 + x + 1, y, z, n, &f, &mut post, &mut s.loads);
             for i in 0..Q {
                 s.post[i][x] = post[i];
             }
         });
         return sound;
     }
-    rows.for_each(covers, |n, c, cover| {
+    rows.for_each_in_node_order(covers, |n, _, cover| {
         let x = n - first;
+        let position = sweep.grid.position(x0 + x + 1, y, z);
         let mut momentum = [[0.0; 3]; MAX_COVER];
         momentum[0] = [s.p[0][x], s.p[1][x], s.p[2][x]];
         if cover.count > 1 {
-            let velocity = solids.solid_velocities(cover, sweep.grid.position(x0 + x + 1, y, z));
+            let velocity = solids.solid_velocities(cover, position);
             let u = [s.u[0][x], s.u[1][x], s.u[2][x]];
             let mut post: [f64; Q] = std::array::from_fn(|i| s.post[i][x]);
             for k in 1..cover.count {
@@ -96,8 +98,7 @@ pub(super) fn covered_nodes<T: Stored>(
                 s.post[i][x] = post[i];
             }
         }
-        // SAFETY: cover c belongs to node `first + x` alone, and that node to one row alone.
-        unsafe { sweep.exchange.write(c, cover.count, &momentum) };
+        add_node_loads(solids, cover, position, &momentum, &mut s.loads);
     });
     true
 }

@@ -16,7 +16,7 @@ pub struct LbFluid {
     pub f: Populations,
     scratch: Populations,
     pub solids: SolidField,
-    /// Momentum exchange of each covered node with each of its spheres, from the last sweep.
+    /// The loads of each row's covered nodes on their spheres, from the last sweep.
     pub exchange: MomentumExchange,
     /// LB steps taken.
     pub steps: u64,
@@ -77,8 +77,6 @@ impl LbFluid {
     /// first node of this rank the sweep found unstable, if any (the step is taken anyway).
     pub fn step(&mut self, transport: &mut dyn Transport) -> Result<Option<Unstable>> {
         timed(&mut self.halo_seconds, || exchange_halo(&self.grid, &mut self.f, transport))?;
-        // every cover's entry is written by the sweep: only the length needs setting
-        self.exchange.resize(self.solids.covers.len());
         let unstable = timed(&mut self.sweep_seconds, || {
             stream_collide(&self.grid, &self.collision, &self.f, &mut self.scratch, &self.solids, &mut self.exchange)
         });
@@ -95,10 +93,11 @@ impl LbFluid {
         populations + covers + nodes + self.exchange.bytes()
     }
 
-    /// Force and torque (lattice units) of the last step on each mapped sphere entry.
-    pub fn sphere_momentum(&self, centres: &[[f64; 3]]) -> Vec<SphereMomentum> {
-        let mut out = vec![SphereMomentum::default(); centres.len()];
-        momentum_exchange(&self.grid, &self.solids, &self.exchange, centres, &mut out);
+    /// Force and torque (lattice units) of the last step on each mapped sphere entry (torque
+    /// about the centre it was mapped at).
+    pub fn sphere_momentum(&self) -> Vec<SphereMomentum> {
+        let mut out = vec![SphereMomentum::default(); self.solids.spheres.len()];
+        momentum_exchange(&self.exchange, &mut out);
         out
     }
 }

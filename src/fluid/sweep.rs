@@ -8,7 +8,9 @@ use super::shared::SharedMut;
 use crate::lattice::lanes::Lane;
 use crate::lattice::{equilibrium, moments, C, CS2, OPPOSITE, Q, W};
 use crate::lattice::{Grid, Populations, Storage, Stored, ZBoundary};
-use crate::psm::{psm_collide, CoverRows, MomentumExchange, SolidField, SolidOperator, Weighting, MAX_COVER};
+use crate::psm::{
+    psm_collide, Cover, CoverRows, MomentumExchange, RowLoads, SolidField, SolidOperator, Weighting, MAX_COVER,
+};
 
 /// Fastest lattice speed a node may have before the sweep reports it unstable: Mach 0.5
 /// (`|u| / c_s`). Spinner runs stay below Mach 0.02; past 0.5 BGK is meaningless.
@@ -114,21 +116,35 @@ fn for_each_row<S>(rows: usize, init: impl Fn() -> S, body: impl Fn(&mut S, usiz
     (0..rows).for_each(|row| body(&mut scratch, row));
 }
 
-/// Where the rows write the momentum exchange (disjoint covers).
+/// Where the rows leave their loads on the spheres (one entry per row).
 pub(super) struct ExchangeOut {
-    first: SharedMut<[f64; 3]>,
-    further: SharedMut<[[f64; 3]; MAX_COVER - 1]>,
+    rows: SharedMut<RowLoads>,
 }
 
 impl ExchangeOut {
+    /// Swap the loads of row `row` with `loads` (the row's old list comes back to be reused).
+    ///
     /// # Safety
-    /// Cover `c` must be written by one thread only.
+    /// Row `row` must be written by one thread only.
     #[inline(always)]
-    pub unsafe fn write(&self, c: usize, count: usize, momentum: &[[f64; 3]; MAX_COVER]) {
-        self.first.write(c, momentum[0]);
-        if count > 1 {
-            self.further.write(c, std::array::from_fn(|k| momentum[k + 1]));
-        }
+    pub unsafe fn swap(&self, row: usize, loads: &mut RowLoads) {
+        std::mem::swap(&mut self.rows.slice_mut(row, 1)[0], loads);
+    }
+}
+
+/// Add the momentum `momentum[k]` a covered node at `position` gives each of its spheres to
+/// its row's loads, in slot order.
+#[inline(always)]
+pub(super) fn add_node_loads(
+    solids: &SolidField,
+    cover: &Cover,
+    position: [f64; 3],
+    momentum: &[[f64; 3]; MAX_COVER],
+    loads: &mut RowLoads,
+) {
+    for k in 0..cover.count {
+        let j = cover.sphere[k];
+        loads.add(j, position, solids.spheres[j as usize].centre, momentum[k]);
     }
 }
 
@@ -153,9 +169,20 @@ pub(super) struct Sweep<'a, T> {
 
 impl<T: Stored> Sweep<'_, T> {
     /// Collide node `n` at (x, y, z) from its streamed-in populations `f` into `fpost` (and,
-    /// for a covered node, store its momentum exchange). Returns whether the node is sound.
+    /// for a covered node, add its momentum exchange to the row's `loads`). Returns whether the
+    /// node is sound.
     #[inline(always)]
-    pub fn collide_node(&self, x: usize, y: usize, z: usize, n: usize, f: &[f64; Q], fpost: &mut [f64; Q]) -> bool {
+    #[allow(clippy::too_many_arguments)]
+    pub fn collide_node(
+        &self,
+        x: usize,
+        y: usize,
+        z: usize,
+        n: usize,
+        f: &[f64; Q],
+        fpost: &mut [f64; Q],
+        loads: &mut RowLoads,
+    ) -> bool {
         let collision = self.collision;
         let (forced, omega) = (self.forced, self.omega);
         let mut feq = [0.0; Q];
@@ -184,7 +211,8 @@ impl<T: Stored> Sweep<'_, T> {
             Some(c) => {
                 let mut momentum = [[0.0; 3]; MAX_COVER];
                 let cover = &self.solids.covers[c];
-                let solid_velocity = self.solids.solid_velocities(cover, self.grid.position(x, y, z));
+                let position = self.grid.position(x, y, z);
+                let solid_velocity = self.solids.solid_velocities(cover, position);
                 let b_n = psm_collide(
                     collision.solid,
                     collision.weighting,
@@ -203,15 +231,14 @@ impl<T: Stored> Sweep<'_, T> {
                         fpost[i] += (1.0 - b_n) * source[i];
                     }
                 }
-                // SAFETY: cover c belongs to node n alone, and node n to one row alone.
-                unsafe { self.exchange.write(c, cover.count, &momentum) };
+                add_node_loads(self.solids, cover, position, &momentum, loads);
             }
         }
         sound
     }
 
     /// One row, node by node (forcing, periodic z): returns whether every node is sound.
-    fn scalar_row(&self, y: usize, z: usize) -> bool {
+    fn scalar_row(&self, y: usize, z: usize, loads: &mut RowLoads) -> bool {
         let grid = self.grid;
         let stride = self.stride;
         // rows away from the z boundaries stream without any wall or wrap test
@@ -228,7 +255,7 @@ impl<T: Stored> Sweep<'_, T> {
             } else {
                 gather(grid, self.src, stride, &self.offsets, x, y, z, n, &mut f);
             }
-            sound &= self.collide_node(x, y, z, n, &f, &mut fpost);
+            sound &= self.collide_node(x, y, z, n, &f, &mut fpost, loads);
             for i in 0..Q {
                 // SAFETY: node n is written by its row only.
                 unsafe { self.out.write(i * stride + n, T::store(fpost[i], W[i])) };
@@ -239,8 +266,9 @@ impl<T: Stored> Sweep<'_, T> {
 }
 
 /// One LB step of every interior node: `src` (post-collision, halo filled) -> `dst`.
-/// For each covered node, the momentum exchange on each covering sphere (lattice units,
-/// `-B_s sum_i c_i Omega^s_i`) is written to `exchange[cover]`. Returns the first unstable
+/// The momentum exchange of each covered node with each covering sphere (lattice units,
+/// `-B_s sum_i c_i Omega^s_i`), and its torque about the sphere's centre, are summed onto the
+/// spheres row by row (`exchange.rows`, in node order within a row). Returns the first unstable
 /// node (see `Unstable`), if any; the check costs two comparisons per node.
 ///
 /// Rows without forcing (every fix run) take the row kernel of `row.rs`, which
@@ -296,7 +324,7 @@ fn sweep_rows<T: Stored>(
     exchange: &mut MomentumExchange,
     kernel: Option<RowKernel>,
 ) -> Option<Unstable> {
-    assert_eq!(exchange.len(), solids.covers.len());
+    exchange.resize(grid.n[1] * grid.n[2]);
     assert!(src.len() >= Q * stride && dst.len() >= Q * stride);
     let offsets = source_offsets(grid);
     let max_u2 = (MAX_LATTICE_MACH * MAX_LATTICE_MACH) * CS2;
@@ -308,10 +336,7 @@ fn sweep_rows<T: Stored>(
         solids,
         offsets,
         out: SharedMut::new(dst),
-        exchange: ExchangeOut {
-            first: SharedMut::new(&mut exchange.first),
-            further: SharedMut::new(&mut exchange.further),
-        },
+        exchange: ExchangeOut { rows: SharedMut::new(&mut exchange.rows) },
         max_u2,
         omega: 1.0 / collision.tau,
         forced: collision.body_force != [0.0; 3],
@@ -323,10 +348,13 @@ fn sweep_rows<T: Stored>(
     let flags = SharedMut::new(&mut row_flags);
     for_each_row(nz * ny, RowScratch::new, |scratch, row| {
         let (z, y) = (row / ny, row % ny + 1);
+        scratch.loads.clear();
         let sound = match kernel {
             Some(kernel) => kernel.run(&sweep, y, z, scratch),
-            None => sweep.scalar_row(y, z),
+            None => sweep.scalar_row(y, z, &mut scratch.loads),
         };
+        // SAFETY: each row writes its own loads.
+        unsafe { sweep.exchange.swap(row, &mut scratch.loads) };
         // SAFETY: each row writes its own flag.
         unsafe { flags.write(row, !sound) };
     });

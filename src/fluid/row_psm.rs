@@ -31,15 +31,16 @@ pub(super) fn first_spheres<T: Stored>(
         s.us[k][..end].fill(0.0);
     }
     let mut covered = false;
-    cover_rows(sweep).for_each(covers, |n, _, cover| {
+    for (n, c) in cover_rows(sweep).in_node_order(covers) {
         covered = true;
+        let cover = &solids.covers[c];
         let x = n - first;
         let velocity = solids.solid_velocities(cover, sweep.grid.position(x0 + x + 1, y, z));
         s.b[x] = weighting(collision.weighting, cover.eps[0], collision.tau);
         for k in 0..3 {
             s.us[k][x] = velocity[0][k];
         }
-    });
+    }
     covered
 }
 
@@ -70,7 +71,7 @@ pub(super) fn covered_nodes<T: Stored>(
     // in node order: the order in which each sphere's loads are summed
     if collision.solid != SolidOperator::Superposition {
         let mut sound = true;
-        rows.for_each_in_node_order(covers, |n, _, _| {
+        for (n, _) in rows.in_node_order(covers) {
             let x = n - first;
             let f: [f64; Q] = std::array::from_fn(|i| s.f[i][x]);
             let mut post = [0.0; Q];
@@ -78,10 +79,11 @@ pub(super) fn covered_nodes<T: Stored>(
             for i in 0..Q {
                 s.post[i][x] = post[i];
             }
-        });
+        }
         return sound;
     }
-    rows.for_each_in_node_order(covers, |n, _, cover| {
+    for (n, c) in rows.in_node_order(covers) {
+        let cover = &solids.covers[c];
         let x = n - first;
         let position = sweep.grid.position(x0 + x + 1, y, z);
         let mut momentum = [[0.0; 3]; MAX_COVER];
@@ -99,6 +101,6 @@ pub(super) fn covered_nodes<T: Stored>(
             }
         }
         add_node_loads(solids, cover, position, &momentum, &mut s.loads);
-    });
+    }
     true
 }

@@ -4,7 +4,7 @@
 //! nodes of a row, or of a chunk of it, with the covers read in the order they are stored,
 //! instead of testing the cover index of every node.
 
-use super::solid_field::{Cover, SolidField};
+use super::solid_field::SolidField;
 use crate::lattice::Grid;
 use std::borrow::Cow;
 use std::ops::Range;
@@ -106,48 +106,46 @@ impl<'a> CoverRows<'a> {
         RowCovers { run: run..covers.run.start, later: later..covers.later.start }
     }
 
-    /// `f(node, cover index, cover)` for each cover of `covers` other than tombstones, in node
-    /// order (the run's merged with the later ones).
+    /// The (node, cover index) of each cover of `covers` other than tombstones, in node order
+    /// (the run's merged with the later ones). An iterator rather than a closure per cover:
+    /// a closure is not inlined into the row kernel's instruction-set variants.
     #[inline(always)]
-    pub fn for_each_in_node_order(&self, covers: &RowCovers, mut f: impl FnMut(usize, usize, &Cover)) {
-        if covers.later.is_empty() {
-            return self.for_each(covers, f);
-        }
-        let SolidField { covers: all, nodes, .. } = self.field;
-        let mut later = self.later[covers.later.clone()].iter().map(|&c| c as usize).peekable();
-        for c in covers.run.clone() {
-            while let Some(l) = later.next_if(|&l| nodes[l] < nodes[c]) {
-                if all[l].count > 0 {
-                    f(nodes[l], l, &all[l]);
-                }
-            }
-            if all[c].count > 0 {
-                f(nodes[c], c, &all[c]);
-            }
-        }
-        for l in later {
-            if all[l].count > 0 {
-                f(nodes[l], l, &all[l]);
-            }
-        }
+    pub fn in_node_order(&self, covers: &RowCovers) -> InNodeOrder<'_> {
+        InNodeOrder { field: self.field, run: covers.run.clone(), later: &self.later[covers.later.clone()] }
     }
+}
 
-    /// `f(node, cover index, cover)` for each cover of `covers` other than tombstones: the
-    /// run's in node order, then the later ones in node order.
+/// `CoverRows::in_node_order`.
+pub struct InNodeOrder<'a> {
+    field: &'a SolidField,
+    run: Range<usize>,
+    later: &'a [u32],
+}
+
+impl Iterator for InNodeOrder<'_> {
+    type Item = (usize, usize);
+
     #[inline(always)]
-    pub fn for_each(&self, covers: &RowCovers, mut f: impl FnMut(usize, usize, &Cover)) {
-        let SolidField { covers: all, nodes, .. } = self.field;
-        for c in covers.run.clone() {
-            let cover = &all[c];
-            if cover.count > 0 {
-                f(nodes[c], c, cover);
-            }
-        }
-        for &c in &self.later[covers.later.clone()] {
-            let c = c as usize;
-            let cover = &all[c];
-            if cover.count > 0 {
-                f(nodes[c], c, cover);
+    fn next(&mut self) -> Option<(usize, usize)> {
+        let SolidField { covers, nodes, .. } = self.field;
+        loop {
+            let c = match (self.run.start < self.run.end, self.later.first()) {
+                (true, Some(&l)) if nodes[l as usize] < nodes[self.run.start] => {
+                    self.later = &self.later[1..];
+                    l as usize
+                }
+                (true, _) => {
+                    self.run.start += 1;
+                    self.run.start - 1
+                }
+                (false, Some(&l)) => {
+                    self.later = &self.later[1..];
+                    l as usize
+                }
+                (false, None) => return None,
+            };
+            if covers[c].count > 0 {
+                return Some((nodes[c], c));
             }
         }
     }
@@ -175,19 +173,18 @@ pub(super) mod tests {
         for z in 0..grid.n[2] {
             for y in 1..=ny {
                 let mut covers = rows.row(z * ny + y - 1);
-                rows.for_each_in_node_order(&covers, |n, c, _| in_order.push((n, c)));
+                in_order.extend(rows.in_node_order(&covers));
                 let start = grid.index(1, y, z);
                 let mut row = Vec::new();
                 for first in (0..nx).step_by(7).map(|x| start + x) {
                     let end = (first + 7).min(start + nx);
                     let chunk = rows.take(&mut covers, end);
-                    rows.for_each(&chunk, |n, c, _| {
+                    for (n, c) in rows.in_node_order(&chunk) {
                         assert!((first..end).contains(&n), "node {n} is not in chunk {first}..{end}");
                         row.push((n, c));
-                    });
+                    }
                 }
                 assert!(covers.is_empty(), "the chunks leave covers of row (y, z) = ({y}, {z})");
-                row.sort_unstable();
                 by_chunks.extend(row);
             }
         }
@@ -209,7 +206,7 @@ pub(super) mod tests {
         let rows = CoverRows::new(&grid, &field);
         let mut visited = Vec::new();
         for row in 0..grid.n[1] * grid.n[2] {
-            rows.for_each_in_node_order(&rows.row(row), |n, _, _| visited.push(n));
+            visited.extend(rows.in_node_order(&rows.row(row)).map(|(n, _)| n));
         }
         // node order, the halo nodes (x = 0 and x = nx + 1) left out
         assert_eq!(visited, vec![grid.index(1, 1, 0), grid.index(3, 2, 1), grid.index(5, 4, 2)]);

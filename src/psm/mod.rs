@@ -11,7 +11,7 @@ mod reference_mapping;
 mod scheme;
 mod solid_field;
 
-pub use cover_rows::{CoverRows, RowCovers};
+pub use cover_rows::{CoverRows, InNodeOrder, RowCovers};
 pub use fraction::solid_fraction;
 pub use mapping::{map_spheres, LatticeSphere};
 pub use momentum::{momentum_exchange, MomentumExchange, RowLoad, RowLoads, SphereMomentum};

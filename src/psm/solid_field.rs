@@ -203,6 +203,14 @@ impl<T> Disjoint<T> {
     }
 
     /// # Safety
+    /// No other thread may write index `i` while the reference lives.
+    #[inline(always)]
+    unsafe fn get(&self, i: usize) -> &T {
+        assert!(i < self.len);
+        &*self.ptr.add(i)
+    }
+
+    /// # Safety
     /// No other thread may access index `i` while the reference lives.
     #[inline(always)]
     #[allow(clippy::mut_from_ref)]
@@ -283,23 +291,22 @@ impl SolidField {
     /// entries rebuilt from the node lists of all its entries (but one that a changed entry
     /// left, which `patch` rebuilds after).
     pub(super) fn update_in_place(&mut self, entries: &[usize]) {
-        let mut shared: Vec<u32> = Vec::new();
-        for &j in entries {
-            shared.extend(self.sphere_slots[j].iter().map(|&(c, _)| c).filter(|&c| self.covers[c as usize].count > 1));
-        }
-        shared.sort_unstable();
-        shared.dedup();
         let covers = Disjoint::new(&mut self.covers);
         let (mapped, slots, nodes) = (&self.mapped, &self.sphere_slots, &self.nodes);
-        let alone = |&j: &usize| {
+        // the covers an entry holds alone take its new fractions; its shared ones are listed
+        let alone = |mut shared: Vec<u32>, &j: &usize| {
             for (&(c, _), &(_, eps)) in slots[j].iter().zip(&mapped[j]) {
+                // SAFETY: this pass writes only the covers of one entry, each from that entry
+                if unsafe { covers.get(c as usize) }.count > 1 {
+                    shared.push(c);
+                    continue;
+                }
                 // SAFETY: a cover of one entry is that entry's alone
                 let cover = unsafe { covers.get_mut(c as usize) };
-                if cover.count == 1 {
-                    cover.eps[0] = eps;
-                    cap_fractions(cover);
-                }
+                cover.eps[0] = eps;
+                cap_fractions(cover);
             }
+            shared
         };
         let rebuild = |&c: &u32| {
             // SAFETY: each shared cover comes once
@@ -316,16 +323,24 @@ impl SolidField {
             cap_fractions(cover);
         };
         #[cfg(feature = "parallel")]
+        let mut shared: Vec<u32> = {
+            use rayon::prelude::*;
+            entries.par_iter().fold(Vec::new, alone).reduce(Vec::new, |mut a, b| {
+                a.extend(b);
+                a
+            })
+        };
+        #[cfg(not(feature = "parallel"))]
+        let mut shared: Vec<u32> = entries.iter().fold(Vec::new(), alone);
+        shared.sort_unstable();
+        shared.dedup();
+        #[cfg(feature = "parallel")]
         {
             use rayon::prelude::*;
-            entries.par_iter().for_each(alone);
             shared.par_iter().for_each(rebuild);
         }
         #[cfg(not(feature = "parallel"))]
-        {
-            entries.iter().for_each(alone);
-            shared.iter().for_each(rebuild);
-        }
+        shared.iter().for_each(rebuild);
     }
 
     /// Patch in `changed` entries (ascending) whose node lists in `mapped` are new (their old

@@ -48,6 +48,8 @@ pub struct RowScratch {
     pub(super) b: [f64; CHUNK],
     pub(super) us: [[f64; CHUNK]; 3],
     pub(super) p: [[f64; CHUNK]; 3],
+    /// The node's position less the first sphere's centre (for its torque).
+    pub(super) lever: [[f64; CHUNK]; 3],
     /// The loads of the row's covered nodes on their spheres.
     pub(super) loads: RowLoads,
 }
@@ -62,6 +64,7 @@ impl RowScratch {
             b: [0.0; CHUNK],
             us: [[0.0; CHUNK]; 3],
             p: [[0.0; CHUNK]; 3],
+            lever: [[0.0; CHUNK]; 3],
             loads: RowLoads::default(),
         })
     }

@@ -6,9 +6,9 @@
 //! operators take `collide_node` node by node.
 
 use super::row::{RowScratch, CHUNK};
-use super::sweep::{add_node_loads, Sweep};
+use super::sweep::Sweep;
 use crate::lattice::{Stored, Q};
-use crate::psm::{add_superposition, weighting, CoverRows, RowCovers, SolidOperator, MAX_COVER};
+use crate::psm::{add_superposition, weighting, CoverRows, RowCovers, SolidOperator};
 
 /// The weight B and solid velocity of each node's first sphere for nodes `0..len` of the
 /// chunk (first node `first`, x offset `x0`; its covers `covers`), 0 on fluid nodes, and 0 on
@@ -35,10 +35,14 @@ pub(super) fn first_spheres<T: Stored>(
         covered = true;
         let cover = &solids.covers[c];
         let x = n - first;
-        let velocity = solids.solid_velocities(cover, sweep.grid.position(x0 + x + 1, y, z));
+        // as `SolidField::solid_velocities` computes the first sphere's
+        let (position, sphere) = (sweep.grid.position(x0 + x + 1, y, z), &solids.spheres[cover.sphere[0] as usize]);
+        let lever = [0, 1, 2].map(|k| position[k] - sphere.centre[k]);
+        let velocity = sphere.surface_velocity(lever);
         s.b[x] = weighting(collision.weighting, cover.eps[0], collision.tau);
         for k in 0..3 {
-            s.us[k][x] = velocity[0][k];
+            s.us[k][x] = velocity[k];
+            s.lever[k][x] = lever[k];
         }
     }
     covered
@@ -85,22 +89,25 @@ pub(super) fn covered_nodes<T: Stored>(
     for (n, c) in rows.in_node_order(covers) {
         let cover = &solids.covers[c];
         let x = n - first;
-        let position = sweep.grid.position(x0 + x + 1, y, z);
-        let mut momentum = [[0.0; 3]; MAX_COVER];
-        momentum[0] = [s.p[0][x], s.p[1][x], s.p[2][x]];
+        let momentum = [s.p[0][x], s.p[1][x], s.p[2][x]];
+        // the loads in slot order, as `add_node_loads` adds them; the first sphere's lever arm
+        // is the one `first_spheres` kept
+        s.loads.add_at(cover.sphere[0], [s.lever[0][x], s.lever[1][x], s.lever[2][x]], momentum);
         if cover.count > 1 {
+            let position = sweep.grid.position(x0 + x + 1, y, z);
             let velocity = solids.solid_velocities(cover, position);
             let u = [s.u[0][x], s.u[1][x], s.u[2][x]];
             let mut post: [f64; Q] = std::array::from_fn(|i| s.post[i][x]);
             for k in 1..cover.count {
                 let b = weighting(collision.weighting, cover.eps[k], collision.tau);
-                momentum[k] = add_superposition(b, s.rho[x], u, velocity[k], &mut post);
+                let further = add_superposition(b, s.rho[x], u, velocity[k], &mut post);
+                let j = cover.sphere[k];
+                s.loads.add(j, position, solids.spheres[j as usize].centre, further);
             }
             for i in 0..Q {
                 s.post[i][x] = post[i];
             }
         }
-        add_node_loads(solids, cover, position, &momentum, &mut s.loads);
     }
     true
 }

@@ -39,6 +39,13 @@ impl RowLoads {
     /// `centre`).
     #[inline(always)]
     pub fn add(&mut self, sphere: u32, position: [f64; 3], centre: [f64; 3], force: [f64; 3]) {
+        let lever = [position[0] - centre[0], position[1] - centre[1], position[2] - centre[2]];
+        self.add_at(sphere, lever, force);
+    }
+
+    /// `add` with the lever arm `lever` = position - centre given.
+    #[inline(always)]
+    pub fn add_at(&mut self, sphere: u32, lever: [f64; 3], force: [f64; 3]) {
         let recent = self.0.len().saturating_sub(RECENT);
         let k = match self.0[recent..].iter().rposition(|e| e.sphere == sphere) {
             Some(k) => recent + k,
@@ -48,9 +55,8 @@ impl RowLoads {
             }
         };
         let m = &mut self.0[k].load;
-        let lever = Vector3::from(position) - Vector3::from(centre);
         let f = Vector3::from(force);
-        let t = lever.cross(&f);
+        let t = Vector3::from(lever).cross(&f);
         for d in 0..3 {
             m.force[d] += f[d];
             m.torque[d] += t[d];

@@ -2,8 +2,9 @@
 //! superposition operator each covered node adds `B_s (f^eq(rho, u_s) - f^eq(rho, u))` per
 //! sphere to its relaxed populations: the first sphere of every node inside the blocks, as
 //! vectors (its weight and solid velocity gathered here before them, `first_spheres`), further
-//! spheres and the momentum exchange node by node after them (`covered_nodes`); the other
-//! operators take `collide_node` node by node.
+//! spheres and the loads on the spheres node by node after them (`covered_nodes`); the other
+//! operators take `collide_node` node by node. Both passes visit only the chunk's covers
+//! (`CoverRows`).
 
 use super::row::{RowScratch, CHUNK};
 use super::sweep::Sweep;
@@ -12,7 +13,8 @@ use crate::psm::{add_superposition, weighting, CoverRows, RowCovers, SolidOperat
 
 /// The weight B and solid velocity of each node's first sphere for nodes `0..len` of the
 /// chunk (first node `first`, x offset `x0`; its covers `covers`), 0 on fluid nodes, and 0 on
-/// up to `reach` nodes past the chunk (the last block may compute them). Returns whether the
+/// up to `reach` nodes past the chunk (the last block may compute them); and the covered
+/// nodes' lever arms from the first sphere's centre (for its torque). Returns whether the
 /// chunk has a covered node.
 #[inline(always)]
 pub(super) fn first_spheres<T: Stored>(
@@ -58,9 +60,9 @@ fn cover_rows<'a, T>(sweep: &'a Sweep<T>) -> &'a CoverRows<'a> {
 /// covers `covers`). With the superposition operator the blocks added each node's first sphere
 /// `B_s (f^eq(u_s) - f^eq(u))` to the relaxed populations and left its momentum in the scratch;
 /// here the further spheres of shared nodes are added node by node, in slot order as
-/// `psm_collide` adds them, and each node's momentum exchange is added to the row's loads. With the other operators each
-/// covered node takes `collide_node` from the streamed-in populations. Returns whether those
-/// nodes are sound (the blocks checked the rest).
+/// `psm_collide` adds them, and each node's momentum exchange goes to the row's loads. With the
+/// other operators each covered node takes `collide_node` from the streamed-in populations.
+/// Returns whether those nodes are sound (the blocks checked the rest).
 #[inline(always)]
 pub(super) fn covered_nodes<T: Stored>(
     sweep: &Sweep<T>,

@@ -201,7 +201,7 @@ unsafe fn row<T: Stored, V: Lane>(sweep: &Sweep<T>, y: usize, z: usize, s: &mut 
     let line = 64 / std::mem::size_of::<T>();
     let misaligned = (sweep.out.address(start) % 64) / std::mem::size_of::<T>();
     let head = if misaligned == 0 { 0 } else { (line - misaligned).min(nx) };
-    let cover_rows = sweep.cover_rows.as_ref().expect("the row kernel's sweep has the rows' covers");
+    let cover_rows = sweep.cover_rows();
     let mut covers = cover_rows.row(z * grid.n[1] + y - 1);
     // the blocks read each source's run of the row unchecked
     assert!(sources.iter().all(|s| s.start + nx <= sweep.src.len()), "a source run leaves the populations");
@@ -210,8 +210,7 @@ unsafe fn row<T: Stored, V: Lane>(sweep: &Sweep<T>, y: usize, z: usize, s: &mut 
     while x0 < nx {
         let len = if x0 == 0 && head > 0 { head } else { CHUNK.min(nx - x0) };
         // SAFETY: the caller's promise.
-        let chunk_covers =
-            if covers.is_empty() { RowCovers::default() } else { cover_rows.take(&mut covers, start + x0 + len) };
+        let chunk_covers = cover_rows.take(&mut covers, start + x0 + len);
         sound &= unsafe {
             chunk::<T, V>(sweep, &sources, (y, z, &chunk_covers), start, x0, len, s, streaming && len == CHUNK)
         };

@@ -9,7 +9,7 @@
 use super::row::{RowScratch, CHUNK};
 use super::sweep::Sweep;
 use crate::lattice::{Stored, Q};
-use crate::psm::{add_superposition, weighting, CoverRows, RowCovers, SolidOperator};
+use crate::psm::{add_superposition, weighting, RowCovers, SolidOperator};
 
 /// The weight B and solid velocity of each node's first sphere for nodes `0..len` of the
 /// chunk (first node `first`, x offset `x0`; its covers `covers`), 0 on fluid nodes, and 0 on
@@ -33,13 +33,13 @@ pub(super) fn first_spheres<T: Stored>(
         s.us[k][..end].fill(0.0);
     }
     let mut covered = false;
-    for (n, c) in cover_rows(sweep).in_node_order(covers) {
+    for (n, c) in sweep.cover_rows().in_node_order(covers) {
         covered = true;
         let cover = &solids.covers[c];
         let x = n - first;
         // as `SolidField::solid_velocities` computes the first sphere's
-        let (position, sphere) = (sweep.grid.position(x0 + x + 1, y, z), &solids.spheres[cover.sphere[0] as usize]);
-        let lever = [0, 1, 2].map(|k| position[k] - sphere.centre[k]);
+        let sphere = &solids.spheres[cover.sphere[0] as usize];
+        let lever = sphere.lever(sweep.grid.position(x0 + x + 1, y, z));
         let velocity = sphere.surface_velocity(lever);
         s.b[x] = weighting(collision.weighting, cover.eps[0], collision.tau);
         for k in 0..3 {
@@ -48,12 +48,6 @@ pub(super) fn first_spheres<T: Stored>(
         }
     }
     covered
-}
-
-/// The covers of the sweep's rows (the row kernel's sweep has them).
-#[inline(always)]
-fn cover_rows<'a, T>(sweep: &'a Sweep<T>) -> &'a CoverRows<'a> {
-    sweep.cover_rows.as_ref().expect("the row kernel's sweep has the rows' covers")
 }
 
 /// The covered nodes of the chunk after its blocks (first node `first`, x offset `x0`; its
@@ -73,7 +67,7 @@ pub(super) fn covered_nodes<T: Stored>(
     x0: usize,
 ) -> bool {
     let (solids, collision) = (sweep.solids, sweep.collision);
-    let rows = cover_rows(sweep);
+    let rows = sweep.cover_rows();
     // in node order: the order in which each sphere's loads are summed
     if collision.solid != SolidOperator::Superposition {
         let mut sound = true;
@@ -94,7 +88,7 @@ pub(super) fn covered_nodes<T: Stored>(
         let momentum = [s.p[0][x], s.p[1][x], s.p[2][x]];
         // the loads in slot order, as `add_node_loads` adds them; the first sphere's lever arm
         // is the one `first_spheres` kept
-        s.loads.add_at(cover.sphere[0], [s.lever[0][x], s.lever[1][x], s.lever[2][x]], momentum);
+        s.loads.add(cover.sphere[0], [s.lever[0][x], s.lever[1][x], s.lever[2][x]], momentum);
         if cover.count > 1 {
             let position = sweep.grid.position(x0 + x + 1, y, z);
             let velocity = solids.solid_velocities(cover, position);
@@ -104,7 +98,7 @@ pub(super) fn covered_nodes<T: Stored>(
                 let b = weighting(collision.weighting, cover.eps[k], collision.tau);
                 let further = add_superposition(b, s.rho[x], u, velocity[k], &mut post);
                 let j = cover.sphere[k];
-                s.loads.add(j, position, solids.spheres[j as usize].centre, further);
+                s.loads.add(j, solids.spheres[j as usize].lever(position), further);
             }
             for i in 0..Q {
                 s.post[i][x] = post[i];

@@ -144,7 +144,7 @@ pub(super) fn add_node_loads(
 ) {
     for k in 0..cover.count {
         let j = cover.sphere[k];
-        loads.add(j, position, solids.spheres[j as usize].centre, momentum[k]);
+        loads.add(j, solids.spheres[j as usize].lever(position), momentum[k]);
     }
 }
 
@@ -167,7 +167,13 @@ pub(super) struct Sweep<'a, T> {
     pub cover_rows: Option<CoverRows<'a>>,
 }
 
-impl<T: Stored> Sweep<'_, T> {
+impl<'a, T: Stored> Sweep<'a, T> {
+    /// The covers of the rows (the row kernel's sweep has them).
+    #[inline(always)]
+    pub fn cover_rows(&self) -> &CoverRows<'a> {
+        self.cover_rows.as_ref().expect("the row kernel's sweep has the rows' covers")
+    }
+
     /// Collide node `n` at (x, y, z) from its streamed-in populations `f` into `fpost` (and,
     /// for a covered node, add its momentum exchange to the row's `loads`). Returns whether the
     /// node is sound.

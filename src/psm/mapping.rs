@@ -21,6 +21,13 @@ pub struct LatticeSphere {
 }
 
 impl LatticeSphere {
+    /// The offset of `position` from the centre (the lever arm of a load there).
+    #[inline(always)]
+    pub fn lever(&self, position: [f64; 3]) -> [f64; 3] {
+        let c = self.centre;
+        [position[0] - c[0], position[1] - c[1], position[2] - c[2]]
+    }
+
     /// Solid velocity u_s = v + omega x r at offset r from the centre.
     #[inline(always)]
     pub fn surface_velocity(&self, r: [f64; 3]) -> [f64; 3] {

@@ -35,17 +35,10 @@ impl RowLoads {
         self.0.clear();
     }
 
-    /// Add the momentum `force` that the node at `position` gives sphere `sphere` (centre
-    /// `centre`).
+    /// Add the momentum `force` that a node gives sphere `sphere`, at lever arm `lever` (the
+    /// node's position less the sphere's centre, `LatticeSphere::lever`).
     #[inline(always)]
-    pub fn add(&mut self, sphere: u32, position: [f64; 3], centre: [f64; 3], force: [f64; 3]) {
-        let lever = [position[0] - centre[0], position[1] - centre[1], position[2] - centre[2]];
-        self.add_at(sphere, lever, force);
-    }
-
-    /// `add` with the lever arm `lever` = position - centre given.
-    #[inline(always)]
-    pub fn add_at(&mut self, sphere: u32, lever: [f64; 3], force: [f64; 3]) {
+    pub fn add(&mut self, sphere: u32, lever: [f64; 3], force: [f64; 3]) {
         let recent = self.0.len().saturating_sub(RECENT);
         let k = match self.0[recent..].iter().rposition(|e| e.sphere == sphere) {
             Some(k) => recent + k,
@@ -112,8 +105,8 @@ mod tests {
     #[test]
     fn lever_arm() {
         let mut row = RowLoads::default();
-        // node at (2.5, 1.5, 1.5), centre (1.5, 1.5, 1.5): r = (1, 0, 0), F = (0, 2, 0)
-        row.add(0, [2.5, 1.5, 1.5], [1.5, 1.5, 1.5], [0.0, 2.0, 0.0]);
+        // r = (1, 0, 0), F = (0, 2, 0)
+        row.add(0, [1.0, 0.0, 0.0], [0.0, 2.0, 0.0]);
         let exchange = MomentumExchange { rows: vec![row] };
         let mut out = [SphereMomentum::default()];
         momentum_exchange(&exchange, &mut out);
@@ -127,8 +120,7 @@ mod tests {
     #[test]
     fn rows_add_in_node_order_then_row_order() {
         let f = |k: u32| [1.0 / (k + 3) as f64, 0.1 * k as f64, 1e-3 * (k * k) as f64];
-        let centre = |s: u32| [s as f64 * 1.25, 0.5, -0.25];
-        let position = |k: u32| [0.5 + k as f64, 0.5 + (k % 3) as f64, 1.5];
+        let lever = |k: u32, s: u32| [0.5 + k as f64 - 1.25 * s as f64, (k % 3) as f64, 1.75];
         // three rows: spheres 2, 0, 2, 1, 0 along the first; 1 alone; 0 and 2
         let rows = [vec![2, 0, 2, 1, 0], vec![1], vec![0, 2, 2]];
         let mut exchange = MomentumExchange::for_rows(rows.len());
@@ -137,9 +129,8 @@ mod tests {
         for (r, spheres) in rows.iter().enumerate() {
             let mut partial = [SphereMomentum::default(); 4];
             for &s in spheres {
-                exchange.rows[r].add(s, position(k), centre(s), f(k));
-                let lever = Vector3::from(position(k)) - Vector3::from(centre(s));
-                let t = lever.cross(&Vector3::from(f(k)));
+                exchange.rows[r].add(s, lever(k, s), f(k));
+                let t = Vector3::from(lever(k, s)).cross(&Vector3::from(f(k)));
                 for d in 0..3 {
                     partial[s as usize].force[d] += f(k)[d];
                     partial[s as usize].torque[d] += t[d];

@@ -133,8 +133,7 @@ impl SolidField {
         let mut u = [[0.0; 3]; MAX_COVER];
         for s in 0..cover.count {
             let sphere = &self.spheres[cover.sphere[s] as usize];
-            let c = sphere.centre;
-            u[s] = sphere.surface_velocity([position[0] - c[0], position[1] - c[1], position[2] - c[2]]);
+            u[s] = sphere.surface_velocity(sphere.lever(position));
         }
         u
     }

@@ -83,7 +83,8 @@ fn main() {
         solid: SolidOperator::Superposition,
         weighting: Weighting::SolidFraction,
     };
-    let all = [[128, 2, 4], [480, 48, 12], [480, 480, 12]];
+    // the last: paper-length rows whose two single-precision grids fit in L2 (compute cost)
+    let all = [[128, 2, 4], [480, 48, 12], [480, 480, 12], [480, 8, 8]];
     if std::env::args().any(|a| a == "spheres") {
         let reps = std::env::var("REPS").ok().and_then(|r| r.parse().ok()).unwrap_or(10);
         return with_spheres(&collision, reps);

@@ -38,14 +38,92 @@ fn copy_bandwidth(n: usize, reps: usize, threads: usize) -> f64 {
     2.0 * (n * 8) as f64 / best
 }
 
+/// The sweep's memory traffic without its arithmetic: each interior row's 19 source runs (the
+/// row shifted by c_i, in the populations' layout) copied to the row's 19 output runs, a chunk
+/// of 64 nodes at a time across the directions as the row kernel goes, whole output cache
+/// lines with streaming stores (AVX-512; plain copies without it). Best of `reps`, in node
+/// updates per second: the ceiling of this layout's sweep, with its 38 streams per thread.
+fn sweep_traffic<T: Copy + Default + Send + Sync>(grid: &Grid, reps: usize) -> f64 {
+    use lbspinner::lattice::{C, Q};
+    use rayon::prelude::*;
+    let stride = grid.n_nodes().next_multiple_of(16);
+    let src = vec![T::default(); Q * stride + 64];
+    let mut dst = vec![T::default(); Q * stride + 64];
+    let rows: Vec<(usize, usize)> = (0..grid.n[2]).flat_map(|z| (1..=grid.n[1]).map(move |y| (y, z))).collect();
+    let out = dst.as_mut_ptr() as usize;
+    let nx = grid.n[0];
+    let size = std::mem::size_of::<T>();
+    let mut best = f64::INFINITY;
+    for _ in 0..reps {
+        let t = Instant::now();
+        rows.par_iter().for_each(|&(y, z)| {
+            let start = grid.index(1, y, z);
+            // the row shifted by c_i; through a z wall, the row itself (as bounce-back reads it)
+            let sources: [usize; Q] = std::array::from_fn(|i| {
+                let zs = z as isize - C[i][2] as isize;
+                let (xs, ys) = ((1 - C[i][0]) as usize, (y as isize - C[i][1] as isize) as usize);
+                i * stride + if (0..grid.n[2] as isize).contains(&zs) { grid.index(xs, ys, zs as usize) } else { start }
+            });
+            let mut x0 = 0;
+            while x0 < nx {
+                let len = 64.min(nx - x0);
+                for i in 0..Q {
+                    let from = &src[sources[i] + x0..][..len];
+                    // SAFETY: each row's output runs are written by that row only.
+                    let to =
+                        unsafe { std::slice::from_raw_parts_mut((out as *mut T).add(i * stride + start + x0), len) };
+                    copy_run(from, to, size);
+                }
+                x0 += len;
+            }
+        });
+        #[cfg(target_arch = "x86_64")]
+        // SAFETY: sfence has no preconditions.
+        unsafe {
+            std::arch::x86_64::_mm_sfence()
+        };
+        best = best.min(t.elapsed().as_secs_f64());
+    }
+    std::hint::black_box(&dst);
+    grid.n_interior() as f64 / best
+}
+
+/// Copy `from` to `to`: the whole 64-byte lines of `to` with streaming stores where the CPU
+/// has AVX-512, the rest with plain stores.
+fn copy_run<T: Copy>(from: &[T], to: &mut [T], size: usize) {
+    #[cfg(target_arch = "x86_64")]
+    if std::arch::is_x86_feature_detected!("avx512f") {
+        let head = ((64 - to.as_ptr() as usize % 64) % 64 / size).min(to.len());
+        let lines = (to.len() - head) * size / 64;
+        let body = lines * 64 / size;
+        to[..head].copy_from_slice(&from[..head]);
+        // SAFETY: the CPU has AVX-512; `to[head..head + body]` is aligned whole lines.
+        unsafe { stream_lines(from[head..].as_ptr() as *const u8, to[head..].as_mut_ptr() as *mut u8, lines) };
+        to[head + body..].copy_from_slice(&from[head + body..]);
+        return;
+    }
+    to.copy_from_slice(from);
+}
+
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx512f")]
+unsafe fn stream_lines(from: *const u8, to: *mut u8, lines: usize) {
+    use std::arch::x86_64::{__m512i, _mm512_loadu_si512, _mm512_stream_si512};
+    for k in 0..lines {
+        let v = _mm512_loadu_si512(from.add(64 * k) as *const __m512i);
+        _mm512_stream_si512(to.add(64 * k) as *mut __m512i, v);
+    }
+}
+
 /// The plain sweep (no spheres, no halo exchange) in each storage precision, with each
 /// instruction set this CPU has, with and without streaming stores: MLUPS and the fraction of
 /// the bandwidth limit at the precision's bytes per update (304 B double, 152 B single).
-fn kernel_variants(grid: &Grid, collision: &Collision, steps: usize, bw: f64) {
+fn kernel_variants(grid: &Grid, collision: &Collision, steps: usize, bw: f64, traffic: [f64; 2]) {
     use lbspinner::fluid::{stream_collide_with, Isa, RowKernel};
     let nodes = grid.n_interior() as f64;
     let solids = lbspinner::psm::SolidField::empty(grid.n_nodes());
-    for (precision, bytes) in [(Precision::Double, 304.0), (Precision::Single, 152.0)] {
+    for (precision, bytes, traffic) in [(Precision::Double, 304.0, traffic[0]), (Precision::Single, 152.0, traffic[1])]
+    {
         let fluid = LbFluid::with_precision(grid.clone(), *collision, precision);
         let (mut a, mut b) = (fluid.f.clone(), fluid.f.clone());
         for isa in Isa::available() {
@@ -60,9 +138,10 @@ fn kernel_variants(grid: &Grid, collision: &Collision, steps: usize, bw: f64) {
                 }
                 let mlups = nodes / best / 1e6;
                 println!(
-                    "  sweep {precision:?} {isa:?}{}: {mlups:6.2} MLUPS, {:.1}% of the {bytes} B limit (best of {steps})",
+                    "  sweep {precision:?} {isa:?}{}: {mlups:6.2} MLUPS, {:.1}% of the {bytes} B limit, {:.1}% of the traffic alone (best of {steps})",
                     if streaming { " streaming" } else { "" },
-                    100.0 * mlups / (bw / bytes / 1e6)
+                    100.0 * mlups / (bw / bytes / 1e6),
+                    100.0 * mlups / (traffic / 1e6)
                 );
             }
         }
@@ -198,7 +277,15 @@ fn main() {
             100.0 * mlups / (bw / 304e6)
         );
     }
-    kernel_variants(&grid, &collision, steps, bw);
+    let traffic = [sweep_traffic::<f64>(&grid, 5), sweep_traffic::<f32>(&grid, 5)];
+    println!(
+        "the sweep's traffic alone (19 shifted runs in, 19 out, streaming stores): {:.1} MLUPS double ({:.1} GB/s at 304 B), {:.1} MLUPS single ({:.1} GB/s at 152 B)",
+        traffic[0] / 1e6,
+        traffic[0] * 304e-9,
+        traffic[1] / 1e6,
+        traffic[1] * 152e-9
+    );
+    kernel_variants(&grid, &collision, steps, bw, traffic);
     // (precision, LB step with spheres in seconds)
     let mut lb_step_with_spheres = Vec::new();
     for (precision, bytes) in [(Precision::Double, 304.0), (Precision::Single, 152.0)] {

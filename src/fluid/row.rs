@@ -6,20 +6,20 @@
 //! bounce-back); with periodic z, the row of the wrapped plane. The kernel takes a chunk's nodes
 //! in blocks of `V::N` (8 with AVX-512, 4 with AVX2, 2 with SSE2; `lattice::lanes`): a block
 //! loads its 19 runs into vector registers (converting single-precision storage to f64),
-//! computes density and velocity, relaxes direction pair by direction pair (f^eq of -c_i shares
-//! all but the sign of 3 c_i.u with f^eq of c_i), adds a covered node's first-sphere PSM term,
+//! computes density, velocity and the BGK relaxation (`lattice::bgk`, pair by pair of opposite
+//! directions), adds a covered node's first-sphere PSM term,
 //! and leaves the post-collision block in an L1-resident scratch. The chunk's further spheres
 //! and momentum exchange follow (`row_psm.rs`), then its 19 runs are written out, with streaming
 //! (non-temporal) stores for whole cache lines when the populations are far larger than the
 //! caches. The instruction set is chosen at run time.
 //!
-//! Every expression is `moments`, `equilibrium` and `collide_node`'s with the terms of c_i = 0
-//! left out and +-1 products written as sums and differences, in the same order, once over
-//! `Lane` for every width; the IEEE results are the same, so the nodes come out bitwise as node
-//! by node.
+//! The moments and the relaxation are `collide_node`'s own functions (`lattice::bgk`, written
+//! once over `Lane` for every width), and the PSM term is `psm_collide`'s; the IEEE results are
+//! the same, so the nodes come out bitwise as node by node.
 
 use super::row_psm::{covered_nodes, first_spheres};
 use super::sweep::Sweep;
+use crate::lattice::bgk::{bgk, lane_moments};
 use crate::lattice::lanes::Lane;
 #[cfg(target_arch = "x86_64")]
 use crate::lattice::lanes::{V2, V4, V8};
@@ -205,14 +205,21 @@ unsafe fn row<T: Stored, V: Lane>(sweep: &Sweep<T>, y: usize, z: usize, s: &mut 
     let mut covers = cover_rows.row(z * grid.n[1] + y - 1);
     // the blocks read each source's run of the row unchecked
     assert!(sources.iter().all(|s| s.start + nx <= sweep.src.len()), "a source run leaves the populations");
+    // only rows next to a moving wall add its momentum (a variant of the kernel without it)
+    let walls = sources.iter().any(|s| s.wall.is_some());
     let mut sound = true;
     let mut x0 = 0;
     while x0 < nx {
         let len = if x0 == 0 && head > 0 { head } else { CHUNK.min(nx - x0) };
         // SAFETY: the caller's promise.
         let chunk_covers = cover_rows.take(&mut covers, start + x0 + len);
+        let (covers, whole_lines) = ((y, z, &chunk_covers), streaming && len == CHUNK);
         sound &= unsafe {
-            chunk::<T, V>(sweep, &sources, (y, z, &chunk_covers), start, x0, len, s, streaming && len == CHUNK)
+            if walls {
+                chunk::<T, V, true>(sweep, &sources, covers, start, x0, len, s, whole_lines)
+            } else {
+                chunk::<T, V, false>(sweep, &sources, covers, start, x0, len, s, whole_lines)
+            }
         };
         x0 += len;
     }
@@ -223,13 +230,14 @@ unsafe fn row<T: Stored, V: Lane>(sweep: &Sweep<T>, y: usize, z: usize, s: &mut 
 }
 
 /// Stream and collide nodes `x0 .. x0 + len` (0-based) of the row starting at `start`
-/// (`covers`: the covers of these nodes).
+/// (`covers`: the covers of these nodes). `WALLS`: some source runs through a moving wall and
+/// takes its momentum (`Source::wall`); without, the blocks skip the test.
 ///
 /// # Safety
 /// The CPU has `V`'s instruction set, and each source holds the row's run (`row` checks).
 #[inline(always)]
 #[allow(clippy::too_many_arguments)]
-unsafe fn chunk<T: Stored, V: Lane>(
+unsafe fn chunk<T: Stored, V: Lane, const WALLS: bool>(
     sweep: &Sweep<T>,
     sources: &[Source; Q],
     (y, z, covers): (usize, usize, &RowCovers),
@@ -262,13 +270,13 @@ unsafe fn chunk<T: Stored, V: Lane>(
             break;
         };
         // SAFETY: the caller's promises; nodes at..at + V::N are in the row.
-        sound &= unsafe { block::<T, V>(data, sources, (x0 + at, at), s, constants, pass) };
+        sound &= unsafe { block::<T, V, WALLS>(data, sources, (x0 + at, at), s, constants, pass) };
         x = at + V::N;
     }
     // rows shorter than a block: node by node
     for x in x..len {
         // SAFETY: f64 needs no instruction set; node x is in the row.
-        sound &= unsafe { block::<T, f64>(data, sources, (x0 + x, x), s, constants, pass) };
+        sound &= unsafe { block::<T, f64, WALLS>(data, sources, (x0 + x, x), s, constants, pass) };
     }
     let covered_sound = !(pass.first_sphere || pass.f) || covered_nodes(sweep, s, (y, z), covers, first, x0);
 
@@ -279,10 +287,12 @@ unsafe fn chunk<T: Stored, V: Lane>(
         let out = unsafe { sweep.out.slice_mut(i * stride + start + x0, len) };
         let post = &s.post[i][..len];
         if whole_lines {
-            let mut buf = [T::default(); CHUNK];
-            buf.iter_mut().zip(post).for_each(|(b, v)| *b = T::store(*v, W[i]));
-            // SAFETY: `row` aligned whole chunks to cache lines of the output.
-            unsafe { stream_lines(out, &buf) };
+            debug_assert!(len == CHUNK && (out.as_ptr() as usize).is_multiple_of(64));
+            for k in (0..CHUNK).step_by(V::N) {
+                // SAFETY: `row` aligned whole chunks to cache lines of the output, so each
+                // block of `V::N` values is aligned to its size; the CPU has V's instruction set.
+                unsafe { V::load(post.as_ptr().add(k), 0.0).stream(out.as_mut_ptr().add(k), W[i]) };
+            }
         } else {
             out.iter_mut().zip(post).for_each(|(o, v)| *o = T::store(*v, W[i]));
         }
@@ -309,7 +319,7 @@ struct Covered {
 /// The CPU has `V`'s instruction set, and each source holds the `V::N` values from `xr` on
 /// (`row` checks that each holds the row).
 #[inline(always)]
-unsafe fn block<T: Stored, V: Lane>(
+unsafe fn block<T: Stored, V: Lane, const WALLS: bool>(
     data: &[T],
     sources: &[Source; Q],
     (xr, x): (usize, usize),
@@ -322,8 +332,8 @@ unsafe fn block<T: Stored, V: Lane>(
         // SAFETY: the caller's promises.
         let v = unsafe { V::load(data.as_ptr().add(start + xr), w) };
         match wall {
-            None => v,
-            Some(wall) => v + unsafe { V::splat(wall) },
+            Some(wall) if WALLS => v + unsafe { V::splat(wall) },
+            _ => v,
         }
     };
     // written out: a loop over the directions would keep f in memory
@@ -348,23 +358,14 @@ unsafe fn block<T: Stored, V: Lane>(
         load(17),
         load(18),
     ];
-    let (rho, u, u2) = node_moments(|i| f[i]);
+    let (rho, u, u2) = lane_moments(|i| f[i]);
     let sound = V::sound(rho, u2, max_u2);
-    let usq = V::splat(1.5) * u2;
     if pass.f {
         for i in 0..Q {
             f[i].store(&mut s.f[i][x..]);
         }
     }
-    let omega = V::splat(omega);
-    let mut post = [V::splat(0.0); Q];
-    post[0] = bgk_rest(f[0], rho, usq, omega);
-    macro_rules! pair {
-        ($i:literal) => {
-            (post[$i], post[$i + 1]) = bgk_pair(W[$i], (f[$i], f[$i + 1]), rho, pair_cu::<$i, V>(u), usq, omega);
-        };
-    }
-    for_each_pair!(pair);
+    let mut post = bgk(&f, rho, u, u2, omega);
     if pass.first_sphere {
         rho.store(&mut s.rho[x..]);
         for d in 0..3 {
@@ -392,97 +393,6 @@ unsafe fn block<T: Stored, V: Lane>(
     sound
 }
 
-/// Density, velocity and u^2 of a lane of nodes, as `moments` and `collide_node` compute them:
-/// j = sum_i c_i f_i in direction order with the zero terms left out.
-#[inline(always)]
-fn node_moments<V: Lane>(v: impl Fn(usize) -> V) -> (V, [V; 3], V) {
-    let mut rho = v(0);
-    for i in 1..Q {
-        rho = rho + v(i);
-    }
-    let jx = v(1) - v(2) + v(7) - v(8) + v(9) - v(10) + v(11) - v(12) + v(13) - v(14);
-    let jy = v(3) - v(4) + v(7) - v(8) - v(9) + v(10) + v(15) - v(16) + v(17) - v(18);
-    let jz = v(5) - v(6) + v(11) - v(12) - v(13) + v(14) + v(15) - v(16) - v(17) + v(18);
-    let (vx, vy, vz) = (jx / rho, jy / rho, jz / rho);
-    (rho, [vx, vy, vz], vx * vx + vy * vy + vz * vz)
-}
-
-/// BGK relaxation of the rest population (c = 0).
-#[inline(always)]
-fn bgk_rest<V: Lane>(f: V, rho: V, usq: V, omega: V) -> V {
-    // SAFETY: a value of V exists, so the CPU has its instruction set.
-    let (w0, one) = unsafe { (V::splat(W[0]), V::splat(1.0)) };
-    let feq = w0 * rho * (one - usq);
-    f - omega * (f - feq)
-}
-
-/// BGK relaxation of the pair (c, -c) of weight `w`: f^eq of -c differs from f^eq of c only in
-/// the sign of 3 c.u.
-#[inline(always)]
-fn bgk_pair<V: Lane>(w: f64, (fi, fo): (V, V), rho: V, cu: V, usq: V, omega: V) -> (V, V) {
-    // SAFETY: as `bgk_rest`.
-    let [w, one, three, nine_halves] = [w, 1.0, 3.0, 4.5].map(|c| unsafe { V::splat(c) });
-    let wr = w * rho;
-    let (three, sq) = (three * cu, nine_halves * cu * cu);
-    let feq_i = wr * (one + three + sq - usq);
-    let feq_o = wr * (one - three + sq - usq);
-    (fi - omega * (fi - feq_i), fo - omega * (fo - feq_o))
-}
-
-/// c_i . u of the pair (i, i + 1) = (c, -c), written out (no products by 0 or +-1).
-#[inline(always)]
-fn pair_cu<const I: usize, V: Lane>([ux, uy, uz]: [V; 3]) -> V {
-    const { assert!(OPPOSITE[I] == I + 1) };
-    match I {
-        1 => ux,
-        3 => uy,
-        5 => uz,
-        7 => ux + uy,
-        9 => ux - uy,
-        11 => ux + uz,
-        13 => ux - uz,
-        15 => uy + uz,
-        17 => uy - uz,
-        _ => unreachable!("direction {I} does not start a pair"),
-    }
-}
-
-/// `$m!(i)` for the first direction i of each opposite pair (i, i + 1).
-macro_rules! for_each_pair {
-    ($m:ident) => {
-        $m!(1);
-        $m!(3);
-        $m!(5);
-        $m!(7);
-        $m!(9);
-        $m!(11);
-        $m!(13);
-        $m!(15);
-        $m!(17);
-    };
-}
-use for_each_pair;
-
-/// Copy `buf` to `out` (whole cache lines, `out` aligned to 64 bytes) with streaming stores.
-///
-/// # Safety
-/// `out` must start on a 64-byte boundary and `buf` fill whole cache lines.
-#[inline(always)]
-unsafe fn stream_lines<T: Copy>(out: &mut [T], buf: &[T; CHUNK]) {
-    #[cfg(target_arch = "x86_64")]
-    {
-        use std::arch::x86_64::{__m128i, _mm_loadu_si128, _mm_stream_si128};
-        let bytes = std::mem::size_of_val(buf);
-        debug_assert!(out.len() == CHUNK && (out.as_ptr() as usize).is_multiple_of(64) && bytes.is_multiple_of(64));
-        let (d, s) = (out.as_mut_ptr() as *mut __m128i, buf.as_ptr() as *const __m128i);
-        for k in 0..bytes / 16 {
-            _mm_stream_si128(d.add(k), _mm_loadu_si128(s.add(k)));
-        }
-    }
-    #[cfg(not(target_arch = "x86_64"))]
-    out.copy_from_slice(buf);
-}
-
 /// Order the row's streaming stores before anything the thread does next.
 #[inline(always)]
 fn fence() {
@@ -491,34 +401,4 @@ fn fence() {
     unsafe {
         std::arch::x86_64::_mm_sfence()
     };
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-    use crate::lattice::moments as lattice_moments;
-
-    /// The chunk's moments are `moments` to the bit (the order of the sums is the same).
-    #[test]
-    fn chunk_moments_are_the_node_moments_bitwise() {
-        let mut s = RowScratch::new();
-        let mut state = 0x9e3779b97f4a7c15u64;
-        for x in 0..CHUNK {
-            for i in 0..Q {
-                state ^= state << 13;
-                state ^= state >> 7;
-                state ^= state << 17;
-                s.f[i][x] = W[i] * (1.0 + 0.1 * ((state >> 11) as f64 / (1u64 << 53) as f64 - 0.5));
-            }
-        }
-        for x in 0..CHUNK {
-            let f: [f64; Q] = std::array::from_fn(|i| s.f[i][x]);
-            let (rho, u, _) = node_moments(|i| f[i]);
-            let (rho_node, j) = lattice_moments(&f);
-            assert_eq!(rho.to_bits(), rho_node.to_bits());
-            for k in 0..3 {
-                assert_eq!((j[k] / rho).to_bits(), u[k].to_bits(), "x {x} k {k}");
-            }
-        }
-    }
 }

@@ -5,8 +5,9 @@
 use super::row::RowScratch;
 pub use super::row::{Isa, RowKernel};
 use super::shared::SharedMut;
+use crate::lattice::bgk::{bgk, lane_moments};
 use crate::lattice::lanes::Lane;
-use crate::lattice::{equilibrium, moments, C, CS2, OPPOSITE, Q, W};
+use crate::lattice::{moments, C, CS2, OPPOSITE, Q, W};
 use crate::lattice::{Grid, Populations, Storage, Stored, ZBoundary};
 use crate::psm::{
     psm_collide, Cover, CoverRows, MomentumExchange, RowLoads, SolidField, SolidOperator, Weighting, MAX_COVER,
@@ -191,23 +192,19 @@ impl<'a, T: Stored> Sweep<'a, T> {
     ) -> bool {
         let collision = self.collision;
         let (forced, omega) = (self.forced, self.omega);
-        let mut feq = [0.0; Q];
         let mut source = [0.0; Q];
-        let (rho, j) = moments(f);
-        let mut u = [j[0] / rho, j[1] / rho, j[2] / rho];
+        let (rho, mut u, mut u2) = lane_moments(|i| f[i]);
         if forced {
             for k in 0..3 {
                 u[k] += 0.5 * collision.body_force[k] / rho;
             }
+            u2 = u[0] * u[0] + u[1] * u[1] + u[2] * u[2];
             guo_source(collision.tau, collision.body_force, u, &mut source);
         }
-        let sound = f64::sound(rho, u[0] * u[0] + u[1] * u[1] + u[2] * u[2], self.max_u2);
-        equilibrium(rho, u, &mut feq);
+        let sound = f64::sound(rho, u2, self.max_u2);
         match self.solids.cover_of(n) {
             None => {
-                for i in 0..Q {
-                    fpost[i] = f[i] - omega * (f[i] - feq[i]);
-                }
+                *fpost = bgk(f, rho, u, u2, omega);
                 if forced {
                     for i in 0..Q {
                         fpost[i] += source[i];
@@ -224,9 +221,7 @@ impl<'a, T: Stored> Sweep<'a, T> {
                     collision.weighting,
                     collision.tau,
                     f,
-                    rho,
-                    u,
-                    &feq,
+                    (rho, u, u2),
                     cover,
                     &solid_velocity,
                     fpost,

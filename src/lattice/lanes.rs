@@ -31,6 +31,14 @@ pub(crate) trait Lane:
     unsafe fn load<T: Stored>(src: *const T, w: f64) -> Self;
     /// Write the lanes to `dst[..N]`.
     fn store(self, dst: &mut [f64]);
+    /// Write the lanes as stored values (rounded as `Stored::store` rounds f_i of a direction
+    /// of weight `w`) to the `N` values at `dst`, with a streaming (non-temporal) store where
+    /// the width has one.
+    ///
+    /// # Safety
+    /// The CPU has the type's instruction set, and `dst` points to `N` writable values
+    /// aligned to their size together.
+    unsafe fn stream<T: Stored>(self, dst: *mut T, w: f64);
     /// Whether every lane has a positive density and a squared speed within `max_u2`
     /// (false for NaN in either): the sweep's test of a sound node, for one node or a vector.
     fn sound(rho: Self, u2: Self, max_u2: f64) -> bool;
@@ -49,6 +57,10 @@ impl Lane for f64 {
     #[inline(always)]
     fn store(self, dst: &mut [f64]) {
         dst[0] = self;
+    }
+    #[inline(always)]
+    unsafe fn stream<T: Stored>(self, dst: *mut T, w: f64) {
+        *dst = T::store(self, w);
     }
     #[inline(always)]
     fn sound(rho: f64, u2: f64, max_u2: f64) -> bool {
@@ -146,6 +158,16 @@ mod x86 {
             unsafe { _mm_storeu_pd(dst.as_mut_ptr(), self.0) }
         }
         #[inline(always)]
+        unsafe fn stream<T: Stored>(self, dst: *mut T, w: f64) {
+            match T::PRECISION {
+                Precision::Double => _mm_stream_pd(dst as *mut f64, self.0),
+                Precision::Single => {
+                    let pair = _mm_cvtpd_ps((self - V2::splat(w)).0);
+                    _mm_stream_si64(dst as *mut i64, _mm_cvtsi128_si64(_mm_castps_si128(pair)))
+                }
+            }
+        }
+        #[inline(always)]
         fn sound(rho: V2, u2: V2, max_u2: f64) -> bool {
             // SAFETY: as `store`.
             unsafe {
@@ -178,6 +200,13 @@ mod x86 {
             assert!(dst.len() >= 4);
             // SAFETY: four values in bounds; a value exists only where the CPU has AVX2.
             unsafe { _mm256_storeu_pd(dst.as_mut_ptr(), self.0) }
+        }
+        #[inline(always)]
+        unsafe fn stream<T: Stored>(self, dst: *mut T, w: f64) {
+            match T::PRECISION {
+                Precision::Double => _mm256_stream_pd(dst as *mut f64, self.0),
+                Precision::Single => _mm_stream_ps(dst as *mut f32, _mm256_cvtpd_ps((self - V4::splat(w)).0)),
+            }
         }
         #[inline(always)]
         fn sound(rho: V4, u2: V4, max_u2: f64) -> bool {
@@ -213,6 +242,13 @@ mod x86 {
             assert!(dst.len() >= 8);
             // SAFETY: eight values in bounds; a value exists only where the CPU has AVX-512.
             unsafe { _mm512_storeu_pd(dst.as_mut_ptr(), self.0) }
+        }
+        #[inline(always)]
+        unsafe fn stream<T: Stored>(self, dst: *mut T, w: f64) {
+            match T::PRECISION {
+                Precision::Double => _mm512_stream_pd(dst as *mut f64, self.0),
+                Precision::Single => _mm256_stream_ps(dst as *mut f32, _mm512_cvtpd_ps((self - V8::splat(w)).0)),
+            }
         }
         #[inline(always)]
         fn sound(rho: V8, u2: V8, max_u2: f64) -> bool {

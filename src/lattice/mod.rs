@@ -1,6 +1,7 @@
 //! The D3Q19 lattice model and the lattice data every stage shares: the local grid with its
 //! halo and the populations stored on it.
 
+pub(crate) mod bgk;
 mod d3q19;
 mod grid;
 pub(crate) mod lanes;

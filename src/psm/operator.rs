@@ -6,6 +6,7 @@
 //! The momentum the node gives sphere s is `-B_s sum_i c_i Omega^s_i`.
 
 use super::{SolidOperator, Weighting};
+use crate::lattice::bgk::bgk;
 use crate::lattice::lanes::Lane;
 use crate::lattice::{equilibrium, C, OPPOSITE, Q, W};
 use crate::psm::{Cover, MAX_COVER};
@@ -40,10 +41,10 @@ fn solid_operator(op: SolidOperator, omega: f64, f: &[f64; Q], feq_u: &[f64; Q],
     }
 }
 
-/// Collide one covered node (density `rho`, velocity `u`, equilibrium `feq_u` of both) whose
-/// spheres move at `solid_velocity` there. Writes the
-/// post-collision populations to `fpost`, the momentum
-/// given to each covering sphere to `momentum` (lattice units), and returns B_n.
+/// Collide one covered node (density `rho`, velocity `u`, `u2 = u.u`, as `lane_moments`
+/// gives them) whose spheres move at `solid_velocity` there. Writes the post-collision
+/// populations to `fpost`, the momentum given to each covering sphere to `momentum` (lattice
+/// units), and returns B_n.
 #[allow(clippy::too_many_arguments)]
 #[inline(always)]
 pub fn psm_collide(
@@ -51,9 +52,7 @@ pub fn psm_collide(
     kind: Weighting,
     tau: f64,
     f: &[f64; Q],
-    rho: f64,
-    u: [f64; 3],
-    feq_u: &[f64; Q],
+    (rho, u, u2): (f64, [f64; 3], f64),
     cover: &Cover,
     solid_velocity: &[[f64; 3]; MAX_COVER],
     fpost: &mut [f64; Q],
@@ -69,14 +68,14 @@ pub fn psm_collide(
     if op == SolidOperator::Superposition {
         // eq. 28 with the superposition Omega^s (eq. 30): the f_i terms cancel, leaving BGK
         // plus sum_s B_s (f^eq(rho, u_s) - f^eq(rho, u))
-        for i in 0..Q {
-            fpost[i] = f[i] - omega * (f[i] - feq_u[i]);
-        }
+        *fpost = bgk(f, rho, u, u2, omega);
         for s in 0..cover.count {
             momentum[s] = add_superposition(b[s], rho, u, solid_velocity[s], fpost);
         }
         return b_n;
     }
+    let mut feq_u = [0.0; Q];
+    equilibrium(rho, u, &mut feq_u);
     for i in 0..Q {
         fpost[i] = f[i] - (1.0 - b_n) * omega * (f[i] - feq_u[i]);
     }
@@ -84,7 +83,7 @@ pub fn psm_collide(
     let mut omega_s = [0.0; Q];
     for s in 0..cover.count {
         equilibrium(rho, solid_velocity[s], &mut feq_s);
-        solid_operator(op, omega, f, feq_u, &feq_s, &mut omega_s);
+        solid_operator(op, omega, f, &feq_u, &feq_s, &mut omega_s);
         let mut p = [0.0; 3];
         for i in 0..Q {
             fpost[i] += b[s] * omega_s[i];
@@ -202,14 +201,15 @@ mod tests {
 
     #[test]
     fn covered_node_conserves_mass_and_momentum_with_its_spheres() {
-        let (f, rho, u, feq_u) = state();
+        let (f, rho, u, _) = state();
         let cover = Cover { count: 2, sphere: [0, 1, 0, 0], eps: [0.6, 0.3, 0.0, 0.0] };
         let velocity = [[0.01, 0.0, 0.0], [0.0, -0.02, 0.0], [0.0; 3], [0.0; 3]];
         for op in [SolidOperator::Superposition, SolidOperator::NonEquilibriumBounceBack] {
             for kind in [Weighting::NobleTorczynski, Weighting::SolidFraction] {
                 let mut fpost = [0.0; Q];
                 let mut m = [[0.0; 3]; MAX_COVER];
-                let b_n = psm_collide(op, kind, 0.68, &f, rho, u, &feq_u, &cover, &velocity, &mut fpost, &mut m);
+                let u2 = u[0] * u[0] + u[1] * u[1] + u[2] * u[2];
+                let b_n = psm_collide(op, kind, 0.68, &f, (rho, u, u2), &cover, &velocity, &mut fpost, &mut m);
                 assert!(b_n > 0.0 && b_n <= 0.9 + 1e-15);
                 let (m0, p0) = moments(&f);
                 let (m1, p1) = moments(&fpost);

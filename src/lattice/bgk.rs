@@ -1,0 +1,153 @@
+//! The BGK collision of a lane of nodes (`Lane`: one node as `f64`, or a vector of nodes):
+//! density, velocity and the relaxation, written once so that the node-by-node path and the
+//! row kernel's vector blocks compute the same IEEE operations in the same order and agree to
+//! the bit.
+//!
+//! The relaxation is `f_i* = (1 - omega) f_i + omega f^eq_i(rho, u)`, with the equilibrium
+//! split into the part even in c_i and the part odd in it,
+//!
+//! `omega f^eq_{+-c} = omega w rho (1 - 3/2 u^2 + 9/2 (c.u)^2) +- 3 omega w rho (c.u)`,
+//!
+//! so that a pair of opposite directions shares all but one addition (Krüger et al., *The
+//! Lattice Boltzmann Method*, 2017, sections 3.4 and 13.3: equilibrium moments by symmetry). The
+//! factors `omega w rho` and `3 omega w rho` are formed once per node for each weight.
+
+use super::lanes::Lane;
+use super::{OPPOSITE, Q, W};
+
+/// Density, velocity and u^2 of a lane of nodes from its populations `v(i)`: rho = sum_i f_i,
+/// j = sum_i c_i f_i in direction order with the zero terms left out, u = j (1 / rho) (one
+/// division).
+#[inline(always)]
+pub(crate) fn lane_moments<V: Lane>(v: impl Fn(usize) -> V) -> (V, [V; 3], V) {
+    let mut rho = v(0);
+    for i in 1..Q {
+        rho = rho + v(i);
+    }
+    let jx = v(1) - v(2) + v(7) - v(8) + v(9) - v(10) + v(11) - v(12) + v(13) - v(14);
+    let jy = v(3) - v(4) + v(7) - v(8) - v(9) + v(10) + v(15) - v(16) + v(17) - v(18);
+    let jz = v(5) - v(6) + v(11) - v(12) - v(13) + v(14) + v(15) - v(16) - v(17) + v(18);
+    // SAFETY: a value of V exists, so the CPU has its instruction set.
+    let r = unsafe { V::splat(1.0) } / rho;
+    let (vx, vy, vz) = (jx * r, jy * r, jz * r);
+    (rho, [vx, vy, vz], vx * vx + vy * vy + vz * vz)
+}
+
+/// The BGK post-collision populations of a lane of nodes with populations `f`, density `rho`,
+/// velocity `u` and `u2 = u.u` (as `lane_moments` gives it), relaxation rate `omega = 1/tau`.
+#[inline(always)]
+pub(crate) fn bgk<V: Lane>(f: &[V; Q], rho: V, u: [V; 3], u2: V, omega: f64) -> [V; Q] {
+    // a macro, not a closure: closures are not inlined into the instruction set's kernels
+    macro_rules! c {
+        ($v:expr) => {
+            // SAFETY: values of V exist, so the CPU has its instruction set.
+            unsafe { V::splat($v) }
+        };
+    }
+    let keep = c!(1.0 - omega);
+    let even = c!(1.0) - c!(1.5) * u2;
+    // omega w rho for the rest, face and edge weights; 3 omega w rho for faces and edges
+    let owr = [c!(omega * W[0]) * rho, c!(omega * W[1]) * rho, c!(omega * W[7]) * rho];
+    let three_owr = [c!(3.0 * omega * W[1]) * rho, c!(3.0 * omega * W[7]) * rho];
+    let mut post = [c!(0.0); Q];
+    post[0] = keep * f[0] + owr[0] * even;
+    macro_rules! pair {
+        ($i:literal) => {{
+            let cu = pair_cu::<$i, V>(u);
+            // faces (1..6), then edges
+            let k = if $i < 7 { 0 } else { 1 };
+            let sym = owr[1 + k] * (even + c!(4.5) * (cu * cu));
+            let odd = three_owr[k] * cu;
+            post[$i] = keep * f[$i] + (sym + odd);
+            post[$i + 1] = keep * f[$i + 1] + (sym - odd);
+        }};
+    }
+    pair!(1);
+    pair!(3);
+    pair!(5);
+    pair!(7);
+    pair!(9);
+    pair!(11);
+    pair!(13);
+    pair!(15);
+    pair!(17);
+    post
+}
+
+/// c_i . u of the pair (i, i + 1) = (c, -c), written out (no products by 0 or +-1).
+#[inline(always)]
+fn pair_cu<const I: usize, V: Lane>([ux, uy, uz]: [V; 3]) -> V {
+    const { assert!(OPPOSITE[I] == I + 1 && W[I] == W[I + 1]) };
+    match I {
+        1 => ux,
+        3 => uy,
+        5 => uz,
+        7 => ux + uy,
+        9 => ux - uy,
+        11 => ux + uz,
+        13 => ux - uz,
+        15 => uy + uz,
+        17 => uy - uz,
+        _ => unreachable!("direction {I} does not start a pair"),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::lattice::{equilibrium, moments, C};
+
+    fn state(seed: u64) -> [f64; Q] {
+        let mut s = seed;
+        std::array::from_fn(|i| {
+            s ^= s << 13;
+            s ^= s >> 7;
+            s ^= s << 17;
+            W[i] * (1.0 + 0.2 * ((s >> 11) as f64 / (1u64 << 53) as f64 - 0.5))
+        })
+    }
+
+    /// The moments are `moments` to the bit (the sums in the same order), u = j (1 / rho).
+    #[test]
+    fn lane_moments_are_the_node_moments() {
+        for seed in 1..200 {
+            let f = state(0x9e3779b97f4a7c15 ^ seed);
+            let (rho, u, u2) = lane_moments(|i| f[i]);
+            let (rho_node, j) = moments(&f);
+            assert_eq!(rho.to_bits(), rho_node.to_bits());
+            for k in 0..3 {
+                assert_eq!((j[k] * (1.0 / rho)).to_bits(), u[k].to_bits());
+            }
+            assert_eq!(u2, u[0] * u[0] + u[1] * u[1] + u[2] * u[2]);
+        }
+    }
+
+    /// `bgk` is f - omega (f - f^eq) to round-off, conserves mass and momentum to round-off,
+    /// and gives f^eq at tau = 1.
+    #[test]
+    fn bgk_is_the_relaxation_to_the_equilibrium() {
+        for seed in 1..200 {
+            let f = state(0x2545f4914f6cdd1d ^ seed);
+            let (rho, u, u2) = lane_moments(|i| f[i]);
+            let mut feq = [0.0; Q];
+            equilibrium(rho, u, &mut feq);
+            for omega in [1.0, 1.0 / 0.68, 1.9] {
+                let post = bgk(&f, rho, u, u2, omega);
+                for i in 0..Q {
+                    let direct = f[i] - omega * (f[i] - feq[i]);
+                    assert!((post[i] - direct).abs() < 4e-16, "i {i} omega {omega}: {} vs {direct}", post[i]);
+                }
+                let (rho_post, j_post) = moments(&post);
+                assert!((rho_post - rho).abs() < 1e-15 * rho);
+                for k in 0..3 {
+                    assert!((j_post[k] - rho * u[k]).abs() < 1e-16, "momentum {k}");
+                }
+            }
+            // omega = 1: keep = 0, post = f^eq
+            let post = bgk(&f, rho, u, u2, 1.0);
+            for i in 0..Q {
+                assert!((post[i] - feq[i]).abs() < 1e-16, "i {i} c {:?}", C[i]);
+            }
+        }
+    }
+}

@@ -75,6 +75,7 @@ impl RowScratch {
 pub enum Isa {
     /// The target's baseline (SSE2 on x86_64).
     Baseline,
+    /// AVX2 with FMA.
     Avx2,
     Avx512,
 }
@@ -86,10 +87,10 @@ impl Isa {
         {
             use std::arch::is_x86_feature_detected as has;
             // the features `row_avx512` is compiled with
-            if has!("avx512f") && has!("avx512dq") && has!("avx512vl") && has!("avx2") {
+            if has!("avx512f") && has!("avx512dq") && has!("avx512vl") && has!("avx2") && has!("fma") {
                 return Isa::Avx512;
             }
-            if has!("avx2") {
+            if has!("avx2") && has!("fma") {
                 return Isa::Avx2;
             }
         }
@@ -136,13 +137,13 @@ impl RowKernel {
 }
 
 #[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "avx2")]
+#[target_feature(enable = "avx2,fma")]
 unsafe fn row_avx2<T: Stored>(sweep: &Sweep<T>, y: usize, z: usize, s: &mut RowScratch, streaming: bool) -> bool {
     row::<T, V4>(sweep, y, z, s, streaming)
 }
 
 #[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "avx512f,avx512dq,avx512vl,avx2")]
+#[target_feature(enable = "avx512f,avx512dq,avx512vl,avx2,fma")]
 unsafe fn row_avx512<T: Stored>(sweep: &Sweep<T>, y: usize, z: usize, s: &mut RowScratch, streaming: bool) -> bool {
     row::<T, V8>(sweep, y, z, s, streaming)
 }

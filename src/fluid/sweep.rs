@@ -7,8 +7,8 @@ pub use super::row::{Isa, RowKernel};
 use super::shared::SharedMut;
 use crate::lattice::bgk::{bgk, lane_moments};
 use crate::lattice::lanes::Lane;
-use crate::lattice::{moments, C, CS2, OPPOSITE, Q, W};
 use crate::lattice::{Grid, Populations, Storage, Stored, ZBoundary};
+use crate::lattice::{C, CS2, OPPOSITE, Q, W};
 use crate::psm::{
     psm_collide, Cover, CoverRows, MomentumExchange, RowLoads, SolidField, SolidOperator, Weighting, MAX_COVER,
 };
@@ -87,6 +87,20 @@ fn gather<T: Stored>(
             }
         }
     }
+}
+
+/// Density, velocity and u^2 of a node as the sweep collides it (`lane_moments`, the row
+/// kernel's), with the Guo velocity shift u += F / (2 rho) when `forced`.
+#[inline(always)]
+fn node_velocity(f: &[f64; Q], collision: &Collision, forced: bool) -> (f64, [f64; 3], f64) {
+    let (rho, mut u, u2) = lane_moments(|i| f[i]);
+    if !forced {
+        return (rho, u, u2);
+    }
+    for k in 0..3 {
+        u[k] += 0.5 * collision.body_force[k] / rho;
+    }
+    (rho, u, u[0].mul_add(u[0], u[1].mul_add(u[1], u[2] * u[2])))
 }
 
 /// Guo forcing source term and the velocity shift: u = (j + F/2) / rho.
@@ -193,12 +207,8 @@ impl<'a, T: Stored> Sweep<'a, T> {
         let collision = self.collision;
         let (forced, omega) = (self.forced, self.omega);
         let mut source = [0.0; Q];
-        let (rho, mut u, mut u2) = lane_moments(|i| f[i]);
+        let (rho, u, u2) = node_velocity(f, collision, forced);
         if forced {
-            for k in 0..3 {
-                u[k] += 0.5 * collision.body_force[k] / rho;
-            }
-            u2 = u[0] * u[0] + u[1] * u[1] + u[2] * u[2];
             guo_source(collision.tau, collision.body_force, u, &mut source);
         }
         let sound = f64::sound(rho, u2, self.max_u2);
@@ -379,9 +389,8 @@ fn locate_unstable<T: Stored>(
     for x in 1..=grid.n[0] {
         let n = grid.index(x, y, z);
         gather(grid, src, stride, offsets, x, y, z, n, &mut f);
-        let (rho, j) = moments(&f);
-        let u = [0, 1, 2].map(|k| (j[k] + 0.5 * collision.body_force[k]) / rho);
-        let u2 = u[0] * u[0] + u[1] * u[1] + u[2] * u[2];
+        let forced = collision.body_force != [0.0; 3];
+        let (rho, _, u2) = node_velocity(&f, collision, forced);
         let (gx, gy) = grid.global_xy(x, y);
         let here = Unstable { node: [gx, gy, grid.offset[2] + z], density: rho, speed: u2.sqrt() };
         first.get_or_insert(here);

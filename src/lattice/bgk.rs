@@ -10,14 +10,15 @@
 //!
 //! so that a pair of opposite directions shares all but one addition (Krüger et al., *The
 //! Lattice Boltzmann Method*, 2017, sections 3.4 and 13.3: equilibrium moments by symmetry). The
-//! factors `omega w rho` and `3 omega w rho` are formed once per node for each weight.
+//! factors `omega w rho` and `3 omega w rho` are formed once per node for each weight, and the
+//! products that are added go through fused multiply-adds (`Lane::mul_add`).
 
 use super::lanes::Lane;
 use super::{OPPOSITE, Q, W};
 
 /// Density, velocity and u^2 of a lane of nodes from its populations `v(i)`: rho = sum_i f_i,
 /// j = sum_i c_i f_i in direction order with the zero terms left out, u = j (1 / rho) (one
-/// division).
+/// division), u^2 with fused multiply-adds.
 #[inline(always)]
 pub(crate) fn lane_moments<V: Lane>(v: impl Fn(usize) -> V) -> (V, [V; 3], V) {
     let mut rho = v(0);
@@ -30,7 +31,7 @@ pub(crate) fn lane_moments<V: Lane>(v: impl Fn(usize) -> V) -> (V, [V; 3], V) {
     // SAFETY: a value of V exists, so the CPU has its instruction set.
     let r = unsafe { V::splat(1.0) } / rho;
     let (vx, vy, vz) = (jx * r, jy * r, jz * r);
-    (rho, [vx, vy, vz], vx * vx + vy * vy + vz * vz)
+    (rho, [vx, vy, vz], vx.mul_add(vx, vy.mul_add(vy, vz * vz)))
 }
 
 /// The BGK post-collision populations of a lane of nodes with populations `f`, density `rho`,
@@ -45,21 +46,21 @@ pub(crate) fn bgk<V: Lane>(f: &[V; Q], rho: V, u: [V; 3], u2: V, omega: f64) -> 
         };
     }
     let keep = c!(1.0 - omega);
-    let even = c!(1.0) - c!(1.5) * u2;
+    let even = c!(-1.5).mul_add(u2, c!(1.0));
     // omega w rho for the rest, face and edge weights; 3 omega w rho for faces and edges
     let owr = [c!(omega * W[0]) * rho, c!(omega * W[1]) * rho, c!(omega * W[7]) * rho];
     let three_owr = [c!(3.0 * omega * W[1]) * rho, c!(3.0 * omega * W[7]) * rho];
     let mut post = [c!(0.0); Q];
-    post[0] = keep * f[0] + owr[0] * even;
+    post[0] = keep.mul_add(f[0], owr[0] * even);
     macro_rules! pair {
         ($i:literal) => {{
             let cu = pair_cu::<$i, V>(u);
             // faces (1..6), then edges
             let k = if $i < 7 { 0 } else { 1 };
-            let sym = owr[1 + k] * (even + c!(4.5) * (cu * cu));
+            let sym = owr[1 + k] * c!(4.5).mul_add(cu * cu, even);
             let odd = three_owr[k] * cu;
-            post[$i] = keep * f[$i] + (sym + odd);
-            post[$i + 1] = keep * f[$i + 1] + (sym - odd);
+            post[$i] = keep.mul_add(f[$i], sym + odd);
+            post[$i + 1] = keep.mul_add(f[$i + 1], sym - odd);
         }};
     }
     pair!(1);
@@ -118,7 +119,7 @@ mod tests {
             for k in 0..3 {
                 assert_eq!((j[k] * (1.0 / rho)).to_bits(), u[k].to_bits());
             }
-            assert_eq!(u2, u[0] * u[0] + u[1] * u[1] + u[2] * u[2]);
+            assert_eq!(u2, u[0].mul_add(u[0], u[1].mul_add(u[1], u[2] * u[2])));
         }
     }
 

@@ -1,8 +1,9 @@
-//! Arithmetic over lanes of nodes for the row kernel and the PSM terms: `f64` for one node, and on x86_64 the
-//! vector types of 2 (SSE2), 4 (AVX2) and 8 (AVX-512) nodes. The BGK expressions are written
-//! once over `Lane` (`row.rs`), so every width computes the same IEEE operations in the same
-//! order (no fused multiply-adds) and gives bitwise the node-by-node results; so do the PSM
-//! superposition terms (`psm::superposition_terms`).
+//! Arithmetic over lanes of nodes for the row kernel and the PSM terms: `f64` for one node, and
+//! on x86_64 the vector types of 2 (SSE2), 4 (AVX2 with FMA) and 8 (AVX-512) nodes. The BGK
+//! expressions are written once over `Lane` (`lattice::bgk`), so every width computes the same
+//! IEEE operations in the same order (fused multiply-adds included: one rounding at every
+//! width, lane by lane where SSE2 has none) and gives bitwise the node-by-node results; so do
+//! the PSM superposition terms (`psm::superposition_terms`).
 //!
 //! A vector value can only be made by an `unsafe` constructor (`splat`, `load`), whose caller
 //! promises that the CPU has the instruction set; the arithmetic on a value that exists is then
@@ -29,6 +30,9 @@ pub(crate) trait Lane:
     /// # Safety
     /// The CPU has the type's instruction set, and `src` points to `N` readable values.
     unsafe fn load<T: Stored>(src: *const T, w: f64) -> Self;
+    /// `self * b + c` rounded once (a fused multiply-add), in every lane: the same IEEE result
+    /// at every width, so the kernels still agree to the bit with the node-by-node path.
+    fn mul_add(self, b: Self, c: Self) -> Self;
     /// Write the lanes to `dst[..N]`.
     fn store(self, dst: &mut [f64]);
     /// Write the lanes as stored values (rounded as `Stored::store` rounds f_i of a direction
@@ -53,6 +57,10 @@ impl Lane for f64 {
     #[inline(always)]
     unsafe fn load<T: Stored>(src: *const T, w: f64) -> f64 {
         (*src).load(w)
+    }
+    #[inline(always)]
+    fn mul_add(self, b: f64, c: f64) -> f64 {
+        f64::mul_add(self, b, c)
     }
     #[inline(always)]
     fn store(self, dst: &mut [f64]) {
@@ -135,6 +143,17 @@ mod x86 {
     pub struct V2(__m128d);
     ops!(V2, _mm_add_pd, _mm_sub_pd, _mm_mul_pd, _mm_div_pd, _mm_set1_pd);
 
+    impl V2 {
+        /// The two lanes, low first.
+        #[inline(always)]
+        fn lanes(self) -> [f64; 2] {
+            let mut out = [0.0; 2];
+            // SAFETY: two values in bounds; a value exists only where the CPU has SSE2.
+            unsafe { _mm_storeu_pd(out.as_mut_ptr(), self.0) };
+            out
+        }
+    }
+
     impl Lane for V2 {
         const N: usize = 2;
         #[inline(always)]
@@ -150,6 +169,13 @@ mod x86 {
                     V2(_mm_cvtps_pd(_mm_castsi128_ps(pair))) + V2::splat(w)
                 }
             }
+        }
+        #[inline(always)]
+        fn mul_add(self, b: V2, c: V2) -> V2 {
+            // SSE2 has no fused multiply-add: lane by lane (a single rounding, as the others)
+            let ([a0, a1], [b0, b1], [c0, c1]) = (self.lanes(), b.lanes(), c.lanes());
+            // SAFETY: a value exists only where the CPU has SSE2.
+            V2(unsafe { _mm_set_pd(a1.mul_add(b1, c1), a0.mul_add(b0, c0)) })
         }
         #[inline(always)]
         fn store(self, dst: &mut [f64]) {
@@ -177,7 +203,7 @@ mod x86 {
         }
     }
 
-    /// 4 nodes, AVX2.
+    /// 4 nodes, AVX2 with FMA.
     #[derive(Clone, Copy)]
     pub struct V4(__m256d);
     ops!(V4, _mm256_add_pd, _mm256_sub_pd, _mm256_mul_pd, _mm256_div_pd, _mm256_set1_pd);
@@ -194,6 +220,11 @@ mod x86 {
                 Precision::Double => V4(_mm256_loadu_pd(stored_ptr::<T, f64>(src))),
                 Precision::Single => V4(_mm256_cvtps_pd(_mm_loadu_ps(stored_ptr::<T, f32>(src)))) + V4::splat(w),
             }
+        }
+        #[inline(always)]
+        fn mul_add(self, b: V4, c: V4) -> V4 {
+            // SAFETY: a value exists only where the CPU has AVX2 and FMA (`V4::splat`).
+            V4(unsafe { _mm256_fmadd_pd(self.0, b.0, c.0) })
         }
         #[inline(always)]
         fn store(self, dst: &mut [f64]) {
@@ -236,6 +267,11 @@ mod x86 {
                 Precision::Double => V8(_mm512_loadu_pd(stored_ptr::<T, f64>(src))),
                 Precision::Single => V8(_mm512_cvtps_pd(_mm256_loadu_ps(stored_ptr::<T, f32>(src)))) + V8::splat(w),
             }
+        }
+        #[inline(always)]
+        fn mul_add(self, b: V8, c: V8) -> V8 {
+            // SAFETY: a value exists only where the CPU has AVX-512.
+            V8(unsafe { _mm512_fmadd_pd(self.0, b.0, c.0) })
         }
         #[inline(always)]
         fn store(self, dst: &mut [f64]) {

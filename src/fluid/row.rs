@@ -28,6 +28,7 @@ use crate::psm::{superposition_terms, RowCovers, RowLoads, SolidOperator};
 
 /// Nodes per chunk: a multiple of 16, so full chunks are whole cache lines in either precision.
 pub const CHUNK: usize = 64;
+const _: () = assert!(CHUNK <= 64, "a chunk's covered nodes are the bits of a u64");
 
 /// Populations (both grids) above this size take streaming stores: they cannot stay in cache
 /// from one step to the next, so reading the written lines first (write-allocate) is waste.
@@ -254,10 +255,17 @@ unsafe fn chunk<T: Stored, V: Lane, const WALLS: bool>(
     let superposition = sweep.collision.solid == SolidOperator::Superposition;
     let first = start + x0;
     let covered = !covers.is_empty();
-    let pass = Covered {
-        first_sphere: covered && superposition && first_spheres(sweep, s, (y, z), covers, (first, x0), len, V::N),
-        f: covered && !superposition,
-    };
+    // bit x: node x of the chunk has a first sphere (its blocks add the superposition term)
+    let spheres =
+        if covered && superposition { first_spheres(sweep, s, (y, z), covers, (first, x0), len, V::N) } else { 0 };
+    let pass = Covered { first_sphere: spheres != 0, f: covered && !superposition };
+    // a block whose nodes are all fluid skips the term (it would add zeros); a macro, not a
+    // closure: closures are not inlined into the instruction set's kernels
+    macro_rules! block_pass {
+        ($at:expr, $n:expr) => {
+            Covered { first_sphere: (spheres >> $at) & ((1 << $n) - 1) != 0, f: pass.f }
+        };
+    }
     let (data, nx) = (sweep.src, sweep.grid.n[0]);
     let constants = (sweep.omega, sweep.max_u2);
     let mut sound = true;
@@ -271,13 +279,13 @@ unsafe fn chunk<T: Stored, V: Lane, const WALLS: bool>(
             break;
         };
         // SAFETY: the caller's promises; nodes at..at + V::N are in the row.
-        sound &= unsafe { block::<T, V, WALLS>(data, sources, (x0 + at, at), s, constants, pass) };
+        sound &= unsafe { block::<T, V, WALLS>(data, sources, (x0 + at, at), s, constants, block_pass!(at, V::N)) };
         x = at + V::N;
     }
     // rows shorter than a block: node by node
     for x in x..len {
         // SAFETY: f64 needs no instruction set; node x is in the row.
-        sound &= unsafe { block::<T, f64, WALLS>(data, sources, (x0 + x, x), s, constants, pass) };
+        sound &= unsafe { block::<T, f64, WALLS>(data, sources, (x0 + x, x), s, constants, block_pass!(x, 1)) };
     }
     let covered_sound = !(pass.first_sphere || pass.f) || covered_nodes(sweep, s, (y, z), covers, first, x0);
 

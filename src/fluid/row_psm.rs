@@ -14,8 +14,8 @@ use crate::psm::{add_superposition, weighting, RowCovers, SolidOperator};
 /// The weight B and solid velocity of each node's first sphere for nodes `0..len` of the
 /// chunk (first node `first`, x offset `x0`; its covers `covers`), 0 on fluid nodes, and 0 on
 /// up to `reach` nodes past the chunk (the last block may compute them); and the covered
-/// nodes' lever arms from the first sphere's centre (for its torque). Returns whether the
-/// chunk has a covered node.
+/// nodes' lever arms from the first sphere's centre (for its torque). Returns the chunk's
+/// covered nodes as bits (bit x: node x).
 #[inline(always)]
 pub(super) fn first_spheres<T: Stored>(
     sweep: &Sweep<T>,
@@ -25,18 +25,18 @@ pub(super) fn first_spheres<T: Stored>(
     (first, x0): (usize, usize),
     len: usize,
     reach: usize,
-) -> bool {
+) -> u64 {
     let (solids, collision) = (sweep.solids, sweep.collision);
     let end = (len + reach).min(CHUNK);
     s.b[..end].fill(0.0);
     for k in 0..3 {
         s.us[k][..end].fill(0.0);
     }
-    let mut covered = false;
+    let mut covered = 0;
     for (n, c) in sweep.cover_rows().in_node_order(covers) {
-        covered = true;
         let cover = &solids.covers[c];
         let x = n - first;
+        covered |= 1 << x;
         // as `SolidField::solid_velocities` computes the first sphere's
         let sphere = &solids.spheres[cover.sphere[0] as usize];
         let lever = sphere.lever(sweep.grid.position(x0 + x + 1, y, z));

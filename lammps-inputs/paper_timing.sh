@@ -43,8 +43,22 @@ def last_block(first, stop):
         if not block or l != block[-1]:
             block.append(l)
     return block
-print("\n".join(last_block("fix lb/spinner timing", lambda l: not l.strip() or l.startswith("Loop time"))))
+table = last_block("fix lb/spinner timing", lambda l: not l.strip() or l.startswith("Loop time"))
+print("\n".join(table))
 print("\n".join(last_block("Loop time", lambda l: l.startswith("Nlocal"))))
+# the steady state: the loop less LAMMPS's output and the full mappings (the first update's)
+import re
+text = "\n".join(table)
+loop = [float(m) for m in re.findall(r"^Loop time of ([0-9.eE+-]+)", "\n".join(lines), re.M)]
+out = [float(m) for m in re.findall(r"^Output\s*\|\s*[0-9.eE+-]+\s*\|\s*([0-9.eE+-]+)", "\n".join(lines), re.M)]
+updates = re.search(r"(\d+) LB updates", text)
+full = re.search(r"\((\d+) full on rank 0: ([0-9.]+) ms", text)
+if loop and out and updates:
+    n, k, ms = int(updates.group(1)), int(full.group(1)) if full else 0, float(full.group(2)) if full else 0.0
+    if n > k:
+        per = (1e3 * (loop[-1] - out[-1]) - ms) / (n - k)
+        print(f"steady state: {per:.1f} ms per LB update without LAMMPS's output and the {k} full mapping(s); "
+              f"the paper's 8.4e5 updates in {per * 8.4e5 / 3.6e6:.1f} h")
 PY
 }
 run_case serial 1 1 double

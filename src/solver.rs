@@ -85,6 +85,7 @@ impl Solver {
         };
         if let Some(Hydro::Lb(lb)) = &self.model {
             t.map = lb.map_seconds;
+            (t.full_maps, t.full_map) = (lb.full_maps, lb.full_map_seconds);
             t.halo = lb.fluid.halo_seconds;
             t.sweep = lb.fluid.sweep_seconds;
             t.forces = lb.forces_seconds;
@@ -100,6 +101,8 @@ impl Solver {
             updates: now.updates - start.updates,
             lubrication_steps: now.lubrication_steps - start.lubrication_steps,
             lubrication_builds: now.lubrication_builds - start.lubrication_builds,
+            full_maps: now.full_maps - start.full_maps,
+            full_map: now.full_map - start.full_map,
             ..RunTimes::default()
         };
         let phases: [f64; 6] = std::array::from_fn(|k| now.phases()[k] - start.phases()[k]);

@@ -13,6 +13,10 @@ pub struct RunTimes {
     pub lubrication_builds: u64,
     /// Mapping the spheres onto the lattice.
     pub map: f64,
+    /// The LB updates whose mapping assembled the whole field on this rank (the first of a
+    /// fix's life, and wherever many spheres changed nodes at once), and their mapping seconds.
+    pub full_maps: u64,
+    pub full_map: f64,
     /// Halo exchange of the populations.
     pub halo: f64,
     /// The stream-collide sweep.
@@ -61,6 +65,13 @@ impl RunTimes {
                     )
                 }
                 5 => String::new(),
+                0 if self.full_maps > 0 && self.updates > self.full_maps => format!(
+                    "{:10.4} ms per LB update ({} full on rank 0: {:.1} ms; the others {:.4} ms each)",
+                    1e3 * slowest[k] / self.updates as f64,
+                    self.full_maps,
+                    1e3 * self.full_map,
+                    1e3 * (slowest[k] - self.full_map).max(0.0) / (self.updates - self.full_maps) as f64
+                ),
                 _ if self.updates > 0 => format!("{:10.4} ms per LB update", 1e3 * slowest[k] / self.updates as f64),
                 _ => String::new(),
             };
@@ -97,6 +108,15 @@ mod tests {
         assert!(sweep.contains("50.0000 ms per LB update") && sweep.contains("56.8%"), "{sweep}");
         let lub = report.lines().find(|l| l.contains("lubrication")).unwrap();
         assert!(lub.contains("2.0000 ms per DEM step (3 builds of the pair list"), "{lub}");
+        assert!(!report.lines().find(|l| l.contains("mapping")).unwrap().contains("full"), "{report}");
+        // the first update's full mapping, 60 ms of the 100: the other 9 took 40 / 9 ms each
+        let times = RunTimes { full_maps: 1, full_map: 0.06, ..times };
+        let report = times.report(&slowest, &slowest, 0.01, 100, 10);
+        let map = report.lines().find(|l| l.contains("mapping")).unwrap();
+        assert!(
+            map.contains("10.0000 ms per LB update (1 full on rank 0: 60.0 ms; the others 4.4444 ms each)"),
+            "{map}"
+        );
         let mut acc = 0.0;
         assert_eq!(timed(&mut acc, || 7), 7);
         assert!(acc >= 0.0);

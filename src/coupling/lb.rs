@@ -23,6 +23,10 @@ pub struct LbCoupling {
     lattice_spheres: Vec<LatticeSphere>,
     /// Seconds mapping the spheres and summing their loads, accumulated over calls.
     pub map_seconds: f64,
+    /// Of those, the calls that assembled the whole solid field (`SolidField::assemblies`):
+    /// how many, and their seconds.
+    pub full_maps: u64,
+    pub full_map_seconds: f64,
     pub forces_seconds: f64,
 }
 
@@ -38,7 +42,17 @@ impl LbCoupling {
             Collision { tau: units.tau, body_force: [0.0; 3], solid: params.solid, weighting: params.weighting };
         let mut fluid = LbFluid::with_precision(grid, collision, params.precision);
         fluid.solids.set_map_tolerance(params.map_tolerance);
-        LbCoupling { fluid, units, lo, transport, lattice_spheres: Vec::new(), map_seconds: 0.0, forces_seconds: 0.0 }
+        LbCoupling {
+            fluid,
+            units,
+            lo,
+            transport,
+            lattice_spheres: Vec::new(),
+            map_seconds: 0.0,
+            full_maps: 0,
+            full_map_seconds: 0.0,
+            forces_seconds: 0.0,
+        }
     }
 
     pub fn units(&self) -> &LatticeUnits {
@@ -207,11 +221,17 @@ impl HydroCoupling for LbCoupling {
     fn couple(&mut self, step: i64, spheres: &Spheres, loads: &mut SphereLoads) -> Result<()> {
         let start = std::time::Instant::now();
         self.load_spheres(spheres);
+        let assemblies = self.fluid.solids.assemblies;
         self.fluid.map(&self.lattice_spheres);
         if self.fluid.steps == 0 {
             self.fluid.equilibrate_solid_nodes();
         }
-        self.map_seconds += start.elapsed().as_secs_f64();
+        let seconds = start.elapsed().as_secs_f64();
+        self.map_seconds += seconds;
+        if self.fluid.solids.assemblies > assemblies {
+            self.full_maps += 1;
+            self.full_map_seconds += seconds;
+        }
         let unstable = self.fluid.step(self.transport.as_mut())?;
         let start = std::time::Instant::now();
         let momentum = self.fluid.sphere_momentum();

@@ -417,18 +417,24 @@ pub(super) mod tests {
             assert_eq!(field.remapped, remapped);
             assert_eq!(field.spheres, spheres);
         };
+        // the full assemblies (the fix's timing table counts them): the first mapping, then
+        // only where entries change nodes (here any: more than 6 / 32) or their number changes
+        assert_eq!(field.assemblies, 1);
         check(&spheres, &mut field, 0);
         spheres[0].centre[0] += 1e-9; // same nodes, alone: in place
         spheres[2].centre[2] -= 1e-9;
         check(&spheres, &mut field, 2);
         spheres[4].centre[1] += 1e-9; // shares nodes with entry 5
         check(&spheres, &mut field, 1);
+        assert_eq!(field.assemblies, 1);
         spheres[1].centre[0] += 0.4; // new nodes
         check(&spheres, &mut field, 1);
+        assert_eq!(field.assemblies, 2);
         spheres.swap(0, 3); // reordered entries
         check(&spheres, &mut field, 2);
         spheres.pop();
         check(&spheres, &mut field, 5);
+        assert_eq!(field.assemblies, 4);
         // velocities alone change nothing but the velocities
         spheres[2].velocity = [0.01, 0.0, 0.0];
         check(&spheres, &mut field, 0);

@@ -46,6 +46,9 @@ pub struct SolidField {
     pub remapped: usize,
     /// Whether the last mapping patched entries with new nodes in (`patch`).
     pub(super) patched: bool,
+    /// Assemblies of the whole field from every entry's nodes (`assemble`) so far: the full
+    /// mappings, as against the kept, updated and patched entries of the others.
+    pub assemblies: u64,
     /// Each entry's nodes that other entries cover too (the assembly's scratch).
     shared: Vec<Vec<SharedNode>>,
     /// How many covers, from the first, are in node order (`assemble`, `order_by_node`); `add`
@@ -73,6 +76,7 @@ impl SolidField {
             tolerance: 0.0,
             remapped: 0,
             patched: false,
+            assemblies: 0,
             shared: Vec::new(),
             sorted: 0,
             tombstones: 0,
@@ -525,6 +529,7 @@ impl SolidField {
     /// nodes reports the pair, and those nodes are assembled serially, entry by entry in order.
     /// The covers come in node order.
     pub(super) fn assemble(&mut self, mapped: Vec<Vec<(usize, f64)>>) {
+        self.assemblies += 1;
         let n_entries = mapped.len();
         self.shared.resize_with(n_entries.max(self.shared.len()), Vec::new);
         self.reserve_spheres(n_entries);

@@ -7,7 +7,7 @@
 //! in blocks of `V::N` (8 with AVX-512, 4 with AVX2, 2 with SSE2; `lattice::lanes`): a block
 //! loads its 19 runs into vector registers (converting single-precision storage to f64),
 //! computes density, velocity and the BGK relaxation (`lattice::bgk`, pair by pair of opposite
-//! directions), adds a covered node's first-sphere PSM term,
+//! directions), adds a covered node's first-sphere PSM term (blocks with a covered node only),
 //! and leaves the post-collision block in an L1-resident scratch. The chunk's further spheres
 //! and momentum exchange follow (`row_psm.rs`), then its 19 runs are written out, with streaming
 //! (non-temporal) stores for whole cache lines when the populations are far larger than the
@@ -215,12 +215,12 @@ unsafe fn row<T: Stored, V: Lane>(sweep: &Sweep<T>, y: usize, z: usize, s: &mut 
         let len = if x0 == 0 && head > 0 { head } else { CHUNK.min(nx - x0) };
         // SAFETY: the caller's promise.
         let chunk_covers = cover_rows.take(&mut covers, start + x0 + len);
-        let (covers, whole_lines) = ((y, z, &chunk_covers), streaming && len == CHUNK);
+        let (place, whole_lines) = ((y, z, &chunk_covers), streaming && len == CHUNK);
         sound &= unsafe {
             if walls {
-                chunk::<T, V, true>(sweep, &sources, covers, start, x0, len, s, whole_lines)
+                chunk::<T, V, true>(sweep, &sources, place, start, x0, len, s, whole_lines)
             } else {
-                chunk::<T, V, false>(sweep, &sources, covers, start, x0, len, s, whole_lines)
+                chunk::<T, V, false>(sweep, &sources, place, start, x0, len, s, whole_lines)
             }
         };
         x0 += len;

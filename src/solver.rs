@@ -85,7 +85,7 @@ impl Solver {
         };
         if let Some(Hydro::Lb(lb)) = &self.model {
             t.map = lb.map_seconds;
-            (t.full_maps, t.full_map) = (lb.full_maps, lb.full_map_seconds);
+            (t.full_maps, t.full_map) = (lb.fluid.solids.assemblies, lb.full_map_seconds);
             t.halo = lb.fluid.halo_seconds;
             t.sweep = lb.fluid.sweep_seconds;
             t.forces = lb.forces_seconds;

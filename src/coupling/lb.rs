@@ -23,9 +23,8 @@ pub struct LbCoupling {
     lattice_spheres: Vec<LatticeSphere>,
     /// Seconds mapping the spheres and summing their loads, accumulated over calls.
     pub map_seconds: f64,
-    /// Of those, the calls that assembled the whole solid field (`SolidField::assemblies`):
-    /// how many, and their seconds.
-    pub full_maps: u64,
+    /// Of those, the seconds of the calls that assembled the whole solid field (how many:
+    /// `SolidField::assemblies`).
     pub full_map_seconds: f64,
     pub forces_seconds: f64,
 }
@@ -49,7 +48,6 @@ impl LbCoupling {
             transport,
             lattice_spheres: Vec::new(),
             map_seconds: 0.0,
-            full_maps: 0,
             full_map_seconds: 0.0,
             forces_seconds: 0.0,
         }
@@ -229,7 +227,6 @@ impl HydroCoupling for LbCoupling {
         let seconds = start.elapsed().as_secs_f64();
         self.map_seconds += seconds;
         if self.fluid.solids.assemblies > assemblies {
-            self.full_maps += 1;
             self.full_map_seconds += seconds;
         }
         let unstable = self.fluid.step(self.transport.as_mut())?;

@@ -386,10 +386,10 @@ fn locate_unstable<T: Stored>(
     let (z, y) = (row / grid.n[1], row % grid.n[1] + 1);
     let mut f = [0.0; Q];
     let mut first = None;
+    let forced = collision.body_force != [0.0; 3];
     for x in 1..=grid.n[0] {
         let n = grid.index(x, y, z);
         gather(grid, src, stride, offsets, x, y, z, n, &mut f);
-        let forced = collision.body_force != [0.0; 3];
         let (rho, _, u2) = node_velocity(&f, collision, forced);
         let (gx, gy) = grid.global_xy(x, y);
         let here = Unstable { node: [gx, gy, grid.offset[2] + z], density: rho, speed: u2.sqrt() };

@@ -148,8 +148,7 @@ mod x86 {
         #[inline(always)]
         fn lanes(self) -> [f64; 2] {
             let mut out = [0.0; 2];
-            // SAFETY: two values in bounds; a value exists only where the CPU has SSE2.
-            unsafe { _mm_storeu_pd(out.as_mut_ptr(), self.0) };
+            self.store(&mut out);
             out
         }
     }

@@ -48,9 +48,9 @@ print("\n".join(table))
 print("\n".join(last_block("Loop time", lambda l: l.startswith("Nlocal"))))
 # the steady state: the loop less LAMMPS's output and the full mappings (the first update's)
 import re
-text = "\n".join(table)
-loop = [float(m) for m in re.findall(r"^Loop time of ([0-9.eE+-]+)", "\n".join(lines), re.M)]
-out = [float(m) for m in re.findall(r"^Output\s*\|\s*[0-9.eE+-]+\s*\|\s*([0-9.eE+-]+)", "\n".join(lines), re.M)]
+text, log = "\n".join(table), "\n".join(lines)
+loop = [float(m) for m in re.findall(r"^Loop time of ([0-9.eE+-]+)", log, re.M)]
+out = [float(m) for m in re.findall(r"^Output\s*\|\s*[0-9.eE+-]+\s*\|\s*([0-9.eE+-]+)", log, re.M)]
 updates = re.search(r"(\d+) LB updates", text)
 full = re.search(r"\((\d+) full on rank 0: ([0-9.]+) ms", text)
 if loop and out and updates:

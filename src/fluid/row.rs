@@ -388,10 +388,7 @@ unsafe fn block<T: Stored, V: Lane, const WALLS: bool>(
         }
         let b = lanes!(s.b);
         let us = [lanes!(s.us[0]), lanes!(s.us[1]), lanes!(s.us[2])];
-        let (terms, momentum) = superposition_terms(b, rho, u, us);
-        for i in 0..Q {
-            post[i] = post[i] + terms[i];
-        }
+        let momentum = superposition_terms(b, rho, (u, u2), us, &mut post);
         for d in 0..3 {
             momentum[d].store(&mut s.p[d][x..]);
         }

@@ -8,6 +8,7 @@
 
 use super::row::{RowScratch, CHUNK};
 use super::sweep::Sweep;
+use crate::lattice::bgk::squared;
 use crate::lattice::{Stored, Q};
 use crate::psm::{add_superposition, weighting, RowCovers, SolidOperator};
 
@@ -93,10 +94,11 @@ pub(super) fn covered_nodes<T: Stored>(
             let position = sweep.grid.position(x0 + x + 1, y, z);
             let velocity = solids.solid_velocities(cover, position);
             let u = [s.u[0][x], s.u[1][x], s.u[2][x]];
+            let u2 = squared(u);
             let mut post: [f64; Q] = std::array::from_fn(|i| s.post[i][x]);
             for k in 1..cover.count {
                 let b = weighting(collision.weighting, cover.eps[k], collision.tau);
-                let further = add_superposition(b, s.rho[x], u, velocity[k], &mut post);
+                let further = add_superposition(b, s.rho[x], (u, u2), velocity[k], &mut post);
                 let j = cover.sphere[k];
                 s.loads.add(j, solids.spheres[j as usize].lever(position), further);
             }

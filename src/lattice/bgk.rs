@@ -30,8 +30,14 @@ pub(crate) fn lane_moments<V: Lane>(v: impl Fn(usize) -> V) -> (V, [V; 3], V) {
     let jz = v(5) - v(6) + v(11) - v(12) - v(13) + v(14) + v(15) - v(16) - v(17) + v(18);
     // SAFETY: a value of V exists, so the CPU has its instruction set.
     let r = unsafe { V::splat(1.0) } / rho;
-    let (vx, vy, vz) = (jx * r, jy * r, jz * r);
-    (rho, [vx, vy, vz], vx.mul_add(vx, vy.mul_add(vy, vz * vz)))
+    let u = [jx * r, jy * r, jz * r];
+    (rho, u, squared(u))
+}
+
+/// `u.u` with fused multiply-adds, as `lane_moments` computes it.
+#[inline(always)]
+pub(crate) fn squared<V: Lane>([ux, uy, uz]: [V; 3]) -> V {
+    ux.mul_add(ux, uy.mul_add(uy, uz * uz))
 }
 
 /// The BGK post-collision populations of a lane of nodes with populations `f`, density `rho`,

@@ -6,7 +6,7 @@
 //! The momentum the node gives sphere s is `-B_s sum_i c_i Omega^s_i`.
 
 use super::{SolidOperator, Weighting};
-use crate::lattice::bgk::bgk;
+use crate::lattice::bgk::{bgk, squared};
 use crate::lattice::lanes::Lane;
 use crate::lattice::{equilibrium, C, OPPOSITE, Q, W};
 use crate::psm::{Cover, MAX_COVER};
@@ -70,7 +70,7 @@ pub fn psm_collide(
         // plus sum_s B_s (f^eq(rho, u_s) - f^eq(rho, u))
         *fpost = bgk(f, rho, u, u2, omega);
         for s in 0..cover.count {
-            momentum[s] = add_superposition(b[s], rho, u, solid_velocity[s], fpost);
+            momentum[s] = add_superposition(b[s], rho, (u, u2), solid_velocity[s], fpost);
         }
         return b_n;
     }
@@ -97,24 +97,29 @@ pub fn psm_collide(
 }
 
 /// Add one sphere's superposition term `B (f^eq_i(rho, u_s) - f^eq_i(rho, u))` to `post` and
-/// return the momentum the sphere receives (see `superposition_terms`).
+/// return the momentum the sphere receives (see `superposition_terms`); `u2 = u.u` as
+/// `lane_moments` gives it.
 #[inline(always)]
-pub fn add_superposition(b: f64, rho: f64, u: [f64; 3], us: [f64; 3], post: &mut [f64; Q]) -> [f64; 3] {
-    let (terms, momentum) = superposition_terms(b, rho, u, us);
-    for i in 0..Q {
-        post[i] += terms[i];
-    }
-    momentum
+pub fn add_superposition(b: f64, rho: f64, (u, u2): ([f64; 3], f64), us: [f64; 3], post: &mut [f64; Q]) -> [f64; 3] {
+    superposition_terms(b, rho, (u, u2), us, post)
 }
 
-/// One sphere's superposition term `B (f^eq_i(rho, u_s) - f^eq_i(rho, u))` of each direction,
-/// and the momentum the sphere receives, `-B sum_i c_i (f^eq_i(rho, u_s) - f^eq_i(rho, u))`
-/// (= -B rho (u_s - u)). With Delta = u_s - u and Sigma = u_s + u,
+/// Add one sphere's superposition term `B (f^eq_i(rho, u_s) - f^eq_i(rho, u))` of each
+/// direction to `post`, and return the momentum the sphere receives, `-B rho (u_s - u)`
+/// (= `-B sum_i c_i (f^eq_i(rho, u_s) - f^eq_i(rho, u))`). With Delta = u_s - u and
+/// Sigma = u_s + u,
 /// `f^eq_i(u_s) - f^eq_i(u) = w_i rho (3 c_i.Delta + 9/2 (c_i.Delta)(c_i.Sigma) - 3/2 (u_s^2 - u^2))`,
-/// and -c_i flips only the first term, so the directions go by opposite pairs. Branch-free
+/// and -c_i flips only the first term, so the directions go by opposite pairs, with the
+/// factors of each weight formed once and the even part a fused multiply-add. Branch-free
 /// straight-line arithmetic: the row kernel runs it across the nodes of a chunk as vectors.
 #[inline(always)]
-pub(crate) fn superposition_terms<V: Lane>(b: V, rho: V, u: [V; 3], us: [V; 3]) -> ([V; Q], [V; 3]) {
+pub(crate) fn superposition_terms<V: Lane>(
+    b: V,
+    rho: V,
+    (u, u2): ([V; 3], V),
+    us: [V; 3],
+    post: &mut [V; Q],
+) -> [V; 3] {
     // SAFETY: values of V exist, so the CPU has its instruction set (a macro, not a closure:
     // closures are not inlined into the kernels compiled for the instruction set).
     macro_rules! c {
@@ -124,36 +129,36 @@ pub(crate) fn superposition_terms<V: Lane>(b: V, rho: V, u: [V; 3], us: [V; 3]) 
     }
     let [dx, dy, dz] = [us[0] - u[0], us[1] - u[1], us[2] - u[2]];
     let [sx, sy, sz] = [us[0] + u[0], us[1] + u[1], us[2] + u[2]];
-    let dq = c!(1.5) * ((us[0] * us[0] + us[1] * us[1] + us[2] * us[2]) - (u[0] * u[0] + u[1] * u[1] + u[2] * u[2]));
     let br = b * rho;
-    let mut terms = [c!(0.0); Q];
-    terms[0] = -(br * c!(W[0]) * dq);
-    // the pair (i, i + 1) = (c, -c): c.Delta and c.Sigma written out; gives 6 w B rho c.Delta
+    // B rho (u_s^2 - u^2); the rest direction takes -3/2 w_0 of it
+    let bq = br * (squared(us) - u2);
+    post[0] = c!(-1.5 * W[0]).mul_add(bq, post[0]);
+    // per weight (faces, edges): 9/2 w B rho, -3/2 w B rho (u_s^2 - u^2), 3 w B rho
+    let [k1, k7] = [br * c!(4.5 * W[1]), br * c!(4.5 * W[7])];
+    let [q1, q7] = [c!(-1.5 * W[1]) * bq, c!(-1.5 * W[7]) * bq];
+    let [o1, o7] = [br * c!(3.0 * W[1]), br * c!(3.0 * W[7])];
+    // the pair (i, i + 1) = (c, -c): c.Delta and c.Sigma written out
     macro_rules! pair {
         ($i:literal, $a:expr, $s:expr) => {{
             let (a, s) = ($a, $s);
-            let bw = br * c!(W[$i]);
-            let even = bw * (c!(4.5) * a * s - dq);
-            let odd = bw * (c!(3.0) * a);
-            terms[$i] = even + odd;
-            terms[$i + 1] = even - odd;
-            c!(2.0) * odd
+            let (k, q, o) = if $i < 7 { (k1, q1, o1) } else { (k7, q7, o7) };
+            let even = k.mul_add(a * s, q);
+            let odd = o * a;
+            post[$i] = post[$i] + (even + odd);
+            post[$i + 1] = post[$i + 1] + (even - odd);
         }};
     }
-    let p1 = pair!(1, dx, sx);
-    let p3 = pair!(3, dy, sy);
-    let p5 = pair!(5, dz, sz);
-    let p7 = pair!(7, dx + dy, sx + sy);
-    let p9 = pair!(9, dx - dy, sx - sy);
-    let p11 = pair!(11, dx + dz, sx + sz);
-    let p13 = pair!(13, dx - dz, sx - sz);
-    let p15 = pair!(15, dy + dz, sy + sz);
-    let p17 = pair!(17, dy - dz, sy - sz);
-    // sum_i c_i (f^eq_i(u_s) - f^eq_i(u)) over the pairs' c
-    let px = p1 + p7 + p9 + p11 + p13;
-    let py = p3 + p7 - p9 + p15 + p17;
-    let pz = p5 + p11 - p13 + p15 - p17;
-    (terms, [-px, -py, -pz])
+    pair!(1, dx, sx);
+    pair!(3, dy, sy);
+    pair!(5, dz, sz);
+    pair!(7, dx + dy, sx + sy);
+    pair!(9, dx - dy, sx - sy);
+    pair!(11, dx + dz, sx + sz);
+    pair!(13, dx - dz, sx - sz);
+    pair!(15, dy + dz, sy + sz);
+    pair!(17, dy - dz, sy - sz);
+    let nbr = -br;
+    [nbr * dx, nbr * dy, nbr * dz]
 }
 
 /// The directions `add_superposition` writes out, as the pairs (c, -c) of the table.
@@ -234,7 +239,8 @@ mod tests {
         let (mut a, mut e, mut post) = ([0.0; Q], [0.0; Q], [0.0; Q]);
         equilibrium(rho, us, &mut a);
         equilibrium(rho, u, &mut e);
-        let m = add_superposition(b, rho, u, us, &mut post);
+        let u2 = u[0] * u[0] + u[1] * u[1] + u[2] * u[2];
+        let m = add_superposition(b, rho, (u, u2), us, &mut post);
         for i in 0..Q {
             assert!((post[i] - b * (a[i] - e[i])).abs() < 2e-16, "direction {i}");
         }

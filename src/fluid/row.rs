@@ -17,7 +17,7 @@
 //! once over `Lane` for every width), and the PSM term is `psm_collide`'s; the IEEE results are
 //! the same, so the nodes come out bitwise as node by node.
 
-use super::row_psm::{covered_nodes, first_spheres};
+use super::row_psm::{covered_nodes, first_spheres, CoveredBits};
 use super::sweep::Sweep;
 use crate::lattice::bgk::{bgk, lane_moments};
 use crate::lattice::lanes::Lane;
@@ -51,6 +51,9 @@ pub struct RowScratch {
     pub(super) p: [[f64; CHUNK]; 3],
     /// The node's position less the first sphere's centre (for its torque).
     pub(super) lever: [[f64; CHUNK]; 3],
+    /// Each covered node's cover and first sphere.
+    pub(super) cover: [u32; CHUNK],
+    pub(super) sphere: [u32; CHUNK],
     /// The loads of the row's covered nodes on their spheres.
     pub(super) loads: RowLoads,
 }
@@ -66,6 +69,8 @@ impl RowScratch {
             us: [[0.0; CHUNK]; 3],
             p: [[0.0; CHUNK]; 3],
             lever: [[0.0; CHUNK]; 3],
+            cover: [0; CHUNK],
+            sphere: [0; CHUNK],
             loads: RowLoads::default(),
         })
     }
@@ -255,9 +260,13 @@ unsafe fn chunk<T: Stored, V: Lane, const WALLS: bool>(
     let superposition = sweep.collision.solid == SolidOperator::Superposition;
     let first = start + x0;
     let covered = !covers.is_empty();
-    // bit x: node x of the chunk has a first sphere (its blocks add the superposition term)
-    let spheres =
-        if covered && superposition { first_spheres(sweep, s, (y, z), covers, (first, x0), len, V::N) } else { 0 };
+    // the nodes with a first sphere (their blocks add the superposition term)
+    let bits = if covered && superposition {
+        first_spheres(sweep, s, (y, z), covers, (first, x0), len, V::N)
+    } else {
+        CoveredBits::default()
+    };
+    let spheres = bits.nodes;
     let pass = Covered { first_sphere: spheres != 0, f: covered && !superposition };
     // a block whose nodes are all fluid skips the term (it would add zeros); a macro, not a
     // closure: closures are not inlined into the instruction set's kernels
@@ -287,7 +296,7 @@ unsafe fn chunk<T: Stored, V: Lane, const WALLS: bool>(
         // SAFETY: f64 needs no instruction set; node x is in the row.
         sound &= unsafe { block::<T, f64, WALLS>(data, sources, (x0 + x, x), s, constants, block_pass!(x, 1)) };
     }
-    let covered_sound = !(pass.first_sphere || pass.f) || covered_nodes(sweep, s, (y, z), covers, first, x0);
+    let covered_sound = !(pass.first_sphere || pass.f) || covered_nodes(sweep, s, (y, z), covers, bits, (first, x0));
 
     // store
     let stride = sweep.stride;

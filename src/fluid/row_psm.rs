@@ -10,13 +10,21 @@ use super::row::{RowScratch, CHUNK};
 use super::sweep::Sweep;
 use crate::lattice::bgk::squared;
 use crate::lattice::{Stored, Q};
-use crate::psm::{add_superposition, weighting, RowCovers, SolidOperator};
+use crate::psm::{add_superposition, weighting, RowCovers, RowVelocity, SolidOperator};
+
+/// A chunk's covered nodes as bits (bit x: node x of the chunk), and those of them that more
+/// than one sphere covers.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub(super) struct CoveredBits {
+    pub nodes: u64,
+    pub shared: u64,
+}
 
 /// The weight B and solid velocity of each node's first sphere for nodes `0..len` of the
 /// chunk (first node `first`, x offset `x0`; its covers `covers`), 0 on fluid nodes, and 0 on
-/// up to `reach` nodes past the chunk (the last block may compute them); and the covered
-/// nodes' lever arms from the first sphere's centre (for its torque). Returns the chunk's
-/// covered nodes as bits (bit x: node x).
+/// up to `reach` nodes past the chunk (the last block may compute them); and each covered
+/// node's cover, first sphere and lever arm from that sphere's centre (for its torque).
+/// Returns the chunk's covered nodes as bits.
 #[inline(always)]
 pub(super) fn first_spheres<T: Stored>(
     sweep: &Sweep<T>,
@@ -26,33 +34,44 @@ pub(super) fn first_spheres<T: Stored>(
     (first, x0): (usize, usize),
     len: usize,
     reach: usize,
-) -> u64 {
+) -> CoveredBits {
     let (solids, collision) = (sweep.solids, sweep.collision);
     let end = (len + reach).min(CHUNK);
     s.b[..end].fill(0.0);
     for k in 0..3 {
         s.us[k][..end].fill(0.0);
     }
-    let mut covered = 0;
+    let mut bits = CoveredBits::default();
+    // the first sphere of the latest node: its centre's x, the lever arm's y and z, and its
+    // surface velocity along the row (`SolidField::solid_velocities`' values, to the bit)
+    let [_, py, pz] = sweep.grid.position(0, y, z);
+    let (mut current, mut cx, mut lyz, mut row) = (u32::MAX, 0.0, [0.0; 2], RowVelocity::default());
     for (n, c) in sweep.cover_rows().in_node_order(covers) {
         let cover = &solids.covers[c];
         let x = n - first;
-        covered |= 1 << x;
-        // as `SolidField::solid_velocities` computes the first sphere's
-        let sphere = &solids.spheres[cover.sphere[0] as usize];
-        let lever = sphere.lever(sweep.grid.position(x0 + x + 1, y, z));
-        let velocity = sphere.surface_velocity(lever);
+        bits.nodes |= 1 << x;
+        bits.shared |= ((cover.count > 1) as u64) << x;
+        s.cover[x] = c as u32;
+        s.sphere[x] = cover.sphere[0];
+        if cover.sphere[0] != current {
+            current = cover.sphere[0];
+            let sphere = &solids.spheres[current as usize];
+            let [_, ly, lz] = sphere.lever([0.0, py, pz]);
+            (cx, lyz, row) = (sphere.centre[0], [ly, lz], sphere.along_row(ly, lz));
+        }
+        let lx = sweep.grid.position(x0 + x + 1, y, z)[0] - cx;
+        let (lever, velocity) = ([lx, lyz[0], lyz[1]], row.at(lx));
         s.b[x] = weighting(collision.weighting, cover.eps[0], collision.tau);
         for k in 0..3 {
             s.us[k][x] = velocity[k];
             s.lever[k][x] = lever[k];
         }
     }
-    covered
+    bits
 }
 
 /// The covered nodes of the chunk after its blocks (first node `first`, x offset `x0`; its
-/// covers `covers`). With the superposition operator the blocks added each node's first sphere
+/// covers `covers`, and with the superposition operator their bits from `first_spheres`). With the superposition operator the blocks added each node's first sphere
 /// `B_s (f^eq(u_s) - f^eq(u))` to the relaxed populations and left its momentum in the scratch;
 /// here the further spheres of shared nodes are added node by node, in slot order as
 /// `psm_collide` adds them, and each node's momentum exchange goes to the row's loads. With the
@@ -64,8 +83,8 @@ pub(super) fn covered_nodes<T: Stored>(
     s: &mut RowScratch,
     (y, z): (usize, usize),
     covers: &RowCovers,
-    first: usize,
-    x0: usize,
+    bits: CoveredBits,
+    (first, x0): (usize, usize),
 ) -> bool {
     let (solids, collision) = (sweep.solids, sweep.collision);
     let rows = sweep.cover_rows();
@@ -83,28 +102,42 @@ pub(super) fn covered_nodes<T: Stored>(
         }
         return sound;
     }
-    for (n, c) in rows.in_node_order(covers) {
-        let cover = &solids.covers[c];
-        let x = n - first;
-        let momentum = [s.p[0][x], s.p[1][x], s.p[2][x]];
-        // the loads in slot order, as `add_node_loads` adds them; the first sphere's lever arm
-        // is the one `first_spheres` kept
-        s.loads.add(cover.sphere[0], [s.lever[0][x], s.lever[1][x], s.lever[2][x]], momentum);
-        if cover.count > 1 {
-            let position = sweep.grid.position(x0 + x + 1, y, z);
-            let velocity = solids.solid_velocities(cover, position);
-            let u = [s.u[0][x], s.u[1][x], s.u[2][x]];
-            let u2 = squared(u);
-            let mut post: [f64; Q] = std::array::from_fn(|i| s.post[i][x]);
-            for k in 1..cover.count {
-                let b = weighting(collision.weighting, cover.eps[k], collision.tau);
-                let further = add_superposition(b, s.rho[x], (u, u2), velocity[k], &mut post);
-                let j = cover.sphere[k];
-                s.loads.add(j, solids.spheres[j as usize].lever(position), further);
+    // the first sphere's loads: each run of nodes of one first sphere (and no other before its
+    // last) sums onto its entry in registers, adding node by node as `RowLoads::add` would
+    let mut nodes = bits.nodes;
+    while nodes != 0 {
+        let mut x = nodes.trailing_zeros() as usize;
+        let sphere = s.sphere[x];
+        let k = s.loads.entry(sphere);
+        let mut load = s.loads.0[k].load;
+        loop {
+            nodes &= nodes - 1;
+            load.add_node([s.lever[0][x], s.lever[1][x], s.lever[2][x]], [s.p[0][x], s.p[1][x], s.p[2][x]]);
+            let next = nodes.trailing_zeros() as usize;
+            if (bits.shared >> x) & 1 != 0 || nodes == 0 || s.sphere[next] != sphere {
+                break;
             }
-            for i in 0..Q {
-                s.post[i][x] = post[i];
-            }
+            x = next;
+        }
+        s.loads.0[k].load = load;
+        if (bits.shared >> x) & 1 == 0 {
+            continue;
+        }
+        // a shared node: its further spheres, in slot order as `psm_collide` adds them
+        let cover = &solids.covers[s.cover[x] as usize];
+        let position = sweep.grid.position(x0 + x + 1, y, z);
+        let velocity = solids.solid_velocities(cover, position);
+        let u = [s.u[0][x], s.u[1][x], s.u[2][x]];
+        let u2 = squared(u);
+        let mut post: [f64; Q] = std::array::from_fn(|i| s.post[i][x]);
+        for k in 1..cover.count {
+            let b = weighting(collision.weighting, cover.eps[k], collision.tau);
+            let further = add_superposition(b, s.rho[x], (u, u2), velocity[k], &mut post);
+            let j = cover.sphere[k];
+            s.loads.add(j, solids.spheres[j as usize].lever(position), further);
+        }
+        for i in 0..Q {
+            s.post[i][x] = post[i];
         }
     }
     true

@@ -34,6 +34,43 @@ impl LatticeSphere {
         let (v, w, r) = (Vector3::from(self.velocity), Vector3::from(self.omega), Vector3::from(r));
         (v + w.cross(&r)).into()
     }
+
+    /// `surface_velocity` along a row of nodes at lever arms (r_x, `ry`, `rz`): the parts
+    /// that do not depend on r_x formed once, `RowVelocity::at` giving the same bits.
+    #[inline(always)]
+    pub fn along_row(&self, ry: f64, rz: f64) -> RowVelocity {
+        let (v, w) = (self.velocity, self.omega);
+        // v + omega x r = (v_x + (w_y r_z - w_z r_y), v_y + (w_z r_x - w_x r_z), v_z + (w_x r_y - w_y r_x))
+        RowVelocity {
+            x: v[0] + (w[1] * rz - w[2] * ry),
+            vy: v[1],
+            vz: v[2],
+            wy: w[1],
+            wz: w[2],
+            wx_rz: w[0] * rz,
+            wx_ry: w[0] * ry,
+        }
+    }
+}
+
+/// A sphere's surface velocity along one row of the lattice (`LatticeSphere::along_row`).
+#[derive(Clone, Copy, Debug, Default)]
+pub struct RowVelocity {
+    x: f64,
+    vy: f64,
+    vz: f64,
+    wy: f64,
+    wz: f64,
+    wx_rz: f64,
+    wx_ry: f64,
+}
+
+impl RowVelocity {
+    /// The surface velocity at lever arm x component `rx`.
+    #[inline(always)]
+    pub fn at(&self, rx: f64) -> [f64; 3] {
+        [self.x, self.vy + (self.wz * rx - self.wx_rz), self.vz + (self.wx_ry - self.wy * rx)]
+    }
 }
 
 /// The lattice box a sphere can cover on this rank, as inclusive (first, last) node ranges
@@ -245,6 +282,24 @@ pub(super) mod tests {
     use super::*;
     use crate::lattice::ZBoundary;
     use crate::psm::Cover;
+
+    /// Along a row, the surface velocity from the row's parts is `surface_velocity` to the bit.
+    #[test]
+    fn row_velocity_is_the_surface_velocity_bitwise() {
+        let s = LatticeSphere {
+            centre: [7.3, 8.1, 2.2],
+            radius: 2.0,
+            velocity: [0.011, -0.003, 0.0007],
+            omega: [0.0013, -0.0021, 0.0037],
+        };
+        let (ry, rz) = (0.9 - 8.1, 3.5 - 2.2);
+        let row = s.along_row(ry, rz);
+        for k in 0..40 {
+            let rx = 0.5 + k as f64 * 0.37 - 7.3;
+            let (a, b) = (row.at(rx), s.surface_velocity([rx, ry, rz]));
+            assert_eq!(a.map(f64::to_bits), b.map(f64::to_bits), "r_x = {rx}");
+        }
+    }
 
     #[test]
     fn mapped_volume_is_the_sphere_volume_and_velocity_rigid() {

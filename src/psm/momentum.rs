@@ -11,6 +11,20 @@ pub struct SphereMomentum {
     pub torque: [f64; 3],
 }
 
+impl SphereMomentum {
+    /// Add the momentum `force` a node gives the sphere at lever arm `lever` (the node's
+    /// position less the sphere's centre, `LatticeSphere::lever`), and its torque `lever x force`.
+    #[inline(always)]
+    pub fn add_node(&mut self, lever: [f64; 3], force: [f64; 3]) {
+        let f = Vector3::from(force);
+        let t = Vector3::from(lever).cross(&f);
+        for d in 0..3 {
+            self.force[d] += f[d];
+            self.torque[d] += t[d];
+        }
+    }
+}
+
 /// The load one row of the lattice gives one sphere entry.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct RowLoad {
@@ -39,20 +53,21 @@ impl RowLoads {
     /// node's position less the sphere's centre, `LatticeSphere::lever`).
     #[inline(always)]
     pub fn add(&mut self, sphere: u32, lever: [f64; 3], force: [f64; 3]) {
+        let k = self.entry(sphere);
+        self.0[k].load.add_node(lever, force);
+    }
+
+    /// The index of the entry the next node of sphere `sphere` adds to: the latest of the sphere
+    /// among the last `RECENT` entries, or a new one.
+    #[inline(always)]
+    pub fn entry(&mut self, sphere: u32) -> usize {
         let recent = self.0.len().saturating_sub(RECENT);
-        let k = match self.0[recent..].iter().rposition(|e| e.sphere == sphere) {
+        match self.0[recent..].iter().rposition(|e| e.sphere == sphere) {
             Some(k) => recent + k,
             None => {
                 self.0.push(RowLoad { sphere, load: SphereMomentum::default() });
                 self.0.len() - 1
             }
-        };
-        let m = &mut self.0[k].load;
-        let f = Vector3::from(force);
-        let t = Vector3::from(lever).cross(&f);
-        for d in 0..3 {
-            m.force[d] += f[d];
-            m.torque[d] += t[d];
         }
     }
 }

@@ -24,7 +24,7 @@ use crate::lattice::lanes::Lane;
 #[cfg(target_arch = "x86_64")]
 use crate::lattice::lanes::{V2, V4, V8};
 use crate::lattice::{Stored, ZBoundary, C, OPPOSITE, Q, W};
-use crate::psm::{superposition_terms, RowCovers, RowLoads, SolidOperator};
+use crate::psm::{cross, superposition_terms, RowCovers, RowLoads, SolidOperator};
 
 /// Nodes per chunk: a multiple of 16, so full chunks are whole cache lines in either precision.
 pub const CHUNK: usize = 64;
@@ -49,8 +49,9 @@ pub struct RowScratch {
     pub(super) b: [f64; CHUNK],
     pub(super) us: [[f64; CHUNK]; 3],
     pub(super) p: [[f64; CHUNK]; 3],
-    /// The node's position less the first sphere's centre (for its torque).
+    /// The node's position less the first sphere's centre, and the torque about it.
     pub(super) lever: [[f64; CHUNK]; 3],
+    pub(super) t: [[f64; CHUNK]; 3],
     /// Each covered node's cover and first sphere.
     pub(super) cover: [u32; CHUNK],
     pub(super) sphere: [u32; CHUNK],
@@ -69,6 +70,7 @@ impl RowScratch {
             us: [[0.0; CHUNK]; 3],
             p: [[0.0; CHUNK]; 3],
             lever: [[0.0; CHUNK]; 3],
+            t: [[0.0; CHUNK]; 3],
             cover: [0; CHUNK],
             sphere: [0; CHUNK],
             loads: RowLoads::default(),
@@ -398,8 +400,12 @@ unsafe fn block<T: Stored, V: Lane, const WALLS: bool>(
         let b = lanes!(s.b);
         let us = [lanes!(s.us[0]), lanes!(s.us[1]), lanes!(s.us[2])];
         let momentum = superposition_terms(b, rho, (u, u2), us, &mut post);
+        // its torque about the first sphere's centre, lever x momentum (as `RowLoads::add`)
+        let lever = [lanes!(s.lever[0]), lanes!(s.lever[1]), lanes!(s.lever[2])];
+        let torque = cross(lever, momentum);
         for d in 0..3 {
             momentum[d].store(&mut s.p[d][x..]);
+            torque[d].store(&mut s.t[d][x..]);
         }
     }
     for i in 0..Q {

@@ -44,7 +44,7 @@ pub(super) fn first_spheres<T: Stored>(
     let mut bits = CoveredBits::default();
     // the first sphere of the latest node: its centre's x, the lever arm's y and z, and its
     // surface velocity along the row (`SolidField::solid_velocities`' values, to the bit)
-    let [_, py, pz] = sweep.grid.position(0, y, z);
+    let [px, py, pz] = sweep.grid.position(x0 + 1, y, z);
     let (mut current, mut cx, mut lyz, mut row) = (u32::MAX, 0.0, [0.0; 2], RowVelocity::default());
     for (n, c) in sweep.cover_rows().in_node_order(covers) {
         let cover = &solids.covers[c];
@@ -59,7 +59,8 @@ pub(super) fn first_spheres<T: Stored>(
             let [_, ly, lz] = sphere.lever([0.0, py, pz]);
             (cx, lyz, row) = (sphere.centre[0], [ly, lz], sphere.along_row(ly, lz));
         }
-        let lx = sweep.grid.position(x0 + x + 1, y, z)[0] - cx;
+        // node x's position, exactly (integers and halves are exact)
+        let lx = (px + x as i32 as f64) - cx;
         let (lever, velocity) = ([lx, lyz[0], lyz[1]], row.at(lx));
         s.b[x] = weighting(collision.weighting, cover.eps[0], collision.tau);
         for k in 0..3 {
@@ -112,7 +113,7 @@ pub(super) fn covered_nodes<T: Stored>(
         let mut load = s.loads.0[k].load;
         loop {
             nodes &= nodes - 1;
-            load.add_node([s.lever[0][x], s.lever[1][x], s.lever[2][x]], [s.p[0][x], s.p[1][x], s.p[2][x]]);
+            load.add([s.p[0][x], s.p[1][x], s.p[2][x]], [s.t[0][x], s.t[1][x], s.t[2][x]]);
             let next = nodes.trailing_zeros() as usize;
             if (bits.shared >> x) & 1 != 0 || nodes == 0 || s.sphere[next] != sphere {
                 break;

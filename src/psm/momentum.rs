@@ -2,7 +2,7 @@
 //! units; `units.rs` converts them). The sweep sums each row's covered nodes onto the spheres
 //! they cover as it goes (`RowLoads`); the totals then add the rows, in row order.
 
-use nalgebra::Vector3;
+use std::ops::{Mul, Sub};
 
 /// Force and torque on one sphere entry in lattice units (torque about its centre).
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
@@ -16,13 +16,24 @@ impl SphereMomentum {
     /// position less the sphere's centre, `LatticeSphere::lever`), and its torque `lever x force`.
     #[inline(always)]
     pub fn add_node(&mut self, lever: [f64; 3], force: [f64; 3]) {
-        let f = Vector3::from(force);
-        let t = Vector3::from(lever).cross(&f);
+        self.add(force, cross(lever, force));
+    }
+
+    /// Add a node's momentum `force` and its torque `torque` (`cross(lever, force)`).
+    #[inline(always)]
+    pub fn add(&mut self, force: [f64; 3], torque: [f64; 3]) {
         for d in 0..3 {
-            self.force[d] += f[d];
-            self.torque[d] += t[d];
+            self.force[d] += force[d];
+            self.torque[d] += torque[d];
         }
     }
+}
+
+/// The cross product `a x b`, of single values or of lanes of nodes (the same operations in the
+/// same order, so that the row kernel's torques are the node path's to the bit).
+#[inline(always)]
+pub fn cross<V: Copy + Mul<Output = V> + Sub<Output = V>>(a: [V; 3], b: [V; 3]) -> [V; 3] {
+    [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]]
 }
 
 /// The load one row of the lattice gives one sphere entry.
@@ -116,6 +127,7 @@ pub fn momentum_exchange(exchange: &MomentumExchange, out: &mut [SphereMomentum]
 #[cfg(test)]
 mod tests {
     use super::*;
+    use nalgebra::Vector3;
 
     #[test]
     fn lever_arm() {

@@ -2,9 +2,10 @@
 //! pattern without the arithmetic), and the LB update rate (MLUPS) of the paper's 480 x 480 x 12
 //! lattice, without spheres and with 7334 spheres at area fraction 0.4 (d = 4 dx), and the
 //! fraction of the bandwidth limit (and of the traffic alone) each reaches; the node-by-node reference sweep beside
-//! the row kernel; mapping per sphere; the lubrication pass per DEM step (a cell search every
-//! step, and the Verlet list over moving steps with its rebuilds); and the projected time
-//! of the paper's 50-lap run. Not a test: run it on a quiet machine.
+//! the row kernel; the covered nodes' cost over the fluid-only sweep; mapping per sphere; the
+//! lubrication pass per DEM step (a cell search every step, and the Verlet list over moving
+//! steps with its rebuilds); and the projected time of the paper's 50-lap run, with exact
+//! mapping and with `map_tolerance 0.05`. Not a test: run it on a quiet machine.
 //!
 //!   cargo run --release --bin lb_bench [-- --steps N --size NX NY NZ --phi PHI]
 //!
@@ -153,7 +154,8 @@ fn kernel_variants(grid: &Grid, collision: &Collision, steps: usize, bw: f64, tr
 /// x per step: all mapped again, exactly); spheres at rest or turning in place (all kept); and
 /// map_tolerance 0.05 dx with each sphere drifting in its own direction at up to 2e-3 dx per
 /// step (mapped again once it has moved 0.05 dx), over 200 steps.
-fn map_cases(grid: &Grid, spheres: &[LatticeSphere], steps: usize) {
+/// Returns the mapping's seconds per sphere and LB step with `map_tolerance 0.05`.
+fn map_cases(grid: &Grid, spheres: &[LatticeSphere], steps: usize) -> f64 {
     use lbspinner::psm::{map_spheres, SolidField};
     let drift: Vec<[f64; 2]> = (0..spheres.len())
         .map(|j| {
@@ -162,7 +164,7 @@ fn map_cases(grid: &Grid, spheres: &[LatticeSphere], steps: usize) {
             [speed * angle.cos(), speed * angle.sin()]
         })
         .collect();
-    let mut line = Vec::new();
+    let (mut line, mut with_tolerance) = (Vec::new(), 0.0);
     for (case, tolerance, moves, n_steps) in [
         ("every sphere moved", 0.0, 1, steps),
         ("at rest", 0.0, 0, steps),
@@ -187,6 +189,7 @@ fn map_cases(grid: &Grid, spheres: &[LatticeSphere], steps: usize) {
             remapped += field.remapped;
         }
         let per = n_steps as f64 * spheres.len() as f64;
+        with_tolerance = seconds / per;
         line.push(format!(
             "{:.2} us ({case}, {:.1}% mapped again)",
             1e6 * seconds / per,
@@ -194,6 +197,7 @@ fn map_cases(grid: &Grid, spheres: &[LatticeSphere], steps: usize) {
         ));
     }
     println!("  map per sphere and LB step: {}", line.join("; "));
+    with_tolerance
 }
 
 /// Command-line options: `--steps N`, `--size NX NY NZ`, `--phi PHI`.
@@ -287,10 +291,12 @@ fn main() {
         traffic[1] * 152e-9
     );
     kernel_variants(&grid, &collision, steps, bw, traffic);
-    // (precision, LB step with spheres in seconds)
+    // (precision, LB step with spheres and its mapping, in seconds)
     let mut lb_step_with_spheres = Vec::new();
     for (precision, bytes) in [(Precision::Double, 304.0), (Precision::Single, 152.0)] {
         let limit = bw / bytes / 1e6;
+        // the fluid-only sweep, seconds (for the covered nodes' cost over it)
+        let mut plain = 0.0;
         for (label, with_spheres) in [("fluid only", false), ("with spheres", true)] {
             let mut fluid = LbFluid::with_precision(grid.clone(), collision, precision);
             let mut t = LocalTransport;
@@ -333,12 +339,20 @@ fn main() {
                 1e3 * t_sum / steps as f64
             );
             if with_spheres {
-                lb_step_with_spheres.push((precision, total / steps as f64));
+                lb_step_with_spheres.push((precision, total / steps as f64, t_map / steps as f64));
+                let covered = fluid.solids.covered_nodes() as f64;
+                println!(
+                    "  covered nodes: {:.1} ns each over the fluid-only sweep ({} threads)",
+                    1e9 * (sweep - plain) / covered,
+                    rayon::current_num_threads()
+                );
+            } else {
+                plain = sweep;
             }
         }
     }
 
-    map_cases(&grid, &spheres, steps);
+    let map_with_tolerance = map_cases(&grid, &spheres, steps) * spheres.len() as f64;
 
     // per DEM step: the lubrication pass over the same spheres in LAMMPS units (d = 1, dx = d/4)
     let dx = 0.25;
@@ -398,10 +412,12 @@ fn main() {
 
     // the paper's run: 50 laps at Re = 0.1 are 8.4e5 LB steps; at nevery = 10, 8.4e6 DEM steps
     let (lb_steps, dem_steps) = (8.4e5, 8.4e6);
-    for (precision, lb_step) in lb_step_with_spheres {
+    for (precision, lb_step, map) in lb_step_with_spheres {
         let hours = (lb_steps * lb_step + dem_steps * lubrication) / 3600.0;
+        // the same with the mapping of `map_tolerance 0.05` (drifting spheres) for the exact one
+        let tolerant = hours + lb_steps * (map_with_tolerance - map) / 3600.0;
         println!(
-            "projected 50-lap paper run, {precision:?} storage, {threads} thread(s), nevery 10: {:.1} h of LB + {:.1} h of lubrication (Verlet list, 1e-4 d per step) = {hours:.1} h (LAMMPS's own DEM not included)",
+            "projected 50-lap paper run, {precision:?} storage, {threads} thread(s), nevery 10: {:.1} h of LB + {:.1} h of lubrication (Verlet list, 1e-4 d per step) = {hours:.1} h; {tolerant:.1} h with map_tolerance 0.05 (LAMMPS's own DEM not included)",
             lb_steps * lb_step / 3600.0,
             dem_steps * lubrication / 3600.0
         );

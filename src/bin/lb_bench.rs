@@ -189,7 +189,9 @@ fn map_cases(grid: &Grid, spheres: &[LatticeSphere], steps: usize) -> f64 {
             remapped += field.remapped;
         }
         let per = n_steps as f64 * spheres.len() as f64;
-        with_tolerance = seconds / per;
+        if tolerance > 0.0 {
+            with_tolerance = seconds / per;
+        }
         line.push(format!(
             "{:.2} us ({case}, {:.1}% mapped again)",
             1e6 * seconds / per,

@@ -72,8 +72,10 @@ pub(super) fn first_spheres<T: Stored>(
 }
 
 /// The covered nodes of the chunk after its blocks (first node `first`, x offset `x0`; its
-/// covers `covers`, and with the superposition operator their bits from `first_spheres`). With the superposition operator the blocks added each node's first sphere
-/// `B_s (f^eq(u_s) - f^eq(u))` to the relaxed populations and left its momentum in the scratch;
+/// covers `covers`, and with the superposition operator their bits from `first_spheres`).
+/// With the superposition operator the blocks added each node's first sphere
+/// `B_s (f^eq(u_s) - f^eq(u))` to the relaxed populations and left its momentum and torque in
+/// the scratch;
 /// here the further spheres of shared nodes are added node by node, in slot order as
 /// `psm_collide` adds them, and each node's momentum exchange goes to the row's loads. With the
 /// other operators each covered node takes `collide_node` from the streamed-in populations.

@@ -3,9 +3,9 @@
 //! a node is computed from the sphere where the sweep needs it.
 
 use super::fraction::{column_cut_fractions, sampled_column_chords, whole_cell, ColumnChords, HALF_DIAGONAL};
+use super::momentum::cross;
 use super::SolidField;
 use crate::lattice::Grid;
-use nalgebra::Vector3;
 use std::cmp::Ordering::{Equal, Less};
 
 pub use super::fraction::SAMPLES;
@@ -31,8 +31,8 @@ impl LatticeSphere {
     /// Solid velocity u_s = v + omega x r at offset r from the centre.
     #[inline(always)]
     pub fn surface_velocity(&self, r: [f64; 3]) -> [f64; 3] {
-        let (v, w, r) = (Vector3::from(self.velocity), Vector3::from(self.omega), Vector3::from(r));
-        (v + w.cross(&r)).into()
+        let (v, w) = (self.velocity, cross(self.omega, r));
+        [v[0] + w[0], v[1] + w[1], v[2] + w[2]]
     }
 
     /// `surface_velocity` along a row of nodes at lever arms (r_x, `ry`, `rz`): the parts

@@ -1,11 +1,12 @@
 //! `lb_bench`: the machine's memory copy bandwidth, the sweep's memory traffic alone (its access
 //! pattern without the arithmetic), and the LB update rate (MLUPS) of the paper's 480 x 480 x 12
 //! lattice, without spheres and with 7334 spheres at area fraction 0.4 (d = 4 dx), and the
-//! fraction of the bandwidth limit (and of the traffic alone) each reaches; the node-by-node reference sweep beside
-//! the row kernel; the covered nodes' cost over the fluid-only sweep; mapping per sphere; the
-//! lubrication pass per DEM step (a cell search every step, and the Verlet list over moving
-//! steps with its rebuilds); and the projected time of the paper's 50-lap run, with exact
-//! mapping and with `map_tolerance 0.05`. Not a test: run it on a quiet machine.
+//! fraction of the bandwidth limit (and of the traffic alone) each reaches; the node-by-node
+//! reference sweep beside the row kernel; the covered nodes' cost over the fluid-only sweep;
+//! mapping per sphere; the lubrication pass per DEM step (a cell search every step, and the
+//! Verlet list over moving steps with its rebuilds); and the projected time of the paper's
+//! 50-lap run, with exact mapping and with `map_tolerance 0.05`. Not a test: run it on a quiet
+//! machine.
 //!
 //!   cargo run --release --bin lb_bench [-- --steps N --size NX NY NZ --phi PHI]
 //!

@@ -5,7 +5,7 @@
 use super::row::RowScratch;
 pub use super::row::{Isa, RowKernel};
 use super::shared::SharedMut;
-use crate::lattice::bgk::{bgk, lane_moments};
+use crate::lattice::bgk::{bgk, lane_moments, squared};
 use crate::lattice::lanes::Lane;
 use crate::lattice::{Grid, Populations, Storage, Stored, ZBoundary};
 use crate::lattice::{C, CS2, OPPOSITE, Q, W};
@@ -100,7 +100,7 @@ fn node_velocity(f: &[f64; Q], collision: &Collision, forced: bool) -> (f64, [f6
     for k in 0..3 {
         u[k] += 0.5 * collision.body_force[k] / rho;
     }
-    (rho, u, u[0].mul_add(u[0], u[1].mul_add(u[1], u[2] * u[2])))
+    (rho, u, squared(u))
 }
 
 /// Guo forcing source term and the velocity shift: u = (j + F/2) / rho.

@@ -115,11 +115,7 @@ pub fn momentum_exchange(exchange: &MomentumExchange, out: &mut [SphereMomentum]
     out.fill(SphereMomentum::default());
     for row in &exchange.rows {
         for e in &row.0 {
-            let m = &mut out[e.sphere as usize];
-            for d in 0..3 {
-                m.force[d] += e.load.force[d];
-                m.torque[d] += e.load.torque[d];
-            }
+            out[e.sphere as usize].add(e.load.force, e.load.torque);
         }
     }
 }

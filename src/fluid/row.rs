@@ -161,8 +161,6 @@ unsafe fn row_avx512<T: Stored>(sweep: &Sweep<T>, y: usize, z: usize, s: &mut Ro
 struct Source {
     /// Index of the row's first node's source value.
     start: usize,
-    /// Weight used to load the stored value (that of the direction stored there).
-    w: f64,
     /// Momentum the moving top wall adds (bounce-back through it), if any.
     wall: Option<f64>,
 }
@@ -182,17 +180,17 @@ unsafe fn row<T: Stored, V: Lane>(sweep: &Sweep<T>, y: usize, z: usize, s: &mut 
         ZBoundary::Walls { top_velocity } => Some(top_velocity),
         ZBoundary::Periodic => None,
     };
-    let mut sources = [Source { start: 0, w: 0.0, wall: None }; Q];
+    let mut sources = [Source { start: 0, wall: None }; Q];
     for (i, source) in sources.iter_mut().enumerate() {
         let zs = z as isize - C[i][2] as isize;
         *source = match top_velocity {
             _ if zs >= 0 && zs < nz => {
-                Source { start: ((i * stride + start) as isize - sweep.offsets[i]) as usize, w: W[i], wall: None }
+                Source { start: ((i * stride + start) as isize - sweep.offsets[i]) as usize, wall: None }
             }
             // periodic along z: the row of the wrapped plane
             None => {
                 let (xs, ys) = ((1 - C[i][0]) as usize, (y as isize - C[i][1] as isize) as usize);
-                Source { start: i * stride + grid.index(xs, ys, zs.rem_euclid(nz) as usize), w: W[i], wall: None }
+                Source { start: i * stride + grid.index(xs, ys, zs.rem_euclid(nz) as usize), wall: None }
             }
             Some(top) => {
                 let o = OPPOSITE[i];
@@ -200,7 +198,7 @@ unsafe fn row<T: Stored, V: Lane>(sweep: &Sweep<T>, y: usize, z: usize, s: &mut 
                     let cu = C[i][0] as f64 * top[0] + C[i][1] as f64 * top[1];
                     6.0 * W[i] * cu
                 });
-                Source { start: o * stride + start, w: W[o], wall }
+                Source { start: o * stride + start, wall }
             }
         };
     }
@@ -311,10 +309,10 @@ unsafe fn chunk<T: Stored, V: Lane, const WALLS: bool>(
             for k in (0..CHUNK).step_by(V::N) {
                 // SAFETY: `row` aligned whole chunks to cache lines of the output, so each
                 // block of `V::N` values is aligned to its size; the CPU has V's instruction set.
-                unsafe { V::load(post.as_ptr().add(k), 0.0).stream(out.as_mut_ptr().add(k), W[i]) };
+                unsafe { V::load(post.as_ptr().add(k)).stream(out.as_mut_ptr().add(k)) };
             }
         } else {
-            out.iter_mut().zip(post).for_each(|(o, v)| *o = T::store(*v, W[i]));
+            out.iter_mut().zip(post).for_each(|(o, v)| *o = T::from_raw(*v));
         }
     }
     sound && covered_sound
@@ -348,9 +346,9 @@ unsafe fn block<T: Stored, V: Lane, const WALLS: bool>(
     pass: Covered,
 ) -> bool {
     let load = |i: usize| {
-        let Source { start, w, wall } = sources[i];
+        let Source { start, wall } = sources[i];
         // SAFETY: the caller's promises.
-        let v = unsafe { V::load(data.as_ptr().add(start + xr), w) };
+        let v = unsafe { V::load(data.as_ptr().add(start + xr)) };
         match wall {
             Some(wall) if WALLS => v + unsafe { V::splat(wall) },
             _ => v,
@@ -378,14 +376,14 @@ unsafe fn block<T: Stored, V: Lane, const WALLS: bool>(
         load(17),
         load(18),
     ];
-    let (rho, u, u2) = lane_moments(|i| f[i]);
+    let (rho, u, u2) = lane_moments(|i| f[i], T::DEVIATIONS);
     let sound = V::sound(rho, u2, max_u2);
     if pass.f {
         for i in 0..Q {
             f[i].store(&mut s.f[i][x..]);
         }
     }
-    let mut post = bgk(&f, rho, u, u2, omega);
+    let mut post = bgk(&f, rho, u, u2, omega, T::DEVIATIONS);
     if pass.first_sphere {
         rho.store(&mut s.rho[x..]);
         for d in 0..3 {
@@ -394,7 +392,7 @@ unsafe fn block<T: Stored, V: Lane, const WALLS: bool>(
         // a macro, not a closure: closures are not inlined into the instruction set's kernels
         macro_rules! lanes {
             ($v:expr) => {
-                V::load($v[x..x + V::N].as_ptr(), 0.0)
+                V::load($v[x..x + V::N].as_ptr())
             };
         }
         let b = lanes!(s.b);

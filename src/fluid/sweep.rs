@@ -47,7 +47,8 @@ fn source_offsets(grid: &Grid) -> [isize; Q] {
     off
 }
 
-/// Gather the populations streaming into interior node `(x, y, z)` (linear index `n`).
+/// Gather the values streaming into interior node `(x, y, z)` (linear index `n`): the stored
+/// values widened, f_i or f_i - w_i (`Stored::DEVIATIONS`).
 #[inline(always)]
 #[allow(clippy::too_many_arguments)]
 fn gather<T: Stored>(
@@ -65,13 +66,13 @@ fn gather<T: Stored>(
     for i in 0..Q {
         let zs = z as isize - C[i][2] as isize;
         if zs >= 0 && zs < nz {
-            f[i] = data[i * stride + (n as isize - offsets[i]) as usize].load(W[i]);
+            f[i] = data[i * stride + (n as isize - offsets[i]) as usize].raw();
             continue;
         }
         match grid.z_boundary {
             ZBoundary::Walls { top_velocity } => {
                 let o = OPPOSITE[i];
-                let mut value = data[o * stride + n].load(W[o]);
+                let mut value = data[o * stride + n].raw();
                 if zs >= nz {
                     let cu = C[i][0] as f64 * top_velocity[0] + C[i][1] as f64 * top_velocity[1];
                     value += 6.0 * W[i] * cu;
@@ -83,17 +84,18 @@ fn gather<T: Stored>(
                 let xs = (x as isize - C[i][0] as isize) as usize;
                 let ys = (y as isize - C[i][1] as isize) as usize;
                 let source = grid.index(xs, ys, wrapped as usize);
-                f[i] = data[i * stride + source].load(W[i]);
+                f[i] = data[i * stride + source].raw();
             }
         }
     }
 }
 
-/// Density, velocity and u^2 of a node as the sweep collides it (`lane_moments`, the row
-/// kernel's), with the Guo velocity shift u += F / (2 rho) when `forced`.
+/// Density, velocity and u^2 of a node as the sweep collides it from its values `f` (f_i, or
+/// f_i - w_i with `deviations`; `lane_moments`, the row kernel's), with the Guo velocity shift
+/// u += F / (2 rho) when `forced`.
 #[inline(always)]
-fn node_velocity(f: &[f64; Q], collision: &Collision, forced: bool) -> (f64, [f64; 3], f64) {
-    let (rho, mut u, u2) = lane_moments(|i| f[i]);
+fn node_velocity(f: &[f64; Q], collision: &Collision, forced: bool, deviations: bool) -> (f64, [f64; 3], f64) {
+    let (rho, mut u, u2) = lane_moments(|i| f[i], deviations);
     if !forced {
         return (rho, u, u2);
     }
@@ -189,7 +191,8 @@ impl<'a, T: Stored> Sweep<'a, T> {
         self.cover_rows.as_ref().expect("the row kernel's sweep has the rows' covers")
     }
 
-    /// Collide node `n` at (x, y, z) from its streamed-in populations `f` into `fpost` (and,
+    /// Collide node `n` at (x, y, z) from its streamed-in values `f` (f_i, or f_i - w_i for
+    /// `T::DEVIATIONS`) into `fpost`, values of the same kind (and,
     /// for a covered node, add its momentum exchange to the row's `loads`). Returns whether the
     /// node is sound.
     #[inline(always)]
@@ -207,14 +210,14 @@ impl<'a, T: Stored> Sweep<'a, T> {
         let collision = self.collision;
         let (forced, omega) = (self.forced, self.omega);
         let mut source = [0.0; Q];
-        let (rho, u, u2) = node_velocity(f, collision, forced);
+        let (rho, u, u2) = node_velocity(f, collision, forced, T::DEVIATIONS);
         if forced {
             guo_source(collision.tau, collision.body_force, u, &mut source);
         }
         let sound = f64::sound(rho, u2, self.max_u2);
         match self.solids.cover_of(n) {
             None => {
-                *fpost = bgk(f, rho, u, u2, omega);
+                *fpost = bgk(f, rho, u, u2, omega, T::DEVIATIONS);
                 if forced {
                     for i in 0..Q {
                         fpost[i] += source[i];
@@ -230,7 +233,7 @@ impl<'a, T: Stored> Sweep<'a, T> {
                     collision.solid,
                     collision.weighting,
                     collision.tau,
-                    f,
+                    (f, T::DEVIATIONS),
                     (rho, u, u2),
                     cover,
                     &solid_velocity,
@@ -261,7 +264,7 @@ impl<'a, T: Stored> Sweep<'a, T> {
             let n = grid.index(x, y, z);
             if bulk {
                 for i in 0..Q {
-                    f[i] = self.src[i * stride + (n as isize - self.offsets[i]) as usize].load(W[i]);
+                    f[i] = self.src[i * stride + (n as isize - self.offsets[i]) as usize].raw();
                 }
             } else {
                 gather(grid, self.src, stride, &self.offsets, x, y, z, n, &mut f);
@@ -269,7 +272,7 @@ impl<'a, T: Stored> Sweep<'a, T> {
             sound &= self.collide_node(x, y, z, n, &f, &mut fpost, loads);
             for i in 0..Q {
                 // SAFETY: node n is written by its row only.
-                unsafe { self.out.write(i * stride + n, T::store(fpost[i], W[i])) };
+                unsafe { self.out.write(i * stride + n, T::from_raw(fpost[i])) };
             }
         }
         sound
@@ -390,7 +393,7 @@ fn locate_unstable<T: Stored>(
     for x in 1..=grid.n[0] {
         let n = grid.index(x, y, z);
         gather(grid, src, stride, offsets, x, y, z, n, &mut f);
-        let (rho, _, u2) = node_velocity(&f, collision, forced);
+        let (rho, _, u2) = node_velocity(&f, collision, forced, T::DEVIATIONS);
         let (gx, gy) = grid.global_xy(x, y);
         let here = Unstable { node: [gx, gy, grid.offset[2] + z], density: rho, speed: u2.sqrt() };
         first.get_or_insert(here);

@@ -12,24 +12,34 @@
 //! Lattice Boltzmann Method*, 2017, sections 3.4 and 13.3: equilibrium moments by symmetry). The
 //! factors `omega w rho` and `3 omega w rho` are formed once per node for each weight, and the
 //! products that are added go through fused multiply-adds (`Lane::mul_add`).
+//!
+//! The values may be the populations f_i or their deviations d_i = f_i - w_i from the rest
+//! equilibrium (`deviations`; what single-precision storage holds, `Stored::DEVIATIONS`). The
+//! deviations relax as `d_i* = (1 - omega) d_i + omega (f^eq_i - w_i)`, with
+//! `f^eq_i - w_i = w (rho - 1) + w rho (9/2 (c.u)^2 - 3/2 u^2) +- 3 w rho (c.u)` and
+//! rho = 1 + sum_i d_i: the same operations per pair as for f_i, with no weight added to a
+//! value on its way in or taken off on its way out.
 
 use super::lanes::Lane;
 use super::{OPPOSITE, Q, W};
 
-/// Density, velocity and u^2 of a lane of nodes from its populations `v(i)`: rho = sum_i f_i,
-/// j = sum_i c_i f_i in direction order with the zero terms left out, u = j (1 / rho) (one
+/// Density, velocity and u^2 of a lane of nodes from its values `v(i)` (f_i, or d_i = f_i -
+/// w_i with `deviations`): rho = sum_i f_i (= 1 + sum_i d_i), j = sum_i c_i v(i) in direction
+/// order with the zero terms left out (the weights' part is zero), u = j (1 / rho) (one
 /// division), u^2 with fused multiply-adds.
 #[inline(always)]
-pub(crate) fn lane_moments<V: Lane>(v: impl Fn(usize) -> V) -> (V, [V; 3], V) {
-    let mut rho = v(0);
+pub(crate) fn lane_moments<V: Lane>(v: impl Fn(usize) -> V, deviations: bool) -> (V, [V; 3], V) {
+    // SAFETY: a value of V exists, so the CPU has its instruction set.
+    let one = unsafe { V::splat(1.0) };
+    let mut sum = v(0);
     for i in 1..Q {
-        rho = rho + v(i);
+        sum = sum + v(i);
     }
+    let rho = if deviations { one + sum } else { sum };
     let jx = v(1) - v(2) + v(7) - v(8) + v(9) - v(10) + v(11) - v(12) + v(13) - v(14);
     let jy = v(3) - v(4) + v(7) - v(8) - v(9) + v(10) + v(15) - v(16) + v(17) - v(18);
     let jz = v(5) - v(6) + v(11) - v(12) - v(13) + v(14) + v(15) - v(16) - v(17) + v(18);
-    // SAFETY: a value of V exists, so the CPU has its instruction set.
-    let r = unsafe { V::splat(1.0) } / rho;
+    let r = one / rho;
     let u = [jx * r, jy * r, jz * r];
     (rho, u, squared(u))
 }
@@ -40,10 +50,11 @@ pub(crate) fn squared<V: Lane>([ux, uy, uz]: [V; 3]) -> V {
     ux.mul_add(ux, uy.mul_add(uy, uz * uz))
 }
 
-/// The BGK post-collision populations of a lane of nodes with populations `f`, density `rho`,
-/// velocity `u` and `u2 = u.u` (as `lane_moments` gives it), relaxation rate `omega = 1/tau`.
+/// The BGK post-collision values of a lane of nodes with values `f` (f_i, or d_i = f_i - w_i
+/// with `deviations`, and then post-collision d_i* returned), density `rho`, velocity `u` and
+/// `u2 = u.u` (as `lane_moments` gives them), relaxation rate `omega = 1/tau`.
 #[inline(always)]
-pub(crate) fn bgk<V: Lane>(f: &[V; Q], rho: V, u: [V; 3], u2: V, omega: f64) -> [V; Q] {
+pub(crate) fn bgk<V: Lane>(f: &[V; Q], rho: V, u: [V; 3], u2: V, omega: f64, deviations: bool) -> [V; Q] {
     // a macro, not a closure: closures are not inlined into the instruction set's kernels
     macro_rules! c {
         ($v:expr) => {
@@ -52,18 +63,36 @@ pub(crate) fn bgk<V: Lane>(f: &[V; Q], rho: V, u: [V; 3], u2: V, omega: f64) -> 
         };
     }
     let keep = c!(1.0 - omega);
-    let even = c!(-1.5).mul_add(u2, c!(1.0));
     // omega w rho for the rest, face and edge weights; 3 omega w rho for faces and edges
     let owr = [c!(omega * W[0]) * rho, c!(omega * W[1]) * rho, c!(omega * W[7]) * rho];
     let three_owr = [c!(3.0 * omega * W[1]) * rho, c!(3.0 * omega * W[7]) * rho];
+    // the part of omega f^eq even in c with (c.u)^2 = cu2 for weight k: omega w rho
+    // (1 - 3/2 u^2 + 9/2 cu2) for f_i; for d_i, omega w (rho - 1) + omega w rho (9/2 cu2 - 3/2 u^2)
+    let (even, owd) = if deviations {
+        let owd = [owr[0] - c!(omega * W[0]), owr[1] - c!(omega * W[1]), owr[2] - c!(omega * W[7])];
+        (c!(-1.5) * u2, owd)
+    } else {
+        (c!(-1.5).mul_add(u2, c!(1.0)), [c!(0.0); 3])
+    };
+    macro_rules! sym {
+        ($k:expr, $cu2:expr) => {{
+            let e = c!(4.5).mul_add($cu2, even);
+            if deviations {
+                owr[$k].mul_add(e, owd[$k])
+            } else {
+                owr[$k] * e
+            }
+        }};
+    }
     let mut post = [c!(0.0); Q];
-    post[0] = keep.mul_add(f[0], owr[0] * even);
+    let rest = if deviations { owr[0].mul_add(even, owd[0]) } else { owr[0] * even };
+    post[0] = keep.mul_add(f[0], rest);
     macro_rules! pair {
         ($i:literal) => {{
             let cu = pair_cu::<$i, V>(u);
             // faces (1..6), then edges
             let k = if $i < 7 { 0 } else { 1 };
-            let sym = owr[1 + k] * c!(4.5).mul_add(cu * cu, even);
+            let sym = sym!(1 + k, cu * cu);
             let odd = three_owr[k] * cu;
             post[$i] = keep.mul_add(f[$i], sym + odd);
             post[$i + 1] = keep.mul_add(f[$i + 1], sym - odd);
@@ -119,7 +148,7 @@ mod tests {
     fn lane_moments_are_the_node_moments() {
         for seed in 1..200 {
             let f = state(0x9e3779b97f4a7c15 ^ seed);
-            let (rho, u, u2) = lane_moments(|i| f[i]);
+            let (rho, u, u2) = lane_moments(|i| f[i], false);
             let (rho_node, j) = moments(&f);
             assert_eq!(rho.to_bits(), rho_node.to_bits());
             for k in 0..3 {
@@ -135,11 +164,11 @@ mod tests {
     fn bgk_is_the_relaxation_to_the_equilibrium() {
         for seed in 1..200 {
             let f = state(0x2545f4914f6cdd1d ^ seed);
-            let (rho, u, u2) = lane_moments(|i| f[i]);
+            let (rho, u, u2) = lane_moments(|i| f[i], false);
             let mut feq = [0.0; Q];
             equilibrium(rho, u, &mut feq);
             for omega in [1.0, 1.0 / 0.68, 1.9] {
-                let post = bgk(&f, rho, u, u2, omega);
+                let post = bgk(&f, rho, u, u2, omega, false);
                 for i in 0..Q {
                     let direct = f[i] - omega * (f[i] - feq[i]);
                     assert!((post[i] - direct).abs() < 4e-16, "i {i} omega {omega}: {} vs {direct}", post[i]);
@@ -151,9 +180,41 @@ mod tests {
                 }
             }
             // omega = 1: keep = 0, post = f^eq
-            let post = bgk(&f, rho, u, u2, 1.0);
+            let post = bgk(&f, rho, u, u2, 1.0, false);
             for i in 0..Q {
                 assert!((post[i] - feq[i]).abs() < 1e-16, "i {i} c {:?}", C[i]);
+            }
+        }
+    }
+
+    /// With the deviations d_i = f_i - w_i as the values, the moments are those of f_i and
+    /// the post-collision values are bgk's f_i* - w_i, to round-off; mass and momentum are
+    /// conserved to round-off.
+    #[test]
+    fn deviations_relax_as_the_populations() {
+        for seed in 1..200 {
+            let f = state(0x853c49e6748fea9b ^ seed);
+            let d: [f64; Q] = std::array::from_fn(|i| f[i] - W[i]);
+            let (rho, u, u2) = lane_moments(|i| f[i], false);
+            let (rho_d, u_d, u2_d) = lane_moments(|i| d[i], true);
+            assert!((rho_d - rho).abs() < 1e-15, "rho {rho_d} vs {rho}");
+            for k in 0..3 {
+                assert!((u_d[k] - u[k]).abs() < 1e-16, "u_{k} {} vs {}", u_d[k], u[k]);
+            }
+            assert!((u2_d - u2).abs() < 1e-17);
+            for omega in [1.0, 1.0 / 0.68, 1.9] {
+                let post = bgk(&f, rho, u, u2, omega, false);
+                let post_d = bgk(&d, rho_d, u_d, u2_d, omega, true);
+                for i in 0..Q {
+                    let expect = post[i] - W[i];
+                    assert!((post_d[i] - expect).abs() < 4e-16, "i {i} omega {omega}: {} vs {expect}", post_d[i]);
+                }
+                let (mass_in, _) = moments(&d);
+                let (mass_out, j_out) = moments(&post_d);
+                assert!((mass_out - mass_in).abs() < 1e-15, "mass {mass_out} vs {mass_in}");
+                for k in 0..3 {
+                    assert!((j_out[k] - rho_d * u_d[k]).abs() < 1e-16, "momentum {k}");
+                }
             }
         }
     }

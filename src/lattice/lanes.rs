@@ -24,25 +24,23 @@ pub(crate) trait Lane:
     /// # Safety
     /// The CPU has the type's instruction set.
     unsafe fn splat(v: f64) -> Self;
-    /// f_i of `N` consecutive nodes from their stored values at `src`, of a direction of
-    /// weight `w`.
+    /// The stored values of `N` consecutive nodes at `src`, widened (`Stored::raw`).
     ///
     /// # Safety
     /// The CPU has the type's instruction set, and `src` points to `N` readable values.
-    unsafe fn load<T: Stored>(src: *const T, w: f64) -> Self;
+    unsafe fn load<T: Stored>(src: *const T) -> Self;
     /// `self * b + c` rounded once (a fused multiply-add), in every lane: the same IEEE result
     /// at every width, so the kernels still agree to the bit with the node-by-node path.
     fn mul_add(self, b: Self, c: Self) -> Self;
     /// Write the lanes to `dst[..N]`.
     fn store(self, dst: &mut [f64]);
-    /// Write the lanes as stored values (rounded as `Stored::store` rounds f_i of a direction
-    /// of weight `w`) to the `N` values at `dst`, with a streaming (non-temporal) store where
-    /// the width has one.
+    /// Write the lanes as stored values (rounded as `Stored::from_raw` rounds) to the `N`
+    /// values at `dst`, with a streaming (non-temporal) store where the width has one.
     ///
     /// # Safety
     /// The CPU has the type's instruction set, and `dst` points to `N` writable values
     /// aligned to their size together.
-    unsafe fn stream<T: Stored>(self, dst: *mut T, w: f64);
+    unsafe fn stream<T: Stored>(self, dst: *mut T);
     /// Whether every lane has a positive density and a squared speed within `max_u2`
     /// (false for NaN in either): the sweep's test of a sound node, for one node or a vector.
     fn sound(rho: Self, u2: Self, max_u2: f64) -> bool;
@@ -55,8 +53,8 @@ impl Lane for f64 {
         v
     }
     #[inline(always)]
-    unsafe fn load<T: Stored>(src: *const T, w: f64) -> f64 {
-        (*src).load(w)
+    unsafe fn load<T: Stored>(src: *const T) -> f64 {
+        (*src).raw()
     }
     #[inline(always)]
     fn mul_add(self, b: f64, c: f64) -> f64 {
@@ -67,8 +65,8 @@ impl Lane for f64 {
         dst[0] = self;
     }
     #[inline(always)]
-    unsafe fn stream<T: Stored>(self, dst: *mut T, w: f64) {
-        *dst = T::store(self, w);
+    unsafe fn stream<T: Stored>(self, dst: *mut T) {
+        *dst = T::from_raw(self);
     }
     #[inline(always)]
     fn sound(rho: f64, u2: f64, max_u2: f64) -> bool {
@@ -160,12 +158,12 @@ mod x86 {
             V2(_mm_set1_pd(v))
         }
         #[inline(always)]
-        unsafe fn load<T: Stored>(src: *const T, w: f64) -> V2 {
+        unsafe fn load<T: Stored>(src: *const T) -> V2 {
             match T::PRECISION {
                 Precision::Double => V2(_mm_loadu_pd(stored_ptr::<T, f64>(src))),
                 Precision::Single => {
                     let pair = _mm_loadl_epi64(stored_ptr::<T, f32>(src) as *const __m128i);
-                    V2(_mm_cvtps_pd(_mm_castsi128_ps(pair))) + V2::splat(w)
+                    V2(_mm_cvtps_pd(_mm_castsi128_ps(pair)))
                 }
             }
         }
@@ -183,11 +181,11 @@ mod x86 {
             unsafe { _mm_storeu_pd(dst.as_mut_ptr(), self.0) }
         }
         #[inline(always)]
-        unsafe fn stream<T: Stored>(self, dst: *mut T, w: f64) {
+        unsafe fn stream<T: Stored>(self, dst: *mut T) {
             match T::PRECISION {
                 Precision::Double => _mm_stream_pd(dst as *mut f64, self.0),
                 Precision::Single => {
-                    let pair = _mm_cvtpd_ps((self - V2::splat(w)).0);
+                    let pair = _mm_cvtpd_ps(self.0);
                     _mm_stream_si64(dst as *mut i64, _mm_cvtsi128_si64(_mm_castps_si128(pair)))
                 }
             }
@@ -214,10 +212,10 @@ mod x86 {
             V4(_mm256_set1_pd(v))
         }
         #[inline(always)]
-        unsafe fn load<T: Stored>(src: *const T, w: f64) -> V4 {
+        unsafe fn load<T: Stored>(src: *const T) -> V4 {
             match T::PRECISION {
                 Precision::Double => V4(_mm256_loadu_pd(stored_ptr::<T, f64>(src))),
-                Precision::Single => V4(_mm256_cvtps_pd(_mm_loadu_ps(stored_ptr::<T, f32>(src)))) + V4::splat(w),
+                Precision::Single => V4(_mm256_cvtps_pd(_mm_loadu_ps(stored_ptr::<T, f32>(src)))),
             }
         }
         #[inline(always)]
@@ -232,10 +230,10 @@ mod x86 {
             unsafe { _mm256_storeu_pd(dst.as_mut_ptr(), self.0) }
         }
         #[inline(always)]
-        unsafe fn stream<T: Stored>(self, dst: *mut T, w: f64) {
+        unsafe fn stream<T: Stored>(self, dst: *mut T) {
             match T::PRECISION {
                 Precision::Double => _mm256_stream_pd(dst as *mut f64, self.0),
-                Precision::Single => _mm_stream_ps(dst as *mut f32, _mm256_cvtpd_ps((self - V4::splat(w)).0)),
+                Precision::Single => _mm_stream_ps(dst as *mut f32, _mm256_cvtpd_ps(self.0)),
             }
         }
         #[inline(always)]
@@ -261,10 +259,10 @@ mod x86 {
             V8(_mm512_set1_pd(v))
         }
         #[inline(always)]
-        unsafe fn load<T: Stored>(src: *const T, w: f64) -> V8 {
+        unsafe fn load<T: Stored>(src: *const T) -> V8 {
             match T::PRECISION {
                 Precision::Double => V8(_mm512_loadu_pd(stored_ptr::<T, f64>(src))),
-                Precision::Single => V8(_mm512_cvtps_pd(_mm256_loadu_ps(stored_ptr::<T, f32>(src)))) + V8::splat(w),
+                Precision::Single => V8(_mm512_cvtps_pd(_mm256_loadu_ps(stored_ptr::<T, f32>(src)))),
             }
         }
         #[inline(always)]
@@ -279,10 +277,10 @@ mod x86 {
             unsafe { _mm512_storeu_pd(dst.as_mut_ptr(), self.0) }
         }
         #[inline(always)]
-        unsafe fn stream<T: Stored>(self, dst: *mut T, w: f64) {
+        unsafe fn stream<T: Stored>(self, dst: *mut T) {
             match T::PRECISION {
                 Precision::Double => _mm512_stream_pd(dst as *mut f64, self.0),
-                Precision::Single => _mm256_stream_ps(dst as *mut f32, _mm512_cvtpd_ps((self - V8::splat(w)).0)),
+                Precision::Single => _mm256_stream_ps(dst as *mut f32, _mm512_cvtpd_ps(self.0)),
             }
         }
         #[inline(always)]

@@ -6,7 +6,9 @@
 //! Storage is double precision, or single precision of `f_i - w_i` (`Precision::Single`): the
 //! deviation from the rest equilibrium keeps its relative precision where f_i itself would lose
 //! three digits to the weight. Every computation is in double either way; only the stored
-//! values are rounded.
+//! values are rounded. The sweep computes with the stored values as they are, widened
+//! (`Stored::raw`, `Stored::DEVIATIONS`): f_i in double, f_i - w_i in single, so that single
+//! precision adds and subtracts no weight per value (`lattice::bgk`).
 
 use super::{equilibrium, Grid, Q, W};
 
@@ -23,18 +25,24 @@ pub enum Precision {
 /// A stored population value: f64 holds f_i, f32 holds f_i - w_i.
 pub trait Stored: Copy + Default + Send + Sync + 'static {
     const PRECISION: Precision;
+    /// Whether the stored values are f_i - w_i (the sweep's density and equilibrium then take
+    /// the weights out, `lattice::bgk`) rather than f_i.
+    const DEVIATIONS: bool;
     /// f_i from the stored value of a direction of weight `w`.
     fn load(self, w: f64) -> f64;
     /// The stored value of f_i.
     fn store(f: f64, w: f64) -> Self;
-    /// The stored value itself, widened (exact): what a restart record holds.
+    /// The stored value itself, widened (exact): what the sweep computes with and a restart
+    /// record holds.
     fn raw(self) -> f64;
-    /// A stored value from `raw` (exact for values `raw` gave).
+    /// A stored value from `raw` (exact for values `raw` gave; otherwise rounded as `store`
+    /// rounds).
     fn from_raw(raw: f64) -> Self;
 }
 
 impl Stored for f64 {
     const PRECISION: Precision = Precision::Double;
+    const DEVIATIONS: bool = false;
     #[inline(always)]
     fn load(self, _w: f64) -> f64 {
         self
@@ -55,6 +63,7 @@ impl Stored for f64 {
 
 impl Stored for f32 {
     const PRECISION: Precision = Precision::Single;
+    const DEVIATIONS: bool = true;
     #[inline(always)]
     fn load(self, w: f64) -> f64 {
         self as f64 + w

@@ -41,17 +41,19 @@ fn solid_operator(op: SolidOperator, omega: f64, f: &[f64; Q], feq_u: &[f64; Q],
     }
 }
 
-/// Collide one covered node (density `rho`, velocity `u`, `u2 = u.u`, as `lane_moments`
-/// gives them) whose spheres move at `solid_velocity` there. Writes the post-collision
-/// populations to `fpost`, the momentum given to each covering sphere to `momentum` (lattice
-/// units), and returns B_n.
+/// Collide one covered node with values `f` (f_i, or d_i = f_i - w_i with `deviations`),
+/// density `rho`, velocity `u`, `u2 = u.u` (as `lane_moments` gives them), whose spheres move
+/// at `solid_velocity` there. Writes the post-collision values (of the same kind) to `fpost`,
+/// the momentum given to each covering sphere to `momentum` (lattice units), and returns B_n.
+/// The solid operators and the superposition terms are differences of populations of equal
+/// weight, the same for f_i and d_i; only the fluid's relaxation takes the weights out.
 #[allow(clippy::too_many_arguments)]
 #[inline(always)]
 pub fn psm_collide(
     op: SolidOperator,
     kind: Weighting,
     tau: f64,
-    f: &[f64; Q],
+    (f, deviations): (&[f64; Q], bool),
     (rho, u, u2): (f64, [f64; 3], f64),
     cover: &Cover,
     solid_velocity: &[[f64; 3]; MAX_COVER],
@@ -68,7 +70,7 @@ pub fn psm_collide(
     if op == SolidOperator::Superposition {
         // eq. 28 with the superposition Omega^s (eq. 30): the f_i terms cancel, leaving BGK
         // plus sum_s B_s (f^eq(rho, u_s) - f^eq(rho, u))
-        *fpost = bgk(f, rho, u, u2, omega);
+        *fpost = bgk(f, rho, u, u2, omega, deviations);
         for s in 0..cover.count {
             momentum[s] = add_superposition(b[s], rho, (u, u2), solid_velocity[s], fpost);
         }
@@ -77,7 +79,8 @@ pub fn psm_collide(
     let mut feq_u = [0.0; Q];
     equilibrium(rho, u, &mut feq_u);
     for i in 0..Q {
-        fpost[i] = f[i] - (1.0 - b_n) * omega * (f[i] - feq_u[i]);
+        let feq = if deviations { feq_u[i] - W[i] } else { feq_u[i] };
+        fpost[i] = f[i] - (1.0 - b_n) * omega * (f[i] - feq);
     }
     let mut feq_s = [0.0; Q];
     let mut omega_s = [0.0; Q];
@@ -214,7 +217,7 @@ mod tests {
                 let mut fpost = [0.0; Q];
                 let mut m = [[0.0; 3]; MAX_COVER];
                 let u2 = u[0] * u[0] + u[1] * u[1] + u[2] * u[2];
-                let b_n = psm_collide(op, kind, 0.68, &f, (rho, u, u2), &cover, &velocity, &mut fpost, &mut m);
+                let b_n = psm_collide(op, kind, 0.68, (&f, false), (rho, u, u2), &cover, &velocity, &mut fpost, &mut m);
                 assert!(b_n > 0.0 && b_n <= 0.9 + 1e-15);
                 let (m0, p0) = moments(&f);
                 let (m1, p1) = moments(&fpost);

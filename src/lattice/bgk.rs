@@ -24,21 +24,25 @@ use super::lanes::Lane;
 use super::{OPPOSITE, Q, W};
 
 /// Density, velocity and u^2 of a lane of nodes from its values `v(i)` (f_i, or d_i = f_i -
-/// w_i with `deviations`): rho = sum_i f_i (= 1 + sum_i d_i), j = sum_i c_i v(i) in direction
-/// order with the zero terms left out (the weights' part is zero), u = j (1 / rho) (one
-/// division), u^2 with fused multiply-adds.
+/// w_i with `deviations`): rho = sum_i f_i (= 1 + sum_i d_i), j = sum_i c_i v(i) (the
+/// weights' part is zero), u = j (1 / rho) (one division), u^2 with fused multiply-adds. The
+/// sums go by the pairs (c, -c): the pair's sum enters rho and its difference j, each sum a
+/// shallow tree, so the additions of one lane do not wait on each other in one long chain.
 #[inline(always)]
 pub(crate) fn lane_moments<V: Lane>(v: impl Fn(usize) -> V, deviations: bool) -> (V, [V; 3], V) {
     // SAFETY: a value of V exists, so the CPU has its instruction set.
     let one = unsafe { V::splat(1.0) };
-    let mut sum = v(0);
-    for i in 1..Q {
-        sum = sum + v(i);
-    }
+    // the pair (i, i + 1) = (c, -c): the sum and the difference of its values
+    let s = |i: usize| v(i) + v(i + 1);
+    let d = |i: usize| v(i) - v(i + 1);
+    let sum = (((v(0) + s(1)) + (s(3) + s(5))) + ((s(7) + s(9)) + (s(11) + s(13)))) + (s(15) + s(17));
     let rho = if deviations { one + sum } else { sum };
-    let jx = v(1) - v(2) + v(7) - v(8) + v(9) - v(10) + v(11) - v(12) + v(13) - v(14);
-    let jy = v(3) - v(4) + v(7) - v(8) - v(9) + v(10) + v(15) - v(16) + v(17) - v(18);
-    let jz = v(5) - v(6) + v(11) - v(12) - v(13) + v(14) + v(15) - v(16) - v(17) + v(18);
+    // c_7 = (1, 1, 0), c_9 = (1, -1, 0), c_11 = (1, 0, 1), c_13 = (1, 0, -1), c_15 = (0, 1, 1),
+    // c_17 = (0, 1, -1)
+    let (d7, d9, d11, d13, d15, d17) = (d(7), d(9), d(11), d(13), d(15), d(17));
+    let jx = ((d(1) + d7) + (d9 + d11)) + d13;
+    let jy = ((d(3) + d7) + (d15 - d9)) + d17;
+    let jz = ((d(5) + d11) + (d15 - d13)) - d17;
     let r = one / rho;
     let u = [jx * r, jy * r, jz * r];
     (rho, u, squared(u))
@@ -143,18 +147,20 @@ mod tests {
         })
     }
 
-    /// The moments are `moments` to the bit (the sums in the same order), u = j (1 / rho).
+    /// The moments are `moments`' to round-off (the sums in another order), u = j (1 / rho) and
+    /// u^2 = `squared(u)`.
     #[test]
     fn lane_moments_are_the_node_moments() {
         for seed in 1..200 {
             let f = state(0x9e3779b97f4a7c15 ^ seed);
             let (rho, u, u2) = lane_moments(|i| f[i], false);
             let (rho_node, j) = moments(&f);
-            assert_eq!(rho.to_bits(), rho_node.to_bits());
+            assert!((rho - rho_node).abs() < 1e-15, "rho {rho} vs {rho_node}");
             for k in 0..3 {
-                assert_eq!((j[k] * (1.0 / rho)).to_bits(), u[k].to_bits());
+                let expect = j[k] / rho_node;
+                assert!((u[k] - expect).abs() < 1e-16, "u_{k} {} vs {expect}", u[k]);
             }
-            assert_eq!(u2, u[0].mul_add(u[0], u[1].mul_add(u[1], u[2] * u[2])));
+            assert_eq!(u2.to_bits(), squared(u).to_bits());
         }
     }
 

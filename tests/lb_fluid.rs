@@ -266,6 +266,68 @@ fn the_row_kernel_equals_the_node_by_node_sweep_bitwise() {
     assert!(checked >= 24);
 }
 
+/// On a grid periodic along x on one rank each row of the sweep writes its own x halo, and the
+/// next halo exchange skips x: the sweep's halo columns are the full exchange's, and the halo
+/// the skipping exchange leaves is the full one's, to the bit; after the row kernel and the
+/// node-by-node sweep, in both precisions, with spinning spheres and a moving wall.
+#[test]
+fn the_sweeps_own_x_halo_is_the_exchanges() {
+    use lbspinner::decomposition::exchange_halo;
+    use lbspinner::fluid::{stream_collide_with, RowKernel};
+    use lbspinner::lattice::{Precision, MINUS_X, PLUS_X, Q};
+    use lbspinner::psm::MomentumExchange;
+    let grid = Grid::single([70, 9, 7], walls([0.01, -0.004]));
+    let spheres = [
+        LatticeSphere { centre: [1.2, 4.1, 3.0], radius: 2.0, velocity: [0.01, 0.0, 0.0], omega: [0.0, 0.0, -0.004] },
+        LatticeSphere { centre: [68.5, 6.0, 3.5], radius: 2.0, velocity: [0.0, 0.004, 0.0], omega: [0.002, 0.0, 0.0] },
+    ];
+    for precision in [Precision::Double, Precision::Single] {
+        let mut fluid = LbFluid::with_precision(grid.clone(), collision(0.68, [0.0; 3]), precision);
+        let mut t = LocalTransport;
+        for _ in 0..10 {
+            fluid.map(&spheres);
+            fluid.step(&mut t).unwrap();
+        }
+        exchange_halo(&grid, &mut fluid.f, &mut t).unwrap();
+        let kernel = RowKernel::for_populations(fluid.f.bytes());
+        for kernel in [None, Some(kernel)] {
+            let mut out = fluid.f.clone();
+            let c = fluid.collision;
+            stream_collide_with(kernel, &grid, &c, &fluid.f, &mut out, &fluid.solids, &mut MomentumExchange::default());
+            let mut skipped = out.clone();
+            exchange_halo(&grid, &mut skipped, &mut t).unwrap();
+            // a write through `set_raw` (here of a value already there) asks for the full exchange
+            let mut full = out.clone();
+            full.set_raw(0, 0, full.raw(0, 0));
+            exchange_halo(&grid, &mut full, &mut t).unwrap();
+            let nx = grid.n[0];
+            for z in 0..grid.n[2] {
+                for y in 1..=grid.n[1] {
+                    for k in 0..5 {
+                        for (i, x) in [(PLUS_X[k], 0), (MINUS_X[k], nx + 1)] {
+                            let n = grid.index(x, y, z);
+                            assert_eq!(
+                                out.raw(i, n).to_bits(),
+                                full.raw(i, n).to_bits(),
+                                "{precision:?} {kernel:?}: the sweep's halo at ({x}, {y}, {z}), direction {i}"
+                            );
+                        }
+                    }
+                }
+            }
+            for n in 0..grid.n_nodes() {
+                for i in 0..Q {
+                    assert_eq!(
+                        skipped.raw(i, n).to_bits(),
+                        full.raw(i, n).to_bits(),
+                        "{precision:?} {kernel:?}: {n} {i}"
+                    );
+                }
+            }
+        }
+    }
+}
+
 /// The loads the sweep sums onto the spheres, row by row, are what the fluid loses at the
 /// covered nodes: over every interior node, the change of momentum in the collision (the
 /// post-collision momentum less the streamed-in momentum) is minus the spheres' total force,

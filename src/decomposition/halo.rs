@@ -2,7 +2,10 @@
 //! columns and the corners are filled). Only the populations that stream across a face travel:
 //! those with c = +1 along the axis from the last interior layer to the plus neighbour's first
 //! halo layer, and those with c = -1 the other way. The stored values travel as they are
-//! (widened to f64 for the transport, exactly), whatever the storage precision.
+//! (widened to f64 for the transport, exactly), whatever the storage precision. Where the
+//! sweep that wrote the populations already filled the x halo (a grid periodic along x on one
+//! rank, `Populations::x_halo_filled`), x is skipped: those columns are one value per row in
+//! each of 19 planes, a cache miss each, and the sweep writes them while the row is at hand.
 
 use crate::error::Result;
 
@@ -35,11 +38,19 @@ fn layer_nodes(grid: &Grid, axis: usize, layer: usize) -> Vec<usize> {
 /// Fill the halo of `f` from the neighbouring sub-grids (or this one, periodically).
 pub fn exchange_halo(grid: &Grid, f: &mut Populations, transport: &mut dyn Transport) -> Result<()> {
     let stride = f.stride;
-    with_storage!(&mut f.data, data => exchange_stored(grid, data, stride, transport))
+    let first = if f.x_halo_filled && grid.wraps_x() { 1 } else { 0 };
+    with_storage!(&mut f.data, data => exchange_stored(grid, data, stride, first, transport))
 }
 
-fn exchange_stored<T: Stored>(grid: &Grid, data: &mut [T], stride: usize, transport: &mut dyn Transport) -> Result<()> {
-    for axis in 0..2 {
+/// The exchange along the axes `first..2`.
+fn exchange_stored<T: Stored>(
+    grid: &Grid,
+    data: &mut [T],
+    stride: usize,
+    first: usize,
+    transport: &mut dyn Transport,
+) -> Result<()> {
+    for axis in first..2 {
         let last = grid.n[axis];
         // (side, sign of c, source layer, destination layer)
         for (side, sign, from, to) in [(1usize, 1i32, last, 0usize), (0, -1, 1, last + 1)] {

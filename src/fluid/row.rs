@@ -23,7 +23,7 @@ use crate::lattice::bgk::{bgk, lane_moments};
 use crate::lattice::lanes::Lane;
 #[cfg(target_arch = "x86_64")]
 use crate::lattice::lanes::{V2, V4, V8};
-use crate::lattice::{Stored, ZBoundary, C, OPPOSITE, Q, W};
+use crate::lattice::{Stored, ZBoundary, C, MINUS_X, OPPOSITE, PLUS_X, Q, W};
 use crate::psm::{cross, superposition_terms, RowCovers, RowLoads, SolidOperator};
 
 /// Nodes per chunk: a multiple of 16, so full chunks are whole cache lines in either precision.
@@ -215,9 +215,11 @@ unsafe fn row<T: Stored, V: Lane>(sweep: &Sweep<T>, y: usize, z: usize, s: &mut 
     // only rows next to a moving wall add its momentum (a variant of the kernel without it)
     let walls = sources.iter().any(|s| s.wall.is_some());
     let mut sound = true;
-    let mut x0 = 0;
+    let (mut x0, mut len) = (0, 0);
+    // the row's post-collision values at x = 1 that its x halo takes (`Sweep::fill_x_halo`)
+    let mut first = [0.0; 5];
     while x0 < nx {
-        let len = if x0 == 0 && head > 0 { head } else { CHUNK.min(nx - x0) };
+        len = if x0 == 0 && head > 0 { head } else { CHUNK.min(nx - x0) };
         // SAFETY: the caller's promise.
         let chunk_covers = cover_rows.take(&mut covers, start + x0 + len);
         let (place, whole_lines) = ((y, z, &chunk_covers), streaming && len == CHUNK);
@@ -228,7 +230,16 @@ unsafe fn row<T: Stored, V: Lane>(sweep: &Sweep<T>, y: usize, z: usize, s: &mut 
                 chunk::<T, V, false>(sweep, &sources, place, start, x0, len, s, whole_lines)
             }
         };
+        if x0 == 0 {
+            first = MINUS_X.map(|i| s.post[i][0]);
+        }
         x0 += len;
+    }
+    if sweep.fill_x_halo {
+        // x = nx is the last chunk's last node
+        let last = PLUS_X.map(|i| s.post[i][len - 1]);
+        // SAFETY: this row is written by this thread only (the caller's promise).
+        unsafe { sweep.fill_x_halo(y, z, first, last) };
     }
     if streaming {
         fence();

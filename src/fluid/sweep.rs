@@ -8,7 +8,7 @@ use super::shared::SharedMut;
 use crate::lattice::bgk::{bgk, lane_moments, squared};
 use crate::lattice::lanes::Lane;
 use crate::lattice::{Grid, Populations, Storage, Stored, ZBoundary};
-use crate::lattice::{C, CS2, OPPOSITE, Q, W};
+use crate::lattice::{C, CS2, MINUS_X, OPPOSITE, PLUS_X, Q, W};
 use crate::psm::{
     psm_collide, Cover, CoverRows, MomentumExchange, RowLoads, SolidField, SolidOperator, Weighting, MAX_COVER,
 };
@@ -182,6 +182,8 @@ pub(super) struct Sweep<'a, T> {
     /// The covers of each row (row kernel only): rows without skip the PSM passes, which
     /// visit the covered nodes only.
     pub cover_rows: Option<CoverRows<'a>>,
+    /// Each row writes its own periodic x halo (`Grid::wraps_x`; `fill_x_halo`).
+    pub fill_x_halo: bool,
 }
 
 impl<'a, T: Stored> Sweep<'a, T> {
@@ -189,6 +191,25 @@ impl<'a, T: Stored> Sweep<'a, T> {
     #[inline(always)]
     pub fn cover_rows(&self) -> &CoverRows<'a> {
         self.cover_rows.as_ref().expect("the row kernel's sweep has the rows' covers")
+    }
+
+    /// Write row (y, z)'s x halo as the halo exchange would copy it on a grid periodic along x
+    /// on one rank: into x = 0 the post-collision values at x = nx of the directions with
+    /// c_x = +1 (`last`, in `PLUS_X` order), into x = nx + 1 those at x = 1 with c_x = -1
+    /// (`first`, in `MINUS_X` order).
+    ///
+    /// # Safety
+    /// Row (y, z) is written by one thread only.
+    #[inline(always)]
+    pub unsafe fn fill_x_halo(&self, y: usize, z: usize, first: [f64; 5], last: [f64; 5]) {
+        let (stride, nx) = (self.stride, self.grid.n[0]);
+        for k in 0..5 {
+            // SAFETY: the caller's promise; the halo nodes of a row belong to that row.
+            unsafe {
+                self.out.write(PLUS_X[k] * stride + self.grid.index(0, y, z), T::from_raw(last[k]));
+                self.out.write(MINUS_X[k] * stride + self.grid.index(nx + 1, y, z), T::from_raw(first[k]));
+            }
+        }
     }
 
     /// Collide node `n` at (x, y, z) from its streamed-in values `f` (f_i, or f_i - w_i for
@@ -259,6 +280,7 @@ impl<'a, T: Stored> Sweep<'a, T> {
         let bulk = z > 0 && z + 1 < grid.n[2];
         let mut f = [0.0; Q];
         let mut fpost = [0.0; Q];
+        let (mut first, mut last) = ([0.0; 5], [0.0; 5]);
         let mut sound = true;
         for x in 1..=grid.n[0] {
             let n = grid.index(x, y, z);
@@ -274,6 +296,16 @@ impl<'a, T: Stored> Sweep<'a, T> {
                 // SAFETY: node n is written by its row only.
                 unsafe { self.out.write(i * stride + n, T::from_raw(fpost[i])) };
             }
+            if x == 1 {
+                first = MINUS_X.map(|i| fpost[i]);
+            }
+            if x == grid.n[0] {
+                last = PLUS_X.map(|i| fpost[i]);
+            }
+        }
+        if self.fill_x_halo {
+            // SAFETY: this row is written by this thread only.
+            unsafe { self.fill_x_halo(y, z, first, last) };
         }
         sound
     }
@@ -320,11 +352,14 @@ pub fn stream_collide_with(
         assert!(collision.body_force == [0.0; 3], "the row kernel has no forcing");
     }
     let stride = src.stride;
-    match (&src.data, &mut dst.data) {
+    let unstable = match (&src.data, &mut dst.data) {
         (Storage::Double(s), Storage::Double(d)) => sweep_rows(grid, collision, s, d, stride, solids, exchange, kernel),
         (Storage::Single(s), Storage::Single(d)) => sweep_rows(grid, collision, s, d, stride, solids, exchange, kernel),
         _ => panic!("the sweep's source and destination populations differ in precision"),
-    }
+    };
+    // every row wrote its x halo (`Sweep::fill_x_halo`)
+    dst.x_halo_filled = grid.wraps_x();
+    unstable
 }
 
 #[allow(clippy::too_many_arguments)]
@@ -356,6 +391,7 @@ fn sweep_rows<T: Stored>(
         forced: collision.body_force != [0.0; 3],
         // only the row kernel reads it
         cover_rows: kernel.map(|_| CoverRows::new(grid, solids)),
+        fill_x_halo: grid.wraps_x(),
     };
     let (ny, nz) = (grid.n[1], grid.n[2]);
     let mut row_flags = vec![false; nz * ny];

@@ -59,6 +59,24 @@ pub const W: [f64; Q] = [
 /// Index of -c_i.
 pub const OPPOSITE: [usize; Q] = [0, 2, 1, 4, 3, 6, 5, 8, 7, 10, 9, 12, 11, 14, 13, 16, 15, 18, 17];
 
+/// The directions with c_x = +1 and, pair by pair, their opposites (c_x = -1): those that
+/// stream across a face normal to x.
+pub const PLUS_X: [usize; 5] = [1, 7, 9, 11, 13];
+pub const MINUS_X: [usize; 5] = [2, 8, 10, 12, 14];
+const _: () = {
+    let (mut k, mut along) = (0, 0);
+    while k < 5 {
+        assert!(C[PLUS_X[k]][0] == 1 && OPPOSITE[PLUS_X[k]] == MINUS_X[k]);
+        k += 1;
+    }
+    k = 0;
+    while k < Q {
+        along += (C[k][0] == 1) as usize;
+        k += 1;
+    }
+    assert!(along == 5, "PLUS_X lists every direction with c_x = +1");
+};
+
 /// Second-order equilibrium f^eq_i(rho, u) = w_i rho (1 + 3 c.u + 9/2 (c.u)^2 - 3/2 u^2).
 #[inline(always)]
 pub fn equilibrium(rho: f64, u: [f64; 3], feq: &mut [f64; Q]) {

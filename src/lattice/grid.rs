@@ -83,6 +83,12 @@ impl Grid {
         (self.offset[0] + x - 1, self.offset[1] + y - 1)
     }
 
+    /// Whether this grid spans the whole periodic x extent, so that its x halo columns are
+    /// copies of its own interior (its x neighbour on either side is itself).
+    pub fn wraps_x(&self) -> bool {
+        self.n[0] == self.global[0]
+    }
+
     /// Position of node (x, y, z) (halo counting) in lattice units from the global origin.
     #[inline(always)]
     pub fn position(&self, x: usize, y: usize, z: usize) -> [f64; 3] {

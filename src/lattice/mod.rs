@@ -7,6 +7,6 @@ mod grid;
 pub(crate) mod lanes;
 mod populations;
 
-pub use d3q19::{equilibrium, moments, C, CS2, OPPOSITE, Q, W};
+pub use d3q19::{equilibrium, moments, C, CS2, MINUS_X, OPPOSITE, PLUS_X, Q, W};
 pub use grid::{Grid, ZBoundary};
 pub use populations::{Populations, Precision, Storage, Stored};

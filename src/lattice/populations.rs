@@ -96,6 +96,11 @@ pub struct Populations {
     /// Distance between planes i and i + 1, in values (`n_nodes` rounded up to 16).
     pub stride: usize,
     pub data: Storage,
+    /// The x halo columns already hold this grid's own periodic copies of its interior: the
+    /// sweep that wrote these populations filled them (a grid periodic along x on one rank,
+    /// `Grid::wraps_x`), so the halo exchange skips x. Every write through `set` or `set_raw`
+    /// clears it.
+    pub(crate) x_halo_filled: bool,
 }
 
 /// Apply `$body` to the storage vector whatever its type (bound to `$v`).
@@ -119,7 +124,7 @@ impl Populations {
             Precision::Double => Storage::Double(vec![0.0; len]),
             Precision::Single => Storage::Single(vec![0.0; len]),
         };
-        let mut f = Populations { n_nodes, stride, data };
+        let mut f = Populations { n_nodes, stride, data, x_halo_filled: false };
         let mut feq = [0.0; Q];
         equilibrium(rho, [0.0; 3], &mut feq);
         with_storage!(&mut f.data, v => {
@@ -148,6 +153,7 @@ impl Populations {
     #[inline(always)]
     pub fn set(&mut self, i: usize, node: usize, f: f64) {
         let k = i * self.stride + node;
+        self.x_halo_filled = false;
         with_storage!(&mut self.data, v => v[k] = Stored::store(f, W[i]))
     }
 
@@ -160,6 +166,7 @@ impl Populations {
     /// Set the stored value from `raw` (the inverse of `raw`).
     pub fn set_raw(&mut self, i: usize, node: usize, raw: f64) {
         let k = i * self.stride + node;
+        self.x_halo_filled = false;
         with_storage!(&mut self.data, v => v[k] = Stored::from_raw(raw))
     }
 

@@ -109,15 +109,48 @@ impl MomentumExchange {
     }
 }
 
-/// The force and torque on each sphere entry from one sweep: the rows' loads added in row order,
-/// so the sums are the same on any number of threads. Entries no covered node names get zero.
+/// The force and torque on each sphere entry from one sweep. The rows go in two parts of about
+/// equal numbers of loads, each part's loads added in row order (the two in parallel with the
+/// `parallel` feature), and the second part's sums then added to the first's: the split depends
+/// on the rows only, so the sums are the same on any number of threads. Entries no covered node
+/// names get zero.
 pub fn momentum_exchange(exchange: &MomentumExchange, out: &mut [SphereMomentum]) {
-    out.fill(SphereMomentum::default());
-    for row in &exchange.rows {
-        for e in &row.0 {
-            out[e.sphere as usize].add(e.load.force, e.load.torque);
+    let rows = &exchange.rows;
+    let (first, second) = rows.split_at(halfway(rows));
+    let mut later = vec![SphereMomentum::default(); out.len()];
+    let sum = |rows: &[RowLoads], out: &mut [SphereMomentum]| {
+        out.fill(SphereMomentum::default());
+        for row in rows {
+            for e in &row.0 {
+                out[e.sphere as usize].add(e.load.force, e.load.torque);
+            }
         }
+    };
+    #[cfg(feature = "parallel")]
+    rayon::join(|| sum(first, out), || sum(second, &mut later));
+    #[cfg(not(feature = "parallel"))]
+    {
+        sum(first, out);
+        sum(second, &mut later);
     }
+    for (o, l) in out.iter_mut().zip(&later) {
+        o.add(l.force, l.torque);
+    }
+}
+
+/// The first row of the second part: where the loads of the rows before reach half of all.
+fn halfway(rows: &[RowLoads]) -> usize {
+    let total: usize = rows.iter().map(|r| r.0.len()).sum();
+    if total == 0 {
+        return 0;
+    }
+    let mut before = 0;
+    rows.iter()
+        .position(|r| {
+            before += r.0.len();
+            2 * before >= total
+        })
+        .map_or(rows.len(), |k| k + 1)
 }
 
 #[cfg(test)]
@@ -138,17 +171,19 @@ mod tests {
         assert_eq!(out[0].torque, [0.0, 0.0, 2.0]);
     }
 
-    /// Each sphere's nodes are added in node order within a row and the rows in row order,
-    /// whatever the spheres' order along the row.
+    /// Each sphere's nodes are added in node order within a row, the rows in row order within
+    /// each of the two parts (split where half of the loads are in the rows before), and the
+    /// second part's sums to the first's, whatever the spheres' order along the row.
     #[test]
     fn rows_add_in_node_order_then_row_order() {
         let f = |k: u32| [1.0 / (k + 3) as f64, 0.1 * k as f64, 1e-3 * (k * k) as f64];
         let lever = |k: u32, s: u32| [0.5 + k as f64 - 1.25 * s as f64, (k % 3) as f64, 1.75];
-        // three rows: spheres 2, 0, 2, 1, 0 along the first; 1 alone; 0 and 2
-        let rows = [vec![2, 0, 2, 1, 0], vec![1], vec![0, 2, 2]];
+        // four rows: spheres 2, 0, 2, 1, 0 along the first (3 loads); 1 alone; 0 and 2; 1 and 2
+        let rows = [vec![2, 0, 2, 1, 0], vec![1], vec![0, 2, 2], vec![1, 2]];
         let mut exchange = MomentumExchange::for_rows(rows.len());
         let mut k = 0;
-        let mut expected = [SphereMomentum::default(); 4];
+        // the sums of each part: rows 0 and 1 (4 of the 8 loads), then rows 2 and 3
+        let mut parts = [[SphereMomentum::default(); 4]; 2];
         for (r, spheres) in rows.iter().enumerate() {
             let mut partial = [SphereMomentum::default(); 4];
             for &s in spheres {
@@ -160,20 +195,29 @@ mod tests {
                 }
                 k += 1;
             }
+            let part = &mut parts[usize::from(r >= 2)];
             for s in 0..3 {
                 if spheres.contains(&(s as u32)) {
                     for d in 0..3 {
-                        expected[s].force[d] += partial[s].force[d];
-                        expected[s].torque[d] += partial[s].torque[d];
+                        part[s].force[d] += partial[s].force[d];
+                        part[s].torque[d] += partial[s].torque[d];
                     }
                 }
             }
             let distinct: std::collections::BTreeSet<_> = spheres.iter().collect();
             assert_eq!(exchange.rows[r].0.len(), distinct.len());
         }
+        assert_eq!(halfway(&exchange.rows), 2);
+        let mut expected = parts[0];
+        for s in 0..4 {
+            expected[s].add(parts[1][s].force, parts[1][s].torque);
+        }
         let mut out = [SphereMomentum::default(); 4];
         momentum_exchange(&exchange, &mut out);
         assert_eq!(out, expected);
         assert_eq!(out[3], SphereMomentum::default());
+        // rows without loads, or none at all
+        assert_eq!(halfway(&MomentumExchange::for_rows(3).rows), 0);
+        assert_eq!(halfway(&[]), 0);
     }
 }

@@ -231,6 +231,35 @@ mod tests {
         }
     }
 
+    /// From the deviations d_i = f_i - w_i (what single precision stores) a covered node
+    /// relaxes to the post-collision f_i - w_i of the populations, to round-off, and gives its
+    /// spheres the same momentum, with either operator.
+    #[test]
+    fn covered_node_from_deviations_is_the_populations_less_the_weights() {
+        let (f, rho, u, _) = state();
+        let d: [f64; Q] = std::array::from_fn(|i| f[i] - W[i]);
+        let cover = Cover { count: 2, sphere: [0, 1, 0, 0], eps: [0.6, 0.3, 0.0, 0.0] };
+        let velocity = [[0.01, 0.0, 0.0], [0.0, -0.02, 0.0], [0.0; 3], [0.0; 3]];
+        let u2 = u[0] * u[0] + u[1] * u[1] + u[2] * u[2];
+        for op in [SolidOperator::Superposition, SolidOperator::NonEquilibriumBounceBack] {
+            let (mut post, mut post_d) = ([0.0; Q], [0.0; Q]);
+            let (mut m, mut m_d) = ([[0.0; 3]; MAX_COVER], [[0.0; 3]; MAX_COVER]);
+            let kind = Weighting::NobleTorczynski;
+            let b = psm_collide(op, kind, 0.68, (&f, false), (rho, u, u2), &cover, &velocity, &mut post, &mut m);
+            let b_d = psm_collide(op, kind, 0.68, (&d, true), (rho, u, u2), &cover, &velocity, &mut post_d, &mut m_d);
+            assert_eq!(b, b_d);
+            for i in 0..Q {
+                let expect = post[i] - W[i];
+                assert!((post_d[i] - expect).abs() < 4e-16, "{op:?} direction {i}: {} vs {expect}", post_d[i]);
+            }
+            for s in 0..2 {
+                for k in 0..3 {
+                    assert!((m_d[s][k] - m[s][k]).abs() < 1e-16, "{op:?} sphere {s} axis {k}");
+                }
+            }
+        }
+    }
+
     /// `add_superposition` adds B (f^eq(rho, u_s) - f^eq(rho, u)) and returns minus its momentum.
     #[test]
     fn superposition_term_is_the_equilibrium_difference() {

@@ -78,9 +78,10 @@ pub(crate) fn bgk<V: Lane>(f: &[V; Q], rho: V, u: [V; 3], u2: V, omega: f64, dev
     } else {
         (c!(-1.5).mul_add(u2, c!(1.0)), [c!(0.0); 3])
     };
-    macro_rules! sym {
-        ($k:expr, $cu2:expr) => {{
-            let e = c!(4.5).mul_add($cu2, even);
+    // omega w rho e, plus omega w (rho - 1) for d_i, of weight k
+    macro_rules! even_part {
+        ($k:expr, $e:expr) => {{
+            let e = $e;
             if deviations {
                 owr[$k].mul_add(e, owd[$k])
             } else {
@@ -89,14 +90,13 @@ pub(crate) fn bgk<V: Lane>(f: &[V; Q], rho: V, u: [V; 3], u2: V, omega: f64, dev
         }};
     }
     let mut post = [c!(0.0); Q];
-    let rest = if deviations { owr[0].mul_add(even, owd[0]) } else { owr[0] * even };
-    post[0] = keep.mul_add(f[0], rest);
+    post[0] = keep.mul_add(f[0], even_part!(0, even));
     macro_rules! pair {
         ($i:literal) => {{
             let cu = pair_cu::<$i, V>(u);
             // faces (1..6), then edges
             let k = if $i < 7 { 0 } else { 1 };
-            let sym = sym!(1 + k, cu * cu);
+            let sym = even_part!(1 + k, c!(4.5).mul_add(cu * cu, even));
             let odd = three_owr[k] * cu;
             post[$i] = keep.mul_add(f[$i], sym + odd);
             post[$i + 1] = keep.mul_add(f[$i + 1], sym - odd);

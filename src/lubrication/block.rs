@@ -254,7 +254,8 @@ fn scatter(block: &[[u32; 2]], s: &BlockScratch, loads: &mut SphereLoads) {
                 torque[3 * held..3 * held + 3].copy_from_slice(&acc[3..]);
             }
             held = i;
-            acc = [0, 1, 2, 3, 4, 5].map(|k| if k < 3 { force[3 * i + k] } else { torque[3 * i + k - 3] });
+            // written out: `map` with a closure is not inlined into the instruction set's kernels
+            acc = [force[3 * i], force[3 * i + 1], force[3 * i + 2], torque[3 * i], torque[3 * i + 1], torque[3 * i + 2]];
         }
         for k in 0..3 {
             acc[k] += s.force[k][p];

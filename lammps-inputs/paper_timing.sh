@@ -2,12 +2,14 @@
 # Where the time of the paper's full-size run goes (issue "Speed"): lammps-inputs/spinner_gel.in at
 # the paper's size (L = 120 d: 480 x 480 x 12 nodes, 7334 spinners at phi = 0.4, Re = 0.1,
 # lubrication on, nevery 10) for a few LB updates after the push-off start, in each layout of the
-# machine's cores: serial (1 rank x 1 thread), 1 rank x N threads, N ranks x 1 thread; and in both
-# storage precisions for the layout given as BEST (default 1xN). Prints, per case, the fix's own
-# timing table (per LB update and per DEM step) and LAMMPS's task breakdown, and keeps the logs.
+# machine's cores: serial (1 rank x 1 thread), 1 rank x N threads, N ranks x 1 thread, in double
+# precision; then in single precision on 1 x N and N x 1 (BEST=1xN or Nx1: only that one).
+# Prints, per case, the fix's own timing table (per LB update and per DEM step) and LAMMPS's
+# task breakdown, and keeps the logs.
 #
 #   bash lammps-inputs/paper_timing.sh [OUT]        LB=20 (LB updates timed) N=$(nproc) L=120
 #                                                   MAPTOL=0 (the fix's map_tolerance, dx)
+#                                                   BEST=both (single precision layouts)
 #
 # Not a test: run it on a quiet machine. docs/RESULTS.md ("Speed") records its numbers.
 set -euo pipefail
@@ -64,10 +66,12 @@ PY
 run_case serial 1 1 double
 run_case "1x$N" 1 "$N" double
 run_case "${N}x1" "$N" 1 double
-best=${BEST:-1xN}
+# single precision in both layouts, or in the one given as BEST
+best=${BEST:-both}
 case $best in
   1xN) run_case "1x$N-single" 1 "$N" single ;;
   Nx1) run_case "${N}x1-single" "$N" 1 single ;;
-  *) echo "paper_timing.sh: BEST must be 1xN or Nx1, not $best" >&2; exit 2 ;;
+  both) run_case "1x$N-single" 1 "$N" single; run_case "${N}x1-single" "$N" 1 single ;;
+  *) echo "paper_timing.sh: BEST must be 1xN, Nx1 or both, not $best" >&2; exit 2 ;;
 esac
 echo "paper_timing.sh: logs in $out/*/log.lammps"

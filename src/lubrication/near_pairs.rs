@@ -19,11 +19,14 @@ use super::LubricationCutoffs;
 
 /// The skin, in sphere radii. The spheres of the runs this fix is for move slowly on the DEM
 /// time scale (a spinner moves ~1e-6 d per DEM step), so a thin skin costs few rebuilds, while
-/// the list's extra pairs (gap between the outer cutoff and outer + skin) are walked every step:
-/// 0.1 a adds a fifth to the pairs at the default outer cutoff of d/4. Rebuilds are more often
-/// forced by LAMMPS reneighbouring (new ghosts) than by this skin. Internal: it changes the
+/// the list's extra pairs (gap between the outer cutoff and outer + skin) are walked every step.
+/// On `lb_bench`'s monolayer at the outer cutoff d/4, 0.05 a lists 5838 pairs and 0.1 a 6331,
+/// and the paper-size pass takes about a tenth less time. The fastest sphere sets how often the
+/// list is rebuilt (a cell search, about 2 ms for 7334 spheres): in the main job (Re = 0.5,
+/// 130 spinners, 0.1 a) once per ~900 DEM steps, LAMMPS's own reneighbouring 7 times less
+/// often; at Re = 0.1 the spheres move about 5 times less per step. Internal: it changes the
 /// cost only, never a result.
-pub const SKIN_PER_RADIUS: f64 = 0.1;
+pub const SKIN_PER_RADIUS: f64 = 0.05;
 
 /// Rebuild when an entry has moved this fraction of the skin: just under half, so that round-off
 /// in the distances cannot hide a pair that came within the cutoff.

@@ -42,6 +42,7 @@ constexpr int NLOAD = 6;         // force xyz, torque xyz
 constexpr int HYDRO = 0;         // columns of `loads`: the held hydrodynamic force and torque,
 constexpr int LUB = NLOAD;       // then the lubrication force and torque of this step
 constexpr int NCOL = 2 * NLOAD;
+constexpr int BUFFERS = -1;      // reverse communication of Rust's load buffers, entry i = atom i
 }
 
 struct FixLbSpinner::Impl {
@@ -396,9 +397,23 @@ void FixLbSpinner::lubricate()
   } catch (rust::Error &e) {
     error->one(FLERR, std::string(e.what()));
   }
-  scatter_loads(LUB);
   double **f = atom->f;
   double **torque = atom->torque;
+  if (m.all_atoms) {
+    // entry i is atom i: the ghosts' shares go onto their owners in Rust's buffers, then each
+    // owned atom's load is kept (per-atom output) and added, in one pass
+    reverse_column = BUFFERS;
+    comm->reverse_comm_fix(this);
+    for (int i = 0; i < atom->nlocal; i++)
+      for (int k = 0; k < 3; k++) {
+        loads[i][LUB + k] = m.force[3 * i + k];
+        loads[i][LUB + 3 + k] = m.torque[3 * i + k];
+        f[i][k] += loads[i][LUB + k];
+        torque[i][k] += loads[i][LUB + 3 + k];
+      }
+    return;
+  }
+  scatter_loads(LUB);
   int *mask = atom->mask;
   for (int i = 0; i < atom->nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
@@ -532,6 +547,14 @@ double FixLbSpinner::compute_vector(int n)
 int FixLbSpinner::pack_reverse_comm(int n, int first, double *buf)
 {
   int m = 0;
+  if (reverse_column == BUFFERS) {
+    const double *force = impl->force.data(), *torque = impl->torque.data();
+    for (int i = first; i < first + n; i++) {
+      for (int k = 0; k < 3; k++) buf[m++] = force[3 * i + k];
+      for (int k = 0; k < 3; k++) buf[m++] = torque[3 * i + k];
+    }
+    return m;
+  }
   for (int i = first; i < first + n; i++)
     for (int k = 0; k < NLOAD; k++) buf[m++] = loads[i][reverse_column + k];
   return m;
@@ -540,6 +563,14 @@ int FixLbSpinner::pack_reverse_comm(int n, int first, double *buf)
 void FixLbSpinner::unpack_reverse_comm(int n, int *list, double *buf)
 {
   int m = 0;
+  if (reverse_column == BUFFERS) {
+    double *force = impl->force.data(), *torque = impl->torque.data();
+    for (int i = 0; i < n; i++) {
+      for (int k = 0; k < 3; k++) force[3 * list[i] + k] += buf[m++];
+      for (int k = 0; k < 3; k++) torque[3 * list[i] + k] += buf[m++];
+    }
+    return;
+  }
   for (int i = 0; i < n; i++)
     for (int k = 0; k < NLOAD; k++) loads[list[i]][reverse_column + k] += buf[m++];
 }

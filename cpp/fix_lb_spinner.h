@@ -62,7 +62,8 @@ class FixLbSpinner : public Fix {
   int maxtorque = 0;
   double **loads;                 // per atom (array_atom): hydrodynamic force, torque (held),
                                   // lubrication force, torque (this step), LAMMPS units
-  int reverse_column;             // first column the reverse communication sums into
+  int reverse_column;             // first column the reverse communication sums into (or
+                                  // BUFFERS: the Rust buffers of all-atom entries)
   double shim_seconds = 0.0;      // this run's time applying held loads and torques
   bigint run_first_step = 0;
   bigint totals_step;       // timestep of the cached thermo totals

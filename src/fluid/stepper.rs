@@ -33,8 +33,9 @@ impl LbFluid {
 
     /// A fluid at rest at unit density, stored in `precision`.
     pub fn with_precision(grid: Grid, collision: Collision, precision: Precision) -> LbFluid {
+        // both grids fresh (not a clone), so that both get huge pages (`Populations::at_rest`)
         let f = Populations::at_rest(&grid, 1.0, precision);
-        let scratch = f.clone();
+        let scratch = Populations::at_rest(&grid, 1.0, precision);
         let solids = SolidField::empty(grid.n_nodes());
         LbFluid {
             grid,

@@ -103,6 +103,31 @@ pub struct Populations {
     pub(crate) x_halo_filled: bool,
 }
 
+/// `v`, a fresh allocation not yet touched, with Linux asked to back it with transparent huge
+/// pages (2 MB) as it is first written (`madvise(MADV_HUGEPAGE)`; this machine type's kernel
+/// gives them only where asked). The sweep reads 19 and writes 19 runs per thread far apart in
+/// memory, each crossing a 4 KB page every 1024 single-precision values; with 2 MB pages it
+/// misses the TLB about 500 times less often. A hint only: where the kernel has no huge pages
+/// to give, the allocation stays as it is.
+fn huge_pages<T>(v: Vec<T>) -> Vec<T> {
+    #[cfg(target_os = "linux")]
+    {
+        extern "C" {
+            fn madvise(addr: *mut std::ffi::c_void, len: usize, advice: i32) -> i32;
+        }
+        const MADV_HUGEPAGE: i32 = 14;
+        const PAGE: usize = 4096;
+        let (start, bytes) = (v.as_ptr() as usize, std::mem::size_of_val(v.as_slice()));
+        let (first, end) = (start.next_multiple_of(PAGE), (start + bytes) / PAGE * PAGE);
+        if end > first {
+            // SAFETY: the range lies inside `v`'s allocation, and this advice changes only how
+            // its pages are backed, never their contents; a refusal leaves the pages as they are.
+            unsafe { madvise(first as *mut std::ffi::c_void, end - first, MADV_HUGEPAGE) };
+        }
+    }
+    v
+}
+
 /// Apply `$body` to the storage vector whatever its type (bound to `$v`).
 #[macro_export]
 macro_rules! with_storage {
@@ -115,14 +140,14 @@ macro_rules! with_storage {
 }
 
 impl Populations {
-    /// Every node at rest at density `rho`.
+    /// Every node at rest at density `rho` (storage on huge pages where Linux gives them).
     pub fn at_rest(grid: &Grid, rho: f64, precision: Precision) -> Populations {
         let n_nodes = grid.n_nodes();
         let stride = n_nodes.next_multiple_of(16);
         let len = Q * stride;
         let data = match precision {
-            Precision::Double => Storage::Double(vec![0.0; len]),
-            Precision::Single => Storage::Single(vec![0.0; len]),
+            Precision::Double => Storage::Double(huge_pages(vec![0.0; len])),
+            Precision::Single => Storage::Single(huge_pages(vec![0.0; len])),
         };
         let mut f = Populations { n_nodes, stride, data, x_halo_filled: false };
         let mut feq = [0.0; Q];

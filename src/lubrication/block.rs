@@ -255,7 +255,8 @@ fn scatter(block: &[[u32; 2]], s: &BlockScratch, loads: &mut SphereLoads) {
             }
             held = i;
             // written out: `map` with a closure is not inlined into the instruction set's kernels
-            acc = [force[3 * i], force[3 * i + 1], force[3 * i + 2], torque[3 * i], torque[3 * i + 1], torque[3 * i + 2]];
+            acc =
+                [force[3 * i], force[3 * i + 1], force[3 * i + 2], torque[3 * i], torque[3 * i + 1], torque[3 * i + 2]];
         }
         for k in 0..3 {
             acc[k] += s.force[k][p];

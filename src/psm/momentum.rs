@@ -96,12 +96,6 @@ impl MomentumExchange {
         self.rows.resize_with(rows, RowLoads::default);
     }
 
-    pub fn for_rows(rows: usize) -> MomentumExchange {
-        let mut m = MomentumExchange::default();
-        m.resize(rows);
-        m
-    }
-
     /// Bytes held.
     pub fn bytes(&self) -> usize {
         self.rows.capacity() * std::mem::size_of::<RowLoads>()
@@ -158,6 +152,12 @@ mod tests {
     use super::*;
     use nalgebra::Vector3;
 
+    fn exchange_for_rows(rows: usize) -> MomentumExchange {
+        let mut m = MomentumExchange::default();
+        m.resize(rows);
+        m
+    }
+
     #[test]
     fn lever_arm() {
         let mut row = RowLoads::default();
@@ -180,7 +180,7 @@ mod tests {
         let lever = |k: u32, s: u32| [0.5 + k as f64 - 1.25 * s as f64, (k % 3) as f64, 1.75];
         // four rows: spheres 2, 0, 2, 1, 0 along the first (3 loads); 1 alone; 0 and 2; 1 and 2
         let rows = [vec![2, 0, 2, 1, 0], vec![1], vec![0, 2, 2], vec![1, 2]];
-        let mut exchange = MomentumExchange::for_rows(rows.len());
+        let mut exchange = exchange_for_rows(rows.len());
         let mut k = 0;
         // the sums of each part: rows 0 and 1 (4 of the 8 loads), then rows 2 and 3
         let mut parts = [[SphereMomentum::default(); 4]; 2];
@@ -217,7 +217,7 @@ mod tests {
         assert_eq!(out, expected);
         assert_eq!(out[3], SphereMomentum::default());
         // rows without loads, or none at all
-        assert_eq!(halfway(&MomentumExchange::for_rows(3).rows), 0);
+        assert_eq!(halfway(&exchange_for_rows(3).rows), 0);
         assert_eq!(halfway(&[]), 0);
     }
 }

@@ -127,7 +127,6 @@ fn plane_sums<T: Stored>(grid: &Grid, data: &[T], stride: usize, collision: &Col
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::fluid::Collision;
     use crate::lattice::{Precision, ZBoundary};
     use crate::psm::{SolidOperator, Weighting};
 

@@ -9,16 +9,13 @@ use crate::with_storage;
 /// Total mass of the interior nodes (lattice units), summed with Neumaier's compensation so
 /// that conservation can be checked to round-off of the dynamics, not of the sum.
 pub fn total_mass(grid: &Grid, f: &Populations) -> f64 {
-    let (mut sum, mut carry) = (0.0f64, 0.0f64);
+    let mut mass = Compensated::default();
     for (_, _, _, n) in grid.interior() {
         for i in 0..Q {
-            let v = f.get(i, n);
-            let t = sum + v;
-            carry += if sum.abs() >= v.abs() { (sum - t) + v } else { (v - t) + sum };
-            sum = t;
+            mass.add(f.get(i, n));
         }
     }
-    sum + carry
+    mass.total()
 }
 
 /// Density and velocity of every interior node, in the order of `Grid::interior`, from the
@@ -31,11 +28,16 @@ pub fn velocity_field(grid: &Grid, f: &Populations, collision: &Collision) -> Ve
             for (i, v) in fi.iter_mut().enumerate() {
                 *v = f.get(i, n);
             }
-            let (rho, j) = moments(&fi);
-            let u = [0, 1, 2].map(|k| (j[k] - 0.5 * collision.body_force[k]) / rho);
-            (rho, u)
+            node_velocity(&fi, collision)
         })
         .collect()
+}
+
+/// A node's density and velocity `(j* - F/2) / rho` from its populations.
+#[inline(always)]
+fn node_velocity(fi: &[f64; Q], collision: &Collision) -> (f64, [f64; 3]) {
+    let (rho, j) = moments(fi);
+    (rho, [0, 1, 2].map(|k| (j[k] - 0.5 * collision.body_force[k]) / rho))
 }
 
 /// Totals over a rank's fluid: mass, kinetic energy (lattice units), fastest speed.
@@ -76,7 +78,7 @@ pub fn summarize(grid: &Grid, f: &Populations, collision: &Collision) -> FluidSu
     s
 }
 
-/// Neumaier's compensated sum (as `total_mass` adds).
+/// Neumaier's compensated sum.
 #[derive(Clone, Copy, Default)]
 struct Compensated {
     sum: f64,
@@ -113,9 +115,7 @@ fn plane_sums<T: Stored>(grid: &Grid, data: &[T], stride: usize, collision: &Col
                 *v = data[i * stride + n].load(W[i]);
                 p.mass.add(*v);
             }
-            // the node's density and velocity as `velocity_field` gives them
-            let (rho, j) = moments(&fi);
-            let u = [0, 1, 2].map(|k| (j[k] - 0.5 * collision.body_force[k]) / rho);
+            let (rho, u) = node_velocity(&fi, collision);
             let u2 = u[0] * u[0] + u[1] * u[1] + u[2] * u[2];
             p.kinetic_energy += 0.5 * rho * u2;
             p.max_speed = p.max_speed.max(u2.sqrt());

@@ -249,17 +249,21 @@ void FixLbSpinner::setup(int /*vflag*/)
   }
   all_ranks_error(message);
 
-  if (impl->solver->coupling_due(update->ntimestep, true)) couple();
+  bool coupled = impl->solver->coupling_due(update->ntimestep, true);
+  if (coupled) couple();
   apply_loads();
+  if (coupled && impl->interface.held_partial) hold_partial();
   if (impl->interface.lubrication) lubricate();
 }
 
 void FixLbSpinner::post_force(int /*vflag*/)
 {
-  if (impl->solver->coupling_due(update->ntimestep, false)) couple();
+  bool coupled = impl->solver->coupling_due(update->ntimestep, false);
+  if (coupled) couple();
   double start = MPI_Wtime();
   apply_loads();
   shim_seconds += MPI_Wtime() - start;
+  if (coupled && impl->interface.held_partial) hold_partial();
   if (impl->interface.lubrication) lubricate();
 }
 
@@ -358,6 +362,22 @@ void FixLbSpinner::couple()
     // a fault every rank found at once (unstable fluid, NaN load, moving box): stop together
     if (!out.stop.empty()) error->all(FLERR, std::string(out.stop));
     for (auto &w : out.warnings) error->warning(FLERR, std::string(w));
+  } catch (rust::Error &e) {
+    error->one(FLERR, std::string(e.what()));
+  }
+  scatter_loads(HYDRO);
+}
+
+/* held_loads partial: the whole loads of this LB step are applied; until the next one the
+   spheres hold only the part from their owner's sub-domain (Rust's held_part), which replaces
+   the held columns (so per-atom output, thermo totals and restarts show what is held) */
+
+void FixLbSpinner::hold_partial()
+{
+  Impl &m = *impl;
+  try {
+    m.solver->held_part(rust::Slice<double>(m.force.data(), m.force.size()),
+                        rust::Slice<double>(m.torque.data(), m.torque.size()));
   } catch (rust::Error &e) {
     error->one(FLERR, std::string(e.what()));
   }

@@ -70,6 +70,7 @@ class FixLbSpinner : public Fix {
   double totals[10];        // force, torque, max speed, Mach, mass, kinetic energy
 
   void couple();
+  void hold_partial();
   void lubricate();
   void pack_spheres();
   void scatter_loads(int);

@@ -24,6 +24,9 @@ pub mod ffi {
         torque_variables: Vec<String>,
         /// Whether lubrication corrections run every step.
         lubrication: bool,
+        /// `held_loads partial`: after each LB step's whole loads are applied, the spheres hold
+        /// only the part `held_part` gives until the next LB step.
+        held_partial: bool,
         /// LAMMPS's `extlist` of the thermo vector: 1 for extensive entries.
         thermo_extensive: [i32; 9],
         /// Columns of the per-atom array: hydrodynamic force and torque (held from the last LB
@@ -130,6 +133,10 @@ pub mod ffi {
             spheres: SphereData,
         ) -> Result<CoupleOutput>;
 
+        /// The held part of each entry's load from the last `couple` (`held_loads partial`),
+        /// 3 values per entry as `couple`'s loads; the ghosts' parts are for their owners.
+        fn held_part(self: &FixSolver, force: &mut [f64], torque: &mut [f64]) -> Result<()>;
+
         /// Lubrication corrections of this step: the pair loads into `force` and `torque`
         /// (zeroed first), each pair once over all ranks.
         fn lubricate(self: &FixSolver, spheres: SphereData) -> Result<()>;
@@ -230,6 +237,7 @@ impl FixSolver {
             active_torque: p.active_torque,
             torque_variables: p.torque_variables.iter().map(|v| v.clone().unwrap_or_default()).collect(),
             lubrication: p.lubrication.is_some(),
+            held_partial: matches!(p.held_loads, crate::params::HeldLoads::Partial(_)),
             thermo_extensive,
             peratom_columns: 12,
         }
@@ -255,6 +263,10 @@ impl FixSolver {
                 Err(e) => Err(e),
             }
         })
+    }
+
+    fn held_part(&self, force: &mut [f64], torque: &mut [f64]) -> Result<()> {
+        guard(|| self.0.held_part(force, torque))
     }
 
     fn lubricate(&self, data: SphereData) -> Result<()> {

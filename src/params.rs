@@ -22,6 +22,20 @@ pub enum Model {
     Drag { gamma: f64, gamma_r: f64 },
 }
 
+/// Which part of its hydrodynamic load a sphere keeps between LB updates (`held_loads`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum HeldLoads {
+    /// The whole load of the last LB update: the sum over every node the sphere covers, on
+    /// every rank and on both sides of every periodic boundary. The physics.
+    Whole,
+    /// A control that reproduces how LAMMPS-LBM-PSM (fix_LBM_PSM.cpp as released) holds the
+    /// loads: on LB steps every sphere gets its whole load; between them only the part from
+    /// the nodes inside its owner's sub-domain on the centre's side of every periodic
+    /// boundary. The sub-domains are the ranks' (`None`), or `Some([px, py])`: the box split
+    /// into px by py equal blocks of whole lattice planes, the same on any rank count.
+    Partial(Option<[u32; 2]>),
+}
+
 /// Validated parameters of `fix lb/spinner`, in the LAMMPS unit system of the input.
 #[derive(Clone, Debug, PartialEq)]
 pub struct FixParams {
@@ -86,6 +100,11 @@ pub struct FixParams {
     /// docs/RESULTS.md), and restarts and runs on other rank counts agree only to that level
     /// (each rank and each restart maps afresh).
     pub map_tolerance: f64,
+    /// `held_loads whole | partial [Px Py]`: the load a sphere keeps between LB updates.
+    /// Default whole; partial reproduces LAMMPS-LBM-PSM's held loads as a control, not as
+    /// physics (docs/GELATION.md). Px, Py: integers from 1 that split the lattice into whole
+    /// planes. Model lb only.
+    pub held_loads: HeldLoads,
 }
 
 impl Default for FixParams {
@@ -110,6 +129,7 @@ impl Default for FixParams {
             model: Model::LatticeBoltzmann,
             precision: Precision::Double,
             map_tolerance: 0.0,
+            held_loads: HeldLoads::Whole,
         }
     }
 }
@@ -148,6 +168,7 @@ const KEYWORDS: &[(&str, usize)] = &[
     ("model", 1),
     ("precision", 1),
     ("map_tolerance", 1),
+    ("held_loads", 1),
 ];
 
 /// A real number as typed, finite.
@@ -211,6 +232,13 @@ impl FixParams {
                 return Err(Error::UnknownKeyword(key.to_string()));
             };
             if key == "model" && words.get(i + 1) == Some(&"drag") {
+                n = 3;
+            }
+            // partial takes an optional Px Py: a word after it that is no keyword starts them
+            if key == "held_loads"
+                && words.get(i + 1) == Some(&"partial")
+                && words.get(i + 2).is_some_and(|w| !KEYWORDS.iter().any(|(k, _)| k == w))
+            {
                 n = 3;
             }
             if i + n >= words.len() {
@@ -321,6 +349,20 @@ impl FixParams {
                         other => return Err(fix_error!("precision must be double or single, got {other}")),
                     }
                 }
+                "held_loads" => {
+                    p.held_loads = match v {
+                        ["whole"] => HeldLoads::Whole,
+                        ["partial"] => HeldLoads::Partial(None),
+                        ["partial", px, py] => HeldLoads::Partial(Some([
+                            count("held_loads partial Px", px)?,
+                            count("held_loads partial Py", py)?,
+                        ])),
+                        [other, ..] => {
+                            return Err(fix_error!("held_loads must be whole or partial [Px Py], got {other}"))
+                        }
+                        [] => unreachable!("held_loads has a value"),
+                    }
+                }
                 _ => unreachable!("keyword {key} is in KEYWORDS"),
             }
         }
@@ -345,7 +387,7 @@ impl FixParams {
             cut.rotation = rotation;
         }
         if let Model::Drag { .. } = p.model {
-            for keyword in ["solid", "weighting", "output", "vtk", "precision", "map_tolerance"] {
+            for keyword in ["solid", "weighting", "output", "vtk", "precision", "map_tolerance", "held_loads"] {
                 if seen.contains(keyword) {
                     return Err(fix_error!("keyword {keyword} applies to model lb only, not to model drag"));
                 }
@@ -401,6 +443,13 @@ mod tests {
         let p = parse("dx 0.25 density 1 viscosity 1 torque 0 0.5 v_tz").unwrap();
         assert_eq!(p.active_torque, [0.0, 0.5, 0.0]);
         assert_eq!(p.torque_variables, [None, None, Some("tz".to_string())]);
+        assert_eq!(p.held_loads, HeldLoads::Whole);
+        assert_eq!(parse(&format!("{BASE} held_loads whole")).unwrap().held_loads, HeldLoads::Whole);
+        assert_eq!(parse(&format!("{BASE} held_loads partial")).unwrap().held_loads, HeldLoads::Partial(None));
+        let p = parse(&format!("{BASE} held_loads partial map_tolerance 0.1")).unwrap();
+        assert_eq!((p.held_loads, p.map_tolerance), (HeldLoads::Partial(None), 0.1));
+        let p = parse(&format!("{BASE} held_loads partial 3 2 precision single")).unwrap();
+        assert_eq!((p.held_loads, p.precision), (HeldLoads::Partial(Some([3, 2])), Precision::Single));
         let p = parse("dx 0.25 density 1 viscosity 1 model drag 2 0.5").unwrap();
         assert_eq!(p.model, Model::Drag { gamma: 2.0, gamma_r: 0.5 });
     }
@@ -445,6 +494,12 @@ mod tests {
             (&format!("{BASE} map_tolerance -0.1"), "map_tolerance must be a number >= 0, got -0.1"),
             (&format!("{BASE} map_tolerance 0.7"), "map_tolerance must be at most 0.5 (lattice spacings), got 0.7"),
             (&format!("{BASE} model drag 1 0 map_tolerance 0.1"), "map_tolerance applies to model lb only"),
+            (&format!("{BASE} held_loads half"), "held_loads must be whole or partial [Px Py], got half"),
+            (&format!("{BASE} held_loads partial 0 2"), "held_loads partial Px must be an integer from 1 to"),
+            (&format!("{BASE} held_loads partial 2 x"), "held_loads partial Py: expected an integer, got 'x'"),
+            (&format!("{BASE} held_loads partial 2.5 2"), "held_loads partial Px must be an integer"),
+            (&format!("{BASE} held_loads partial 2"), "keyword held_loads needs 3 values"),
+            (&format!("{BASE} model drag 1 0 held_loads partial"), "held_loads applies to model lb only"),
         ];
         for (args, needle) in cases {
             let err = parse(args).unwrap_err().to_string();

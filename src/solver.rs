@@ -129,7 +129,7 @@ impl Solver {
                     // SAFETY: the handle is LAMMPS's live world communicator.
                     Box::new(unsafe { MpiTransport::from_fortran(run.comm_fortran, [[n[0], n[1]], [n[2], n[3]]]) })
                 };
-                Hydro::Lb(Box::new(LbCoupling::new(&self.params, *units, run.geometry.lo, grid, transport)))
+                Hydro::Lb(Box::new(LbCoupling::new(&self.params, *units, run.geometry.lo, grid, transport)?))
             }
         })
     }
@@ -218,6 +218,15 @@ impl Solver {
         self.updates += 1;
         self.last_coupled = Some(step);
         Ok(warnings)
+    }
+
+    /// The held part of each entry's load from the last coupling call (`held_loads partial`;
+    /// see `LbCoupling::held_part`).
+    pub fn held_part(&self, force: &mut [f64], torque: &mut [f64]) -> Result<()> {
+        match &self.model {
+            Some(Hydro::Lb(lb)) => lb.held_part(force, torque),
+            _ => Err(Error::Internal("held loads asked of a fix without fluid".into())),
+        }
     }
 
     /// Lubrication corrections of one DEM step (see `crate::lubrication`), from the list of near

@@ -100,14 +100,7 @@ fn one_and_two_ranks_agree() {
     let y_split = run_with("ranks2y", 2, "processors 1 2 1");
     assert_eq!(one.len(), 7);
     for other in [&x_split, &y_split] {
-        assert_eq!(one.len(), other.len());
-        for (a, b) in one.iter().zip(other.iter()) {
-            assert_close(a[1], b[1], 1e-13, "fluid mass");
-            for (k, (p, q)) in a[2..].iter().zip(&b[2..]).enumerate() {
-                let scale = if k % 4 < 2 { 1.0 } else { p.abs().max(1e-3) };
-                assert!((p - q).abs() <= 1e-10 * scale, "column {k} at step {}: {p} vs {q}", a[0]);
-            }
-        }
+        assert_same_trajectories(&one, other, 4);
     }
     // and something happened: the spheres spun up and moved
     let (first, last) = (&one[0], &one[one.len() - 1]);

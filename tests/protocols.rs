@@ -477,3 +477,39 @@ fn bad_protocol_variables_stop_the_run_with_a_message_naming_them() {
         assert!(r.text.contains(msg), "{input}: no '{msg}' in\n{}", r.text);
     }
 }
+
+/// spinner_gel.in writes its start to start.data; a run from that file (`-var start_file`,
+/// no push-off) is the run that wrote it, to the bit, and says so in run_info.txt; a start of
+/// another size is refused with the sizes, and a start_file that is no file stops the run.
+/// colloid_gel.in takes the same file.
+#[test]
+fn a_run_from_its_own_start_file_is_the_same_run() {
+    let base = scratch_dir("start_file");
+    let vars = [v("L", 6), v("Re", 0.5), v("laps", 0.05), v("dump_laps", 0.01), v("lubrication", "off")];
+    let (made, read_back) = (base.join("made"), base.join("read"));
+    run_ok("spinner_gel.in", 0, &made, &vars);
+    let start = path(&made.join("start.data"));
+    let mut from_file = vars.to_vec();
+    from_file.push(v("start_file", &start));
+    run_ok("spinner_gel.in", 0, &read_back, &from_file);
+    assert_eq!(read(&made.join("particles.dump")), read(&read_back.join("particles.dump")));
+    assert_eq!(run_info(&made)["start_file"], "none");
+    assert_eq!(run_info(&read_back)["start_file"], start);
+    assert_eq!(run_info(&read_back)["held_loads"], "whole");
+    let colloid = base.join("colloid");
+    run_ok("colloid_gel.in", 0, &colloid, &[v("L", 6), v("tb_run", 0.01), v("start_file", &start)]);
+    assert_eq!(run_info(&colloid)["start_file"], start);
+    for (i, (value, msg)) in [
+        (start.clone(), format!("start_file {start} holds 18 atoms in a 6 x 6 x 3 box; with L = 7, h = 3")),
+        (path(&base.join("nonesuch")), format!("start_file {} is not a file", path(&base.join("nonesuch")))),
+    ]
+    .iter()
+    .enumerate()
+    {
+        let dir = base.join(format!("bad{i}"));
+        let r = run_input("spinner_gel.in", 0, &[v("L", 7), v("start_file", value), v("outdir", path(&dir))]);
+        let log = std::fs::read_to_string(dir.join("log.lammps")).unwrap_or_default();
+        assert!(!r.ok, "start_file {value} was accepted");
+        assert!(format!("{}{log}", r.text).contains(msg.as_str()), "no '{msg}' in\n{}\n{log}", r.text);
+    }
+}

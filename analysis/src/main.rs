@@ -165,6 +165,19 @@ enum Command {
         #[arg(long, default_value_t = 6)]
         snapshots: usize,
     },
+    /// Gelation timelines of several runs side by side, grouped into modes by run_info.txt keys and averaged over each mode's runs: timelines.csv, timelines_mean.csv, bonds_per_sphere.png, largest_fraction.png, timelines.md
+    Timelines {
+        #[arg(required = true)]
+        rundirs: Vec<String>,
+        /// Output directory
+        #[arg(long, value_name = "DIR")]
+        out: String,
+        #[arg(long, default_value_t = 0.01)]
+        bond_gap: f64,
+        /// The run_info.txt keys that name a mode (comma-separated; a run without `code` is lbspinner's)
+        #[arg(long, default_value = report::timelines::DEFAULT_GROUP)]
+        group: String,
+    },
 }
 
 fn main() {
@@ -355,6 +368,13 @@ fn run(cmd: Command) -> Result<(), String> {
             let opts = report::Options { bond_gap, snapshots: snapshots.max(1) };
             let index = report::report(std::path::Path::new(&rundir), std::path::Path::new(&out), &opts)?;
             eprintln!("report: {}", index.display());
+            Ok(())
+        }
+        Command::Timelines { rundirs, out, bond_gap, group } => {
+            check_nonneg_gap(bond_gap)?;
+            let dirs: Vec<std::path::PathBuf> = rundirs.iter().map(std::path::PathBuf::from).collect();
+            report::timelines::compare_timelines(&dirs, std::path::Path::new(&out), bond_gap, &group)?;
+            eprintln!("timelines: {out}/timelines.md");
             Ok(())
         }
     }

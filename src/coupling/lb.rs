@@ -3,6 +3,7 @@
 //! sweep, momentum exchange back to LAMMPS units, then one collective check that the step is
 //! sound (the fluid stable, every load finite) so that all ranks stop together if it is not.
 
+use super::held::{Blocks, HeldParts};
 use super::{HydroCoupling, SphereLoads, Spheres};
 use crate::decomposition::Transport;
 use crate::error::{g, Error, Result};
@@ -10,7 +11,7 @@ use crate::fluid::{summarize, Collision, FluidSummary, LbFluid, Unstable, MAX_LA
 use crate::io::restart::{check_fluid, fluid_values, RecordHeader, HEADER_LEN};
 use crate::io::{gather_planes, interpolate_plane, write_slice_csv, write_vtk};
 use crate::lattice::{Grid, Precision, Q, W};
-use crate::params::FixParams;
+use crate::params::{FixParams, HeldLoads};
 use crate::psm::LatticeSphere;
 use crate::units::{LatticeUnits, CS_LATTICE};
 
@@ -21,6 +22,14 @@ pub struct LbCoupling {
     lo: [f64; 3],
     transport: Box<dyn Transport>,
     lattice_spheres: Vec<LatticeSphere>,
+    /// `held_loads`, and with a virtual grid its blocks.
+    held_loads: HeldLoads,
+    blocks: Option<Blocks>,
+    /// The pieces of the entries for `held_loads partial`, and the held part of each entry of
+    /// the last coupling call (LAMMPS units, 3 values each).
+    parts: HeldParts,
+    held_force: Vec<f64>,
+    held_torque: Vec<f64>,
     /// Seconds mapping the spheres and summing their loads, accumulated over calls.
     pub map_seconds: f64,
     /// Of those, the seconds of the calls that assembled the whole solid field (how many:
@@ -36,21 +45,47 @@ impl LbCoupling {
         lo: [f64; 3],
         grid: Grid,
         transport: Box<dyn Transport>,
-    ) -> LbCoupling {
+    ) -> Result<LbCoupling> {
+        let blocks = match params.held_loads {
+            HeldLoads::Partial(Some(grid_size)) => Some(Blocks::new(grid_size, [units.nodes[0], units.nodes[1]])?),
+            _ => None,
+        };
         let collision =
             Collision { tau: units.tau, body_force: [0.0; 3], solid: params.solid, weighting: params.weighting };
         let mut fluid = LbFluid::with_precision(grid, collision, params.precision);
         fluid.solids.set_map_tolerance(params.map_tolerance);
-        LbCoupling {
+        Ok(LbCoupling {
             fluid,
             units,
             lo,
             transport,
             lattice_spheres: Vec::new(),
+            held_loads: params.held_loads,
+            blocks,
+            parts: HeldParts::default(),
+            held_force: Vec::new(),
+            held_torque: Vec::new(),
             map_seconds: 0.0,
             full_map_seconds: 0.0,
             forces_seconds: 0.0,
+        })
+    }
+
+    /// The held part of each entry's load from the last coupling call (`held_loads partial`),
+    /// into `force` and `torque`, 3 values per entry; ghosts' parts are summed onto their owners
+    /// by the caller, as the whole loads.
+    pub fn held_part(&self, force: &mut [f64], torque: &mut [f64]) -> Result<()> {
+        if force.len() != self.held_force.len() || torque.len() != self.held_torque.len() {
+            return Err(Error::Internal(format!(
+                "held loads of {} entries asked into arrays of {}/{} values",
+                self.held_force.len() / 3,
+                force.len(),
+                torque.len()
+            )));
         }
+        force.copy_from_slice(&self.held_force);
+        torque.copy_from_slice(&self.held_torque);
+        Ok(())
     }
 
     pub fn units(&self) -> &LatticeUnits {
@@ -165,6 +200,8 @@ impl LbCoupling {
         FluidSummary { mass: sums[0], kinetic_energy: sums[1], max_speed: max[0] }
     }
 
+    /// The entries in lattice units, and with `held_loads partial` on a virtual grid the
+    /// pieces of those its blocks cut (`HeldParts::split`).
     fn load_spheres(&mut self, spheres: &Spheres) {
         self.lattice_spheres.clear();
         for j in 0..spheres.len() {
@@ -177,6 +214,7 @@ impl LbCoupling {
             );
             self.lattice_spheres.push(s);
         }
+        self.parts.split(self.held_loads, self.blocks, spheres.n_owned, &mut self.lattice_spheres);
     }
 
     /// What is wrong with this rank's step, if anything: an unstable node, or a sphere entry
@@ -220,7 +258,11 @@ impl HydroCoupling for LbCoupling {
         let start = std::time::Instant::now();
         self.load_spheres(spheres);
         let assemblies = self.fluid.solids.assemblies;
-        self.fluid.map(&self.lattice_spheres);
+        if self.parts.clips().is_empty() {
+            self.fluid.map(&self.lattice_spheres);
+        } else {
+            self.fluid.map_clipped(&self.lattice_spheres, self.parts.clips());
+        }
         if self.fluid.steps == 0 {
             self.fluid.equilibrate_solid_nodes();
         }
@@ -232,11 +274,24 @@ impl HydroCoupling for LbCoupling {
         let unstable = self.fluid.step(self.transport.as_mut())?;
         let start = std::time::Instant::now();
         let momentum = self.fluid.sphere_momentum();
-        debug_assert_eq!(momentum.len(), spheres.len());
-        for (j, m) in momentum.iter().enumerate() {
-            let (f, t) = self.units.loads_to_lammps(m);
-            loads.force[3 * j..3 * j + 3].copy_from_slice(&f);
-            loads.torque[3 * j..3 * j + 3].copy_from_slice(&t);
+        debug_assert_eq!(momentum.len(), self.lattice_spheres.len());
+        if self.parts.is_partial() {
+            self.held_force.resize(3 * spheres.len(), 0.0);
+            self.held_torque.resize(3 * spheres.len(), 0.0);
+            for j in 0..spheres.len() {
+                let (f, t) = self.units.loads_to_lammps(&self.parts.whole(j, &momentum));
+                loads.force[3 * j..3 * j + 3].copy_from_slice(&f);
+                loads.torque[3 * j..3 * j + 3].copy_from_slice(&t);
+                let (f, t) = self.units.loads_to_lammps(&self.parts.held(j, &momentum));
+                self.held_force[3 * j..3 * j + 3].copy_from_slice(&f);
+                self.held_torque[3 * j..3 * j + 3].copy_from_slice(&t);
+            }
+        } else {
+            for (j, m) in momentum.iter().enumerate() {
+                let (f, t) = self.units.loads_to_lammps(m);
+                loads.force[3 * j..3 * j + 3].copy_from_slice(&f);
+                loads.torque[3 * j..3 * j + 3].copy_from_slice(&t);
+            }
         }
         let local = self.fault(step, unstable, spheres, loads);
         let agreed = self.transport.agree_on_fault(local);
@@ -253,13 +308,14 @@ mod tests {
     use super::*;
     use crate::decomposition::LocalTransport;
     use crate::lattice::ZBoundary;
+    use crate::params::HeldLoads;
 
     fn coupling() -> LbCoupling {
         let params = FixParams { dx: 0.25, density: 1.0, viscosity: 1.0, nevery: 10, ..FixParams::default() };
         let units =
             LatticeUnits { dx: 0.25, dt_lb: 3.75e-3, nu_lattice: 0.06, tau: 0.68, density: 1.0, nodes: [12; 3] };
         let grid = Grid::single([12, 12, 12], ZBoundary::Walls { top_velocity: [0.0; 2] });
-        LbCoupling::new(&params, units, [0.0; 3], grid, Box::new(LocalTransport))
+        LbCoupling::new(&params, units, [0.0; 3], grid, Box::new(LocalTransport)).unwrap()
     }
 
     fn couple(lb: &mut LbCoupling, v: [f64; 3]) -> Result<()> {
@@ -268,6 +324,79 @@ mod tests {
         let (mut f, mut t) = ([0.0; 3], [0.0; 3]);
         let mut loads = SphereLoads::new(1, &mut f, &mut t).unwrap();
         lb.couple(40, &spheres, &mut loads)
+    }
+
+    /// An LB coupling on a 32 x 16 x 12 lattice (8 x 4 x 3 with dx 0.25, walls in z) with
+    /// `held_loads` as given.
+    fn slab(held_loads: HeldLoads) -> LbCoupling {
+        let params =
+            FixParams { dx: 0.25, density: 1.0, viscosity: 1.0, nevery: 10, held_loads, ..FixParams::default() };
+        let nodes = [32, 16, 12];
+        let units = LatticeUnits { dx: 0.25, dt_lb: 3.75e-3, nu_lattice: 0.06, tau: 0.68, density: 1.0, nodes };
+        let grid = Grid::single(nodes, ZBoundary::Walls { top_velocity: [0.0; 2] });
+        LbCoupling::new(&params, units, [0.0; 3], grid, Box::new(LocalTransport)).unwrap()
+    }
+
+    /// `steps` LB steps of one spinner of diameter 1 at (x, y, 1), turning about -z and moving
+    /// along +y at `vy`; its whole load and the held part after each.
+    fn spin(lb: &mut LbCoupling, x: f64, y: f64, vy: f64, steps: i64) -> Vec<([f64; 6], [f64; 6])> {
+        let (centre, v, w, r, tag) = ([x, y, 1.0], [0.0, vy, 0.0], [0.0, 0.0, -2.0], [0.5], [1i64]);
+        let spheres = Spheres::new(1, &centre, &v, &w, &r, &tag).unwrap();
+        (0..steps)
+            .map(|step| {
+                let (mut f, mut t) = ([0.0; 3], [0.0; 3]);
+                let mut loads = SphereLoads::new(1, &mut f, &mut t).unwrap();
+                lb.couple(step, &spheres, &mut loads).unwrap();
+                let (mut hf, mut ht) = ([0.0; 3], [0.0; 3]);
+                if lb.parts.is_partial() {
+                    lb.held_part(&mut hf, &mut ht).unwrap();
+                }
+                ([f[0], f[1], f[2], t[0], t[1], t[2]], [hf[0], hf[1], hf[2], ht[0], ht[1], ht[2]])
+            })
+            .collect()
+    }
+
+    /// Away from every block edge, `partial` is `whole` to the bit, and holds all of it.
+    #[test]
+    fn partial_away_from_the_edges_is_whole_bitwise() {
+        let whole = spin(&mut slab(HeldLoads::Whole), 2.0, 2.0, 0.2, 5);
+        let partial = spin(&mut slab(HeldLoads::Partial(Some([2, 1]))), 2.0, 2.0, 0.2, 5);
+        for ((w, _), (p, held)) in whole.iter().zip(&partial) {
+            assert_eq!(w.map(f64::to_bits), p.map(f64::to_bits));
+            assert_eq!(w.map(f64::to_bits), held.map(f64::to_bits));
+        }
+        assert!(whole[4].0[5] > 0.0, "the fluid resists the spin: {:?}", whole[4].0);
+    }
+
+    /// A spinner centred on the edge x = 16 dx of two blocks (owned by the block x >= 16 dx):
+    /// the lattice is symmetric under a half turn about the sphere's vertical axis, which maps
+    /// one half of the sphere onto the other, so the held half has half the torque and the
+    /// in-plane force of the other half with the opposite sign, where the whole load has none.
+    /// That spurious force is the azimuthal traction of a hemisphere, which in steady Stokes
+    /// flow (traction 3 eta omega sin theta, torque 8 pi eta a^3 omega) is 3/8 of T/a; measured
+    /// 0.385 of T/a here (walls, lattice) after 300 LB steps.
+    #[test]
+    fn a_spinner_cut_by_a_block_edge_holds_half_its_torque_and_a_spurious_force() {
+        let whole = spin(&mut slab(HeldLoads::Whole), 4.0, 2.0, 0.0, 300);
+        let partial = spin(&mut slab(HeldLoads::Partial(Some([2, 1]))), 4.0, 2.0, 0.0, 300);
+        for ((w, _), (p, held)) in whole.iter().zip(&partial) {
+            // the symmetries hold to 1.6e-14 of the torque at most over the 300 steps
+            let scale = w[5].abs();
+            for k in 0..6 {
+                assert!((w[k] - p[k]).abs() <= 5e-14 * scale, "whole load, component {k}: {} vs {}", w[k], p[k]);
+            }
+            // the other half: whole - held; a half turn maps (F_x, F_y, T_z) onto (-F_x, -F_y, T_z)
+            let rest: [f64; 6] = std::array::from_fn(|k| p[k] - held[k]);
+            assert!((held[5] - rest[5]).abs() <= 5e-14 * scale, "torques {} and {}", held[5], rest[5]);
+            for k in 0..2 {
+                assert!((held[k] + rest[k]).abs() <= 5e-14 * scale, "forces {} and {}", held[k], rest[k]);
+                assert!(p[k].abs() <= 5e-14 * scale, "the whole load has no in-plane force: {}", p[k]);
+            }
+        }
+        // in the steady flow (300 LB steps, four viscous times a^2 / nu)
+        let (p, held) = partial[partial.len() - 1];
+        let ratio = held[0].hypot(held[1]) / (p[5] / 0.5);
+        assert!((ratio - 0.375).abs() < 0.02, "spurious force: {ratio} of T/a, Stokes 3/8");
     }
 
     #[test]

@@ -4,10 +4,12 @@
 use crate::error::Result;
 
 mod drag;
+mod held;
 mod lb;
 mod spheres;
 
 pub use drag::Drag;
+pub use held::{Blocks, HeldParts};
 pub use lb::LbCoupling;
 pub use spheres::{SphereLoads, Spheres};
 

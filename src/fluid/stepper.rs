@@ -6,7 +6,10 @@ use crate::error::Result;
 use super::{stream_collide, Collision, Unstable};
 use crate::decomposition::{exchange_halo, Transport};
 use crate::lattice::{Grid, Populations, Precision};
-use crate::psm::{map_spheres, momentum_exchange, LatticeSphere, MomentumExchange, SolidField, SphereMomentum};
+use crate::psm::{
+    map_clipped_spheres, map_spheres, momentum_exchange, LatticeSphere, MomentumExchange, NodeClip, SolidField,
+    SphereMomentum,
+};
 use crate::timing::timed;
 
 pub struct LbFluid {
@@ -53,6 +56,11 @@ impl LbFluid {
     /// Map spheres onto the lattice for the next step.
     pub fn map(&mut self, spheres: &[LatticeSphere]) {
         map_spheres(&self.grid, spheres, &mut self.solids);
+    }
+
+    /// `map` with sphere `j` limited to the nodes `clips[j]` keeps (`map_clipped_spheres`).
+    pub fn map_clipped(&mut self, spheres: &[LatticeSphere], clips: &[Option<NodeClip>]) {
+        map_clipped_spheres(&self.grid, spheres, clips, &mut self.solids);
     }
 
     /// Put every covered node at equilibrium with the fraction-weighted solid velocity

@@ -178,8 +178,30 @@ fn sphere_nodes(grid: &Grid, s: &LatticeSphere, scratch: &mut BoxScratch, out: &
 /// cost of a cache miss, and the ordering costs about a fifth of a sweep.
 const UNORDERED_SHARE: usize = 32;
 
-/// A sphere's (centre, radius) where its fractions were computed.
-type MappedAt = ([f64; 3], f64);
+/// A sphere's (centre, radius) where its fractions were computed, and the clip they were
+/// computed in.
+pub(super) type MappedAt = ([f64; 3], f64, Option<NodeClip>);
+
+/// A part of the lattice that one entry's mapping is limited to: the nodes whose global
+/// indices are in `x[0]..x[1]` and `y[0]..y[1]` (`inside`), or every other node (`!inside`).
+/// Two entries of the same sphere, one clipped inside a block and one outside it, cover between
+/// them exactly the nodes that one entry without a clip covers, with the same fractions: the
+/// loads of the two are the parts of the sphere's load from either side of the block's edges
+/// (`held_loads partial`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct NodeClip {
+    pub x: [usize; 2],
+    pub y: [usize; 2],
+    pub inside: bool,
+}
+
+impl NodeClip {
+    /// Whether the node of global indices (`gx`, `gy`) is kept.
+    pub fn keeps(&self, gx: usize, gy: usize) -> bool {
+        let within = (self.x[0]..self.x[1]).contains(&gx) && (self.y[0]..self.y[1]).contains(&gy);
+        within == self.inside
+    }
+}
 
 /// What a mapping did with one entry.
 #[derive(Clone, Copy, PartialEq)]
@@ -200,26 +222,40 @@ enum Remap {
 /// `reference_map_spheres`'s for the spheres as they were when each entry was computed, node by
 /// node and sphere by sphere, to the bit (the covers may come in another order).
 pub fn map_spheres(grid: &Grid, spheres: &[LatticeSphere], field: &mut SolidField) {
+    map_clipped_spheres(grid, spheres, &[], field)
+}
+
+/// `map_spheres` with entry `j` limited to the nodes `clips[j]` keeps (no clip where `clips`
+/// is shorter or the clip is None). An entry whose clip changed is computed again.
+pub fn map_clipped_spheres(grid: &Grid, spheres: &[LatticeSphere], clips: &[Option<NodeClip>], field: &mut SolidField) {
     let n = spheres.len();
     let fresh = !field.from_mapped || field.mapped_at.len() != n;
     let tolerance = field.tolerance;
     let mut mapped = std::mem::take(&mut field.mapped);
     let mut mapped_at = std::mem::take(&mut field.mapped_at);
     mapped.resize_with(n, Vec::new);
-    mapped_at.resize(n, ([f64::NAN; 3], f64::NAN));
+    mapped_at.resize(n, ([f64::NAN; 3], f64::NAN, None));
     let old = &*field;
     let remap = |j: usize,
                  (list, at): (&mut Vec<(usize, f64)>, &mut MappedAt),
                  (scratch, new): &mut (BoxScratch, Vec<(usize, f64)>)| {
         let s = &spheres[j];
+        let clip = clips.get(j).copied().flatten();
         // NaN (a fresh entry) counts as moved
         let within = |k: usize| matches!((s.centre[k] - at.0[k]).abs().partial_cmp(&tolerance), Some(Less | Equal));
-        let moved = at.1 != s.radius || !(0..3).all(within);
+        let moved = at.1 != s.radius || at.2 != clip || !(0..3).all(within);
         if !fresh && !moved {
             return Remap::Kept;
         }
-        *at = (s.centre, s.radius);
+        *at = (s.centre, s.radius, clip);
         sphere_nodes(grid, s, scratch, new);
+        if let Some(clip) = clip {
+            new.retain(|&(node, _)| {
+                let (x, y, _) = grid.coords(node);
+                let (gx, gy) = grid.global_xy(x, y);
+                clip.keeps(gx, gy)
+            });
+        }
         let outcome = if !fresh && old.on_the_same_nodes(j, list, new) { Remap::InPlace } else { Remap::Changed };
         std::mem::swap(list, new);
         outcome

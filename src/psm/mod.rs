@@ -13,7 +13,7 @@ mod solid_field;
 
 pub use cover_rows::{CoverRows, InNodeOrder, RowCovers};
 pub use fraction::solid_fraction;
-pub use mapping::{map_spheres, LatticeSphere, RowVelocity};
+pub use mapping::{map_clipped_spheres, map_spheres, LatticeSphere, NodeClip, RowVelocity};
 pub use momentum::{cross, momentum_exchange, MomentumExchange, RowLoad, RowLoads, SphereMomentum};
 pub(crate) use operator::superposition_terms;
 pub use operator::{add_superposition, psm_collide, weighting};

@@ -36,7 +36,7 @@ pub struct SolidField {
     /// Each sphere entry's (node, eps) in lattice order, as last computed (kept buffers).
     pub(super) mapped: Vec<Vec<(usize, f64)>>,
     /// Each entry's sphere (centre, radius) where its nodes were last computed.
-    pub(super) mapped_at: Vec<([f64; 3], f64)>,
+    pub(super) mapped_at: Vec<super::mapping::MappedAt>,
     /// Whether the field is `map_spheres`'s from `mapped` (false where it was built otherwise,
     /// with `add`: the next mapping then starts afresh).
     pub(super) from_mapped: bool,

@@ -104,3 +104,17 @@ pub fn assert_close(a: f64, b: f64, rel: f64, what: &str) {
     let scale = a.abs().max(b.abs()).max(1e-300);
     assert!((a - b).abs() <= rel * scale, "{what}: {a} vs {b} (rel tol {rel})");
 }
+
+/// Two runs' thermo rows `step, fluid mass, then per sphere x, y and per_sphere - 2 more
+/// columns` agree: the mass to round-off, positions to 1e-10 and the other columns to 1e-10
+/// relative (of at least 1e-3).
+pub fn assert_same_trajectories(a: &[Vec<f64>], b: &[Vec<f64>], per_sphere: usize) {
+    assert_eq!(a.len(), b.len());
+    for (p, q) in a.iter().zip(b) {
+        assert_close(p[1], q[1], 1e-13, "fluid mass");
+        for (k, (u, v)) in p[2..].iter().zip(&q[2..]).enumerate() {
+            let scale = if k % per_sphere < 2 { 1.0 } else { u.abs().max(1e-3) };
+            assert!((u - v).abs() <= 1e-10 * scale, "column {k} at step {}: {u} vs {v}", p[0]);
+        }
+    }
+}

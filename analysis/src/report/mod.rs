@@ -7,6 +7,7 @@ pub mod calibration;
 pub mod force_chains;
 mod run;
 mod sweep;
+pub mod timelines;
 
 use std::path::{Path, PathBuf};
 

@@ -3,7 +3,7 @@
 
 use crate::error::{g, sig, warning, Result};
 use crate::fix_error;
-use crate::params::{FixParams, Model};
+use crate::params::{FixParams, HeldLoads, Model};
 use crate::units::{LatticeUnits, SphereStats};
 use std::f64::consts::PI;
 
@@ -130,6 +130,18 @@ pub fn setup_report(params: &FixParams, units: &LatticeUnits, stats: &SphereStat
             crate::lattice::Precision::Single => "single (f_i - w_i as f32; keyword precision)",
         };
         row("population storage", storage.into());
+        let held = match params.held_loads {
+            HeldLoads::Whole => "whole (keyword held_loads)".to_string(),
+            HeldLoads::Partial(None) => "partial: the ranks' sub-domains (keyword held_loads)".to_string(),
+            HeldLoads::Partial(Some([px, py])) => format!("partial: a virtual {px} x {py} grid (keyword held_loads)"),
+        };
+        row("loads held between LB updates", held);
+        if params.held_loads != HeldLoads::Whole {
+            warnings.push(warning(
+                "held_loads partial: between LB updates spheres cut by a sub-domain or periodic boundary keep only \
+                 part of their load (LAMMPS-LBM-PSM's held loads as released): a control, not physics",
+            ));
+        }
     }
     let (threads, cores) = (threads_per_rank(), cores_allowed());
     row("threads per rank (RAYON_NUM_THREADS), cores allowed", format!("{threads}, {cores}"));

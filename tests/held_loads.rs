@@ -88,8 +88,16 @@ fn virtual_grid_runs_agree_on_one_and_two_ranks() {
 #[test]
 fn a_spinner_across_a_periodic_edge_drifts_under_its_held_part() {
     let atom = [[0.1, 3.0]];
-    let whole = rows("held_edge_whole", 0, &input(&atom, "", "", 600));
-    let partial = rows("held_edge_partial", 0, &input(&atom, "held_loads partial", "", 600));
+    let whole = run_lammps(&scratch("held_edge_whole"), 0, &input(&atom, "", "", 600), &[]);
+    let partial = run_lammps(&scratch("held_edge_partial"), 0, &input(&atom, "held_loads partial", "", 600), &[]);
+    assert!(whole.ok && partial.ok, "{}\n{}", whole.text, partial.text);
+    // the setup table says which, and partial warns once that it is a control
+    let warning = "WARNING: fix lb/spinner: held_loads partial: between LB updates";
+    assert!(whole.log.contains("loads held between LB updates") && whole.log.contains("whole (keyword held_loads)"));
+    assert!(!whole.text.contains(warning));
+    assert!(partial.log.contains("partial: the ranks' sub-domains (keyword held_loads)"));
+    assert_eq!(partial.log.matches(warning).count(), 1, "{}", partial.log);
+    let (whole, partial) = (thermo(&whole.log), thermo(&partial.log));
     let start = &whole[0];
     let (w, p) = (&whole[whole.len() - 1], &partial[partial.len() - 1]);
     let moved = |r: &Vec<f64>| (r[2] - start[2]).hypot(r[3] - start[3]);

@@ -14,8 +14,19 @@ fn run_ok(args: &[&str]) -> String {
     String::from_utf8(o.stdout).unwrap()
 }
 
-const SUBCOMMANDS: [&str; 10] =
-    ["frames", "cluster-sizes", "bond-angles", "gr", "sk", "msd", "cluster-rotation", "spectrum", "modulus", "report"];
+const SUBCOMMANDS: [&str; 11] = [
+    "frames",
+    "cluster-sizes",
+    "bond-angles",
+    "gr",
+    "sk",
+    "msd",
+    "cluster-rotation",
+    "spectrum",
+    "modulus",
+    "report",
+    "timelines",
+];
 
 #[test]
 fn every_subcommand_has_help() {
@@ -183,4 +194,52 @@ fn report_draws_every_figure_of_a_run_directory() {
     }
     assert!(sweep.join("report/re1/index.md").is_file());
     assert!(idx.contains("run re5_truncated left out:") && idx.contains("particles.dump line "), "{idx}");
+}
+
+/// `timelines`: runs grouped into modes by run_info.txt, each mode's bonds per sphere and N_lc/N
+/// the mean of its runs at equal omega t, with their range.
+#[test]
+fn timelines_average_each_mode_over_its_runs() {
+    let base = tmp("cli_timelines");
+    // four spheres in a 10 x 10 box: apart, then one touching pair or two
+    let apart = vec![[1.0, 1.0], [5.0, 1.0], [1.0, 5.0], [5.0, 5.0]];
+    let one_pair = vec![[1.0, 1.0], [2.0, 1.0], [1.0, 5.0], [5.0, 5.0]];
+    let two_pairs = vec![[1.0, 1.0], [2.0, 1.0], [1.0, 5.0], [2.0, 5.0]];
+    let runs = [("a1", "whole", 1, &one_pair), ("a2", "whole", 2, &two_pairs), ("b1", "partial 2 2", 1, &two_pairs)];
+    let mut dirs = Vec::new();
+    for (name, held, seed, later) in runs {
+        let d = base.join(name);
+        std::fs::create_dir_all(&d).unwrap();
+        let info = format!(
+            "protocol spinner_gel\nomega 0.5\ndt 0.001\nseed {seed}\nheld_loads {held}\nnevery 10\nlubrication off\n"
+        );
+        std::fs::write(d.join("run_info.txt"), info).unwrap();
+        let mut frames = vec![frame(apart.clone(), [10.0, 10.0]), frame(later.clone(), [10.0, 10.0])];
+        frames[1].step = 1000;
+        write_dump(&d.join("particles.dump"), &frames);
+        dirs.push(d.to_string_lossy().into_owned());
+    }
+    let out = base.join("cmp");
+    let mut args = vec!["timelines"];
+    args.extend(dirs.iter().map(String::as_str));
+    args.extend(["--out", out.to_str().unwrap()]);
+    run_ok(&args);
+    let mean = std::fs::read_to_string(out.join("timelines_mean.csv")).unwrap();
+    let rows: Vec<&str> = mean.lines().collect();
+    assert_eq!(rows.len(), 5, "{mean}");
+    // mode, omega t, runs, bonds per sphere (mean, min, max), N_lc / N (mean, min, max)
+    assert!(
+        rows.contains(&"\"lbspinner partial 2 2 nevery 10 lubrication off\",0.5,1,0.5,0.5,0.5,0.5,0.5,0.5"),
+        "{mean}"
+    );
+    assert!(rows.contains(&"\"lbspinner whole nevery 10 lubrication off\",0.5,2,0.375,0.25,0.5,0.5,0.5,0.5"), "{mean}");
+    assert!(rows.contains(&"\"lbspinner whole nevery 10 lubrication off\",0,2,0,0,0,0.25,0.25,0.25"), "{mean}");
+    for png in ["bonds_per_sphere.png", "largest_fraction.png"] {
+        assert_eq!(&std::fs::read(out.join(png)).unwrap()[1..4], b"PNG", "{png}");
+    }
+    assert_eq!(std::fs::read_to_string(out.join("timelines.csv")).unwrap().lines().count(), 7);
+    // a run directory without omega and dt has no omega t
+    std::fs::write(base.join("a1/run_info.txt"), "protocol spinner_gel\n").unwrap();
+    let o = bin().args(&args).output().unwrap();
+    assert!(!o.status.success() && String::from_utf8_lossy(&o.stderr).contains("gives no omega and dt"));
 }

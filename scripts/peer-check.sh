@@ -53,36 +53,8 @@ patch -p1 --dry-run -s -d "$PEER_SRC" <"$PATCH" >/dev/null \
 command -v mpicxx >/dev/null || die "MPI compiler wrapper missing: apt-get install libopenmpi-dev"
 
 # --- Debian's LAMMPS source: plugin-check.sh's cached copy, ours, or apt-get source ----------
-fetch_source() {
-  local src c
-  for c in "$CACHE/src" "${LBSPINNER_LAMMPS_CACHE:-${XDG_CACHE_HOME:-$HOME/.cache}/lbspinner/lammps-plugin}/src"; do
-    src=$(ls -d "$c"/lammps-*/ 2>/dev/null | head -n1 || true)
-    if [ -n "$src" ] && [ -f "$src/src/version.h" ]; then echo "${src%/}"; return; fi
-  done
-  command -v dpkg-source >/dev/null || die "dpkg-source missing: apt-get install dpkg-dev"
-  # a private apt configuration: the machine's own Debian entries turned into deb-src ones
-  local apt_dir=$CACHE/apt
-  mkdir -p "$apt_dir/lists/partial" "$apt_dir/cache/archives/partial" "$apt_dir/parts" "$CACHE/src"
-  rm -f "$apt_dir/parts/"*
-  local f n=0
-  for f in /etc/apt/sources.list.d/*.sources; do
-    [ -f "$f" ] && grep -qi 'debian' "$f" || continue
-    sed 's/^Types:.*/Types: deb-src/' "$f" >"$apt_dir/parts/$(basename "$f")"; n=$((n + 1))
-  done
-  for f in /etc/apt/sources.list /etc/apt/sources.list.d/*.list; do
-    [ -f "$f" ] && grep -q '^deb .*debian' "$f" || continue
-    grep '^deb .*debian' "$f" | sed 's/^deb /deb-src /' >"$apt_dir/parts/$(basename "$f")"; n=$((n + 1))
-  done
-  [ $n -gt 0 ] || echo "deb-src [signed-by=/usr/share/keyrings/debian-archive-keyring.gpg] http://deb.debian.org/debian bookworm main" \
-    >"$apt_dir/parts/fallback.list"
-  local apt=(apt-get -q -o Dir::Etc::SourceList=/dev/null -o "Dir::Etc::SourceParts=$apt_dir/parts"
-             -o "Dir::State::Lists=$apt_dir/lists" -o "Dir::Cache=$apt_dir/cache" -o "APT::Sandbox::User=$(id -un)")
-  say "fetching Debian's LAMMPS source (apt-get source lammps) into $CACHE/src" >&2
-  "${apt[@]}" update >&2 || die "apt-get update of the deb-src index failed"
-  (cd "$CACHE/src" && "${apt[@]}" source lammps >&2) || die "apt-get source lammps failed"
-  src=$(ls -d "$CACHE"/src/lammps-*/ | head -n1)
-  echo "${src%/}"
-}
+source "$ROOT/scripts/lammps-source.sh"
+fetch_source() { lammps_source "$CACHE/src" "${LBSPINNER_LAMMPS_CACHE:-${XDG_CACHE_HOME:-$HOME/.cache}/lbspinner/lammps-plugin}/src"; }
 SRC=$(fetch_source)
 version=$(sed -n 's/.*LAMMPS_VERSION "\(.*\)"/\1/p' "$SRC/src/version.h")
 [ "$version" = "29 Sep 2021" ] || die "$SRC is LAMMPS $version, expected 29 Sep 2021"

@@ -21,24 +21,8 @@ say() { echo "plugin-check: $*"; }
 die() { echo "plugin-check: ERROR: $*" >&2; exit 1; }
 
 # --- 1. LAMMPS from Debian's source package ------------------------------------------------
-fetch_source() {
-  local src
-  src=$(ls -d "$CACHE"/src/lammps-*/ 2>/dev/null | head -n1 || true)
-  if [ -n "$src" ] && [ -f "$src/src/version.h" ]; then echo "${src%/}"; return; fi
-  command -v dpkg-source >/dev/null || die "dpkg-source missing: apt-get install dpkg-dev"
-  # a private apt configuration with a deb-src line: the system's sources are left untouched
-  mkdir -p "$CACHE/apt/lists/partial" "$CACHE/apt/cache/archives/partial" "$CACHE/src"
-  echo "deb-src [signed-by=/usr/share/keyrings/debian-archive-keyring.gpg] http://deb.debian.org/debian bookworm main" \
-    >"$CACHE/apt/sources.list"
-  local apt=(apt-get -q -o "Dir::Etc::SourceList=$CACHE/apt/sources.list" -o Dir::Etc::SourceParts=/nonexistent
-             -o "Dir::State::Lists=$CACHE/apt/lists" -o "Dir::Cache=$CACHE/apt/cache"
-             -o "APT::Sandbox::User=$(id -un)")
-  say "fetching Debian's LAMMPS source (apt-get source lammps) into $CACHE/src" >&2
-  "${apt[@]}" update >&2 || die "apt-get update of the deb-src index failed"
-  (cd "$CACHE/src" && "${apt[@]}" source lammps >&2) || die "apt-get source lammps failed"
-  src=$(ls -d "$CACHE"/src/lammps-*/ | head -n1)
-  echo "${src%/}"
-}
+source "$ROOT/scripts/lammps-source.sh"
+fetch_source() { lammps_source "$CACHE/src"; }
 
 build_lammps() {
   local src=$1 build=$CACHE/build prefix=$CACHE/install
@@ -71,6 +55,7 @@ say "PLUGIN LAMMPS: $LMP (LAMMPS $(sed -n 's/.*LAMMPS_VERSION "\(.*\)"/\1/p' "$S
 
 # --- 2. the plugin, built as a user would -----------------------------------------------------
 PLUGIN_BUILD=${PLUGIN_BUILD:-$ROOT/build/plugin-check}
+mkdir -p "$(dirname "$PLUGIN_BUILD")"
 say "building the plugin in $PLUGIN_BUILD"
 cmake -S cmake -B "$PLUGIN_BUILD" -DLAMMPS_DIR="$CACHE/install/lib/cmake/LAMMPS" \
   -DLAMMPS_SOURCE_DIR="$SRC" -DLBSPINNER_CARGO_TARGET_DIR="$ROOT/target/plugin-cargo" \

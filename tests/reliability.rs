@@ -276,3 +276,16 @@ fn a_run_ends_with_the_fix_timing_table() {
         assert!(lub.contains("ms per DEM step"), "{lub}");
     }
 }
+
+/// A sphere that `fix adapt` shrinks below 2 dx during a run stops every rank together, at the
+/// first LB step after, with its tag and diameter (the setup check alone saw it at 1 d).
+#[test]
+fn a_sphere_shrunk_below_2_dx_during_a_run_stops_all_ranks() {
+    let body = "variable dia equal 1.0-0.7*step/200\nfix shrink all adapt 10 atom diameter v_dia\nthermo 50\nrun 400";
+    // fix adapt needs spheres of dynamic radius; 1 - 0.7 step / 200 falls below 0.5 after step 142
+    let input = lb_input(6.0, &TWO, "", body).replace("atom_style sphere\n", "atom_style sphere 1\n");
+    for np in [0, 2] {
+        let run = fails_with(&format!("shrink_np{np}"), np, &input, "less than 2 dx = 0.5");
+        assert!(run.text.contains("is 0.475 across at step 150, less than 2 dx"), "{}", run.text);
+    }
+}

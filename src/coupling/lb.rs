@@ -217,8 +217,8 @@ impl LbCoupling {
         self.parts.split(self.held_loads, self.blocks, spheres.n_owned, &mut self.lattice_spheres);
     }
 
-    /// What is wrong with this rank's step, if anything: an unstable node, or a sphere entry
-    /// whose load is not finite.
+    /// What is wrong with this rank's step, if anything: an unstable node, an owned sphere
+    /// less than 2 dx across, or a sphere entry whose load is not finite.
     fn fault(&self, step: i64, unstable: Option<Unstable>, spheres: &Spheres, loads: &SphereLoads) -> Option<String> {
         if let Some(u) = unstable {
             let [i, j, k] = u.node;
@@ -233,6 +233,17 @@ impl LbCoupling {
                 g(u.density),
                 g(u.speed),
                 g(u.speed / CS_LATTICE),
+            ));
+        }
+        // spheres may shrink during a run (fix adapt): the lattice resolves them down to 2 dx
+        let dx = self.units.dx;
+        if let Some(j) = (0..spheres.n_owned).find(|&j| spheres.radius[j] < dx) {
+            return Some(format!(
+                "sphere {} is {} across at step {step}, less than 2 dx = {} (fix lb/spinner needs spheres of \
+                 at least 2 dx across; did fix adapt or set shrink it?)",
+                spheres.tag[j],
+                2.0 * spheres.radius[j],
+                2.0 * dx
             ));
         }
         let bad = (0..spheres.len()).find(|&j| {
@@ -406,6 +417,17 @@ mod tests {
         let err = couple(&mut lb, [f64::NAN, 0.0, 0.0]).unwrap_err();
         assert!(matches!(err, Error::Run(_)), "{err:?}");
         assert!(err.to_string().contains("hydrodynamic load on sphere 7 is not finite at step 40"), "{err}");
+    }
+
+    #[test]
+    fn a_sphere_that_shrank_below_2_dx_stops_the_run() {
+        let mut lb = coupling();
+        let (x, v, w, r, tag) = ([1.5, 1.5, 1.5], [0.0; 3], [0.0; 3], [0.2499], [9i64]);
+        let spheres = Spheres::new(1, &x, &v, &w, &r, &tag).unwrap();
+        let (mut f, mut t) = ([0.0; 3], [0.0; 3]);
+        let mut loads = SphereLoads::new(1, &mut f, &mut t).unwrap();
+        let err = lb.couple(70, &spheres, &mut loads).unwrap_err().to_string();
+        assert!(err.contains("sphere 9 is 0.4998 across at step 70, less than 2 dx = 0.5"), "{err}");
     }
 
     #[test]

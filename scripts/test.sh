@@ -1,5 +1,14 @@
 #!/usr/bin/env bash
-# The test command: set-up (Debian packages, crates), then the whole test suite.
+# The test command: set-up (Debian packages, crates), then the whole test suite, then the list of
+# checks that did not run here and why (each says the command that runs it).
 set -euo pipefail
 source "$(dirname "$0")/prepare.sh"
+skipped=target/tmp/skipped-checks.txt
+rm -f "$skipped"
 cargo test --release --all-targets
+if [ -s "$skipped" ]; then
+  echo "test.sh: $(wc -l <"$skipped") check(s) skipped on this machine:"
+  sed 's/^/  /' "$skipped"
+else
+  echo "test.sh: every check ran"
+fi

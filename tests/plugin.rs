@@ -9,6 +9,7 @@
 //!   (tests/plugin_stub/include + Debian's headers), the plugin must export its entry point and
 //!   leave no symbol undefined once a liblammps is loaded, as the host LAMMPS provides it.
 
+use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
@@ -46,11 +47,17 @@ fn cached_plugin_lammps() -> Option<PathBuf> {
     (cache.join("install/bin/lmp").exists() && cache.join("stamp").exists()).then_some(cache)
 }
 
+/// Say that a check did not run, and why; scripts/test.sh lists these lines at its end
+/// (cargo hides a passing test's output).
 fn skipped(what: &str) {
-    println!(
+    let line = format!(
         "SKIPPED {what}: no PLUGIN LAMMPS cached (run `bash scripts/plugin-check.sh` once to build \
          LAMMPS 29 Sep 2021 with PKG_PLUGIN into ~/.cache/lbspinner/lammps-plugin)"
     );
+    println!("{line}");
+    let list = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("skipped-checks.txt");
+    let mut file = std::fs::OpenOptions::new().create(true).append(true).open(&list).expect("skipped-checks.txt");
+    writeln!(file, "{line}").expect("skipped-checks.txt");
 }
 
 #[test]

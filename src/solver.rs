@@ -6,7 +6,7 @@ use crate::coupling::{Drag, HydroCoupling, LbCoupling, SphereLoads, Spheres};
 use crate::decomposition::{local_grid, LocalTransport, MpiTransport, Subdomain, Transport};
 use crate::error::{g, warning, Error, Result};
 use crate::fix_error;
-use crate::io::restart::{Checksum, RecordHeader};
+use crate::io::restart::{Checksum, FluidConstants, RecordHeader};
 use crate::lubrication::NearPairs;
 use crate::params::{FixParams, Model};
 use crate::setup::{admit, setup_report, BoxChecks, SetupReport};
@@ -45,6 +45,8 @@ pub struct Solver {
     warned_wall: bool,
     /// Checksum of a restart record being written, chunk by chunk.
     restart_sum: Checksum,
+    /// A note on the fluid read from a restart file (its viscosity changed), for the next setup.
+    restart_note: Option<String>,
     /// Phase times: cumulative ones of the fix outside the model, and a snapshot at setup.
     output_seconds: f64,
     lubrication_seconds: Cell<f64>,
@@ -64,6 +66,7 @@ impl Solver {
             last_coupled: None,
             warned_wall: false,
             restart_sum: Checksum::default(),
+            restart_note: None,
             output_seconds: 0.0,
             lubrication_seconds: Cell::new(0.0),
             updates: 0,
@@ -139,7 +142,8 @@ impl Solver {
     pub fn setup(&mut self, run: &RunContext, stats: &SphereStats) -> Result<SetupReport> {
         admit(&self.params, stats, &run.checks)?;
         let units = LatticeUnits::new(&self.params, run.dt, &run.geometry)?;
-        let report = setup_report(&self.params, &units, stats);
+        let mut report = setup_report(&self.params, &units, stats);
+        report.warnings.extend(self.restart_note.take());
         match (&self.model, &self.built_box) {
             (Some(model), Some(old)) => {
                 if old.lo != run.geometry.lo || old.hi != run.geometry.hi {
@@ -279,6 +283,7 @@ impl Solver {
                 dt_lb: 1.0,
                 nodes: [0; 3],
                 lb_steps: 0,
+                constants: false,
             },
         };
         header.bytes()?;
@@ -296,15 +301,18 @@ impl Solver {
             let plane = lb.restart_plane(c).unwrap_or_default();
             self.restart_sum.add(&plane);
             Ok(plane)
-        } else {
+        } else if c == nz {
             Ok(self.restart_sum.encode().to_vec())
+        } else {
+            Ok(lb.restart_constants().encode().to_vec())
         }
     }
 
-    /// Number of chunks after the header: the planes and the checksum (0 without fluid).
+    /// Number of chunks after the header: the planes, the checksum and the fluid's constants
+    /// (0 without fluid).
     pub fn restart_chunks(&self) -> usize {
         match &self.model {
-            Some(Hydro::Lb(lb)) => lb.fluid.grid.global[2] + 1,
+            Some(Hydro::Lb(lb)) => lb.fluid.grid.global[2] + 2,
             _ => 0,
         }
     }
@@ -358,11 +366,35 @@ impl Solver {
         }
         let mut model = self.build_model(run, &units)?;
         if let Hydro::Lb(lb) = &mut model {
-            lb.restore(&header, record)?;
+            if let Some(written) = lb.restore(&header, record)? {
+                self.restart_note = self.fluid_change(&written, &units)?;
+            }
         }
         self.model = Some(model);
         self.built_box = Some(run.geometry);
         Ok(())
+    }
+}
+
+impl Solver {
+    /// A restart into another fluid density is refused (the populations' mass would be
+    /// rescaled); another viscosity (another tau) is a legitimate change between runs, noted.
+    fn fluid_change(&self, written: &FluidConstants, units: &LatticeUnits) -> Result<Option<String>> {
+        if (written.density - units.density).abs() > 1e-12 * written.density {
+            return Err(fix_error!(
+                "restart: the fluid was written with density {} but this fix has density {}: a restarted fluid \
+                 keeps its density (unfix and define the fix again to start a new fluid)",
+                written.density,
+                units.density
+            ));
+        }
+        Ok(((written.tau - units.tau).abs() > 1e-12 * written.tau).then(|| {
+            warning(format!(
+                "restart: the viscosity changed: tau {} when the fluid was written, {} now",
+                g(written.tau),
+                g(units.tau)
+            ))
+        }))
     }
 }
 

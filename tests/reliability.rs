@@ -213,6 +213,24 @@ fn restarts_that_do_not_fit_or_are_corrupt_are_refused() {
                   fix hydro all lb/spinner dx 0.25 density 1.0 viscosity 1.0 nevery 5 torque 0 0 -0.41\nrun 10\n";
     let run2 = run_lammps(&dir, 0, second, &[]);
     assert!(!run2.ok && run2.text.contains("written with an LB time step of 0.00375"), "{}", run2.text);
+    // another fluid density is refused; another viscosity (tau) is allowed, with a note
+    let with_fluid = |density: &str, viscosity: &str| {
+        second
+            .replace("nevery 5", "nevery 10")
+            .replace("density 1.0 viscosity 1.0", &format!("density {density} viscosity {viscosity}"))
+    };
+    let denser = run_lammps(&dir, 0, &with_fluid("2.0", "2.0"), &[]);
+    assert!(!denser.ok, "{}", denser.text);
+    assert!(
+        denser.text.contains("restart: the fluid was written with density 1 but this fix has density 2"),
+        "{}",
+        denser.text
+    );
+    let thicker = run_lammps(&dir, 0, &with_fluid("1.0", "1.5"), &[]);
+    assert!(thicker.ok, "{}", thicker.text);
+    let note = "WARNING: fix lb/spinner: restart: the viscosity changed: tau 0.68 when the fluid was written, 0.77 now";
+    assert_eq!(thicker.log.matches(note).count(), 1, "{}", thicker.log);
+    assert!(!run_lammps(&dir, 0, &with_fluid("1.0", "1.0"), &[]).text.contains("viscosity changed"));
 }
 
 /// Peak resident memory of each rank of `input` on 2 ranks (kB), from getrusage of a wrapper.

@@ -8,7 +8,7 @@ use super::{HydroCoupling, SphereLoads, Spheres};
 use crate::decomposition::Transport;
 use crate::error::{g, Error, Result};
 use crate::fluid::{summarize, Collision, FluidSummary, LbFluid, Unstable, MAX_LATTICE_MACH};
-use crate::io::restart::{check_fluid, fluid_values, RecordHeader, HEADER_LEN};
+use crate::io::restart::{check_fluid, FluidConstants, RecordHeader, HEADER_LEN};
 use crate::io::{gather_planes, interpolate_plane, write_slice_csv, write_vtk};
 use crate::lattice::{Grid, Precision, Q, W};
 use crate::params::{FixParams, HeldLoads};
@@ -132,7 +132,13 @@ impl LbCoupling {
             dt_lb: self.units.dt_lb,
             nodes: self.fluid.grid.global,
             lb_steps: self.fluid.steps,
+            constants: true,
         }
+    }
+
+    /// The fluid's constants for the restart record (after its checksum).
+    pub fn restart_constants(&self) -> FluidConstants {
+        FluidConstants { density: self.units.density, tau: self.units.tau }
     }
 
     /// The stored populations of global plane `z`, direction by direction, x fastest, on rank 0
@@ -157,12 +163,12 @@ impl LbCoupling {
 
     /// Load this rank's part of the fluid from a whole restart record (checked here first).
     /// A record of the fix's own precision loads exactly; one of the other precision is
-    /// converted (f_i = value + w_i from single, rounded to single from double).
-    pub fn restore(&mut self, header: &RecordHeader, record: &[f64]) -> Result<()> {
-        check_fluid(header, record)?;
+    /// converted (f_i = value + w_i from single, rounded to single from double). Returns the
+    /// constants of the fluid that wrote it, where the record holds them.
+    pub fn restore(&mut self, header: &RecordHeader, record: &[f64]) -> Result<Option<FluidConstants>> {
+        let constants = check_fluid(header, record)?;
         let g = &self.fluid.grid;
         let [nx, ny, _] = g.global;
-        debug_assert_eq!(record.len(), HEADER_LEN + fluid_values(g.global) + 2);
         let body = &record[HEADER_LEN..];
         let f = &mut self.fluid.f;
         let same = header.precision == f.precision();
@@ -178,7 +184,7 @@ impl LbCoupling {
             }
         }
         self.fluid.steps = header.lb_steps;
-        Ok(())
+        Ok(constants)
     }
 
     /// The slowest rank's and the average of `values` (collective).

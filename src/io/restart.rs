@@ -6,7 +6,9 @@
 //!   dt_LB it was written with, the global lattice nx ny nz, the LB steps taken;
 //! - for model lb, the interior populations plane by plane: for each z, for each direction i,
 //!   the nx x ny plane, x fastest;
-//! - trailer: an FNV-1a checksum of the populations' bits, as two 32-bit halves.
+//! - trailer: an FNV-1a checksum of the populations' bits, as two 32-bit halves;
+//! - for model lb from format 3 on, the fluid's constants: its density (mass/length^3) and tau,
+//!   so that a restart into another density is refused and one into another viscosity noted.
 //!
 //! Everything read back is validated before anything is allocated or loaded: a record that is
 //! corrupt or truncated, or belongs to another lattice, gives an error naming the record.
@@ -15,11 +17,14 @@ use crate::error::{g, Result};
 use crate::fix_error;
 use crate::lattice::{Precision, Q};
 
-/// First value: marks the record as this fix's (format 2).
+/// First value: marks the record as this fix's.
 pub const MAGIC: f64 = 7_041_979.002;
-pub const VERSION: f64 = 2.0;
+/// The format written (3: with the fluid's constants); format 2, without them, is read too.
+pub const VERSION: f64 = 3.0;
 pub const HEADER_LEN: usize = 10;
 pub const TRAILER_LEN: usize = 2;
+/// The fluid's density and tau, after the trailer (format 3).
+pub const CONSTANTS_LEN: usize = 2;
 
 /// The largest record LAMMPS can hold: its record size is an int of bytes.
 const MAX_BYTES: f64 = i32::MAX as f64;
@@ -33,6 +38,21 @@ pub struct RecordHeader {
     pub dt_lb: f64,
     pub nodes: [usize; 3],
     pub lb_steps: u64,
+    /// Whether the fluid's constants follow the trailer (format 3; false in format 2 records).
+    pub constants: bool,
+}
+
+/// The fluid's constants as a record holds them.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct FluidConstants {
+    pub density: f64,
+    pub tau: f64,
+}
+
+impl FluidConstants {
+    pub fn encode(&self) -> [f64; CONSTANTS_LEN] {
+        [self.density, self.tau]
+    }
 }
 
 /// Values of the populations of a lattice.
@@ -43,7 +63,8 @@ pub fn fluid_values(nodes: [usize; 3]) -> usize {
 impl RecordHeader {
     /// Length of the whole record in values.
     pub fn total(&self) -> usize {
-        HEADER_LEN + if self.has_fluid { fluid_values(self.nodes) + TRAILER_LEN } else { 0 }
+        let constants = if self.constants { CONSTANTS_LEN } else { 0 };
+        HEADER_LEN + if self.has_fluid { fluid_values(self.nodes) + TRAILER_LEN + constants } else { 0 }
     }
 
     /// Size of the record in bytes, refused when LAMMPS cannot store it.
@@ -61,7 +82,7 @@ impl RecordHeader {
     pub fn encode(&self) -> [f64; HEADER_LEN] {
         [
             MAGIC,
-            VERSION,
+            if self.has_fluid && !self.constants { 2.0 } else { VERSION },
             match (self.has_fluid, self.precision) {
                 (false, _) => 0.0,
                 (true, Precision::Double) => 1.0,
@@ -86,7 +107,7 @@ impl RecordHeader {
                 "restart: the fix's record in the restart file is not from this version of lb/spinner (or is corrupt)"
             ));
         }
-        if head[1] != VERSION {
+        if head[1] != VERSION && head[1] != 2.0 {
             return Err(bad(&format!("format version {}", g(head[1]))));
         }
         let whole = |v: f64, what: &str, max: f64| -> Result<f64> {
@@ -116,7 +137,8 @@ impl RecordHeader {
             nodes[k] = whole(head[6 + k], "lattice size", 1.0e9)? as usize;
         }
         let lb_steps = whole(head[9], "LB step count", 9.0e15)? as u64;
-        let header = RecordHeader { has_fluid, precision, last_coupled, dt_lb, nodes, lb_steps };
+        let constants = has_fluid && head[1] == VERSION;
+        let header = RecordHeader { has_fluid, precision, last_coupled, dt_lb, nodes, lb_steps, constants };
         if has_fluid && nodes != expected_nodes {
             return Err(fix_error!(
                 "restart: the restart file's fluid ({} x {} x {} nodes) does not fit this lattice ({} x {} x {})",
@@ -164,8 +186,9 @@ impl Checksum {
 }
 
 /// Check the populations of a whole record (header already decoded): every value finite and
-/// positive-or-small, and the checksum right.
-pub fn check_fluid(header: &RecordHeader, record: &[f64]) -> Result<()> {
+/// positive-or-small, and the checksum right. Returns the fluid's constants where the record
+/// holds them (format 3), checked to be positive and finite.
+pub fn check_fluid(header: &RecordHeader, record: &[f64]) -> Result<Option<FluidConstants>> {
     let n = fluid_values(header.nodes);
     if record.len() != header.total() {
         return Err(fix_error!("restart: the fix's record holds {} values, expected {}", record.len(), header.total()));
@@ -176,10 +199,17 @@ pub fn check_fluid(header: &RecordHeader, record: &[f64]) -> Result<()> {
     }
     let mut sum = Checksum::default();
     sum.add(body);
-    if !sum.matches(&record[HEADER_LEN + n..]) {
+    if !sum.matches(&record[HEADER_LEN + n..HEADER_LEN + n + TRAILER_LEN]) {
         return Err(fix_error!("restart: the fix's record fails its checksum: the restart file is corrupt"));
     }
-    Ok(())
+    if !header.constants {
+        return Ok(None);
+    }
+    let c = &record[HEADER_LEN + n + TRAILER_LEN..];
+    if !c.iter().all(|v| v.is_finite() && *v > 0.0) {
+        return Err(fix_error!("restart: the fix's record is corrupt (fluid density {} and tau {})", g(c[0]), g(c[1])));
+    }
+    Ok(Some(FluidConstants { density: c[0], tau: c[1] }))
 }
 
 #[cfg(test)]
@@ -194,6 +224,7 @@ mod tests {
             dt_lb: 3.75e-3,
             nodes: [4, 3, 2],
             lb_steps: 30,
+            constants: true,
         }
     }
 
@@ -205,6 +236,7 @@ mod tests {
         sum.add(&body);
         r.extend(&body);
         r.extend(sum.encode());
+        r.extend(FluidConstants { density: 2.0, tau: 0.68 }.encode());
         r
     }
 
@@ -213,7 +245,18 @@ mod tests {
         let r = record();
         let h = RecordHeader::decode(&r[..HEADER_LEN], [4, 3, 2]).unwrap();
         assert_eq!(h, header());
-        check_fluid(&h, &r).unwrap();
+        assert_eq!(check_fluid(&h, &r).unwrap(), Some(FluidConstants { density: 2.0, tau: 0.68 }));
+        // format 2: no constants after the trailer
+        let old = RecordHeader { constants: false, ..header() };
+        let mut r2 = old.encode().to_vec();
+        assert_eq!(r2[1], 2.0);
+        r2.extend(&r[HEADER_LEN..r.len() - CONSTANTS_LEN]);
+        let h2 = RecordHeader::decode(&r2[..HEADER_LEN], [4, 3, 2]).unwrap();
+        assert_eq!(h2, old);
+        assert_eq!(check_fluid(&h2, &r2).unwrap(), None);
+        let mut bad = r.clone();
+        *bad.last_mut().unwrap() = -1.0;
+        assert!(check_fluid(&h, &bad).unwrap_err().to_string().contains("fluid density 2 and tau -1"));
         let single = RecordHeader { precision: Precision::Single, ..header() };
         assert_eq!(RecordHeader::decode(&single.encode(), [4, 3, 2]).unwrap(), single);
     }

@@ -375,12 +375,14 @@ void FixLbSpinner::couple()
 void FixLbSpinner::hold_partial()
 {
   Impl &m = *impl;
+  std::string message;    // every rank stops together before the reverse communication
   try {
     m.solver->held_part(rust::Slice<double>(m.force.data(), m.force.size()),
                         rust::Slice<double>(m.torque.data(), m.torque.size()));
   } catch (rust::Error &e) {
-    error->one(FLERR, std::string(e.what()));
+    message = e.what();
   }
+  all_ranks_error(message);
   scatter_loads(HYDRO);
 }
 

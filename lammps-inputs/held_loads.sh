@@ -17,6 +17,9 @@
 #   grids  lbspinner partial on virtual grids 2x2 and 4x4 (lubrication off, nevery 10; 1x1, the
 #          same set-up as partial on one rank, for the first seed only), LAPS10 laps
 #   n100   n10 at the paper's nevery 100: LAPS100 (12) and PEER_LAPS100 (6) laps
+#   registration  lbspinner whole as n10 from the start shifted by (dx/2, dx/2): the spheres
+#          placed on the peer's lattice (nodes at i dx there, (i + 1/2) dx here), into
+#          $OUT/registration/
 # Each run is one rank x 1 thread; JOBS (default 2) run at once.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -26,7 +29,7 @@ LAPS10=${LAPS10:-6}
 LAPS100=${LAPS100:-12}
 PEER_LAPS10=${PEER_LAPS10:-4}
 PEER_LAPS100=${PEER_LAPS100:-6}
-SETS=${SETS:-"n10 lub grids n100"}
+SETS=${SETS:-"n10 lub grids n100 registration"}
 JOBS=${JOBS:-2}
 LMP=${LMP:-target/release/lmp_spinner}
 PEER=${PEER_CACHE:-${XDG_CACHE_HOME:-$HOME/.cache}/lbspinner/peer}
@@ -86,11 +89,20 @@ for set in $SETS; do
         lbspinner "whole_lub_s$seed" "$seed" "$LAPS10" 10 on whole
         lbspinner "partial_lub_s$seed" "$seed" "$LAPS10" 10 on partial
         ;;
+      registration)
+        shifted=$OUT/starts/seed_$seed/start_shifted.data
+        [ -f "$shifted" ] || printf '%s\n' "units lj" "atom_style sphere" "boundary p p f" \
+          "read_data $OUT/starts/seed_$seed/start.data" "displace_atoms all move 0.125 0.125 0 units box" \
+          "write_data $shifted nocoeff" | "$LMP" -log none -screen none >/dev/null
+        add "registration/whole_s$seed" "$LMP" -in lammps-inputs/spinner_gel.in -log none -screen none \
+          "${COMMON[@]}" -var seed "$seed" -var laps "$LAPS10" -var nevery 10 -var lubrication off \
+          -var held_loads whole -var start_file "$shifted" -var outdir "$OUT/registration/whole_s$seed"
+        ;;
       grids)
         [ "$seed" = "$first" ] && lbspinner "grid1x1_s$seed" "$seed" "$LAPS10" 10 off "partial 1 1"
         for p in 2 4; do lbspinner "grid${p}x${p}_s$seed" "$seed" "$LAPS10" 10 off "partial $p $p"; done
         ;;
-      *) echo "held_loads.sh: unknown set $set (n10, n100, lub, grids)" >&2; exit 1 ;;
+      *) echo "held_loads.sh: unknown set $set (n10, lub, grids, n100, registration)" >&2; exit 1 ;;
     esac
   done
 done
@@ -115,6 +127,7 @@ for set in $SETS; do
     n10 | n100) compare "$set" "*_${set}_s*" ;;
     lub) compare lub "*_lub_s*" ;;
     grids) compare grids "grid*_s*" "partial_n10_s*" "whole_n10_s*" ;;
+    registration) compare registration "registration/whole_s*" ;;
   esac
 done
 echo "held_loads.sh: finished; tables in $OUT/timelines_*/timelines.md"

@@ -119,6 +119,11 @@ fn bounds(p: &LinePlot) -> Option<([f64; 2], [f64; 2])> {
 
 /// A line/marker plot with labelled axes and a legend; written to `path` (PNG).
 pub fn line_plot(path: &Path, p: &LinePlot) -> Result<(), String> {
+    line_plot_with_legend(path, p, SeriesLabelPosition::UpperRight)
+}
+
+/// `line_plot` with the legend at `legend` (e.g. upper left for curves that rise to the right).
+pub fn line_plot_with_legend(path: &Path, p: &LinePlot, legend: SeriesLabelPosition) -> Result<(), String> {
     init_font()?;
     let root = BitMapBackend::new(path, (800, 600)).into_drawing_area();
     root.fill(&WHITE).map_err(perr(path))?;
@@ -134,10 +139,10 @@ pub fn line_plot(path: &Path, p: &LinePlot) -> Result<(), String> {
         return root.present().map_err(perr(path));
     };
     match (p.logx, p.logy) {
-        (false, false) => draw_lines(&root, p, x[0]..x[1], y[0]..y[1], path)?,
-        (true, false) => draw_lines(&root, p, (x[0]..x[1]).log_scale(), y[0]..y[1], path)?,
-        (false, true) => draw_lines(&root, p, x[0]..x[1], (y[0]..y[1]).log_scale(), path)?,
-        (true, true) => draw_lines(&root, p, (x[0]..x[1]).log_scale(), (y[0]..y[1]).log_scale(), path)?,
+        (false, false) => draw_lines(&root, p, x[0]..x[1], y[0]..y[1], path, legend)?,
+        (true, false) => draw_lines(&root, p, (x[0]..x[1]).log_scale(), y[0]..y[1], path, legend)?,
+        (false, true) => draw_lines(&root, p, x[0]..x[1], (y[0]..y[1]).log_scale(), path, legend)?,
+        (true, true) => draw_lines(&root, p, (x[0]..x[1]).log_scale(), (y[0]..y[1]).log_scale(), path, legend)?,
     }
     root.present().map_err(perr(path))
 }
@@ -148,6 +153,7 @@ fn draw_lines<X, Y>(
     xr: X,
     yr: Y,
     path: &Path,
+    legend: SeriesLabelPosition,
 ) -> Result<(), String>
 where
     X: AsRangedCoord<Value = f64>,
@@ -203,7 +209,7 @@ where
             .background_style(WHITE.mix(0.85))
             .border_style(BLACK)
             .label_font(("sans-serif", 15))
-            .position(SeriesLabelPosition::UpperRight)
+            .position(legend)
             .draw()
             .map_err(perr(path))?;
     }

@@ -7,8 +7,9 @@
 use crate::io::dump::for_each_frame;
 use crate::io::run_info::{RunInfo, TimeAxis};
 use crate::network::stats;
-use crate::plot::{line_plot, LinePlot, Series};
+use crate::plot::{line_plot_with_legend, LinePlot, Series};
 use crate::table::Table;
+use plotters::prelude::SeriesLabelPosition;
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
@@ -104,7 +105,8 @@ fn range(v: impl Iterator<Item = f64> + Clone) -> (f64, f64) {
 /// omega t = 2 pi k), each cell the mean over the mode's runs and their range.
 fn lap_table(modes: &Gathered, what: &str, value: fn(&Point) -> f64) -> String {
     let last = modes.values().flat_map(|t| t.keys()).max().copied().unwrap_or(0) as f64 * 1e-6;
-    let laps = (last / std::f64::consts::TAU + 1e-6).floor() as usize;
+    // every lap with a frame within 0.5 of it (the nearest is taken below)
+    let laps = ((last + 0.5) / std::f64::consts::TAU).floor() as usize;
     let times: Vec<f64> = (1..=laps).map(|k| k as f64 * std::f64::consts::TAU).collect();
     let mut s = format!("| {what} \\ omega t |");
     for t in &times {
@@ -189,7 +191,8 @@ pub fn compare_timelines(runs: &[PathBuf], out: &Path, bond_gap: f64, group: &st
     }
     means.save(&out.join("timelines_mean.csv"))?;
     let plot = |series: Vec<Series>, ylabel: &str, stem: &str| {
-        line_plot(
+        // the timelines rise to the right: the legend goes top left
+        line_plot_with_legend(
             &out.join(format!("{stem}.png")),
             &LinePlot {
                 title: format!("{ylabel}, mean over each mode's runs"),
@@ -198,6 +201,7 @@ pub fn compare_timelines(runs: &[PathBuf], out: &Path, bond_gap: f64, group: &st
                 series,
                 ..LinePlot::default()
             },
+            SeriesLabelPosition::UpperLeft,
         )
     };
     plot(bonds, "bonds per sphere", "bonds_per_sphere")?;

@@ -457,7 +457,18 @@ type BadCase<'a> = (&'a str, Vec<(&'a str, String)>, &'a str);
 #[test]
 fn bad_protocol_variables_stop_the_run_with_a_message_naming_them() {
     let base = scratch_dir("bad");
-    let cases: [BadCase; 4] = [
+    let need = "ERROR: spinner_gel.in: need L >= 4, 0 < phi < 0.9 with at least 2 spheres";
+    let cases: [BadCase; 14] = [
+        ("spinner_gel.in", vec![v("L", 1)], "(L = 1, phi = 0.4"),
+        ("spinner_gel.in", vec![v("L", 2)], "(L = 2, phi = 0.4"),
+        ("spinner_gel.in", vec![v("phi", 0.95)], "phi = 0.95, Re"),
+        ("spinner_gel.in", vec![v("phi", -1)], "phi = -1, Re"),
+        ("spinner_gel.in", vec![v("seed", 0)], "seed = 0, h"),
+        ("spinner_gel.in", vec![v("seed", 1.5)], "seed = 1.5, h"),
+        ("spinner_gel.in", vec![v("Re", 0)], "Re = 0, laps"),
+        ("spinner_gel.in", vec![v("Re", -0.1)], "Re = -0.1, laps"),
+        ("spinner_gel.in", vec![v("laps", -1)], "laps = -1, nevery"),
+        ("spinner_gel.in", vec![v("nevery", 0)], need),
         ("colloid_gel.in", vec![v("kT", 0)], "ERROR: colloid_gel.in: need kT > 0"),
         ("counter_spinners.in", vec![v("x_plus", 1.5)], "x_plus = 1.5"),
         (

@@ -62,6 +62,24 @@ pub fn g(x: f64) -> String {
     }
 }
 
+/// A number with every digit it needs to be told apart from its neighbours (the shortest form
+/// that reads back as the same double), as `%g` would lay it out: for limits and the values
+/// checked against them, where `g` could print "0.5 < 0.5".
+pub fn exact(x: f64) -> String {
+    let e = if x == 0.0 || !x.is_finite() { 0 } else { x.abs().log10().floor() as i32 };
+    if (-5..15).contains(&e) {
+        return format!("{x}");
+    }
+    let s = format!("{x:e}");
+    match s.split_once('e') {
+        Some((mantissa, exp)) => {
+            let e: i32 = exp.parse().unwrap_or(0);
+            format!("{mantissa}e{}{:02}", if e < 0 { '-' } else { '+' }, e.abs())
+        }
+        None => s,
+    }
+}
+
 /// `x` with `digits` significant digits, in plain or exponent notation as `%g` chooses, with
 /// trailing zeros kept (table columns).
 pub fn sig(x: f64, digits: usize) -> String {
@@ -90,6 +108,16 @@ mod tests {
         assert_eq!(g(-1.5e-7), "-1.5e-07");
         assert_eq!(g(0.0001), "0.0001");
         assert_eq!(g(3.0), "3");
+    }
+
+    #[test]
+    fn exact_keeps_every_digit() {
+        assert_eq!(exact(0.49999999), "0.49999999");
+        assert_eq!(exact(0.5), "0.5");
+        assert_eq!(exact(2e300), "2e+300");
+        assert_eq!(exact(1.0000000000000002), "1.0000000000000002");
+        assert_eq!(exact(-2.5e-9), "-2.5e-09");
+        assert_eq!(exact(0.0), "0");
     }
 
     #[test]

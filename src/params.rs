@@ -218,6 +218,15 @@ fn output_interval(keyword: &str, text: &str, nevery: u32) -> Result<u32> {
     Ok(every)
 }
 
+/// A prefix of output files (`prefix.<step>.csv`): it must end in a file name, not be empty
+/// or a directory (which would write hidden files `.<step>.csv`).
+fn file_prefix(keyword: &str, prefix: &str) -> Result<()> {
+    if prefix.is_empty() || prefix.ends_with('/') {
+        return Err(fix_error!("{keyword} prefix must end in a file name (files are prefix.<step>), got '{prefix}'"));
+    }
+    Ok(())
+}
+
 impl FixParams {
     /// Parse the fix's arguments after `fix ID group-ID lb/spinner`.
     pub fn parse<S: AsRef<str>>(args: &[S]) -> Result<FixParams> {
@@ -318,11 +327,13 @@ impl FixParams {
                 }
                 "output" => {
                     let every = output_interval("output", v[0], p.nevery)?;
+                    file_prefix("output", v[1])?;
                     let z = number("output height Z", v[2])?;
                     p.output = Some(SliceOutput { every, prefix: v[1].to_string(), z });
                 }
                 "vtk" => {
                     let every = output_interval("vtk", v[0], p.nevery)?;
+                    file_prefix("vtk", v[1])?;
                     p.vtk = Some(VtkOutput { every, prefix: v[1].to_string() });
                 }
                 "stiffness" => p.stiffness = Some(positive("stiffness", v[0])?),
@@ -455,6 +466,13 @@ mod tests {
     }
 
     #[test]
+    fn an_empty_output_prefix_is_refused() {
+        let words = ["dx", "0.25", "density", "1", "viscosity", "1", "output", "10", "", "0.5"];
+        let err = FixParams::parse(&words).unwrap_err().to_string();
+        assert!(err.contains("output prefix must end in a file name (files are prefix.<step>), got ''"), "{err}");
+    }
+
+    #[test]
     fn errors_name_the_keyword() {
         let cases = [
             ("dx -1 density 1 viscosity 1", "dx must be a positive number, got -1"),
@@ -485,6 +503,11 @@ mod tests {
             (&format!("{BASE} lubrication 0.001 0.25 lubrication/tangential 0.1"), "needs 2 values"),
             (&format!("{BASE} lubrication/tangential 0.1 0.1"), "needs keyword lubrication"),
             (&format!("{BASE} output 15 x 0.5"), "positive multiple of nevery (10), got 15"),
+            (
+                &format!("{BASE} output 10 out/ 0.5"),
+                "output prefix must end in a file name (files are prefix.<step>), got 'out/'",
+            ),
+            (&format!("{BASE} vtk 10 dir/"), "vtk prefix must end in a file name"),
             (&format!("{BASE} vtk 0 x"), "vtk interval must be an integer"),
             (&format!("{BASE} model drag 1 0 output 10 x 0.5"), "output applies to model lb only"),
             ("dx 0.25 density 1 viscosity 1 torque 0 1", "keyword torque needs 3 values"),

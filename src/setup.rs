@@ -1,7 +1,7 @@
 //! What the fix checks and prints at setup: the spheres and the box it admits, and the table of
 //! dimensionless groups (DESIGN section 3) with the warnings it raises.
 
-use crate::error::{g, sig, warning, Result};
+use crate::error::{exact, g, sig, warning, Result};
 use crate::fix_error;
 use crate::params::{FixParams, HeldLoads, Model};
 use crate::units::{LatticeUnits, SphereStats};
@@ -28,17 +28,29 @@ pub fn admit(params: &FixParams, stats: &SphereStats, run: &BoxChecks) -> Result
         return Err(fix_error!("requires an orthogonal box"));
     }
     if stats.count > 0 && params.model == Model::LatticeBoltzmann && stats.d_min < 2.0 * params.dx {
+        // every digit: %g would print "diameter 0.5 < 2 dx = 0.5" for 0.4999999
         return Err(fix_error!(
             "needs spheres of at least 2 dx across: diameter {} < 2 dx = {}",
-            g(stats.d_min),
-            g(2.0 * params.dx)
+            exact(stats.d_min),
+            exact(2.0 * params.dx)
+        ));
+    }
+    let side = [0, 1, 2].map(|k| run.hi[k] - run.lo[k]);
+    if stats.count > 0 && stats.d_max >= side[0].min(side[1]).min(side[2]) {
+        return Err(fix_error!(
+            "a sphere of diameter {} does not fit the box ({} x {} x {}): it would overlap its own periodic \
+             image or both walls",
+            exact(stats.d_max),
+            exact(side[0]),
+            exact(side[1]),
+            exact(side[2])
         ));
     }
     if params.lubrication.is_some() && stats.count > 0 && (stats.d_max - stats.d_min) > 1e-9 * stats.d_max {
         return Err(fix_error!(
             "lubrication supports equal spheres only: diameters range from {} to {}",
-            g(stats.d_min),
-            g(stats.d_max)
+            exact(stats.d_min),
+            exact(stats.d_max)
         ));
     }
     let reach = ghost_reach(params, stats);
@@ -170,6 +182,9 @@ pub fn setup_report(params: &FixParams, units: &LatticeUnits, stats: &SphereStat
         }
     }
     let table = format!("fix lb/spinner lattice and dimensionless groups:\n{t}");
+    if stats.count == 0 {
+        warnings.push(warning("the fix's group has no spheres: the fluid runs alone (is the group right?)"));
+    }
     if mach > 0.1 {
         warnings.push(warning(format!(
             "lattice Mach number {} > 0.1; compressibility errors grow (reduce nevery or dt)",
@@ -214,6 +229,13 @@ mod tests {
     fn refuses_small_spheres_short_ghosts_and_slices_outside() {
         let err = |p: &FixParams, s: &SphereStats, r: &BoxChecks| admit(p, s, r).unwrap_err().to_string();
         assert!(err(&params(), &stats(0.4, 0.0), &run()).contains("diameter 0.4"));
+        assert!(err(&params(), &stats(0.49999999, 0.0), &run()).contains("diameter 0.49999999 < 2 dx = 0.5"));
+        let wide = SphereStats { d_max: 3.0, ..stats(1.0, 0.0) };
+        assert!(err(&params(), &wide, &run()).contains("a sphere of diameter 3 does not fit the box (6 x 6 x 3)"));
+        let mut lub = params();
+        lub.lubrication = Some(crate::lubrication::LubricationCutoffs::new(0.001, 0.25));
+        let unequal = SphereStats { d_max: 1.0000001, ..stats(1.0, 0.0) };
+        assert!(err(&lub, &unequal, &run()).contains("diameters range from 1 to 1.0000001"));
         let short = BoxChecks { cutghost: 0.9, ..run() };
         assert!(err(&params(), &stats(1.0, 0.0), &short).contains("comm_modify cutoff 1"));
         let mut p = params();
@@ -242,5 +264,8 @@ mod tests {
         let report = setup_report(&p, &units(), &stats(1.0, 0.0));
         let row = report.table.lines().find(|l| l.contains("contact time sqrt(m/k) (keyword stiffness)")).unwrap();
         assert!(row.ends_with(" 0.100000"), "{row}");
+        let none = SphereStats { count: 0, ..stats(1.0, 0.0) };
+        assert!(setup_report(&params(), &units(), &none).warnings.iter().any(|w| w.contains("group has no spheres")));
+        assert!(!report.warnings.iter().any(|w| w.contains("group has no spheres")));
     }
 }

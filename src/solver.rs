@@ -209,9 +209,12 @@ impl Solver {
         match model {
             Hydro::Drag(d) => d.couple(step, spheres, loads)?,
             Hydro::Lb(lb) => {
+                // once over all ranks: the first rank's warning, printed by rank 0
                 if !self.warned_wall {
-                    if let Some(w) = wall_overlap(spheres, &built) {
-                        warnings.push(w);
+                    if let Some(w) = lb.first_of_ranks(wall_overlap(spheres, &built)) {
+                        if lb.is_root() {
+                            warnings.push(w);
+                        }
                         self.warned_wall = true;
                     }
                 }

@@ -116,6 +116,11 @@ fn a_sphere_through_a_wall_is_reported_once() {
         "{}",
         warnings[0]
     );
+    // on 2 ranks, each with a sphere through the wall: still one warning, the lowest rank's
+    let both = [[1.2, 3.0, 0.3], [4.0, 2.0, 0.4]];
+    let run = run_lammps(&scratch("wall_np2"), 2, &lb_input(6.0, &both, "", "run 30"), &[]);
+    assert!(run.ok, "{}", run.text);
+    assert_eq!(run.stdout.lines().filter(|l| l.contains("overlaps the wall")).count(), 1, "{}", run.stdout);
 }
 
 #[test]

@@ -6,7 +6,7 @@
 use super::held::{Blocks, HeldParts};
 use super::{HydroCoupling, SphereLoads, Spheres};
 use crate::decomposition::Transport;
-use crate::error::{g, Error, Result};
+use crate::error::{exact, g, Error, Result};
 use crate::fluid::{summarize, Collision, FluidSummary, LbFluid, Unstable, MAX_LATTICE_MACH};
 use crate::io::restart::{check_fluid, FluidConstants, RecordHeader, HEADER_LEN};
 use crate::io::{gather_planes, interpolate_plane, write_slice_csv, write_vtk};
@@ -187,6 +187,16 @@ impl LbCoupling {
         Ok(constants)
     }
 
+    /// The message of the lowest rank that has one, on every rank (collective).
+    pub fn first_of_ranks(&self, local: Option<String>) -> Option<String> {
+        self.transport.agree_on_fault(local)
+    }
+
+    /// Whether this is rank 0, which prints.
+    pub fn is_root(&self) -> bool {
+        self.transport.rank() == 0
+    }
+
     /// The slowest rank's and the average of `values` (collective).
     pub fn slowest_and_average<const N: usize>(&self, values: [f64; N]) -> ([f64; N], [f64; N]) {
         let (mut max, mut sum) = (values, values);
@@ -248,8 +258,8 @@ impl LbCoupling {
                 "sphere {} is {} across at step {step}, less than 2 dx = {} (fix lb/spinner needs spheres of \
                  at least 2 dx across; did fix adapt or set shrink it?)",
                 spheres.tag[j],
-                2.0 * spheres.radius[j],
-                2.0 * dx
+                exact(2.0 * spheres.radius[j]),
+                exact(2.0 * dx)
             ));
         }
         let bad = (0..spheres.len()).find(|&j| {

@@ -110,10 +110,12 @@ pub struct SetupReport {
 
 /// The table of dimensionless groups, and warnings for the values that spoil a run.
 ///
-/// `alpha` in the expected spinning rate `|T_a| / (alpha pi eta d^3)` is the paper's wall
-/// factor 1.31; it only sets the Mach and Reynolds estimates before anything spins.
+/// `alpha` in the expected spinning rate `|T_a| / (alpha pi eta d^3)` is the wall factor this
+/// lattice gives (1.256, the protocol inputs' value; the paper's is 1.31); it only sets the Mach
+/// and Reynolds estimates before anything spins.
 pub fn setup_report(params: &FixParams, units: &LatticeUnits, stats: &SphereStats) -> SetupReport {
-    const ALPHA_WALL: f64 = 1.31;
+    // the wall factor this lattice gives a spinner between nodes (tests/lb_lammps.rs)
+    const ALPHA_WALL: f64 = 1.256;
     let mut warnings = Vec::new();
     let eta = params.viscosity;
     let rho = params.density;
@@ -161,7 +163,7 @@ pub fn setup_report(params: &FixParams, units: &LatticeUnits, stats: &SphereStat
     if stats.count > 0 {
         row("spheres in group", format!("{}", stats.count));
         row("nodes per diameter d/dx (smallest sphere)", sig(d / units.dx, 4));
-        row("spin rate estimate omega (max of now, T/(1.31 pi eta d^3))", sig(omega, 6));
+        row("spin rate estimate omega (max of now, T/(1.256 pi eta d^3))", sig(omega, 6));
         row("Mach number of fastest surface u/c_s", sig(mach, 4));
         row("Reynolds number omega rho d^2 / eta", sig(reynolds, 4));
         row("Stokes number omega m / (3 pi eta d)", sig(stokes, 4));

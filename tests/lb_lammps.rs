@@ -40,8 +40,11 @@ fn sphere_at_rest_in_quiescent_fluid_feels_no_force() {
     }
 }
 
-/// Paper Fig. 1e: a spinner resting on the bottom wall, T_a = alpha pi eta d^3 omega with
-/// alpha = 1.31 at 4 nodes per diameter (continuum: 1.20). Within 10% of the paper's value.
+/// Paper Fig. 1e: a spinner resting on the bottom wall, T_a = alpha pi eta d^3 omega (paper 1.31
+/// at 4 nodes per diameter, continuum 1.20). Measured here 1.2559 between lattice nodes, steady
+/// to 1e-3: every protocol input that turns a spin rate into a torque must carry this alpha, so
+/// a solver change that moves it cannot leave the inputs silently off (tolerance 2.5e-3, the
+/// steadiness of the run and the inputs' four digits).
 #[test]
 fn spinner_at_the_wall_reaches_the_papers_torque_factor() {
     let spec = "variable w equal c_omz[1]\nthermo_style custom step v_w\nthermo 1000";
@@ -54,7 +57,21 @@ fn spinner_at_the_wall_reaches_the_papers_torque_factor() {
     let alpha = 0.41 / (std::f64::consts::PI * w_end.abs());
     println!("alpha = {alpha:.4} (paper 1.31, continuum 1.20)");
     assert!(w_end < 0.0, "the spinner turns with its torque (-z)");
-    assert!((alpha - 1.31).abs() < 0.131, "alpha = {alpha}");
+    let root = env!("CARGO_MANIFEST_DIR");
+    let inputs = [
+        "spinner_gel.in",
+        "counter_spinners.in",
+        "spinner_pair.in",
+        "peer/spinner_gel_peer.in",
+        "peer/single_spinner_peer.in",
+    ];
+    for input in inputs {
+        let text = std::fs::read_to_string(format!("{root}/lammps-inputs/{input}")).unwrap();
+        let line =
+            text.lines().find(|l| l.starts_with("variable alpha")).unwrap_or_else(|| panic!("{input}: no alpha"));
+        let value: f64 = line.split_whitespace().nth(3).unwrap().parse().unwrap();
+        assert!((alpha - value).abs() < 2.5e-3, "{input} has alpha {value}, the lattice gives {alpha:.4}");
+    }
 }
 
 /// Two spinners side by side, nothing but the fluid to move them: each is carried by the

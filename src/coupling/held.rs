@@ -69,16 +69,18 @@ enum Held {
 /// (the entries, then the pieces outside their blocks) and what each entry holds.
 #[derive(Clone, Debug, Default)]
 pub struct HeldParts {
+    partial: bool,
     held: Vec<Held>,
     clips: Vec<Option<NodeClip>>,
 }
 
 impl HeldParts {
     /// Prepare the entries `spheres` (the first `n_owned` owned) for mapping: with a virtual
-    /// grid, the pieces outside their blocks are appended to `spheres`. Returns the clips to
-    /// map them with.
+    /// grid, the pieces outside their blocks are appended to `spheres`, and `clips` then says
+    /// how to map each.
     pub fn split(&mut self, mode: HeldLoads, blocks: Option<Blocks>, n_owned: usize, spheres: &mut Vec<LatticeSphere>) {
         let n = spheres.len();
+        self.partial = mode != HeldLoads::Whole;
         self.held.clear();
         self.clips.clear();
         match (mode, blocks) {
@@ -118,9 +120,9 @@ impl HeldParts {
         &self.clips
     }
 
-    /// Whether the last `split` held a part of the loads (held_loads partial).
+    /// Whether the last `split` was for held_loads partial (also with no entries at all).
     pub fn is_partial(&self) -> bool {
-        !self.held.is_empty() || !self.clips.is_empty()
+        self.partial
     }
 
     /// The whole load of entry `j` from the mapped spheres' momenta.
@@ -201,6 +203,9 @@ mod tests {
         assert_eq!((spheres.len(), parts.held.clone(), parts.clips().len()), (2, vec![Held::All, Held::Nothing], 0));
         parts.split(HeldLoads::Whole, None, 1, &mut spheres);
         assert!(!parts.is_partial());
+        // a rank without spheres still holds (nothing): its held arrays are then empty too
+        parts.split(HeldLoads::Partial(Some([2, 2])), Some(blocks), 0, &mut Vec::new());
+        assert!(parts.is_partial());
     }
 
     /// The held part of a sphere that the edge x = 16 of block (1, 0) cuts is the sum over its

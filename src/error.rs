@@ -54,8 +54,7 @@ pub fn g(x: f64) -> String {
     if !(-5..6).contains(&exponent) {
         let s = format!("{:.5e}", x);
         let (mantissa, exp) = s.split_once('e').unwrap_or((&s, "0"));
-        let e: i32 = exp.parse().unwrap_or(0);
-        format!("{}e{}{:02}", trim(mantissa.to_string()), if e < 0 { '-' } else { '+' }, e.abs())
+        c_exponent(&trim(mantissa.to_string()), exp)
     } else {
         let decimals = (5 - exponent).max(0) as usize;
         trim(format!("{:.*}", decimals, x))
@@ -71,13 +70,14 @@ pub fn exact(x: f64) -> String {
         return format!("{x}");
     }
     let s = format!("{x:e}");
-    match s.split_once('e') {
-        Some((mantissa, exp)) => {
-            let e: i32 = exp.parse().unwrap_or(0);
-            format!("{mantissa}e{}{:02}", if e < 0 { '-' } else { '+' }, e.abs())
-        }
-        None => s,
-    }
+    let (mantissa, exp) = s.split_once('e').unwrap_or((&s, "0"));
+    c_exponent(mantissa, exp)
+}
+
+/// `mantissa` and Rust's exponent digits `exp` ("300", "-7") as C writes them: `e+300`, `e-07`.
+fn c_exponent(mantissa: &str, exp: &str) -> String {
+    let e: i32 = exp.parse().unwrap_or(0);
+    format!("{mantissa}e{}{:02}", if e < 0 { '-' } else { '+' }, e.abs())
 }
 
 /// `x` with `digits` significant digits, in plain or exponent notation as `%g` chooses, with

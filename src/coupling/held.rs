@@ -65,25 +65,36 @@ enum Held {
     Inside { rest: usize },
 }
 
-/// The mapping of one coupling call's entries for `held_loads`: the spheres and clips to map
-/// (the entries, then the pieces outside their blocks) and what each entry holds.
-#[derive(Clone, Debug, Default)]
+/// `held_loads` for the coupling calls of one fix: the mode, the virtual grid's blocks, and for
+/// the last call the spheres' clips (the entries, then the pieces outside their blocks) and
+/// what each entry holds.
+#[derive(Clone, Debug)]
 pub struct HeldParts {
-    partial: bool,
+    mode: HeldLoads,
+    blocks: Option<Blocks>,
     held: Vec<Held>,
     clips: Vec<Option<NodeClip>>,
 }
 
 impl HeldParts {
+    /// `mode` on a lattice of `nodes` nodes along x and y; an error for a virtual grid whose
+    /// blocks are not whole lattice planes.
+    pub fn new(mode: HeldLoads, nodes: [usize; 2]) -> Result<HeldParts> {
+        let blocks = match mode {
+            HeldLoads::Partial(Some(grid)) => Some(Blocks::new(grid, nodes)?),
+            _ => None,
+        };
+        Ok(HeldParts { mode, blocks, held: Vec::new(), clips: Vec::new() })
+    }
+
     /// Prepare the entries `spheres` (the first `n_owned` owned) for mapping: with a virtual
     /// grid, the pieces outside their blocks are appended to `spheres`, and `clips` then says
     /// how to map each.
-    pub fn split(&mut self, mode: HeldLoads, blocks: Option<Blocks>, n_owned: usize, spheres: &mut Vec<LatticeSphere>) {
+    pub fn split(&mut self, n_owned: usize, spheres: &mut Vec<LatticeSphere>) {
         let n = spheres.len();
-        self.partial = mode != HeldLoads::Whole;
         self.held.clear();
         self.clips.clear();
-        match (mode, blocks) {
+        match (self.mode, self.blocks) {
             (HeldLoads::Whole, _) => {}
             (HeldLoads::Partial(_), None) => {
                 self.held.extend((0..n).map(|j| if j < n_owned { Held::All } else { Held::Nothing }));
@@ -120,12 +131,13 @@ impl HeldParts {
         &self.clips
     }
 
-    /// Whether the last `split` was for held_loads partial (also with no entries at all).
+    /// Whether the loads are held partially.
     pub fn is_partial(&self) -> bool {
-        self.partial
+        self.mode != HeldLoads::Whole
     }
 
-    /// The whole load of entry `j` from the mapped spheres' momenta.
+    /// The whole load of entry `j` from the mapped spheres' momenta (with whole held loads,
+    /// entry j's own).
     pub fn whole(&self, j: usize, momentum: &[SphereMomentum]) -> SphereMomentum {
         let mut m = momentum[j];
         if let Some(Held::Inside { rest }) = self.held.get(j) {
@@ -181,12 +193,11 @@ mod tests {
 
     #[test]
     fn each_entry_is_split_at_its_blocks_edges() {
-        let blocks = Blocks::new([2, 2], [32, 32]).unwrap();
         // inside block (0, 0); across x = 16; across y = 16; a periodic image; across x = 0
         let mut spheres =
             vec![sphere(8.0, 8.0), sphere(15.2, 8.0), sphere(4.0, 16.5), sphere(-1.0, 8.0), sphere(1.0, 8.0)];
-        let mut parts = HeldParts::default();
-        parts.split(HeldLoads::Partial(Some([2, 2])), Some(blocks), 5, &mut spheres);
+        let mut parts = HeldParts::new(HeldLoads::Partial(Some([2, 2])), [32, 32]).unwrap();
+        parts.split(5, &mut spheres);
         assert_eq!(spheres.len(), 8);
         assert_eq!(parts.held[0], Held::All);
         assert_eq!(parts.held[1], Held::Inside { rest: 5 });
@@ -199,12 +210,14 @@ mod tests {
         assert_eq!(spheres[5], spheres[1]);
         // the ranks' sub-domains: owned entries hold all, ghosts nothing
         let mut spheres = vec![sphere(8.0, 8.0), sphere(15.2, 8.0)];
-        parts.split(HeldLoads::Partial(None), None, 1, &mut spheres);
-        assert_eq!((spheres.len(), parts.held.clone(), parts.clips().len()), (2, vec![Held::All, Held::Nothing], 0));
-        parts.split(HeldLoads::Whole, None, 1, &mut spheres);
-        assert!(!parts.is_partial());
+        let mut ranks = HeldParts::new(HeldLoads::Partial(None), [32, 32]).unwrap();
+        ranks.split(1, &mut spheres);
+        assert_eq!((spheres.len(), ranks.held.clone(), ranks.clips().len()), (2, vec![Held::All, Held::Nothing], 0));
+        let mut whole = HeldParts::new(HeldLoads::Whole, [32, 32]).unwrap();
+        whole.split(1, &mut spheres);
+        assert!(!whole.is_partial() && whole.held.is_empty() && whole.clips().is_empty());
         // a rank without spheres still holds (nothing): its held arrays are then empty too
-        parts.split(HeldLoads::Partial(Some([2, 2])), Some(blocks), 0, &mut Vec::new());
+        parts.split(0, &mut Vec::new());
         assert!(parts.is_partial());
     }
 
@@ -221,10 +234,9 @@ mod tests {
             velocity: [0.01, -0.02, 0.0],
             omega: [0.0, 0.0, -0.004],
         };
-        let blocks = Blocks::new([2, 1], [32, 16]).unwrap();
         let mut spheres = vec![s];
-        let mut parts = HeldParts::default();
-        parts.split(HeldLoads::Partial(Some([2, 1])), Some(blocks), 1, &mut spheres);
+        let mut parts = HeldParts::new(HeldLoads::Partial(Some([2, 1])), [32, 16]).unwrap();
+        parts.split(1, &mut spheres);
         assert_eq!(spheres.len(), 2, "the sphere reaches across x = 16");
         let both = one_step(&spheres, parts.clips());
         let held = parts.held(0, &both);

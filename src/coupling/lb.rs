@@ -3,7 +3,7 @@
 //! sweep, momentum exchange back to LAMMPS units, then one collective check that the step is
 //! sound (the fluid stable, every load finite) so that all ranks stop together if it is not.
 
-use super::held::{Blocks, HeldParts};
+use super::held::HeldParts;
 use super::{HydroCoupling, SphereLoads, Spheres};
 use crate::decomposition::Transport;
 use crate::error::{exact, g, Error, Result};
@@ -11,7 +11,7 @@ use crate::fluid::{summarize, Collision, FluidSummary, LbFluid, Unstable, MAX_LA
 use crate::io::restart::{check_fluid, FluidConstants, RecordHeader, HEADER_LEN};
 use crate::io::{gather_planes, interpolate_plane, write_slice_csv, write_vtk};
 use crate::lattice::{Grid, Precision, Q, W};
-use crate::params::{FixParams, HeldLoads};
+use crate::params::FixParams;
 use crate::psm::LatticeSphere;
 use crate::units::{LatticeUnits, CS_LATTICE};
 
@@ -22,11 +22,8 @@ pub struct LbCoupling {
     lo: [f64; 3],
     transport: Box<dyn Transport>,
     lattice_spheres: Vec<LatticeSphere>,
-    /// `held_loads`, and with a virtual grid its blocks.
-    held_loads: HeldLoads,
-    blocks: Option<Blocks>,
-    /// The pieces of the entries for `held_loads partial`, and the held part of each entry of
-    /// the last coupling call (LAMMPS units, 3 values each).
+    /// `held_loads` (the pieces of the entries it cuts), and the held part of each entry of the
+    /// last coupling call (LAMMPS units, 3 values each; `held_loads partial` only).
     parts: HeldParts,
     held_force: Vec<f64>,
     held_torque: Vec<f64>,
@@ -46,10 +43,7 @@ impl LbCoupling {
         grid: Grid,
         transport: Box<dyn Transport>,
     ) -> Result<LbCoupling> {
-        let blocks = match params.held_loads {
-            HeldLoads::Partial(Some(grid_size)) => Some(Blocks::new(grid_size, [units.nodes[0], units.nodes[1]])?),
-            _ => None,
-        };
+        let parts = HeldParts::new(params.held_loads, [units.nodes[0], units.nodes[1]])?;
         let collision =
             Collision { tau: units.tau, body_force: [0.0; 3], solid: params.solid, weighting: params.weighting };
         let mut fluid = LbFluid::with_precision(grid, collision, params.precision);
@@ -60,9 +54,7 @@ impl LbCoupling {
             lo,
             transport,
             lattice_spheres: Vec::new(),
-            held_loads: params.held_loads,
-            blocks,
-            parts: HeldParts::default(),
+            parts,
             held_force: Vec::new(),
             held_torque: Vec::new(),
             map_seconds: 0.0,
@@ -230,7 +222,7 @@ impl LbCoupling {
             );
             self.lattice_spheres.push(s);
         }
-        self.parts.split(self.held_loads, self.blocks, spheres.n_owned, &mut self.lattice_spheres);
+        self.parts.split(spheres.n_owned, &mut self.lattice_spheres);
     }
 
     /// What is wrong with this rank's step, if anything: an unstable node, an owned sphere
@@ -285,11 +277,7 @@ impl HydroCoupling for LbCoupling {
         let start = std::time::Instant::now();
         self.load_spheres(spheres);
         let assemblies = self.fluid.solids.assemblies;
-        if self.parts.clips().is_empty() {
-            self.fluid.map(&self.lattice_spheres);
-        } else {
-            self.fluid.map_clipped(&self.lattice_spheres, self.parts.clips());
-        }
+        self.fluid.map_clipped(&self.lattice_spheres, self.parts.clips());
         if self.fluid.steps == 0 {
             self.fluid.equilibrate_solid_nodes();
         }
@@ -302,22 +290,18 @@ impl HydroCoupling for LbCoupling {
         let start = std::time::Instant::now();
         let momentum = self.fluid.sphere_momentum();
         debug_assert_eq!(momentum.len(), self.lattice_spheres.len());
-        if self.parts.is_partial() {
-            self.held_force.resize(3 * spheres.len(), 0.0);
-            self.held_torque.resize(3 * spheres.len(), 0.0);
-            for j in 0..spheres.len() {
-                let (f, t) = self.units.loads_to_lammps(&self.parts.whole(j, &momentum));
-                loads.force[3 * j..3 * j + 3].copy_from_slice(&f);
-                loads.torque[3 * j..3 * j + 3].copy_from_slice(&t);
+        let partial = self.parts.is_partial();
+        let held = if partial { 3 * spheres.len() } else { 0 };
+        self.held_force.resize(held, 0.0);
+        self.held_torque.resize(held, 0.0);
+        for j in 0..spheres.len() {
+            let (f, t) = self.units.loads_to_lammps(&self.parts.whole(j, &momentum));
+            loads.force[3 * j..3 * j + 3].copy_from_slice(&f);
+            loads.torque[3 * j..3 * j + 3].copy_from_slice(&t);
+            if partial {
                 let (f, t) = self.units.loads_to_lammps(&self.parts.held(j, &momentum));
                 self.held_force[3 * j..3 * j + 3].copy_from_slice(&f);
                 self.held_torque[3 * j..3 * j + 3].copy_from_slice(&t);
-            }
-        } else {
-            for (j, m) in momentum.iter().enumerate() {
-                let (f, t) = self.units.loads_to_lammps(m);
-                loads.force[3 * j..3 * j + 3].copy_from_slice(&f);
-                loads.torque[3 * j..3 * j + 3].copy_from_slice(&t);
             }
         }
         let local = self.fault(step, unstable, spheres, loads);

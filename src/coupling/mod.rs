@@ -9,7 +9,6 @@ mod lb;
 mod spheres;
 
 pub use drag::Drag;
-pub use held::{Blocks, HeldParts};
 pub use lb::LbCoupling;
 pub use spheres::{SphereLoads, Spheres};
 

@@ -12,15 +12,16 @@
 # Each run directory ($OUT/<mode>_Re<Re>_phi<phi>_seed<seed>, $OUT/colloid_phi<phi>_seed<seed>)
 # is the run-directory contract of docs/GELATION.md plus wall_seconds.txt (one line per
 # invocation) and, once finished, complete.txt. A run already complete is skipped; one that was
-# interrupted resumes from its last restart file (-var resume, written every lap); a spinner run
-# that percolated later than omega t = its target - 20 is continued to percolation + 20 (whole
-# laps, at most WT_MAX). One progress line per run; $OUT/runs.csv lists them all.
+# interrupted resumes from its last restart file (-var resume, written every lap), and so does
+# a complete one asked for a longer run; a spinner run that percolated later than omega t = its
+# target - 20 is continued to percolation + 20 (whole laps, at most WT_MAX). One progress line per run; $OUT/runs.csv lists them all.
 #
 # Settings (environment; defaults are the study of docs/REPRODUCTION.md):
 #   L (32), PHI (0.4), NEVERY (100), SEEDS ("12345 23456 34567"), RE_MAIN (0.5)
 #   WT_MAIN (100): omega t of the main runs (both modes, every seed)
-#   RE_SCAN ("0.1 1.0"), WT_SCAN ("50 100"): one seed in partial at each Re, to its omega t
-#     (listed first: Re 0.1 costs 5 times Re 0.5 per omega t, so it starts first)
+#   RE_SCAN ("0.1 0.05 1.0"), WT_SCAN ("100 20 100"): one seed in partial at each Re, to its
+#     omega t (listed first: a run's cost goes as 1/Re per omega t, so the slow ones start first;
+#     Re 0.05 is cut to omega t 20 to fit the two hours)
 #   WT_MAX (140): no extension beyond this omega t
 #   TB_COLLOID (20): the colloidal gel's length in t_B;  RHEOLOGY (yes): rheology.sh on gels
 #   JOBS (2): runs at once, each 1 rank x 1 thread;  LMP, ANALYSIS: the binaries
@@ -33,8 +34,8 @@ NEVERY=${NEVERY:-100}
 SEEDS=${SEEDS:-"12345 23456 34567"}
 RE_MAIN=${RE_MAIN:-0.5}
 WT_MAIN=${WT_MAIN:-100}
-RE_SCAN=${RE_SCAN:-"0.1 1.0"}
-WT_SCAN=${WT_SCAN:-"50 100"}
+RE_SCAN=${RE_SCAN:-"0.1 0.05 1.0"}
+WT_SCAN=${WT_SCAN:-"100 20 100"}
 WT_MAX=${WT_MAX:-140}
 TB_COLLOID=${TB_COLLOID:-20}
 RHEOLOGY=${RHEOLOGY:-yes}
@@ -66,9 +67,13 @@ one() {
   shift 2
   local dir=$OUT/$name start
   mkdir -p "$dir"
+  # complete: skipped, unless a spinner run is now asked to go further than it was (then resumed)
   if [ -f "$dir/complete.txt" ]; then
-    echo "reproduce: $name: complete ($(cat "$dir/complete.txt"))"
-    return 0
+    if [ "$kind" != spinner ] || [ "$(awk '{ for (i = 1; i < NF; i++) if ($i == "target_omega_t") print $(i + 1) }' "$dir/complete.txt")" = "$4" ]; then
+      echo "reproduce: $name: complete ($(cat "$dir/complete.txt"))"
+      return 0
+    fi
+    rm -f "$dir/complete.txt"
   fi
   local t0 t1 resume=none
   case $kind in
@@ -76,6 +81,9 @@ one() {
       local mode=$1 re=$2 seed=$3 wt=$4 laps pwt
       start=$OUT/starts/seed_$seed/start.data
       laps=$(laps_for "$wt")
+      # never fewer laps than an earlier invocation ran (an extension past percolation)
+      [ -f "$dir/wall_seconds.txt" ] \
+        && laps=$(awk -v l="$laps" '$2 == "laps" && $3 > l { l = $3 } END { print l }' "$dir/wall_seconds.txt")
       while :; do
         resume=none
         [ -f "$dir/last.restart" ] && resume=$dir/last.restart
@@ -99,7 +107,7 @@ one() {
       done
       local wall
       wall=$(awk '{ s += $1 } END { print s }' "$dir/wall_seconds.txt")
-      echo "omega_t $(awk -v l="$laps" 'BEGIN { printf "%.1f", l * 2 * 3.141592653589793 }') percolation_omega_t $pwt wall_s $wall" >"$dir/complete.txt"
+      echo "omega_t $(awk -v l="$laps" 'BEGIN { printf "%.1f", l * 2 * 3.141592653589793 }') percolation_omega_t $pwt wall_s $wall target_omega_t $wt" >"$dir/complete.txt"
       ;;
     colloid)
       local seed=$1

@@ -524,3 +524,67 @@ fn a_run_from_its_own_start_file_is_the_same_run() {
         assert!(format!("{}{log}", r.text).contains(msg.as_str()), "no '{msg}' in\n{}\n{log}", r.text);
     }
 }
+
+/// spinner_gel.in and colloid_gel.in write last.restart every restart_laps (restart_tb) and
+/// continue from it with `-var resume`: a run killed mid-way and resumed writes the same
+/// particles.dump, to the bit, as the run left alone (the frames the killed run wrote after its
+/// last restart are dropped, then written again), with bonds and friction history in it; the
+/// resumed run's run_info.txt says so. A resume that is no file stops the run.
+#[test]
+fn a_run_killed_mid_way_and_resumed_is_the_uninterrupted_run() {
+    let base = scratch_dir("resume");
+    let spinner = [
+        v("L", 6),
+        v("Re", 0.5),
+        v("laps", 1.0),
+        v("restart_laps", 0.1),
+        v("dump_laps", 0.02),
+        v("phi", 0.6),
+        v("start_d", 1.02),
+        v("lubrication", "off"),
+        v("held_loads", "partial"),
+    ];
+    let colloid =
+        [v("L", 6), v("phi", 0.6), v("tb_run", 0.5), v("restart_tb", 0.05), v("dump_tb", 0.01), v("start_d", 1.02)];
+    for (input, vars) in [("spinner_gel.in", &spinner[..]), ("colloid_gel.in", &colloid[..])] {
+        let whole = base.join(format!("{input}_whole"));
+        let rows = run_ok(input, 0, &whole, vars);
+        let bonds = rows.last().expect("thermo rows")[if input == "spinner_gel.in" { 3 } else { 2 }];
+        assert!(bonds >= 1.0, "{input}: no bond formed ({bonds}), so friction history is not exercised");
+
+        // the same run, killed once its first restart file is there and a little more has run
+        let cut = base.join(format!("{input}_cut"));
+        let mut cmd = Command::new(lmp());
+        cmd.current_dir(ROOT)
+            .env("RAYON_NUM_THREADS", "1")
+            .args(["-in", &format!("lammps-inputs/{input}"), "-log", "none", "-screen", "none"]);
+        for (k, val) in vars.iter().chain([&v("outdir", path(&cut))]) {
+            cmd.args(["-var", k, val]);
+        }
+        let mut child = cmd.spawn().expect("failed to start lmp_spinner");
+        let restart = cut.join("last.restart");
+        let t0 = std::time::Instant::now();
+        while !restart.is_file() && t0.elapsed().as_secs() < 60 {
+            std::thread::sleep(std::time::Duration::from_millis(5));
+        }
+        std::thread::sleep(std::time::Duration::from_millis(300));
+        child.kill().expect("kill");
+        child.wait().expect("wait");
+        let log = read(&cut.join("log.lammps"));
+        assert!(!log.contains(": done,"), "{input}: the run finished before it was killed; kill it sooner");
+        let mut resumed = vars.to_vec();
+        resumed.push(v("resume", path(&restart)));
+        run_ok(input, 0, &cut, &resumed);
+        assert!(
+            read(&whole.join("particles.dump")) == read(&cut.join("particles.dump")),
+            "{input}: the resumed run's particles.dump differs from the uninterrupted run's"
+        );
+        assert!(read(&cut.join("run_info.txt")).contains("resumed resume "), "{input}: run_info.txt");
+    }
+    let dir = base.join("bad");
+    let nonesuch = path(&base.join("nonesuch"));
+    let r = run_input("spinner_gel.in", 0, &[v("L", 6), v("resume", &nonesuch), v("outdir", path(&dir))]);
+    assert!(!r.ok, "resume {nonesuch} was accepted");
+    let log = read(&dir.join("log.lammps"));
+    assert!(log.contains(&format!("resume {nonesuch} is not a file")) && log.contains("Label wasn't found"), "{log}");
+}

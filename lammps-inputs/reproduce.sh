@@ -18,10 +18,11 @@
 #
 # Settings (environment; defaults are the study of docs/REPRODUCTION.md):
 #   L (32), PHI (0.4), NEVERY (100), SEEDS ("12345 23456 34567"), RE_MAIN (0.5)
-#   WT_MAIN (100): omega t of the main runs (both modes, every seed)
-#   RE_SCAN ("0.1 0.05 1.0"), WT_SCAN ("100 20 100"): one seed in partial at each Re, to its
-#     omega t (listed first: a run's cost goes as 1/Re per omega t, so the slow ones start first;
-#     Re 0.05 is cut to omega t 20 to fit the two hours)
+#   WT_MAIN (75): omega t of the main runs (both modes, every seed; the issue asked for 100,
+#     cut to fit two hours on two cores)
+#   RE_SCAN ("0.1 1.0"), WT_SCAN ("50 100"): one seed in partial at each Re, to its omega t
+#     (listed first: a run's cost goes as 1/Re per omega t, so the slow ones start first; Re 0.05,
+#     12 minutes a lap at L = 32, is cut, and Re 0.1 stops at omega t 50)
 #   WT_MAX (140): no extension beyond this omega t
 #   TB_COLLOID (20): the colloidal gel's length in t_B;  RHEOLOGY (yes): rheology.sh on gels
 #   JOBS (2): runs at once, each 1 rank x 1 thread;  LMP, ANALYSIS: the binaries
@@ -33,9 +34,9 @@ PHI=${PHI:-0.4}
 NEVERY=${NEVERY:-100}
 SEEDS=${SEEDS:-"12345 23456 34567"}
 RE_MAIN=${RE_MAIN:-0.5}
-WT_MAIN=${WT_MAIN:-100}
-RE_SCAN=${RE_SCAN:-"0.1 0.05 1.0"}
-WT_SCAN=${WT_SCAN:-"100 20 100"}
+WT_MAIN=${WT_MAIN:-75}
+RE_SCAN=${RE_SCAN:-"0.1 1.0"}
+WT_SCAN=${WT_SCAN:-"50 100"}
 WT_MAX=${WT_MAX:-140}
 TB_COLLOID=${TB_COLLOID:-20}
 RHEOLOGY=${RHEOLOGY:-yes}

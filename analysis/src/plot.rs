@@ -41,17 +41,24 @@ pub struct Series {
     pub markers: bool,
     /// Dashed grey guide line.
     pub guide: bool,
+    /// A fixed colour (r, g, b) instead of the series' place along viridis.
+    pub colour: Option<(u8, u8, u8)>,
 }
 
 impl Series {
     pub fn line(label: impl Into<String>, points: Vec<(f64, f64)>) -> Series {
-        Series { label: label.into(), points, markers: false, guide: false }
+        Series { label: label.into(), points, markers: false, guide: false, colour: None }
     }
     pub fn markers(label: impl Into<String>, points: Vec<(f64, f64)>) -> Series {
-        Series { label: label.into(), points, markers: true, guide: false }
+        Series { label: label.into(), points, markers: true, guide: false, colour: None }
     }
     pub fn guide(label: impl Into<String>, points: Vec<(f64, f64)>) -> Series {
-        Series { label: label.into(), points, markers: false, guide: true }
+        Series { label: label.into(), points, markers: false, guide: true, colour: None }
+    }
+    /// The same series in a fixed colour (a guide keeps its dashes).
+    pub fn coloured(mut self, rgb: (u8, u8, u8)) -> Series {
+        self.colour = Some(rgb);
+        self
     }
 }
 
@@ -186,7 +193,11 @@ where
     let ok = |q: &(f64, f64)| q.0.is_finite() && q.1.is_finite() && (!p.logx || q.0 > 0.0) && (!p.logy || q.1 > 0.0);
     for s in &p.series {
         let pts: Vec<(f64, f64)> = s.points.iter().cloned().filter(ok).collect();
-        let colour = if s.guide { RGBColor(120, 120, 120) } else { series_colour(k, n) };
+        let colour = match s.colour {
+            Some((r, g, b)) => RGBColor(r, g, b),
+            None if s.guide => RGBColor(120, 120, 120),
+            None => series_colour(k, n),
+        };
         if !s.guide {
             k += 1;
         }

@@ -243,3 +243,68 @@ fn timelines_average_each_mode_over_its_runs() {
     let o = bin().args(&args).output().unwrap();
     assert!(!o.status.success() && String::from_utf8_lossy(&o.stderr).contains("gives no omega and dt"));
 }
+
+/// `report` over a tree of runs in two modes (held_loads partial and whole) and a colloidal
+/// gel: figures with the groups overlaid, and comparison.md with each group's numbers: the
+/// percolation time of the partial runs, and for whole runs that did not percolate how far they
+/// got, and the monomers at the end, all exact on hand-made frames.
+#[test]
+fn report_compares_the_modes_with_the_papers_numbers() {
+    let base = tmp("cli_comparison");
+    let l = [4.0, 10.0];
+    // six spheres: four that end in a chain wrapping the box in x (percolation), two monomers
+    let apart = vec![[0.5, 1.0], [2.5, 1.0], [0.5, 3.0], [2.5, 3.0], [0.5, 6.0], [2.5, 8.0]];
+    let chain = vec![[0.5, 1.0], [1.5, 1.0], [2.5, 1.0], [3.5, 1.0], [0.5, 6.0], [2.5, 8.0]];
+    let pair = vec![[0.5, 1.0], [1.5, 1.0], [0.5, 3.0], [2.5, 3.0], [0.5, 6.0], [2.5, 8.0]];
+    let runs = [
+        ("partial_s1", "spinner_gel", "partial 2 2", 1, &chain),
+        ("partial_s2", "spinner_gel", "partial 2 2", 2, &chain),
+        ("whole_s1", "spinner_gel", "whole", 1, &pair),
+        ("colloid", "colloid_gel", "-", 1, &pair),
+    ];
+    for (name, protocol, held, seed, later) in runs {
+        let d = base.join(name);
+        std::fs::create_dir_all(&d).unwrap();
+        let info = format!(
+            "protocol {protocol}\nRe 0.1\nomega 0.5\ndt 0.001\ntb 2.0\nseed {seed}\nheld_loads {held}\n"
+        );
+        std::fs::write(d.join("run_info.txt"), info).unwrap();
+        std::fs::write(d.join("wall_seconds.txt"), "12 laps 1 resume none\n30 laps 2 resume x\n").unwrap();
+        let mut frames = vec![frame(apart.clone(), l), frame(later.clone(), l), frame(later.clone(), l)];
+        frames[1].step = 1000;
+        frames[2].step = 2000;
+        write_dump(&d.join("particles.dump"), &frames);
+    }
+    run_ok(&["report", base.to_str().unwrap(), "--snapshots", "2"]);
+    let md = std::fs::read_to_string(base.join("report/comparison.md")).unwrap();
+    let row = |what: &str| -> Vec<String> {
+        let line = md.lines().find(|l| l.starts_with(&format!("| {what}"))).unwrap_or_else(|| panic!("no row {what}:\n{md}"));
+        line.split(" | ").map(|c| c.trim_matches(|ch| ch == '|' || ch == ' ').to_string()).collect()
+    };
+    let header = md.lines().find(|l| l.starts_with("| observable")).unwrap();
+    assert!(
+        header.contains("partial Re 0.1 (2 seeds)") && header.contains("whole Re 0.1 (1 seed)")
+            && header.contains("colloidal gel (1 seed)"),
+        "{header}"
+    );
+    // columns: observable, paper, partial, whole, colloidal gel (the order of the groups)
+    let perc = row("Percolation omega t");
+    assert_eq!(perc[2], "0.5 (0.5-0.5)", "{perc:?}");
+    assert_eq!(perc[3], "none by omega t = 1.0: N_lc/N 0.333, bonds per sphere 0.167", "{perc:?}");
+    assert_eq!(perc[4], "none by t / t_B = 1.0: N_lc/N 0.333, bonds per sphere 0.167", "{perc:?}");
+    let mono = row("Monomers (Z = 0) at the end");
+    assert_eq!((mono[2].as_str(), mono[3].as_str()), ("0.333 (0.333-0.333)", "0.667"), "{mono:?}");
+    let wall = row("Run length reached");
+    assert_eq!(wall[2], "1.0 (1.0-1.0); 42 (42-42) s", "{wall:?}");
+    // whole did not percolate: its structure beside partial's at its bonds per sphere (1/6)
+    assert!(md.contains("### At equal bonds per sphere: whole Re 0.1 (1 seed) at its end (0.167 bonds per sphere)"), "{md}");
+    // the figures overlay the groups, one series each
+    let csv = std::fs::read_to_string(base.join("report/largest_fraction.csv")).unwrap();
+    for label in ["partial Re 0.1 (2 seeds)", "whole Re 0.1 (1 seed)"] {
+        assert!(csv.contains(&format!("\"{label}\",1,")), "{label} not in\n{csv}");
+    }
+    assert!(csv.contains("\"partial Re 0.1 (2 seeds)\",0.5,0.6666666666666666"), "{csv}");
+    for png in ["largest_fraction", "msd", "bond_angles", "structure_factor", "monomer_fraction"] {
+        assert_eq!(&std::fs::read(base.join(format!("report/{png}.png"))).unwrap()[1..4], b"PNG", "{png}");
+    }
+}

@@ -5,6 +5,7 @@
 
 pub mod calibration;
 pub mod force_chains;
+pub mod reproduction;
 mod run;
 mod sweep;
 pub mod timelines;
@@ -81,6 +82,28 @@ pub fn find_slices(dir: &Path) -> Vec<(i64, PathBuf)> {
     v
 }
 
+/// The runs of a sweep grouped by mode (held loads partial, whole, the colloidal gel) and Re:
+/// the paper's figures with the groups overlaid, and comparison.md.
+fn comparison(runs: &[PathBuf], out: &Path, opts: &Options, index: &mut Index) -> Result<(), String> {
+    let mut data = Vec::new();
+    for d in runs {
+        match reproduction::read(d, opts.bond_gap) {
+            Ok(r) => data.push(r),
+            Err(e) => index.notes.push(format!("{} left out of comparison.md: {e}", d.display())),
+        }
+    }
+    if data.is_empty() {
+        return Ok(());
+    }
+    let groups = reproduction::group(&data);
+    reproduction::draw(&groups, out, index)?;
+    let path = out.join("comparison.md");
+    std::fs::write(&path, reproduction::comparison_markdown(&groups))
+        .map_err(|e| format!("cannot write {}: {e}", path.display()))?;
+    index.notes.push("comparison.md: the paper's numbers beside each group's (mean and range over seeds)".into());
+    Ok(())
+}
+
 /// Write the report of `rundir` into `out`; returns the path of index.md.
 pub fn report(rundir: &Path, out: &Path, opts: &Options) -> Result<PathBuf, String> {
     if !rundir.is_dir() {
@@ -116,6 +139,7 @@ pub fn report(rundir: &Path, out: &Path, opts: &Options) -> Result<PathBuf, Stri
         }
         if !runs.is_empty() {
             sweep::report_sweep(&runs, out, opts, &mut index)?;
+            comparison(&runs, out, opts, &mut index)?;
         }
     }
     if !calibrated {

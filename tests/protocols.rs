@@ -588,3 +588,60 @@ fn a_run_killed_mid_way_and_resumed_is_the_uninterrupted_run() {
     let log = read(&dir.join("log.lammps"));
     assert!(log.contains(&format!("resume {nonesuch} is not a file")) && log.contains("Label wasn't found"), "{log}");
 }
+
+/// lammps-inputs/reproduce.sh end to end at a tiny size: one start per seed shared by the
+/// modes, every run complete with its wall time, a second invocation skips them all, a longer
+/// target resumes a run from its restart file, and the report over the tree writes
+/// comparison.md with a column per group. paper_run.sh's dry run prints the paper's command.
+#[test]
+fn the_reproduction_driver_runs_skips_and_resumes() {
+    let out = scratch_dir("reproduce");
+    let drive = |wt_scan: &str| {
+        let o = Command::new("bash")
+            .current_dir(ROOT)
+            .arg("lammps-inputs/reproduce.sh")
+            .env("OUT", &out)
+            .env("LMP", lmp())
+            .env("ANALYSIS", Path::new(lmp()).with_file_name("spinner-analysis"))
+            .envs([("L", "6"), ("SEEDS", "1 2"), ("WT_MAIN", "0.5"), ("RE_SCAN", "1.0"), ("TB_COLLOID", "0.01")])
+            .envs([("WT_SCAN", wt_scan), ("RHEOLOGY", "no")])
+            .output()
+            .expect("bash");
+        let text = format!("{}{}", String::from_utf8_lossy(&o.stdout), String::from_utf8_lossy(&o.stderr));
+        assert!(o.status.success(), "reproduce.sh failed:\n{text}");
+        text
+    };
+    let first = drive("0.5");
+    assert!(first.contains("reproduce: 6 runs, 2 at a time"), "{first}");
+    for run in ["partial_Re0.5_phi0.4_seed1", "whole_Re0.5_phi0.4_seed2", "partial_Re1.0_phi0.4_seed1", "colloid_phi0.4_seed1"] {
+        let dir = out.join(run);
+        assert!(read(&dir.join("complete.txt")).contains("wall_s "), "{run}");
+        assert!(first.contains(&format!("reproduce: {run}: ")), "{run}: no progress line in\n{first}");
+    }
+    let seed1 = out.join("starts/seed_1/start.data");
+    assert_eq!(run_info(&out.join("whole_Re0.5_phi0.4_seed1"))["start_file"], path(&seed1));
+    assert_eq!(run_info(&out.join("partial_Re0.5_phi0.4_seed1"))["held_loads"], "partial 1 1");
+    let again = drive("0.5");
+    assert_eq!(again.matches(": complete (").count(), 6, "{again}");
+    // a longer target: the Re 1 run goes on from its restart file to 2 laps (omega t 12.6)
+    let longer = drive("7");
+    let re1 = out.join("partial_Re1.0_phi0.4_seed1");
+    assert!(read(&re1.join("run_info.txt")).contains("resumed resume "), "{longer}");
+    assert!(read(&re1.join("complete.txt")).starts_with("omega_t 12.6 "), "{}", read(&re1.join("complete.txt")));
+    let md = read(&out.join("report/comparison.md"));
+    for col in ["partial Re 0.5 (2 seeds)", "whole Re 0.5 (2 seeds)", "partial Re 1 (1 seed)", "colloidal gel (1 seed)"] {
+        assert!(md.contains(col), "comparison.md has no column {col}:\n{md}");
+    }
+    assert!(read(&out.join("runs.csv")).lines().count() == 7);
+    let dry = Command::new("bash")
+        .current_dir(ROOT)
+        .arg("lammps-inputs/paper_run.sh")
+        .envs([("NP", "64"), ("DRY", "1"), ("MODE", "partial")])
+        .output()
+        .expect("bash");
+    let text = String::from_utf8_lossy(&dry.stdout);
+    assert!(dry.status.success() && text.contains("mpirun -np 64") && text.contains("-var L 120"), "{text}");
+    assert!(text.contains("-var held_loads partial") && text.contains("16755 LB steps per lap"), "{text}");
+    let bad = Command::new("bash").current_dir(ROOT).arg("lammps-inputs/paper_run.sh").env("MODE", "half").output().unwrap();
+    assert!(!bad.status.success() && String::from_utf8_lossy(&bad.stderr).contains("MODE must be whole or partial, not half"));
+}

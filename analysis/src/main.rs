@@ -196,6 +196,26 @@ fn check_positive(name: &str, v: f64) -> Result<(), String> {
     }
 }
 
+fn check_at_least_one(name: &str, v: usize) -> Result<(), String> {
+    if v >= 1 {
+        Ok(())
+    } else {
+        Err(format!("{name} {v} must be at least 1"))
+    }
+}
+
+/// The most bins or grid cells a table or map may have (8 bytes each: 800 MB).
+const MAX_CELLS: f64 = 1e8;
+
+/// Refuse a grid of `cells` cells before it is allocated, naming the options that set it.
+fn check_cells(cells: f64, what: &str, options: &str) -> Result<(), String> {
+    if cells <= MAX_CELLS {
+        Ok(())
+    } else {
+        Err(format!("{options} make {what} of {cells:.3e} cells; at most {MAX_CELLS:e} are allowed"))
+    }
+}
+
 fn png_beside(csv: &str) -> std::path::PathBuf {
     std::path::Path::new(csv).with_extension("png")
 }
@@ -204,6 +224,7 @@ fn run(cmd: Command) -> Result<(), String> {
     match cmd {
         Command::Frames { dump, common, every } => {
             check_nonneg_gap(common.bond_gap)?;
+            check_at_least_one("--every", every)?;
             let mut t = Table::new(stats::FRAMES_HEADER);
             for_each_frame(&dump, every, |f| {
                 t.text += &stats::frame_stats(&f, common.bond_gap).csv_row();
@@ -214,6 +235,7 @@ fn run(cmd: Command) -> Result<(), String> {
         }
         Command::ClusterSizes { dump, common, every } => {
             check_nonneg_gap(common.bond_gap)?;
+            check_at_least_one("--every", every)?;
             let mut t = Table::new("step,size,count");
             for_each_frame(&dump, every, |f| {
                 let net = stats::analyse(&f, common.bond_gap);
@@ -226,9 +248,8 @@ fn run(cmd: Command) -> Result<(), String> {
         }
         Command::BondAngles { dump, step, bins, common } => {
             check_nonneg_gap(common.bond_gap)?;
-            if bins == 0 {
-                return Err("--bins must be at least 1".into());
-            }
+            check_at_least_one("--bins", bins)?;
+            check_cells(bins as f64, "a histogram", &format!("--bins {bins}"))?;
             let f = read_step(&dump, step)?;
             let net = stats::analyse(&f, common.bond_gap);
             let mut t = Table::new("theta_deg,density");
@@ -240,6 +261,10 @@ fn run(cmd: Command) -> Result<(), String> {
         Command::Gr { dump, step, rmax, dr, map, map_bin, map_rmax, out } => {
             for (n, v) in [("--rmax", rmax), ("--dr", dr), ("--map-bin", map_bin), ("--map-rmax", map_rmax)] {
                 check_positive(n, v)?;
+            }
+            check_cells(rmax / dr, "a histogram", &format!("--rmax {rmax} and --dr {dr}"))?;
+            if map.is_some() {
+                check_cells((2.0 * map_rmax / map_bin).powi(2), "a map", &format!("--map-rmax {map_rmax} and --map-bin {map_bin}"))?;
             }
             let f = read_step(&dump, step)?;
             let mut t = Table::new("r,g");
@@ -261,8 +286,24 @@ fn run(cmd: Command) -> Result<(), String> {
         }
         Command::Sk { dump, step, kmax, map, xi, xi_kmax, out } => {
             check_positive("--kmax", kmax)?;
+            if let Some(x) = xi_kmax {
+                check_positive("--xi-kmax", x)?;
+            }
             let f = read_step(&dump, step)?;
             let d = f.mean_diameter();
+            // the grid has (2 mx + 1)(my + 1) wavevectors, m = kmax L / (2 pi) along each side
+            let m = |l: f64| (kmax * l / (2.0 * std::f64::consts::PI)).floor();
+            let cells = (2.0 * m(f.bx.len[0]) + 1.0) * (m(f.bx.len[1]) + 1.0);
+            // each wavevector costs a pass over the spheres: a tenth of the table limit
+            if cells > MAX_CELLS / 10.0 {
+                return Err(format!(
+                    "--kmax {kmax} in a {} x {} box makes a grid of {cells:.3e} wavevectors; at most {:e} are allowed (kmax up to {:.4})",
+                    f.bx.len[0],
+                    f.bx.len[1],
+                    MAX_CELLS / 10.0,
+                    kmax * (MAX_CELLS / 10.0 / cells).sqrt()
+                ));
+            }
             let g = structure::sk::sk_grid(&f, kmax);
             let mut t = Table::new("k,S");
             for (k, s) in structure::sk::radial(&g) {
@@ -294,6 +335,12 @@ fn run(cmd: Command) -> Result<(), String> {
             t.write_to(out.as_deref())
         }
         Command::Msd { dump, time_unit, omega, dt, tb, origins, out } => {
+            check_at_least_one("--origins", origins)?;
+            for (n, v) in [("--omega", omega), ("--dt", dt), ("--tb", tb)] {
+                if let Some(v) = v {
+                    check_positive(n, v)?;
+                }
+            }
             let info = RunInfo::beside(&dump)?;
             let mut traj = dynamics::msd::Trajectories::new();
             for_each_frame(&dump, 1, |f| traj.push(&f))?;
@@ -303,12 +350,13 @@ fn run(cmd: Command) -> Result<(), String> {
             let (scale, unit) = match time_unit {
                 Some(TimeUnit::Laps) => {
                     let w = omega.ok_or("--time-unit laps needs --omega (or omega in run_info.txt beside the dump)")?;
-                    (w * dt.unwrap_or(1.0) / (2.0 * std::f64::consts::PI), "laps")
+                    let dt = dt.ok_or("--time-unit laps needs --dt (or dt in run_info.txt beside the dump)")?;
+                    (w * dt / (2.0 * std::f64::consts::PI), "laps")
                 }
                 Some(TimeUnit::Tb) => {
                     let tb = tb.ok_or("--time-unit tb needs --tb T")?;
-                    check_positive("--tb", tb)?;
-                    (dt.unwrap_or(1.0) / tb, "t/t_b")
+                    let dt = dt.ok_or("--time-unit tb needs --dt (or dt in run_info.txt beside the dump)")?;
+                    (dt / tb, "t/t_b")
                 }
                 None => match (omega, dt, info.is_some()) {
                     (Some(w), Some(dt), true) => (w * dt, "omega t"),
@@ -324,6 +372,7 @@ fn run(cmd: Command) -> Result<(), String> {
         }
         Command::ClusterRotation { dump, common, every } => {
             check_nonneg_gap(common.bond_gap)?;
+            check_at_least_one("--every", every)?;
             let mut samples = Vec::new();
             for_each_frame(&dump, every, |f| {
                 let net = stats::analyse(&f, common.bond_gap);
@@ -364,8 +413,12 @@ fn run(cmd: Command) -> Result<(), String> {
         }
         Command::Report { rundir, out, bond_gap, snapshots } => {
             check_nonneg_gap(bond_gap)?;
+            check_at_least_one("--snapshots", snapshots)?;
+            if snapshots > 100 {
+                return Err(format!("--snapshots {snapshots} must be at most 100 (each is a set of figures)"));
+            }
             let out = out.unwrap_or_else(|| format!("{}/report", rundir.trim_end_matches('/')));
-            let opts = report::Options { bond_gap, snapshots: snapshots.max(1) };
+            let opts = report::Options { bond_gap, snapshots };
             let index = report::report(std::path::Path::new(&rundir), std::path::Path::new(&out), &opts)?;
             eprintln!("report: {}", index.display());
             Ok(())
@@ -380,10 +433,11 @@ fn run(cmd: Command) -> Result<(), String> {
     }
 }
 
+/// A surface gap from 0 to below one diameter (d = 1 in the inputs' units).
 fn check_nonneg_gap(gap: f64) -> Result<(), String> {
-    if gap.is_finite() {
+    if (0.0..1.0).contains(&gap) {
         Ok(())
     } else {
-        Err(format!("--bond-gap {gap} must be a finite number"))
+        Err(format!("--bond-gap {gap} must be at least 0 and below 1 (a surface gap, in units of the diameter d = 1)"))
     }
 }

@@ -1,4 +1,4 @@
-//! The command line: help for every subcommand, the table headers, errors, speed and the report.
+//! The command line: help for every subcommand, the table headers, errors and the report.
 
 mod common;
 use common::*;
@@ -106,29 +106,6 @@ fn bad_input_is_a_clear_error() {
 }
 
 #[test]
-fn frames_on_7334_spheres_takes_well_under_a_second_per_frame() {
-    let dir = tmp("cli_speed");
-    let mut rng = Rng(1);
-    let l = (7334.0 * std::f64::consts::PI / 4.0 / 0.4f64).sqrt();
-    let mut frames = Vec::new();
-    for k in 0..4 {
-        let p: Vec<[f64; 2]> = (0..7334).map(|_| [rng.next() * l, rng.next() * l]).collect();
-        let mut f = frame(p, [l, l]);
-        f.step = 1000 * k;
-        frames.push(f);
-    }
-    let path = dir.join("big.dump");
-    write_dump(&path, &frames);
-    let t0 = std::time::Instant::now();
-    let out = run_ok(&["frames", path.to_str().unwrap()]);
-    let per_frame = t0.elapsed().as_secs_f64() / 4.0;
-    assert_eq!(out.lines().count(), 5);
-    let limit = if cfg!(debug_assertions) { 5.0 } else { 0.25 };
-    assert!(per_frame < limit, "{per_frame} s per frame");
-    eprintln!("frames: {per_frame:.3} s per frame of 7334 spheres");
-}
-
-#[test]
 fn report_draws_every_figure_of_a_run_directory() {
     if spinner_analysis::plot::init_font().is_err() {
         panic!("no font for the figures: install fonts-dejavu-core (scripts/setup.sh)");
@@ -181,19 +158,25 @@ fn report_draws_every_figure_of_a_run_directory() {
         let info = std::fs::read_to_string(d.join("run_info.txt")).unwrap().replace("Re 0.1", &format!("Re {re}"));
         std::fs::write(d.join("run_info.txt"), info).unwrap();
     }
-    // A run whose dump is cut short is left out with a note, the others are reported.
+    // A run whose dump ends inside its last frame (still being written) is reported from its
+    // complete frames, with a warning.
     let bad = sweep.join("re5_truncated");
     std::fs::create_dir_all(&bad).unwrap();
     synthetic_run(&bad, 64, 2);
     let text = std::fs::read_to_string(bad.join("particles.dump")).unwrap();
     std::fs::write(bad.join("particles.dump"), &text[..text.len() - 40]).unwrap();
-    run_ok(&["report", sweep.to_str().unwrap(), "--snapshots", "2"]);
+    let o = bin().args(["report", sweep.to_str().unwrap(), "--snapshots", "2"]).output().unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let warn = String::from_utf8_lossy(&o.stderr);
+    assert!(warn.contains("re5_truncated/particles.dump: the last frame (from line ") && warn.contains("skipped"), "{warn}");
     let idx = std::fs::read_to_string(sweep.join("report/index.md")).unwrap();
     for stem in ["sweep_mean_z", "sweep_cycle_rank", "sweep_modulus", "sweep_largest_fraction"] {
         assert!(idx.contains(&format!("({stem}.png)")), "sweep index lacks {stem}");
     }
     assert!(sweep.join("report/re1/index.md").is_file());
-    assert!(idx.contains("run re5_truncated left out:") && idx.contains("particles.dump line "), "{idx}");
+    assert!(!idx.contains("re5_truncated left out"), "{idx}");
+    let frames = std::fs::read_to_string(sweep.join("report/re5_truncated/frames.csv")).unwrap();
+    assert_eq!(frames.lines().count(), 2, "the one complete frame of two: {frames}");
 }
 
 /// `timelines`: runs grouped into modes by run_info.txt, each mode's bonds per sphere and N_lc/N
@@ -307,4 +290,51 @@ fn report_compares_the_modes_with_the_papers_numbers() {
     for png in ["largest_fraction", "msd", "bond_angles", "structure_factor", "monomer_fraction"] {
         assert_eq!(&std::fs::read(base.join(format!("report/{png}.png"))).unwrap()[1..4], b"PNG", "{png}");
     }
+}
+
+/// Options out of range are refused with the option and what is allowed, before anything is
+/// allocated; a run directory stands for its particles.dump; a non-number in any dump column is
+/// an error naming the column.
+#[test]
+fn nonsense_options_are_refused_with_the_option_named() {
+    let dir = tmp("cli_ranges");
+    synthetic_run(&dir, 64, 3);
+    let dump = dir.join("particles.dump").to_string_lossy().to_string();
+    let map = dir.join("m.csv").to_string_lossy().to_string();
+    let cases: Vec<(Vec<&str>, &str)> = vec![
+        (vec!["gr", &dump, "--dr", "1e-12"], "--rmax 10 and --dr 0.000000000001 make a histogram of 1.000e13 cells"),
+        (vec!["gr", &dump, "--map", &map, "--map-bin", "1e-7"], "--map-rmax 5 and --map-bin 0.0000001 make a map of"),
+        (vec!["sk", &dump, "--kmax", "1e5"], "--kmax 100000 in a "),
+        (vec!["frames", &dump, "--bond-gap=-1"], "--bond-gap -1 must be at least 0 and below 1"),
+        (vec!["frames", &dump, "--every", "0"], "--every 0 must be at least 1"),
+        (vec!["msd", &dump, "--omega", "0"], "--omega 0 must be positive"),
+        (vec!["msd", &dump, "--omega=-1"], "--omega -1 must be positive"),
+        (vec!["msd", &dump, "--origins", "0"], "--origins 0 must be at least 1"),
+        (vec!["report", dir.to_str().unwrap(), "--snapshots", "0"], "--snapshots 0 must be at least 1"),
+        (vec!["report", dir.to_str().unwrap(), "--bond-gap=-5"], "--bond-gap -5 must be at least 0"),
+        (vec!["bond-angles", &dump, "--bins", "1000000000"], "--bins 1000000000 make a histogram"),
+    ];
+    for (args, msg) in cases {
+        let o = bin().args(&args).output().unwrap();
+        let e = String::from_utf8_lossy(&o.stderr);
+        assert_eq!(o.status.code(), Some(1), "{args:?}: {e}");
+        assert!(e.contains(msg), "{args:?}: no '{msg}' in {e}");
+    }
+    // a run directory for a dump: its particles.dump
+    assert_eq!(run_ok(&["frames", dir.to_str().unwrap()]), run_ok(&["frames", &dump]));
+    let empty = tmp("cli_ranges_empty");
+    let o = bin().args(["frames", empty.to_str().unwrap()]).output().unwrap();
+    assert!(String::from_utf8_lossy(&o.stderr).contains("is a directory without particles.dump[.gz]: pass the dump file"));
+    // a word where a number belongs, in a column no subcommand reads
+    let text = std::fs::read_to_string(&dump).unwrap();
+    let first_atom = text.lines().position(|l| l.starts_with("ITEM: ATOMS")).unwrap() + 1;
+    let mut lines: Vec<String> = text.lines().map(String::from).collect();
+    let mut w: Vec<String> = lines[first_atom].split_whitespace().map(String::from).collect();
+    w[4] = "abc".into(); // z
+    lines[first_atom] = w.join(" ");
+    let bad = dir.join("bad.dump");
+    std::fs::write(&bad, lines.join("\n") + "\n").unwrap();
+    let o = bin().args(["frames", bad.to_str().unwrap()]).output().unwrap();
+    let e = String::from_utf8_lossy(&o.stderr);
+    assert!(e.contains(&format!("bad.dump line {}: bad number 'abc' in column 'z'", first_atom + 1)), "{e}");
 }

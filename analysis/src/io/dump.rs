@@ -88,23 +88,54 @@ pub struct DumpReader {
     buf: String,
     /// Next line already read (a lookahead after the atoms of a frame).
     done: bool,
+    /// Whether the last line read ended with a line break.
+    ended: bool,
+    /// Take a last frame the file ends within (a dump still being written) as the end of the
+    /// dump instead of an error; its first line and the error are kept in `partial_tail`.
+    pub tolerate_partial_tail: bool,
+    pub partial_tail: Option<(usize, String)>,
 }
 
 impl DumpReader {
-    /// Open a dump (gzip when the name ends in .gz).
+    /// Open a dump (gzip when the name ends in .gz). A run directory stands for its
+    /// particles.dump[.gz].
     pub fn open(path: &str) -> Result<DumpReader, String> {
         Self::open_with_progress(path, None)
     }
 
+    /// The dump file `path` names: itself, or the particles.dump[.gz] of a run directory.
+    pub fn resolve(path: &str) -> Result<String, String> {
+        let p = std::path::Path::new(path);
+        if !p.is_dir() {
+            return Ok(path.to_string());
+        }
+        ["particles.dump", "particles.dump.gz"]
+            .iter()
+            .map(|n| p.join(n))
+            .find(|f| f.is_file())
+            .map(|f| f.to_string_lossy().into_owned())
+            .ok_or_else(|| format!("{path} is a directory without particles.dump[.gz]: pass the dump file"))
+    }
+
     /// Open a dump; `bar` is advanced by the bytes read from disk.
     pub fn open_with_progress(path: &str, bar: Option<indicatif::ProgressBar>) -> Result<DumpReader, String> {
-        let input = super::open_text(path, bar)?;
-        Ok(Self::from_reader(path, input))
+        let path = Self::resolve(path)?;
+        let input = super::open_text(&path, bar)?;
+        Ok(Self::from_reader(&path, input))
     }
 
     /// Read from any buffered source; `path` is used in messages.
     pub fn from_reader(path: &str, input: Box<dyn BufRead>) -> DumpReader {
-        DumpReader { path: path.to_string(), input, line_no: 0, buf: String::new(), done: false }
+        DumpReader {
+            path: path.to_string(),
+            input,
+            line_no: 0,
+            buf: String::new(),
+            done: false,
+            ended: true,
+            tolerate_partial_tail: false,
+            partial_tail: None,
+        }
     }
 
     fn err(&self, msg: impl std::fmt::Display) -> String {
@@ -121,6 +152,7 @@ impl DumpReader {
         if n == 0 {
             return Ok(None);
         }
+        self.ended = self.buf.ends_with('\n');
         self.line_no += 1;
         Ok(Some(self.buf.trim_end_matches(['\n', '\r'])))
     }
@@ -168,9 +200,20 @@ impl DumpReader {
             self.done = true;
             return Err(self.err(format!("expected 'ITEM: TIMESTEP', found '{}'", clip(&first))));
         }
-        let result = self.frame_body();
-        if result.is_err() {
+        let start = self.line_no;
+        let mut result = self.frame_body();
+        // a frame whose last line has no line break is cut off where the file ends
+        if result.is_ok() && !self.ended {
+            result = Err(self.err("the file ends inside this line (no line break): a frame still being written?"));
+        }
+        if let Err(e) = result {
             self.done = true;
+            // the file ends within this frame: the end of a dump still being written
+            if self.tolerate_partial_tail && (!self.ended || self.next_line().ok().flatten().is_none()) {
+                self.partial_tail = Some((start, e));
+                return Ok(None);
+            }
+            return Err(e);
         }
         result.map(Some)
     }
@@ -238,6 +281,12 @@ impl DumpReader {
                 Some((a, b)) => [self.parse(fields[a], "vx")?, self.parse(fields[b], "vy")?],
                 None => [0.0, 0.0],
             };
+            // the columns read above have their own messages; every other must be a number too
+            for (k, w) in fields[..count].iter().enumerate() {
+                if w.parse::<f64>().is_err() {
+                    return Err(self.err(format!("bad number '{}' in column '{}'", clip(w), names[k])));
+                }
+            }
             rows.push((id, [x, y], r, v));
         }
         rows.sort_by_key(|r| r.0);
@@ -271,12 +320,19 @@ pub fn read_all(path: &str) -> Result<Vec<Frame>, String> {
 /// Read the frame with timestep `step` (the last frame when None).
 pub fn read_step(path: &str, step: Option<i64>) -> Result<Frame, String> {
     let mut last = None;
-    for f in DumpReader::open(path)? {
-        let f = f?;
+    let mut reader = DumpReader::open(path)?;
+    reader.tolerate_partial_tail = true;
+    while let Some(f) = reader.next_frame()? {
         if Some(f.step) == step {
             return Ok(f);
         }
         last = Some(f);
+    }
+    if let Some((line, e)) = reader.partial_tail {
+        if last.is_none() {
+            return Err(e);
+        }
+        eprintln!("WARNING: {}: the last frame (from line {line}) is incomplete, a dump still being written: skipped", reader.path);
     }
     match (step, last) {
         (None, Some(f)) => Ok(f),
@@ -337,10 +393,12 @@ pub fn for_each_frame(
     every: usize,
     mut f: impl FnMut(Frame) -> Result<(), String>,
 ) -> Result<usize, String> {
-    let (reader, bar) = open_with_bar(path)?;
+    let path = &DumpReader::resolve(path)?;
+    let (mut reader, bar) = open_with_bar(path)?;
+    reader.tolerate_partial_tail = true;
     let mut count = 0;
-    for (k, fr) in reader.enumerate() {
-        let fr = fr.inspect_err(|_| bar.finish_and_clear())?;
+    for k in 0.. {
+        let Some(fr) = reader.next_frame().inspect_err(|_| bar.finish_and_clear())? else { break };
         if k % every.max(1) != 0 {
             continue;
         }
@@ -349,6 +407,12 @@ pub fn for_each_frame(
         count += 1;
     }
     bar.finish_and_clear();
+    if let Some((line, e)) = reader.partial_tail {
+        if count == 0 {
+            return Err(e);
+        }
+        eprintln!("WARNING: {path}: the last frame (from line {line}) is incomplete, a dump still being written: skipped");
+    }
     if count == 0 {
         return Err(format!("{path} line 1: no frames in the dump (empty file)"));
     }

@@ -3,13 +3,13 @@
 # size and Re that finish in a few minutes on 2 cores, twice from one start: with whole held
 # loads (the physics, progress line every 1/20 lap: laps done, omega t, bonds, N_lc/N, seconds
 # left) and, side by side, with `held_loads partial` (LAMMPS-LBM-PSM's held loads as released;
-# docs/GELATION.md, "Held loads"). Then the figures:
-#   out/spinner_gel/snapshot.png        last frame (whole) over the fluid speed at z = 0.5 d
-#   out/spinner_gel/gel_timeline.png    N_lc/N and bonds per sphere against omega t, both modes
-#   out/spinner_gel/gel_timeline.csv    the numbers behind it (bonds formed/broken, percolation)
-#   out/spinner_gel/report/             spinner-analysis report of the whole-load run: every
-#                                       figure the run allows, each PNG with its CSV (index.md)
-#   out/spinner_gel/partial/            the partial-load run directory (its own gel_timeline.csv)
+# docs/GELATION.md, "Held loads"). Then the figures, all by spinner-analysis:
+#   out/spinner_gel/report/             the report of the whole-load run: every figure the run
+#                                       allows (snapshots, network, MSD, S(k), spectrum...), each
+#                                       PNG with its CSV, listed in index.md
+#   out/spinner_gel/report/timelines/   N_lc/N and bonds per sphere against omega t, both modes
+#                                       (largest_fraction.png, bonds_per_sphere.png, timelines.md)
+#   out/spinner_gel/partial/            the partial-load run directory (its report in report/)
 #   out/spinner_gel/start/start.data    the start both began from
 # Extra arguments are passed to LAMMPS and win over the defaults here (including
 # -var outdir, which moves all of the above), e.g.
@@ -30,8 +30,9 @@ while (($#)); do
 done
 mkdir -p "$out"
 NP=${NP:-1}
-# defaults of the main job (docs/GELATION.md, "Main job"): 16 d box (130 spinners), Re = 0.5, 12 laps (omega t = 75)
-defaults=(-var L 16 -var Re 0.5 -var laps 12)
+# defaults of the main job (docs/GELATION.md, "Main job"): 16 d box (130 spinners), Re = 0.5, 12 laps (omega t = 75),
+# one chunk without restart files (a three-minute run)
+defaults=(-var L 16 -var Re 0.5 -var laps 12 -var restart_laps 0)
 lmp() { mpirun -np "$NP" --bind-to none --oversubscribe target/release/lmp_spinner -in lammps-inputs/spinner_gel.in -log none "$@"; }
 # the start (the push-off alone: laps 0, before the user's arguments so that it wins)
 lmp -screen none -var laps 0 "${user[@]}" "${defaults[@]}" -var outdir "$out/start"
@@ -44,9 +45,7 @@ lmp -screen none -var held_loads partial "${user[@]}" "${defaults[@]}" "${start[
 partial=$!
 lmp "${user[@]}" "${defaults[@]}" "${start[@]}" -var outdir "$out"
 wait "$partial" || { echo "run.sh: the partial-load run failed: see $out/partial/log.lammps" >&2; exit 1; }
-PY=${PY:-/usr/bin/python3}
-$PY lammps-inputs/analysis/snapshot.py "$out"
-$PY lammps-inputs/analysis/gel_timeline.py "$out" "$out/partial" --plot "$out/gel_timeline.png" \
-  --label "whole held loads,partial held loads (LAMMPS-LBM-PSM as released)"
 target/release/spinner-analysis report "$out"
-echo "run.sh: finished; log.lammps, particles.dump, slices, run_info.txt, snapshot.png, gel_timeline.png, report/ and partial/ in $out/"
+target/release/spinner-analysis report "$out/partial"
+target/release/spinner-analysis timelines "$out" "$out/partial" --out "$out/report/timelines"
+echo "run.sh: finished; log.lammps, particles.dump, slices, run_info.txt, report/ (index.md, timelines/) and partial/ in $out/"

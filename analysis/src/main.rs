@@ -277,7 +277,7 @@ fn run(cmd: Command) -> Result<(), String> {
                 plot::heat_map(
                     &png_beside(&m),
                     &format!("g(x, y), step {}", f.step),
-                    ["x (d)", "y (d)"],
+                    ["x (d)", "y (d)", "g(x, y)"],
                     &gm,
                     Some(3.0),
                 )?;
@@ -315,7 +315,7 @@ fn run(cmd: Command) -> Result<(), String> {
                 plot::heat_map(
                     &png_beside(&m),
                     &format!("S(kx, ky), step {}", f.step),
-                    ["kx (1/d)", "ky (1/d)"],
+                    ["kx (1/d)", "ky (1/d)", "S(kx, ky)"],
                     &sm,
                     None,
                 )?;

@@ -72,6 +72,15 @@ pub struct LinePlot {
     pub logy: bool,
 }
 
+/// A tick label on an axis spanning `span`: a value within round-off of zero is "0".
+fn tick_on(v: f64, span: f64) -> String {
+    if v.abs() <= 1e-9 * span.abs() {
+        "0".into()
+    } else {
+        tick(&v)
+    }
+}
+
 /// Compact tick labels: 3 decimals at most, exponents outside [0.01, 1e4).
 pub fn tick(v: &f64) -> String {
     let a = v.abs();
@@ -117,7 +126,14 @@ fn bounds(p: &LinePlot) -> Option<([f64; 2], [f64; 2])> {
             let (a, b) = (r[0], r[1].max(r[0] * 1.0001));
             [a / 1.2, b * 1.2]
         } else {
-            let w = (r[1] - r[0]).max(1e-12 * r[0].abs().max(1.0));
+            let scale = r[0].abs().max(r[1].abs());
+            let w = r[1] - r[0];
+            if scale < 1e-12 || w <= 1e-9 * scale {
+                // one value (zero, or zero up to round-off): a range around it, not around the noise
+                let c = if scale < 1e-12 { 0.0 } else { 0.5 * (r[0] + r[1]) };
+                let half = if c == 0.0 { 1.0 } else { 0.1 * c.abs() };
+                return [c - half, c + half];
+            }
             [r[0] - 0.05 * w, r[1] + 0.05 * w]
         }
     };
@@ -145,11 +161,12 @@ pub fn line_plot_with_legend(path: &Path, p: &LinePlot, legend: SeriesLabelPosit
         root.draw_text(msg, &style, (400, 320)).map_err(perr(path))?;
         return root.present().map_err(perr(path));
     };
+    let spans = [x[1] - x[0], y[1] - y[0]];
     match (p.logx, p.logy) {
-        (false, false) => draw_lines(&root, p, x[0]..x[1], y[0]..y[1], path, legend)?,
-        (true, false) => draw_lines(&root, p, (x[0]..x[1]).log_scale(), y[0]..y[1], path, legend)?,
-        (false, true) => draw_lines(&root, p, x[0]..x[1], (y[0]..y[1]).log_scale(), path, legend)?,
-        (true, true) => draw_lines(&root, p, (x[0]..x[1]).log_scale(), (y[0]..y[1]).log_scale(), path, legend)?,
+        (false, false) => draw_lines(&root, p, x[0]..x[1], y[0]..y[1], spans, path, legend)?,
+        (true, false) => draw_lines(&root, p, (x[0]..x[1]).log_scale(), y[0]..y[1], spans, path, legend)?,
+        (false, true) => draw_lines(&root, p, x[0]..x[1], (y[0]..y[1]).log_scale(), spans, path, legend)?,
+        (true, true) => draw_lines(&root, p, (x[0]..x[1]).log_scale(), (y[0]..y[1]).log_scale(), spans, path, legend)?,
     }
     root.present().map_err(perr(path))
 }
@@ -159,6 +176,7 @@ fn draw_lines<X, Y>(
     p: &LinePlot,
     xr: X,
     yr: Y,
+    spans: [f64; 2],
     path: &Path,
     legend: SeriesLabelPosition,
 ) -> Result<(), String>
@@ -179,8 +197,8 @@ where
         .configure_mesh()
         .x_desc(&p.xlabel)
         .y_desc(&p.ylabel)
-        .x_label_formatter(&tick)
-        .y_label_formatter(&tick)
+        .x_label_formatter(&|v| tick_on(*v, spans[0]))
+        .y_label_formatter(&|v| tick_on(*v, spans[1]))
         .x_labels(8)
         .y_labels(8)
         .label_style(("sans-serif", 16))
@@ -232,7 +250,7 @@ where
 pub fn heat_map(
     path: &Path,
     title: &str,
-    labels: [&str; 2],
+    labels: [&str; 3],
     map: &crate::structure::gr::Map2,
     vmax: Option<f64>,
 ) -> Result<(), String> {
@@ -272,11 +290,17 @@ pub fn heat_map(
             Rectangle::new([(x0, y0), (x0 + w, y0 + w)], c.filled())
         }))
         .map_err(perr(path))?;
-    colour_bar(&bar, lo, hi, path)?;
+    colour_bar(&bar, lo, hi, labels[2], path)?;
     root.present().map_err(perr(path))
 }
 
-fn colour_bar(area: &DrawingArea<BitMapBackend, Shift>, lo: f64, hi: f64, path: &Path) -> Result<(), String> {
+fn colour_bar(
+    area: &DrawingArea<BitMapBackend, Shift>,
+    lo: f64,
+    hi: f64,
+    label: &str,
+    path: &Path,
+) -> Result<(), String> {
     let mut c = ChartBuilder::on(area)
         .margin_top(50)
         .margin_bottom(55)
@@ -284,7 +308,14 @@ fn colour_bar(area: &DrawingArea<BitMapBackend, Shift>, lo: f64, hi: f64, path: 
         .y_label_area_size(60)
         .build_cartesian_2d(0.0..1.0, lo..hi)
         .map_err(perr(path))?;
-    c.configure_mesh().disable_mesh().disable_x_axis().label_style(("sans-serif", 13)).draw().map_err(perr(path))?;
+    c.configure_mesh()
+        .disable_mesh()
+        .disable_x_axis()
+        .y_desc(label)
+        .label_style(("sans-serif", 13))
+        .axis_desc_style(("sans-serif", 14))
+        .draw()
+        .map_err(perr(path))?;
     let n = 100;
     c.draw_series((0..n).map(|k| {
         let a = lo + (hi - lo) * k as f64 / n as f64;
@@ -315,6 +346,7 @@ pub fn snapshot(
         ChartBuilder::on(&main)
             .caption(title, ("sans-serif", 22))
             .margin(10)
+            .margin_top(30) // room for the spheres at the top edge below the title
             .x_label_area_size(45)
             .y_label_area_size(55)
             .build_cartesian_2d(xr, yr)

@@ -52,11 +52,13 @@ impl RunInfo {
 #[derive(Clone, Copy, Debug)]
 pub struct TimeAxis {
     pub omega_dt: Option<f64>,
+    /// The spin rate, when run_info.txt gives it (rates are then shown over omega).
+    pub omega: Option<f64>,
 }
 
 impl TimeAxis {
     pub fn from_info(info: Option<&RunInfo>) -> TimeAxis {
-        TimeAxis { omega_dt: info.and_then(|i| i.omega_dt()) }
+        TimeAxis { omega_dt: info.and_then(|i| i.omega_dt()), omega: info.and_then(|i| i.get_f64("omega")) }
     }
     pub fn time(&self, step: i64) -> f64 {
         self.omega_dt.map_or(step as f64, |w| w * step as f64)

@@ -5,7 +5,8 @@ use crate::dynamics::{msd, rotation};
 use crate::io::dump::{for_each_frame, Frame};
 use crate::io::run_info::{RunInfo, TimeAxis};
 use crate::network::{angles, stats};
-use crate::plot::{heat_map, line_plot, snapshot, LinePlot, Series};
+use crate::plot::{heat_map, line_plot, line_plot_with_legend, snapshot, LinePlot, Series};
+use plotters::prelude::SeriesLabelPosition as Legend;
 use crate::structure::{gr, sk};
 use crate::table::Table;
 use std::path::Path;
@@ -117,8 +118,9 @@ fn dump_figures(dump: &str, out: &Path, opts: &Options, axis: &TimeAxis, index: 
         lc.push(Series::guide(format!("percolation, {tl} = {}", fmt_t(tp)), vec![(tp, 0.0), (tp, 1.0)]));
     }
     let xl = format!("time ({tl})");
-    let time_plots: Vec<(&str, &str, &str, &str, Vec<Series>)> = vec![
-        ("3c", "Largest cluster fraction", "largest_fraction", "N_lc / N", lc),
+    // (figure, title, stem, y label, series, where the legend leaves the data free)
+    let time_plots: Vec<(&str, &str, &str, &str, Vec<Series>, Legend)> = vec![
+        ("3c", "Largest cluster fraction", "largest_fraction", "N_lc / N", lc, Legend::UpperLeft),
         (
             "3d",
             "Coordination statistics",
@@ -129,6 +131,7 @@ fn dump_figures(dump: &str, out: &Path, opts: &Options, axis: &TimeAxis, index: 
                 Series::line("Z = 0 (monomers)", series(&|r| r.monomer_fraction)),
                 Series::line("Z >= 3 (branching points)", series(&|r| r.branching_fraction)),
             ],
+            Legend::MiddleRight,
         ),
         (
             "4d",
@@ -136,6 +139,7 @@ fn dump_figures(dump: &str, out: &Path, opts: &Options, axis: &TimeAxis, index: 
             "cycle_rank",
             "loops / N",
             vec![Series::line("cycle rank", series(&|r| r.cycle_rank))],
+            Legend::UpperLeft,
         ),
         (
             "2a-b",
@@ -143,12 +147,19 @@ fn dump_figures(dump: &str, out: &Path, opts: &Options, axis: &TimeAxis, index: 
             "chirality",
             "<sin 2a> over bonds (signed)",
             vec![Series::line("chirality", series(&|r| r.chirality)), Series::guide("", series(&|_| 0.0))],
+            Legend::UpperRight,
         ),
     ];
-    for (fig, title, stem, yl, s) in time_plots {
-        line_plot(
+    for (fig, title, stem, yl, s, legend) in time_plots {
+        // a quantity that is zero in every frame is said, not drawn
+        if s.iter().filter(|s| !s.guide).all(|s| s.points.iter().all(|p| p.1.abs() < 1e-12)) {
+            index.notes.push(format!("{title} ({stem}): zero in every frame, so no figure"));
+            continue;
+        }
+        line_plot_with_legend(
             &out.join(format!("{stem}.png")),
             &LinePlot { title: title.into(), xlabel: xl.clone(), ylabel: yl.into(), series: s, ..Default::default() },
+            legend,
         )?;
         std::fs::copy(out.join("frames.csv"), out.join(format!("{stem}.csv")))
             .map_err(|e| format!("cannot write {stem}.csv: {e}"))?;
@@ -166,6 +177,7 @@ fn dump_figures(dump: &str, out: &Path, opts: &Options, axis: &TimeAxis, index: 
         s.push(Series::markers(label_of(*step), h.iter().map(|&(a, b)| (a as f64, b as f64)).collect()));
     }
     t.save(&out.join("cluster_sizes.csv"))?;
+    let biggest = sizes.iter().flat_map(|(_, h)| h.iter().map(|p| p.0)).max().unwrap_or(1);
     line_plot(
         &out.join("cluster_sizes.png"),
         &LinePlot {
@@ -173,7 +185,8 @@ fn dump_figures(dump: &str, out: &Path, opts: &Options, axis: &TimeAxis, index: 
             xlabel: "cluster size N_clu (spheres)".into(),
             ylabel: "number of clusters".into(),
             series: s,
-            logx: true,
+            // a log axis shows its ticks at powers of ten: only over two decades or more
+            logx: biggest >= 100,
             logy: true,
         },
     )?;
@@ -191,10 +204,13 @@ fn dump_figures(dump: &str, out: &Path, opts: &Options, axis: &TimeAxis, index: 
                 }
                 t.save(&out.join("msd.csv"))?;
                 let mut s = vec![Series::line("MSD", pts.clone())];
-                if let Some(&(l0, m0)) = pts.iter().find(|p| p.1 > 0.0) {
-                    let l1 = pts.last().map_or(l0, |p| p.0);
+                let positive: Vec<(f64, f64)> = pts.iter().cloned().filter(|p| p.0 > 0.0 && p.1 > 0.0).collect();
+                if let (Some(&(l0, m0)), Some(&(l1, m1))) = (positive.first(), positive.last()) {
+                    // slope 2 through the first lag, slope 1 through the last: each where it applies
                     s.push(Series::guide("slope 2 (ballistic)", vec![(l0, m0), (l1, m0 * (l1 / l0).powi(2))]));
-                    s.push(Series::guide("slope 1 (diffusive)", vec![(l0, m0), (l1, m0 * (l1 / l0))]));
+                    s.push(
+                        Series::guide("slope 1 (diffusive)", vec![(l0, m1 * (l0 / l1)), (l1, m1)]).coloured((200, 60, 40)),
+                    );
                 }
                 line_plot(
                     &out.join("msd.png"),
@@ -250,15 +266,20 @@ fn dump_figures(dump: &str, out: &Path, opts: &Options, axis: &TimeAxis, index: 
             t.row(&[s, w, c]);
         }
         t.save(&out.join("cluster_rotation.csv"))?;
-        let pts: Vec<(f64, f64)> = b.iter().map(|&(s, w, _)| (s as f64, w.abs())).collect();
+        let (scale, ylabel) = match axis.omega {
+            Some(w) if w > 0.0 => (1.0 / w, "|omega_clu| / omega (omega: the spin rate)"),
+            _ => (1.0, "|omega_clu| (1/time unit of the dump)"),
+        };
+        let pts: Vec<(f64, f64)> = b.iter().map(|&(s, w, _)| (s as f64, w.abs() * scale)).collect();
+        let biggest = b.iter().map(|p| p.0).max().unwrap_or(2);
         line_plot(
             &out.join("cluster_rotation.png"),
             &LinePlot {
                 title: "Cluster rotation rate (Eq. 1)".into(),
                 xlabel: "cluster size N_clu (spheres)".into(),
-                ylabel: "|omega_clu| (1/time unit of the dump)".into(),
+                ylabel: ylabel.into(),
                 series: vec![Series::markers("mean over clusters and frames", pts)],
-                logx: true,
+                logx: biggest >= 100,
                 logy: true,
             },
         )?;
@@ -295,10 +316,11 @@ fn chosen_frame_figures(
     let mut sk_s = Vec::new();
     let mut xi_t = Table::new("step,time,k_peak,xi");
     let mut xi_pts = Vec::new();
-    for (n, f) in frames.iter().enumerate() {
-        let net = stats::analyse(f, opts.bond_gap);
-        let lc = net.clusters.largest().max(1) as f64;
-        let value: Vec<f64> = net.clusters.size_of_each().iter().map(|&s| s as f64 / lc).collect();
+    // one colour scale for every snapshot: cluster size over the largest in any of them
+    let nets: Vec<stats::Network> = frames.iter().map(|f| stats::analyse(f, opts.bond_gap)).collect();
+    let lc = nets.iter().map(|n| n.clusters.largest()).max().unwrap_or(1).max(1);
+    for (n, (f, net)) in frames.iter().zip(nets).enumerate() {
+        let value: Vec<f64> = net.clusters.size_of_each().iter().map(|&s| s as f64 / lc as f64).collect();
         let stem = format!("snapshot_{n}");
         snapshot(
             &out.join(format!("{stem}.png")),
@@ -307,7 +329,7 @@ fn chosen_frame_figures(
             &f.pos,
             &f.radius,
             &value,
-            "cluster size / largest",
+            &format!("cluster size / {lc} (the largest in the snapshots)"),
         )?;
         let mut t = Table::new("id,x,y,radius,cluster_size,normalised_size");
         let size = net.clusters.size_of_each();
@@ -316,7 +338,7 @@ fn chosen_frame_figures(
             t.row(&[&f.id[i], &p[0], &p[1], &f.radius[i], &size[i], &value[i]]);
         }
         t.save(&out.join(format!("{stem}.csv")))?;
-        index.add("2a", &format!("Snapshot at {}, coloured by normalised cluster size", label_of(f.step)), &stem);
+        index.add("2a", &format!("Snapshot at {}, coloured by cluster size", label_of(f.step)), &stem);
 
         let a = angles::bond_angles_deg(&net.graph);
         if !a.is_empty() {
@@ -356,7 +378,7 @@ fn chosen_frame_figures(
         index.add("2c", "Bond angle distribution", "bond_angles");
     }
     sk_t.save(&out.join("structure_factor.csv"))?;
-    line_plot(
+    line_plot_with_legend(
         &out.join("structure_factor.png"),
         &LinePlot {
             title: "Structure factor".into(),
@@ -366,9 +388,16 @@ fn chosen_frame_figures(
             logx: true,
             logy: true,
         },
+        Legend::LowerRight,
     )?;
     index.add("2h, 3b", "Structure factor S(k)", "structure_factor");
-    if !xi_pts.is_empty() {
+    let half_box = frames.last().map_or(f64::INFINITY, |f| 0.5 * f.bx.len[0].min(f.bx.len[1]));
+    if !xi_pts.is_empty() && xi_pts.iter().all(|p| p.1 >= half_box) {
+        xi_t.save(&out.join("xi.csv"))?;
+        index.notes.push(format!(
+            "xi (xi.csv): the S(k) peak sits at the box scale in every snapshot (xi >= {half_box} d, half the box): no structure length to draw"
+        ));
+    } else if !xi_pts.is_empty() {
         xi_t.save(&out.join("xi.csv"))?;
         line_plot(
             &out.join("xi.png"),
@@ -413,7 +442,7 @@ fn final_structure(
     let m = gr::map(f, 5.0, 0.1);
     std::fs::write(out.join("gr_map.csv"), m.to_csv(["x", "y", "g"]))
         .map_err(|e| format!("cannot write gr_map.csv: {e}"))?;
-    heat_map(&out.join("gr_map.png"), &format!("g(x, y) at {when}"), ["x (d)", "y (d)"], &m, Some(3.0))?;
+    heat_map(&out.join("gr_map.png"), &format!("g(x, y) at {when}"), ["x (d)", "y (d)", "g(x, y)"], &m, Some(3.0))?;
     index.add("3a", "Pair distribution g(x, y)", "gr_map");
     let m = sk::map(g);
     std::fs::write(out.join("sk_map.csv"), m.to_csv(["kx", "ky", "S"]))
@@ -423,7 +452,7 @@ fn final_structure(
         v.sort_by(f64::total_cmp);
         v.get(v.len() * 99 / 100).cloned()
     };
-    heat_map(&out.join("sk_map.png"), &format!("S(kx, ky) at {when}"), ["kx (1/d)", "ky (1/d)"], &m, cap)?;
+    heat_map(&out.join("sk_map.png"), &format!("S(kx, ky) at {when}"), ["kx (1/d)", "ky (1/d)", "S(kx, ky)"], &m, cap)?;
     index.add("3a", "Structure factor S(kx, ky)", "sk_map");
     // Coordination number distribution (3d).
     let net = stats::analyse(f, bond_gap);
@@ -470,10 +499,15 @@ fn spectrum_figure(
         for &(kk, ee) in &e {
             t.row(&[step, &axis.time(*step), &kk, &ee]);
         }
+        if e.iter().all(|p| p.1 <= 0.0) {
+            // a fluid at rest (the slice at step 0): nothing for a log axis, and no legend entry
+            index.notes.push(format!("spectrum at {tl} = {}: the fluid is at rest, so not drawn", fmt_t(axis.time(*step))));
+            continue;
+        }
         s.push(Series::line(format!("{tl} = {}", fmt_t(axis.time(*step))), e));
     }
     t.save(&out.join("spectrum.csv"))?;
-    line_plot(
+    line_plot_with_legend(
         &out.join("spectrum.png"),
         &LinePlot {
             title: "Energy spectrum of the fluid at z = 0.5 d".into(),
@@ -483,6 +517,7 @@ fn spectrum_figure(
             logx: true,
             logy: true,
         },
+        Legend::LowerLeft,
     )?;
     index.add("2g", "Fluid energy spectrum", "spectrum");
     Ok(())

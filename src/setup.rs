@@ -1,5 +1,5 @@
 //! What the fix checks and prints at setup: the spheres and the box it admits, and the table of
-//! dimensionless groups (DESIGN section 3) with the warnings it raises.
+//! dimensionless groups with the warnings it raises.
 
 use crate::error::{exact, g, sig, warning, Result};
 use crate::fix_error;

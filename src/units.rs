@@ -1,5 +1,5 @@
 //! Units: the map between the LAMMPS unit system of the input and lattice units, and the grid
-//! size of the box (DESIGN section 3). Every conversion between the two lives here.
+//! size of the box. Every conversion between the two lives here.
 //!
 //! Lattice units: length dx, time dt_LB = nevery dt, mass rho dx^3. So a physical velocity is
 //! `u_lat * dx / dt_LB`, a force `F_lat * rho dx^4 / dt_LB^2` and a torque that times dx.

@@ -160,6 +160,10 @@ void FixLbSpinner::init()
     if (!input->variable->equalstyle(torque_var_index[k]) && !input->variable->atomstyle(torque_var_index[k]))
       error->all(FLERR, "Variable " + torque_var[k] + " for fix lb/spinner torque is not equal- or atom-style");
   }
+  if (comm->style != 0)
+    error->all(FLERR,
+               std::string("fix lb/spinner requires comm_style brick: its lattice is split over a "
+                           "grid of bricks (comm_style tiled, e.g. for balance rcb, is not supported)"));
   if (!comm->ghost_velocity)
     error->all(FLERR,
                std::string("fix lb/spinner requires ghost atoms with velocities: "
@@ -352,13 +356,15 @@ void FixLbSpinner::couple()
 {
   pack_spheres();
   Impl &m = *impl;
-  std::array<double, 3> lo, hi;
+  std::array<double, 3> lo, hi, sublo, subhi;
   for (int k = 0; k < 3; k++) {
     lo[k] = domain->boxlo[k];
     hi[k] = domain->boxhi[k];
+    sublo[k] = domain->sublo[k];
+    subhi[k] = domain->subhi[k];
   }
   try {
-    auto out = m.solver->couple(update->ntimestep, lo, hi, m.view());
+    auto out = m.solver->couple(update->ntimestep, lo, hi, sublo, subhi, m.view());
     // a fault every rank found at once (unstable fluid, NaN load, moving box): stop together
     if (!out.stop.empty()) error->all(FLERR, std::string(out.stop));
     for (auto &w : out.warnings) error->warning(FLERR, std::string(w));

@@ -130,6 +130,8 @@ pub mod ffi {
             step: i64,
             box_lo: [f64; 3],
             box_hi: [f64; 3],
+            sub_lo: [f64; 3],
+            sub_hi: [f64; 3],
             spheres: SphereData,
         ) -> Result<CoupleOutput>;
 
@@ -254,10 +256,18 @@ impl FixSolver {
         self.0.coupling_due(step, in_setup)
     }
 
-    fn couple(&mut self, step: i64, box_lo: [f64; 3], box_hi: [f64; 3], data: SphereData) -> Result<CoupleOutput> {
+    fn couple(
+        &mut self,
+        step: i64,
+        box_lo: [f64; 3],
+        box_hi: [f64; 3],
+        sub_lo: [f64; 3],
+        sub_hi: [f64; 3],
+        data: SphereData,
+    ) -> Result<CoupleOutput> {
         guard(|| {
             let (spheres, mut loads) = unpack(data)?;
-            match self.0.couple(step, (box_lo, box_hi), &spheres, &mut loads) {
+            match self.0.couple(step, (box_lo, box_hi), (sub_lo, sub_hi), &spheres, &mut loads) {
                 Ok(warnings) => Ok(CoupleOutput { warnings, stop: String::new() }),
                 Err(e @ Error::Run(_)) => Ok(CoupleOutput { warnings: Vec::new(), stop: e.to_string() }),
                 Err(e) => Err(e),

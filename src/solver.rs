@@ -39,6 +39,9 @@ pub struct Solver {
     model: Option<Hydro>,
     /// The box the model was built for; a different box is refused, never followed silently.
     built_box: Option<BoxGeometry>,
+    /// This rank's sub-domain (sublo, subhi) when the lattice was split over the ranks: a
+    /// different one (balance, fix balance) is refused, never followed silently.
+    built_subdomain: Option<([f64; 3], [f64; 3])>,
     /// Timestep of the last coupling call, carried through restarts.
     last_coupled: Option<i64>,
     /// A sphere overlapping a wall is reported once.
@@ -63,6 +66,7 @@ impl Solver {
             params,
             model: None,
             built_box: None,
+            built_subdomain: None,
             last_coupled: None,
             warned_wall: false,
             restart_sum: Checksum::default(),
@@ -154,6 +158,11 @@ impl Solver {
                         box_text(&run.geometry)
                     ));
                 }
+                if let (Hydro::Lb(_), Some(split)) = (model, self.built_subdomain) {
+                    if let Some(e) = subdomain_moved(split, (run.subdomain.sublo, run.subdomain.subhi), None) {
+                        return Err(fix_error!("{e}"));
+                    }
+                }
                 if let Hydro::Lb(lb) = model {
                     let old = lb.units().dt_lb;
                     if (old - units.dt_lb).abs() > 1e-12 * old {
@@ -169,6 +178,7 @@ impl Solver {
             _ => {
                 self.model = Some(self.build_model(run, &units)?);
                 self.built_box = Some(run.geometry);
+                self.built_subdomain = Some((run.subdomain.sublo, run.subdomain.subhi));
             }
         }
         self.run_start = self.times_so_far();
@@ -191,6 +201,7 @@ impl Solver {
         &mut self,
         step: i64,
         box_now: ([f64; 3], [f64; 3]),
+        subdomain_now: ([f64; 3], [f64; 3]),
         spheres: &Spheres,
         loads: &mut SphereLoads,
     ) -> Result<Vec<String>> {
@@ -209,6 +220,12 @@ impl Solver {
         match model {
             Hydro::Drag(d) => d.couple(step, spheres, loads)?,
             Hydro::Lb(lb) => {
+                // a re-balance during the run (fix balance) moves the sub-domains under the
+                // lattice's split: every rank stops, with the first moved rank's message
+                let split = self.built_subdomain.ok_or_else(|| Error::Internal("couple called before setup".into()))?;
+                if let Some(e) = lb.first_of_ranks(subdomain_moved(split, subdomain_now, Some(step))) {
+                    return Err(Error::Run(e));
+                }
                 // once over all ranks: the first rank's warning, printed by rank 0
                 if !self.warned_wall {
                     if let Some(w) = lb.first_of_ranks(wall_overlap(spheres, &built)) {
@@ -375,6 +392,7 @@ impl Solver {
         }
         self.model = Some(model);
         self.built_box = Some(run.geometry);
+        self.built_subdomain = Some((run.subdomain.sublo, run.subdomain.subhi));
         Ok(())
     }
 }
@@ -424,4 +442,20 @@ fn wall_overlap(spheres: &Spheres, b: &BoxGeometry) -> Option<String> {
             g(r)
         )))
     })
+}
+
+/// The message for a sub-domain that is not the one the lattice was split for, if it moved.
+fn subdomain_moved(split: ([f64; 3], [f64; 3]), now: ([f64; 3], [f64; 3]), step: Option<i64>) -> Option<String> {
+    if split == now {
+        return None;
+    }
+    let when = step.map_or("since the fluid was built".to_string(), |s| format!("at step {s}"));
+    let show = |b: ([f64; 3], [f64; 3])| format!("[{}, {}) x [{}, {})", g(b.0[0]), g(b.1[0]), g(b.0[1]), g(b.1[1]));
+    Some(format!(
+        "cannot follow sub-domains that moved {when} (balance, fix balance): this rank's part of the box was {} \
+         when the lattice was split over the ranks and is now {}; balance before the fix's first run (its lattice \
+         follows the sub-domains then), or not at all",
+        show(split),
+        show(now)
+    ))
 }

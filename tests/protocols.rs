@@ -555,9 +555,14 @@ fn a_run_killed_mid_way_and_resumed_is_the_uninterrupted_run() {
         // the same run, killed once its first restart file is there and a little more has run
         let cut = base.join(format!("{input}_cut"));
         let mut cmd = Command::new(lmp());
-        cmd.current_dir(ROOT)
-            .env("RAYON_NUM_THREADS", "1")
-            .args(["-in", &format!("lammps-inputs/{input}"), "-log", "none", "-screen", "none"]);
+        cmd.current_dir(ROOT).env("RAYON_NUM_THREADS", "1").args([
+            "-in",
+            &format!("lammps-inputs/{input}"),
+            "-log",
+            "none",
+            "-screen",
+            "none",
+        ]);
         for (k, val) in vars.iter().chain([&v("outdir", path(&cut))]) {
             cmd.args(["-var", k, val]);
         }
@@ -613,7 +618,9 @@ fn the_reproduction_driver_runs_skips_and_resumes() {
     };
     let first = drive("0.5");
     assert!(first.contains("reproduce: 6 runs, 2 at a time"), "{first}");
-    for run in ["partial_Re0.5_phi0.4_seed1", "whole_Re0.5_phi0.4_seed2", "partial_Re1.0_phi0.4_seed1", "colloid_phi0.4_seed1"] {
+    for run in
+        ["partial_Re0.5_phi0.4_seed1", "whole_Re0.5_phi0.4_seed2", "partial_Re1.0_phi0.4_seed1", "colloid_phi0.4_seed1"]
+    {
         let dir = out.join(run);
         assert!(read(&dir.join("complete.txt")).contains("wall_s "), "{run}");
         assert!(first.contains(&format!("reproduce: {run}: ")), "{run}: no progress line in\n{first}");
@@ -629,7 +636,8 @@ fn the_reproduction_driver_runs_skips_and_resumes() {
     assert!(read(&re1.join("run_info.txt")).contains("resumed resume "), "{longer}");
     assert!(read(&re1.join("complete.txt")).starts_with("omega_t 12.6 "), "{}", read(&re1.join("complete.txt")));
     let md = read(&out.join("report/comparison.md"));
-    for col in ["partial Re 0.5 (2 seeds)", "whole Re 0.5 (2 seeds)", "partial Re 1 (1 seed)", "colloidal gel (1 seed)"] {
+    for col in ["partial Re 0.5 (2 seeds)", "whole Re 0.5 (2 seeds)", "partial Re 1 (1 seed)", "colloidal gel (1 seed)"]
+    {
         assert!(md.contains(col), "comparison.md has no column {col}:\n{md}");
     }
     assert!(read(&out.join("runs.csv")).lines().count() == 7);
@@ -642,6 +650,10 @@ fn the_reproduction_driver_runs_skips_and_resumes() {
     let text = String::from_utf8_lossy(&dry.stdout);
     assert!(dry.status.success() && text.contains("mpirun -np 64") && text.contains("-var L 120"), "{text}");
     assert!(text.contains("-var held_loads partial") && text.contains("16755 LB steps per lap"), "{text}");
-    let bad = Command::new("bash").current_dir(ROOT).arg("lammps-inputs/paper_run.sh").env("MODE", "half").output().unwrap();
-    assert!(!bad.status.success() && String::from_utf8_lossy(&bad.stderr).contains("MODE must be whole or partial, not half"));
+    let bad =
+        Command::new("bash").current_dir(ROOT).arg("lammps-inputs/paper_run.sh").env("MODE", "half").output().unwrap();
+    assert!(
+        !bad.status.success()
+            && String::from_utf8_lossy(&bad.stderr).contains("MODE must be whole or partial, not half")
+    );
 }

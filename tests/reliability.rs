@@ -312,3 +312,37 @@ fn a_sphere_shrunk_below_2_dx_during_a_run_stops_all_ranks() {
         assert!(run.text.contains("is 0.475 across at step 150, less than 2 dx"), "{}", run.text);
     }
 }
+
+/// The lattice is split over the ranks at the fix's first setup, along the sub-domains then
+/// (so `balance` before the first run is followed). Sub-domains that move later would put
+/// spheres where their rank has no fluid: `balance` between runs is refused at the next setup,
+/// `fix balance` at the first coupling after it moves a cut, on every rank (no hang), and
+/// `comm_style tiled` at init.
+#[test]
+fn load_balancing_that_moves_the_subdomains_is_refused() {
+    let split = |body: &str, atoms: &[[f64; 3]]| {
+        lb_input(6.0, atoms, "", body).replace("region box", "processors 2 1 1\nregion box")
+    };
+    let before = run_lammps(&scratch("balance_before"), 2, &split("balance 1.0 x 0.375\nrun 20", &TWO), &[]);
+    assert!(before.ok, "balance before the first run is followed\n{}", before.text);
+    fails_with(
+        "balance_between",
+        2,
+        &split("run 10\nbalance 1.0 x 0.375\nrun 10", &TWO),
+        "cannot follow sub-domains that moved since the fluid was built (balance, fix balance)",
+    );
+    // fix balance splits the two spheres at its setup (before the fix's: followed); then the
+    // second crosses the cut, and fix balance moves the cut during the run
+    let lopsided = [[1.2, 3.0, 0.5], [2.1, 1.9, 0.5]];
+    let run = fails_with(
+        "fix_balance",
+        2,
+        &split(
+            "fix bal all balance 20 1.05 shift x 5 1.05\ngroup second id 2\nvelocity second set -10 0 0\nrun 300",
+            &lopsided,
+        ),
+        "cannot follow sub-domains that moved at step ",
+    );
+    assert!(run.text.contains("balance before the fix's first run"), "{}", run.text);
+    fails_with("tiled", 0, &lb_input(6.0, &TWO, "", "comm_style tiled\nrun 10"), "requires comm_style brick");
+}

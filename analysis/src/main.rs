@@ -264,7 +264,11 @@ fn run(cmd: Command) -> Result<(), String> {
             }
             check_cells(rmax / dr, "a histogram", &format!("--rmax {rmax} and --dr {dr}"))?;
             if map.is_some() {
-                check_cells((2.0 * map_rmax / map_bin).powi(2), "a map", &format!("--map-rmax {map_rmax} and --map-bin {map_bin}"))?;
+                check_cells(
+                    (2.0 * map_rmax / map_bin).powi(2),
+                    "a map",
+                    &format!("--map-rmax {map_rmax} and --map-bin {map_bin}"),
+                )?;
             }
             let f = read_step(&dump, step)?;
             let mut t = Table::new("r,g");

@@ -168,7 +168,10 @@ fn report_draws_every_figure_of_a_run_directory() {
     let o = bin().args(["report", sweep.to_str().unwrap(), "--snapshots", "2"]).output().unwrap();
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let warn = String::from_utf8_lossy(&o.stderr);
-    assert!(warn.contains("re5_truncated/particles.dump: the last frame (from line ") && warn.contains("skipped"), "{warn}");
+    assert!(
+        warn.contains("re5_truncated/particles.dump: the last frame (from line ") && warn.contains("skipped"),
+        "{warn}"
+    );
     let idx = std::fs::read_to_string(sweep.join("report/index.md")).unwrap();
     for stem in ["sweep_mean_z", "sweep_cycle_rank", "sweep_modulus", "sweep_largest_fraction"] {
         assert!(idx.contains(&format!("({stem}.png)")), "sweep index lacks {stem}");
@@ -248,9 +251,8 @@ fn report_compares_the_modes_with_the_papers_numbers() {
     for (name, protocol, held, seed, later) in runs {
         let d = base.join(name);
         std::fs::create_dir_all(&d).unwrap();
-        let info = format!(
-            "protocol {protocol}\nRe 0.1\nomega 0.5\ndt 0.001\ntb 2.0\nseed {seed}\nheld_loads {held}\n"
-        );
+        let info =
+            format!("protocol {protocol}\nRe 0.1\nomega 0.5\ndt 0.001\ntb 2.0\nseed {seed}\nheld_loads {held}\n");
         std::fs::write(d.join("run_info.txt"), info).unwrap();
         std::fs::write(d.join("wall_seconds.txt"), "12 laps 1 resume none\n30 laps 2 resume x\n").unwrap();
         let mut frames = vec![frame(apart.clone(), l), frame(later.clone(), l), frame(later.clone(), l)];
@@ -261,12 +263,14 @@ fn report_compares_the_modes_with_the_papers_numbers() {
     run_ok(&["report", base.to_str().unwrap(), "--snapshots", "2"]);
     let md = std::fs::read_to_string(base.join("report/comparison.md")).unwrap();
     let row = |what: &str| -> Vec<String> {
-        let line = md.lines().find(|l| l.starts_with(&format!("| {what}"))).unwrap_or_else(|| panic!("no row {what}:\n{md}"));
+        let line =
+            md.lines().find(|l| l.starts_with(&format!("| {what}"))).unwrap_or_else(|| panic!("no row {what}:\n{md}"));
         line.split(" | ").map(|c| c.trim_matches(|ch| ch == '|' || ch == ' ').to_string()).collect()
     };
     let header = md.lines().find(|l| l.starts_with("| observable")).unwrap();
     assert!(
-        header.contains("partial Re 0.1 (2 seeds)") && header.contains("whole Re 0.1 (1 seed)")
+        header.contains("partial Re 0.1 (2 seeds)")
+            && header.contains("whole Re 0.1 (1 seed)")
             && header.contains("colloidal gel (1 seed)"),
         "{header}"
     );
@@ -280,7 +284,10 @@ fn report_compares_the_modes_with_the_papers_numbers() {
     let wall = row("Run length reached");
     assert_eq!(wall[2], "1.0 (1.0-1.0); 42 (42-42) s", "{wall:?}");
     // whole did not percolate: its structure beside partial's at its bonds per sphere (1/6)
-    assert!(md.contains("### At equal bonds per sphere: whole Re 0.1 (1 seed) at its end (0.167 bonds per sphere)"), "{md}");
+    assert!(
+        md.contains("### At equal bonds per sphere: whole Re 0.1 (1 seed) at its end (0.167 bonds per sphere)"),
+        "{md}"
+    );
     // the figures overlay the groups, one series each
     let csv = std::fs::read_to_string(base.join("report/largest_fraction.csv")).unwrap();
     for label in ["partial Re 0.1 (2 seeds)", "whole Re 0.1 (1 seed)"] {
@@ -324,7 +331,9 @@ fn nonsense_options_are_refused_with_the_option_named() {
     assert_eq!(run_ok(&["frames", dir.to_str().unwrap()]), run_ok(&["frames", &dump]));
     let empty = tmp("cli_ranges_empty");
     let o = bin().args(["frames", empty.to_str().unwrap()]).output().unwrap();
-    assert!(String::from_utf8_lossy(&o.stderr).contains("is a directory without particles.dump[.gz]: pass the dump file"));
+    assert!(
+        String::from_utf8_lossy(&o.stderr).contains("is a directory without particles.dump[.gz]: pass the dump file")
+    );
     // a word where a number belongs, in a column no subcommand reads
     let text = std::fs::read_to_string(&dump).unwrap();
     let first_atom = text.lines().position(|l| l.starts_with("ITEM: ATOMS")).unwrap() + 1;

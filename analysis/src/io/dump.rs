@@ -332,7 +332,10 @@ pub fn read_step(path: &str, step: Option<i64>) -> Result<Frame, String> {
         if last.is_none() {
             return Err(e);
         }
-        eprintln!("WARNING: {}: the last frame (from line {line}) is incomplete, a dump still being written: skipped", reader.path);
+        eprintln!(
+            "WARNING: {}: the last frame (from line {line}) is incomplete, a dump still being written: skipped",
+            reader.path
+        );
     }
     match (step, last) {
         (None, Some(f)) => Ok(f),
@@ -411,7 +414,9 @@ pub fn for_each_frame(
         if count == 0 {
             return Err(e);
         }
-        eprintln!("WARNING: {path}: the last frame (from line {line}) is incomplete, a dump still being written: skipped");
+        eprintln!(
+            "WARNING: {path}: the last frame (from line {line}) is incomplete, a dump still being written: skipped"
+        );
     }
     if count == 0 {
         return Err(format!("{path} line 1: no frames in the dump (empty file)"));

@@ -6,9 +6,9 @@ use crate::io::dump::{for_each_frame, Frame};
 use crate::io::run_info::{RunInfo, TimeAxis};
 use crate::network::{angles, stats};
 use crate::plot::{heat_map, line_plot, line_plot_with_legend, snapshot, LinePlot, Series};
-use plotters::prelude::SeriesLabelPosition as Legend;
 use crate::structure::{gr, sk};
 use crate::table::Table;
+use plotters::prelude::SeriesLabelPosition as Legend;
 use std::path::Path;
 
 /// Evenly spaced frame indices (first and last included), at most `n`.
@@ -209,7 +209,8 @@ fn dump_figures(dump: &str, out: &Path, opts: &Options, axis: &TimeAxis, index: 
                     // slope 2 through the first lag, slope 1 through the last: each where it applies
                     s.push(Series::guide("slope 2 (ballistic)", vec![(l0, m0), (l1, m0 * (l1 / l0).powi(2))]));
                     s.push(
-                        Series::guide("slope 1 (diffusive)", vec![(l0, m1 * (l0 / l1)), (l1, m1)]).coloured((200, 60, 40)),
+                        Series::guide("slope 1 (diffusive)", vec![(l0, m1 * (l0 / l1)), (l1, m1)])
+                            .coloured((200, 60, 40)),
                     );
                 }
                 line_plot(
@@ -501,7 +502,9 @@ fn spectrum_figure(
         }
         if e.iter().all(|p| p.1 <= 0.0) {
             // a fluid at rest (the slice at step 0): nothing for a log axis, and no legend entry
-            index.notes.push(format!("spectrum at {tl} = {}: the fluid is at rest, so not drawn", fmt_t(axis.time(*step))));
+            index
+                .notes
+                .push(format!("spectrum at {tl} = {}: the fluid is at rest, so not drawn", fmt_t(axis.time(*step))));
             continue;
         }
         s.push(Series::line(format!("{tl} = {}", fmt_t(axis.time(*step))), e));

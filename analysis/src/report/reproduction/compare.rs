@@ -20,7 +20,8 @@ fn msd_slopes(r: &RunData) -> [f64; 3] {
     let (lo, hi) = (pts[0].0.ln(), pts[pts.len() - 1].0.ln());
     let third = |k: f64| -> f64 {
         let (a, b) = (lo + k * (hi - lo) / 3.0, lo + (k + 1.0) * (hi - lo) / 3.0);
-        let sel: Vec<(f64, f64)> = pts.iter().cloned().filter(|p| p.0.ln() >= a - 1e-12 && p.0.ln() <= b + 1e-12).collect();
+        let sel: Vec<(f64, f64)> =
+            pts.iter().cloned().filter(|p| p.0.ln() >= a - 1e-12 && p.0.ln() <= b + 1e-12).collect();
         loglog_slope(&sel)
     };
     [third(0.0), third(1.0), third(2.0)]
@@ -189,7 +190,10 @@ fn modulus_exponent(groups: &[Group]) -> String {
         v
     });
     if distinct.len() < 2 {
-        format!("not measured: moduli at {} Re value(s) (partial runs that percolated and were sheared)", distinct.len())
+        format!(
+            "not measured: moduli at {} Re value(s) (partial runs that percolated and were sheared)",
+            distinct.len()
+        )
     } else {
         format!("{:.2} over Re = {distinct:?}", loglog_slope(&pts))
     }
@@ -204,7 +208,10 @@ fn equal_bonds(groups: &[Group]) -> String {
         let b = each(w, |r| r.last().bonds_per_sphere);
         let bm = b.iter().sum::<f64>() / b.len().max(1) as f64;
         if bm <= 0.0 {
-            s += &format!("\n{} formed no bond by its end: no structure to compare at equal bonds per sphere.\n", w.label());
+            s += &format!(
+                "\n{} formed no bond by its end: no structure to compare at equal bonds per sphere.\n",
+                w.label()
+            );
             continue;
         }
         let frames_w: Vec<&FramePoint> = w.runs.iter().map(|r| r.last()).collect();
@@ -250,8 +257,7 @@ pub fn comparison_markdown(groups: &[Group]) -> String {
             "Runs: L = {:.0} d, N = {}; each cell is the mean over the group's seeds with their range in brackets; \
              times are omega t (the colloidal gel's t / t_B). Bonds: surface gap below the bond gap. \
              partial = held loads partial (the released LAMMPS-LBM-PSM's), whole = the paper's stated model.\n\n",
-            r.box_side,
-            r.n
+            r.box_side, r.n
         );
     }
     s += "| observable (figure) | paper |";

@@ -202,11 +202,8 @@ pub fn read(dir: &Path, bond_gap: f64) -> Result<RunData, String> {
         Ok(())
     })?;
     let sk_last = sk::radial(&sk::sk_grid(&last, 10.0 / d));
-    let clusters_clockwise = if rot.is_empty() {
-        None
-    } else {
-        Some(rot.iter().filter(|r| r.1 < 0.0).count() as f64 / rot.len() as f64)
-    };
+    let clusters_clockwise =
+        if rot.is_empty() { None } else { Some(rot.iter().filter(|r| r.1 < 0.0).count() as f64 / rot.len() as f64) };
     let mut spectrum = Vec::new();
     for (step, p) in super::super::find_slices(dir) {
         let sl = crate::io::slice::read_slice(&p.to_string_lossy())?;

@@ -71,9 +71,7 @@ fn per_group(groups: &[Group], value: fn(&FramePoint) -> f64) -> Vec<Series> {
 fn mean_curve(g: &Group, curve: impl Fn(&RunData) -> Vec<(f64, f64)>) -> Vec<(f64, f64)> {
     let curves: Vec<Vec<(f64, f64)>> = g.runs.iter().map(|r| curve(r)).filter(|c| !c.is_empty()).collect();
     let Some(n) = curves.iter().map(Vec::len).min() else { return vec![] };
-    (0..n)
-        .map(|i| (curves[0][i].0, curves.iter().map(|c| c[i].1).sum::<f64>() / curves.len() as f64))
-        .collect()
+    (0..n).map(|i| (curves[0][i].0, curves.iter().map(|c| c[i].1).sum::<f64>() / curves.len() as f64)).collect()
 }
 
 pub fn draw(groups: &[Group], out: &Path, index: &mut Index) -> Result<(), String> {
@@ -82,9 +80,23 @@ pub fn draw(groups: &[Group], out: &Path, index: &mut Index) -> Result<(), Strin
         ("3c", "largest_fraction", "Largest cluster N_lc / N", "N_lc / N", |f| f.stats.largest_fraction, UpperLeft),
         ("3c", "bonds_per_sphere", "Bonds per sphere", "bonds / N", |f| f.bonds_per_sphere, UpperLeft),
         ("2a", "chirality", "Structural chirality", "<sin 2a> over bonds", |f| f.stats.chirality, UpperRight),
-        ("2f, 3d", "monomer_fraction", "Monomers (Z = 0)", "fraction of spheres", |f| f.stats.monomer_fraction, UpperRight),
+        (
+            "2f, 3d",
+            "monomer_fraction",
+            "Monomers (Z = 0)",
+            "fraction of spheres",
+            |f| f.stats.monomer_fraction,
+            UpperRight,
+        ),
         ("3d", "mean_z", "Mean coordination <Z>", "<Z>", |f| f.stats.mean_z, UpperLeft),
-        ("3d", "branching", "Branching points (Z >= 3)", "fraction of spheres", |f| f.stats.branching_fraction, UpperLeft),
+        (
+            "3d",
+            "branching",
+            "Branching points (Z >= 3)",
+            "fraction of spheres",
+            |f| f.stats.branching_fraction,
+            UpperLeft,
+        ),
         ("4d", "cycle_rank", "Cycle rank (loops per sphere)", "loops / N", |f| f.stats.cycle_rank, UpperLeft),
         ("2a", "mean_cluster", "Mean cluster size (clusters of 2 or more)", "spheres", |f| f.mean_cluster, UpperLeft),
     ];
@@ -125,14 +137,30 @@ pub fn draw(groups: &[Group], out: &Path, index: &mut Index) -> Result<(), Strin
     // xi (2h), the fluid spectrum (2g)
     let spinners = || groups.iter().filter(|g| g.mode != Mode::Colloid);
     let xi = spinners().map(|g| Series::markers(g.label(), mean_curve(g, |r| r.xi.clone())).coloured(g.colour));
-    time_figure("2h", "xi", "Length xi = 2 pi / k_peak of S(k)", "xi (d)", UpperRight).draw(out, xi.collect(), index)?;
-    let kp = spinners()
-        .map(|g| Series::markers(g.label(), mean_curve(g, |r| r.spectrum.iter().map(|s| (s.0, s.1)).collect())).coloured(g.colour));
-    time_figure("2g", "spectrum_peak", "Peak of the fluid energy spectrum", "k_peak (1/d)", UpperRight)
-        .draw(out, kp.collect(), index)?;
-    let en = spinners()
-        .map(|g| Series::line(g.label(), mean_curve(g, |r| r.spectrum.iter().map(|s| (s.0, s.2)).collect())).coloured(g.colour));
-    let mut f = time_figure("2g", "spectrum_energy", "Fluid kinetic energy at z = 0.5 d (sum of E(k) dk)", "energy", UpperRight);
+    time_figure("2h", "xi", "Length xi = 2 pi / k_peak of S(k)", "xi (d)", UpperRight).draw(
+        out,
+        xi.collect(),
+        index,
+    )?;
+    let kp = spinners().map(|g| {
+        Series::markers(g.label(), mean_curve(g, |r| r.spectrum.iter().map(|s| (s.0, s.1)).collect()))
+            .coloured(g.colour)
+    });
+    time_figure("2g", "spectrum_peak", "Peak of the fluid energy spectrum", "k_peak (1/d)", UpperRight).draw(
+        out,
+        kp.collect(),
+        index,
+    )?;
+    let en = spinners().map(|g| {
+        Series::line(g.label(), mean_curve(g, |r| r.spectrum.iter().map(|s| (s.0, s.2)).collect())).coloured(g.colour)
+    });
+    let mut f = time_figure(
+        "2g",
+        "spectrum_energy",
+        "Fluid kinetic energy at z = 0.5 d (sum of E(k) dk)",
+        "energy",
+        UpperRight,
+    );
     f.logy = true;
     f.draw(out, en.collect(), index)?;
 
@@ -154,7 +182,13 @@ pub fn draw(groups: &[Group], out: &Path, index: &mut Index) -> Result<(), Strin
             Series::markers("branching (Z >= 3)", at(|f| f.stats.branching_fraction)),
             Series::markers("monomers (Z = 0)", at(|f| f.stats.monomer_fraction)),
         ];
-        let mut f = time_figure("3d", "re_dependence", &format!("partial: network at omega t = {t:.1} against Re"), "<Z> / fraction", UpperLeft);
+        let mut f = time_figure(
+            "3d",
+            "re_dependence",
+            &format!("partial: network at omega t = {t:.1} against Re"),
+            "<Z> / fraction",
+            UpperLeft,
+        );
         (f.xlabel, f.logx) = ("Re".into(), true);
         f.draw(out, series, index)?;
     }
@@ -172,7 +206,9 @@ pub fn draw(groups: &[Group], out: &Path, index: &mut Index) -> Result<(), Strin
         }
     }
     if by_re.is_empty() {
-        index.notes.push("no rheology/stress.csv in any run: no Figs. 4b-d (reproduce.sh shears the gels that percolated)".into());
+        index.notes.push(
+            "no rheology/stress.csv in any run: no Figs. 4b-d (reproduce.sh shears the gels that percolated)".into(),
+        );
     } else {
         let s = |v: &[(String, f64, f64, (u8, u8, u8))]| -> Vec<Series> {
             v.iter().map(|(l, x, y, c)| Series::markers(l.clone(), vec![(*x, *y)]).coloured(*c)).collect()
@@ -180,7 +216,13 @@ pub fn draw(groups: &[Group], out: &Path, index: &mut Index) -> Result<(), Strin
         let mut f = time_figure("4c", "modulus_re", "Shear modulus G against Re", "G (stress units)", UpperLeft);
         f.xlabel = "Re".into();
         f.draw(out, s(&by_re), index)?;
-        let mut f = time_figure("4d", "modulus_cycle_rank", "Shear modulus G against the cycle rank", "G (stress units)", UpperLeft);
+        let mut f = time_figure(
+            "4d",
+            "modulus_cycle_rank",
+            "Shear modulus G against the cycle rank",
+            "G (stress units)",
+            UpperLeft,
+        );
         f.xlabel = "cycle rank of the gel (loops / N)".into();
         f.draw(out, s(&by_loops), index)?;
     }

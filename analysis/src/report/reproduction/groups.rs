@@ -47,9 +47,7 @@ pub fn group(runs: &[RunData]) -> Vec<Group<'_>> {
             None => groups.push(Group { mode: r.mode, re: key_re, runs: vec![r], colour: (0, 0, 0) }),
         }
     }
-    groups.sort_by(|a, b| {
-        a.mode.cmp(&b.mode).then(b.runs.len().cmp(&a.runs.len())).then(a.re.total_cmp(&b.re))
-    });
+    groups.sort_by(|a, b| a.mode.cmp(&b.mode).then(b.runs.len().cmp(&a.runs.len())).then(a.re.total_cmp(&b.re)));
     let mut rank = std::collections::BTreeMap::<Mode, usize>::new();
     for g in &mut groups {
         let k = rank.entry(g.mode).or_default();

@@ -1,6 +1,9 @@
 //! A sphere in a periodic cubic array (lattice units): drag against Sangani & Acrivos (1982) and
-//! torque against Hofmann et al. (1999), at d = 4 and d = 8 nodes. The error at d = 4 is of
-//! order 10% (the paper's resolution), smaller at d = 8; both are printed.
+//! torque against Hofmann et al. (1999), at d = 4 and d = 8 nodes, and the momentum balance of
+//! the forced array. Measured (docs/RESULTS.md): drag -0.6% at d = 4 and +1.4% at d = 8, torque
+//! +4.5% and +4.7% (the partially covered nodes make the sphere a little large at tau = 0.68;
+//! neither error shrinks from d = 4 to 8 at this chi). Tolerances are about 2.5 times the
+//! measured error (drag) and a band of +-1.5% about the systematic excess (torque).
 
 use lbspinner::decomposition::LocalTransport;
 use lbspinner::fluid::{velocity_field, Collision, LbFluid};
@@ -63,8 +66,18 @@ fn drag_error(d: usize, solid: SolidOperator, weighting: Weighting) -> f64 {
     let expect = sangani_acrivos(0.25);
     let err = (k - expect) / expect;
     println!("drag d = {d} {solid:?} {weighting:?}: K = {k:.4} vs Sangani-Acrivos {expect} ({:+.1}%)", 100.0 * err);
-    // momentum balance: at steady state the sphere takes all the momentum the body force puts in
-    assert!(force[0] > 0.0, "drag must push the sphere along the flow");
+    // momentum balance: at steady state the sphere takes all the momentum the body force puts
+    // in, g per fluid node and less on the covered ones (weighted by 1 - B): between g (N - V)
+    // and g N for N nodes of unit density, V the sphere's volume (measured: 0.9973 and 0.9955
+    // g N at d = 4 and 8, with V = 0.0082 N)
+    let n = lbspinner::fluid::total_mass(&fl.grid, &fl.f);
+    let v = PI / 6.0 * (d as f64).powi(3);
+    let share = force[0] / (g * n);
+    println!("momentum d = {d}: F / (g N) = {share:.5} (bounds {:.5} and 1)", 1.0 - v / n);
+    // (the default operator; non-equilibrium bounce-back's exchange is not conservative: 0.9913)
+    if solid == SolidOperator::Superposition {
+        assert!(share > 1.0 - v / n && share < 1.0, "d = {d}: the sphere takes {share} g N");
+    }
     err
 }
 
@@ -92,9 +105,9 @@ fn torque_error(d: usize, solid: SolidOperator, weighting: Weighting) -> f64 {
 /// + eps f_solid), and the default of fix lb/spinner.
 #[test]
 fn drag_on_a_periodic_array_of_spheres() {
-    for d in [4, 8] {
+    for (d, tolerance) in [(4, 0.015), (8, 0.035)] {
         let e = drag_error(d, SolidOperator::Superposition, Weighting::SolidFraction);
-        assert!(e.abs() < 0.10, "d = {d}: {:.1}%", 100.0 * e);
+        assert!(e.abs() < tolerance, "d = {d}: {:.2}% (measured -0.6% at d = 4, +1.4% at d = 8)", 100.0 * e);
     }
 }
 
@@ -102,7 +115,7 @@ fn drag_on_a_periodic_array_of_spheres() {
 fn torque_on_a_rotating_sphere() {
     for d in [4, 8] {
         let e = torque_error(d, SolidOperator::Superposition, Weighting::SolidFraction);
-        assert!(e.abs() < 0.10, "d = {d}: {:.1}%", 100.0 * e);
+        assert!((e - 0.046).abs() < 0.015, "d = {d}: {:.2}% (measured +4.5% at d = 4, +4.7% at d = 8)", 100.0 * e);
     }
 }
 

@@ -120,7 +120,10 @@ fn rows() -> Vec<(&'static str, &'static str, Cell)> {
                 let sd = (v.iter().map(|x| (x - m).powi(2)).sum::<f64>() / v.len().max(1) as f64).sqrt();
                 (m, sd / m)
             };
-            format!("{} d, spread {}", stat(&each(g, |r| cv(r).0), 2), stat(&each(g, |r| cv(r).1), 2))
+            // a peak at the smallest wavevectors is the box, not a structure
+            let boxed = g.runs.iter().all(|r| r.xi.iter().all(|p| p.1 >= 0.45 * r.box_side));
+            let note = if boxed { " (at the box scale in every frame: no structure length)" } else { "" };
+            format!("{} d, spread {}{note}", stat(&each(g, |r| cv(r).0), 2), stat(&each(g, |r| cv(r).1), 2))
         }),
         ("Bond order, the modulus of <exp 2i theta> over the last frame's bonds (isotropic: about 1/sqrt(bonds)) (Fig. 3a)", "isotropic g(r), S(k)", |g, _| {
             format!("{} (1/sqrt(bonds) {})", stat(&each(g, |r| r.bond_order.0), 3), stat(&each(g, |r| r.bond_order.1), 3))

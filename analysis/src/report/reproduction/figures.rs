@@ -101,7 +101,12 @@ pub fn draw(groups: &[Group], out: &Path, index: &mut Index) -> Result<(), Strin
         ("2a", "mean_cluster", "Mean cluster size (clusters of 2 or more)", "spheres", |f| f.mean_cluster, UpperLeft),
     ];
     for (fig, stem, title, ylabel, value, legend) in timelines {
-        time_figure(fig, stem, title, ylabel, legend).draw(out, per_group(groups, value), index)?;
+        let mut series = per_group(groups, value);
+        if stem == "largest_fraction" {
+            // the paper's number beside the runs'
+            series.push(Series::guide("paper: percolation near omega t = 60 (Re 0.1)", vec![(60.0, 0.0), (60.0, 1.0)]));
+        }
+        time_figure(fig, stem, title, ylabel, legend).draw(out, series, index)?;
     }
 
     // MSD (2e): the colloidal gel's lag is in t_B
@@ -117,10 +122,12 @@ pub fn draw(groups: &[Group], out: &Path, index: &mut Index) -> Result<(), Strin
     f.draw(out, msd, index)?;
 
     // bond angles (2c) at each group's last common frame
-    let angles: Vec<Series> = groups
+    let mut angles: Vec<Series> = groups
         .iter()
         .map(|g| Series::line(g.label(), mean_curve(g, |r| r.last().angles.clone())).coloured(g.colour))
         .collect();
+    let top = angles.iter().flat_map(|s| s.points.iter().map(|p| p.1)).fold(0.0, f64::max);
+    angles.push(Series::guide("paper: peak near 140 deg", vec![(140.0, 0.0), (140.0, top)]));
     let mut f = time_figure("2c", "bond_angles", "Bond angles, last frame", "probability density (1/deg)", UpperRight);
     f.xlabel = "angle between two bonds of a sphere (deg)".into();
     f.draw(out, angles, index)?;

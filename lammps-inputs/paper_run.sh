@@ -10,7 +10,7 @@
 # Settings (environment): NP (ranks, 2), THREADS (rayon threads per rank, 1), MODE (whole or
 # partial: the ranks' own sub-domains cut the spheres, as the peer's run on NP ranks would),
 # RE (0.1), LAPS (50), SEED (12345), OUT (out/paper/<mode>), MPIRUN (mpirun), LMP, and any
-# further -var pairs as arguments (e.g. -var dump_laps 0.1).
+# further -var pairs as arguments, which win over the ones here (e.g. -var dump_laps 0.1).
 #
 # Cost: the LB sweep is bound by memory bandwidth, so the time per LB step divides by the
 # bandwidth of the ranks the lattice is split over. Measured here (docs/GELATION.md, "Cost of a
@@ -42,9 +42,10 @@ awk -v re="$RE" -v laps="$LAPS" -v cores=$((NP * THREADS)) 'BEGIN {
 
 resume=none
 [ -f "$OUT/last.restart" ] && resume=$OUT/last.restart
-cmd=(env RAYON_NUM_THREADS="$THREADS" "$MPIRUN" -np "$NP" "$LMP" -in lammps-inputs/spinner_gel.in -screen none
+# the user's -var pairs first: LAMMPS keeps the first definition of a name
+cmd=(env RAYON_NUM_THREADS="$THREADS" "$MPIRUN" -np "$NP" "$LMP" -in lammps-inputs/spinner_gel.in -screen none "$@"
   -var L 120 -var phi 0.4 -var Re "$RE" -var laps "$LAPS" -var nevery 100 -var lubrication on
-  -var held_loads "$MODE" -var seed "$SEED" -var restart_laps 1 -var resume "$resume" -var outdir "$OUT" "$@")
+  -var held_loads "$MODE" -var seed "$SEED" -var restart_laps 1 -var resume "$resume" -var outdir "$OUT")
 echo "paper_run.sh: ${cmd[*]}"
 [ -n "${DRY:-}" ] && exit 0
 [ -x "$LMP" ] || { echo "paper_run.sh: no $LMP: build first (bash scripts/setup.sh; cargo build --release --bins)" >&2; exit 1; }

@@ -42,6 +42,18 @@ fn run_input(input: &str, np: usize, vars: &[(&str, String)]) -> Out {
     Out { ok: out.status.success(), code: out.status.code(), text }
 }
 
+/// As `run_input` on one rank, with LAMMPS's screen output in `text`.
+fn run_input_on_screen(input: &str, vars: &[(&str, String)]) -> Out {
+    let mut cmd = Command::new(lmp());
+    cmd.current_dir(ROOT).env("RAYON_NUM_THREADS", "1").args(["-in", &format!("lammps-inputs/{input}"), "-log", "none"]);
+    for (k, val) in vars {
+        cmd.args(["-var", k, val]);
+    }
+    let out = cmd.output().expect("failed to start lmp_spinner");
+    let text = format!("{}\n{}", String::from_utf8_lossy(&out.stdout), String::from_utf8_lossy(&out.stderr));
+    Out { ok: out.status.success(), code: out.status.code(), text }
+}
+
 fn v(name: &str, value: impl ToString) -> (&str, String) {
     (name, value.to_string())
 }
@@ -458,7 +470,7 @@ type BadCase<'a> = (&'a str, Vec<(&'a str, String)>, &'a str);
 fn bad_protocol_variables_stop_the_run_with_a_message_naming_them() {
     let base = scratch_dir("bad");
     let need = "ERROR: spinner_gel.in: need L >= 4, 0 < phi < 0.9 with at least 2 spheres";
-    let cases: [BadCase; 14] = [
+    let cases: [BadCase; 26] = [
         ("spinner_gel.in", vec![v("L", 1)], "(L = 1, phi = 0.4"),
         ("spinner_gel.in", vec![v("L", 2)], "(L = 2, phi = 0.4"),
         ("spinner_gel.in", vec![v("phi", 0.95)], "phi = 0.95, Re"),
@@ -477,11 +489,25 @@ fn bad_protocol_variables_stop_the_run_with_a_message_naming_them() {
             "ERROR: rheology.in: gel_format must be data or restart, not xyz",
         ),
         ("rheology.in", vec![v("gdot", -1)], "gdot = -1"),
+        ("spinner_gel.in", vec![v("restart_laps", -1)], "restart_laps = -1)"),
+        ("colloid_gel.in", vec![v("restart_tb", -1)], "restart_tb = -1"),
+        ("counter_spinners.in", vec![v("L", 1)], "L = 1, h = 3"),
+        ("counter_spinners.in", vec![v("nevery", 0)], "nevery = 0)"),
+        ("spinner_pair.in", vec![v("gap", -1)], "ERROR: spinner_pair.in: need L >= 4"),
+        ("spinner_pair.in", vec![v("nevery", 2.5)], "nevery = 2.5"),
+        ("single_spinner.in", vec![v("steps", 0)], "ERROR: single_spinner.in: need L >= 2"),
+        ("single_spinner.in", vec![v("h", 1)], "h = 1, steps"),
+        ("lubrication_check.in", vec![v("mode", "spin")], "mode must be normal, sliding or rotation, not spin"),
+        ("lubrication_check.in", vec![v("lub", 3)], "(lub = 3, gap"),
+        ("lubrication_check.in", vec![v("gap", 0)], "gap = 0, steps"),
+        ("dem_cost.in", vec![v("nrun", 0)], "ERROR: dem_cost.in: need nrun a whole number >= 1 (nrun = 0)"),
     ];
     for (i, (input, vars, msg)) in cases.iter().enumerate() {
         let mut vars = vars.clone();
         vars.push(v("outdir", path(&base.join(i.to_string()))));
-        let r = run_input(input, 0, &vars);
+        // the inputs without a log of their own print their errors to the screen
+        let screen = ["single_spinner.in", "lubrication_check.in", "dem_cost.in"].contains(input);
+        let r = if screen { run_input_on_screen(input, &vars) } else { run_input(input, 0, &vars) };
         let log = std::fs::read_to_string(base.join(i.to_string()).join("log.lammps")).unwrap_or_default();
         let r = Out { text: format!("{}\n{log}", r.text), ..r };
         assert!(!r.ok && r.code == Some(1), "{input} {vars:?}: status {:?}\n{}", r.code, r.text);

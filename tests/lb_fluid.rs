@@ -78,21 +78,25 @@ fn mass_is_conserved_with_walls_and_moving_spheres() {
     }
 }
 
-/// Poiseuille flow u(z) = g z (h - z) / (2 nu), z measured from the bottom wall. Half-way
-/// bounce-back is exact at tau = 1/2 + sqrt(3)/4 and second-order accurate otherwise.
+/// Poiseuille flow u(z) = g z (h - z) / (2 nu), z measured from the bottom wall. With BGK,
+/// half-way bounce-back and Guo's forcing the lattice profile is that parabola shifted by a
+/// uniform slip, g (16 (tau - 1/2)^2 - 3) / (24 nu) in lattice units (zero at tau = 1/2 +
+/// sqrt(3)/4): measured to within 1.4e-10 of u_max at tau 0.68 (the steady-state criterion),
+/// asserted to 1e-9.
 #[test]
 fn poiseuille_between_the_walls() {
     let h = 16usize;
     let g = 1e-6;
-    for (tau, tol) in [(0.5 + 3f64.sqrt() / 4.0, 1e-6), (0.68, 0.02), (1.2, 0.02)] {
+    for tau in [0.5 + 3f64.sqrt() / 4.0, 0.68, 1.2] {
         let nu = (tau - 0.5) / 3.0;
         let mut fluid = LbFluid::new(Grid::single([2, 2, h], walls([0.0; 2])), collision(tau, [g, 0.0, 0.0]));
         run_steady(&mut fluid, 200, 200_000, 1e-10);
         let u_max = g * (h * h) as f64 / (8.0 * nu);
+        let slip = g * (16.0 * (tau - 0.5).powi(2) - 3.0) / (24.0 * nu);
         for (k, u) in profile(&fluid).iter().enumerate() {
             let z = k as f64 + 0.5;
-            let exact = g * z * (h as f64 - z) / (2.0 * nu);
-            assert!((u - exact).abs() < tol * u_max, "tau {tau}, z {z}: {u} vs {exact}");
+            let exact = g * z * (h as f64 - z) / (2.0 * nu) + slip;
+            assert!((u - exact).abs() < 1e-9 * u_max, "tau {tau}, z {z}: {u} vs {exact} (slip {slip})");
         }
     }
 }

@@ -108,7 +108,7 @@ fn spinner_alpha_in_single_precision() {
 /// The fluid mass over 1e5 LB steps with a spinning sphere stirring it between the walls. Each
 /// stored value is rounded to nearest, so the mass performs a random walk of about
 /// sqrt(steps * 19 * nodes) * 2^-25 * |f_i - w_i| ~ 1e-11 of the mass here; double precision
-/// drifts by round-off of f_i itself (1e-13). Single must stay within 1e-9 of the start.
+/// drifts by round-off of f_i itself (1e-13). Measured 9.9e-11 (2026-12-22); asserted below 3e-10.
 #[test]
 fn mass_over_1e5_steps_in_single_precision() {
     let grid = Grid::single([12, 12, 8], walls());
@@ -123,7 +123,7 @@ fn mass_over_1e5_steps_in_single_precision() {
     let m1 = total_mass(&fluid.grid, &fluid.f);
     let drift = relative(m1, m0);
     println!("single-precision mass drift over 1e5 steps: {drift:.3e}");
-    assert!(drift < 1e-9, "mass {m0} -> {m1}");
+    assert!(drift < 3e-10, "mass {m0} -> {m1}: drift {drift:.3e}");
     let stirred = velocity_field(&fluid.grid, &fluid.f, &fluid.collision).iter().any(|(_, u)| u[1].abs() > 1e-5);
     assert!(stirred);
 }

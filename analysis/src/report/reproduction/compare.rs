@@ -157,7 +157,7 @@ fn rows() -> Vec<(&'static str, &'static str, Cell)> {
         }),
         ("Shear modulus G+ / G- of the gel, fitted for strains below 0.01 (Fig. 4b)", "G+ = G- within the scatter", |g, _| {
             let of = |d: &str| each(g, |r| r.moduli.iter().find(|m| m.0 == d).map_or(f64::NAN, |m| m.1));
-            let (p, m) = (of("plus_x"), of("minus_x"));
+            let (p, m) = (of("+x"), of("-x")); // rheology.in's directions
             if p.iter().chain(&m).all(|x| !x.is_finite()) {
                 "no gel sheared (no percolated run)".into()
             } else {

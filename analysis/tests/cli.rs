@@ -260,8 +260,16 @@ fn report_compares_the_modes_with_the_papers_numbers() {
         frames[2].step = 2000;
         write_dump(&d.join("particles.dump"), &frames);
     }
+    // one sheared gel: G+ = 2, G- = 2.4 (rheology.in's stress.csv in RUNDIR/rheology)
+    std::fs::create_dir_all(base.join("partial_s1/rheology")).unwrap();
+    std::fs::write(
+        base.join("partial_s1/rheology/stress.csv"),
+        "direction,strain,sigma_xy\n+x,0,0\n+x,0.005,0.01\n-x,0,0\n-x,-0.005,-0.012\n",
+    )
+    .unwrap();
     run_ok(&["report", base.to_str().unwrap(), "--snapshots", "2"]);
     let md = std::fs::read_to_string(base.join("report/comparison.md")).unwrap();
+
     let row = |what: &str| -> Vec<String> {
         let line =
             md.lines().find(|l| l.starts_with(&format!("| {what}"))).unwrap_or_else(|| panic!("no row {what}:\n{md}"));
@@ -281,6 +289,9 @@ fn report_compares_the_modes_with_the_papers_numbers() {
     assert_eq!(perc[4], "none by t / t_B = 1.0: N_lc/N 0.333, bonds per sphere 0.167", "{perc:?}");
     let mono = row("Monomers (Z = 0) at the end");
     assert_eq!((mono[2].as_str(), mono[3].as_str()), ("0.333 (0.333-0.333)", "0.667"), "{mono:?}");
+    let g = row("Shear modulus G+ / G-");
+    assert_eq!(g[2], "2.0000 / 2.4000", "{g:?}");
+    assert_eq!(g[3], "no gel sheared (no percolated run)", "{g:?}");
     let wall = row("Run length reached");
     assert_eq!(wall[2], "1.0 (1.0-1.0); 42 (42-42) s", "{wall:?}");
     // whole did not percolate: its structure beside partial's at its bonds per sphere (1/6)

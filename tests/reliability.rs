@@ -183,7 +183,7 @@ fn restarts_that_do_not_fit_or_are_corrupt_are_refused() {
                     *byte = state as u8;
                 }
             }),
-            "restart",
+            "the fix's record in the restart file is corrupt (format version",
         ),
         ("nan", Box::new(|b, at| put(b, at + 500 * 8, f64::NAN)), "population that is NaN"),
         (
@@ -198,7 +198,8 @@ fn restarts_that_do_not_fit_or_are_corrupt_are_refused() {
             Box::new(|b, at| {
                 b.truncate(at + 2000 * 8);
             }),
-            "",
+            // LAMMPS reads the fix's record before the fix sees it, and stops
+            "Unexpected end of file while reading file",
         ),
     ];
     for (name, edit, needle) in cases {

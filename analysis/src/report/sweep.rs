@@ -4,7 +4,7 @@
 
 use super::{find_dump, Index, Options};
 use crate::io::dump::for_each_frame;
-use crate::io::run_info::{RunInfo, TimeAxis};
+use crate::io::run_info::RunInfo;
 use crate::network::stats;
 use crate::plot::{line_plot, LinePlot, Series};
 use crate::table::Table;
@@ -37,8 +37,10 @@ pub fn report_sweep(runs: &[PathBuf], out: &Path, opts: &Options, index: &mut In
     for dir in runs {
         let name = dir.file_name().map_or("run".into(), |n| n.to_string_lossy().to_string());
         let info = RunInfo::read(&dir.join("run_info.txt").to_string_lossy())?;
-        let axis = TimeAxis::from_info(Some(&info));
         let (re, phi) = (info.get_f64("Re").unwrap_or(f64::NAN), info.get_f64("phi").unwrap_or(f64::NAN));
+        if !re.is_finite() || !phi.is_finite() {
+            index.notes.push(format!("run {name}: run_info.txt gives no Re or phi, so it is not on the Re and phi axes"));
+        }
         // Each run's own report.
         let sub = out.join(&name);
         std::fs::create_dir_all(&sub).map_err(|e| format!("cannot create {}: {e}", sub.display()))?;
@@ -56,9 +58,11 @@ pub fn report_sweep(runs: &[PathBuf], out: &Path, opts: &Options, index: &mut In
             let csv = std::fs::read_to_string(sub.join("frames.csv"))
                 .map_err(|e| format!("cannot read frames.csv of {name}: {e}"))?;
             // frames.csv: step,time,... as written by the run report.
-            for line in csv.lines().skip(1) {
+            for (k, line) in csv.lines().enumerate().skip(1) {
                 let w: Vec<&str> = line.split(',').collect();
-                let (t, lf, p) = (w[1].parse().unwrap_or(f64::NAN), w[5].parse().unwrap_or(f64::NAN), w[6] == "1");
+                let bad = || format!("{}/frames.csv line {}: not a frames row: '{line}'", sub.display(), k + 1);
+                let num = |i: usize| w.get(i).and_then(|v| v.parse::<f64>().ok()).ok_or_else(bad);
+                let (t, lf, p) = (num(1)?, num(5)?, w.get(6).ok_or_else(bad)? == &"1");
                 s.largest.push((t, lf));
                 if p && s.t_perc.is_none() {
                     s.t_perc = Some(t);
@@ -70,13 +74,14 @@ pub fn report_sweep(runs: &[PathBuf], out: &Path, opts: &Options, index: &mut In
                 Ok(())
             })?;
             s.last = last.map(|f| stats::frame_stats(&f, opts.bond_gap));
-            let _ = axis;
         }
-        let stress = dir.join("stress.csv");
+        // rheology.sh writes RUNDIR/rheology/stress.csv
+        let stress = super::run::rheology_dir(dir).join("stress.csv");
         if stress.is_file() {
             let pts = crate::io::stress::read_stress(&stress.to_string_lossy())?;
-            if let Ok(m) = crate::rheology::moduli(&pts, 0.01) {
-                s.moduli = m.into_iter().map(|(d, g, _)| (d, g)).collect();
+            match crate::rheology::moduli(&pts, 0.01) {
+                Ok(m) => s.moduli = m.into_iter().map(|(d, g, _)| (d, g)).collect(),
+                Err(e) => index.notes.push(format!("run {name}: no modulus from {}: {e}", stress.display())),
             }
         }
         index.entries.push(super::Entry {

@@ -8,6 +8,7 @@
 #   bash lammps-inputs/reproduce.sh                  # everything into out/reproduce
 #   OUT=out/r L=16 SEEDS="1 2" WT_MAIN=20 bash lammps-inputs/reproduce.sh
 #   bash lammps-inputs/reproduce.sh --report         # only the report over what is there
+#   bash lammps-inputs/reproduce.sh --publish DIR    # the small results into DIR (docs/reproduction)
 #
 # Each run directory ($OUT/<mode>_Re<Re>_phi<phi>_seed<seed>, $OUT/colloid_phi<phi>_seed<seed>)
 # is the run-directory contract of docs/GELATION.md plus wall_seconds.txt (one line per
@@ -139,6 +140,24 @@ report() {
 }
 if [ "${1:-}" = --report ]; then
   report
+  exit
+fi
+# the results that matter, small enough to commit: comparison.md, the overlaid figures with their
+# CSVs, runs.csv and each run's timeline (its frames.csv from the report)
+if [ "${1:-}" = --publish ]; then
+  dest=${2:?usage: reproduce.sh --publish DIR}
+  [ -f "$OUT/report/comparison.md" ] || { echo "reproduce.sh: no $OUT/report/comparison.md: run the study (or --report) first" >&2; exit 1; }
+  mkdir -p "$dest"
+  cp "$OUT/report/comparison.md" "$OUT/runs.csv" "$dest/"
+  for f in "$OUT"/report/*.png; do
+    stem=$(basename "$f" .png)
+    case $stem in sweep_*) continue ;; esac
+    cp "$f" "$OUT/report/$stem.csv" "$dest/"
+  done
+  for d in "$OUT"/report/*_phi*/; do
+    [ -f "$d/frames.csv" ] && cp "$d/frames.csv" "$dest/frames_$(basename "$d").csv"
+  done
+  echo "reproduce.sh: $(ls "$dest" | wc -l) files in $dest"
   exit
 fi
 

@@ -667,6 +667,17 @@ fn the_reproduction_driver_runs_skips_and_resumes() {
         assert!(md.contains(col), "comparison.md has no column {col}:\n{md}");
     }
     assert!(read(&out.join("runs.csv")).lines().count() == 7);
+    let publish = out.join("published");
+    let o = Command::new("bash")
+        .current_dir(ROOT)
+        .args(["lammps-inputs/reproduce.sh", "--publish", &path(&publish)])
+        .env("OUT", &out)
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    for f in ["comparison.md", "runs.csv", "largest_fraction.png", "largest_fraction.csv", "frames_whole_Re0.5_phi0.4_seed2.csv"] {
+        assert!(publish.join(f).is_file(), "--publish wrote no {f}");
+    }
     let dry = Command::new("bash")
         .current_dir(ROOT)
         .arg("lammps-inputs/paper_run.sh")

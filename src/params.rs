@@ -7,8 +7,6 @@
 use crate::error::{g, Error, Result};
 use crate::fix_error;
 use crate::lattice::Precision;
-use crate::lubrication::LubricationCutoffs;
-use crate::psm::{SolidOperator, Weighting};
 use std::collections::HashSet;
 
 /// How the spheres' hydrodynamic force and torque are computed.
@@ -415,6 +413,47 @@ impl FixParams {
     /// Whether the fix runs a fluid (model lb).
     pub fn has_fluid(&self) -> bool {
         self.model == Model::LatticeBoltzmann
+    }
+}
+
+/// Which solid collision operator a partially saturated node uses.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum SolidOperator {
+    /// Superposition operator (the paper's; Owen, Leonardi & Feng 2011, eq. 30 with
+    /// `Omega^s_i = f^eq_i(rho,u_s) - f_i + (1 - 1/tau)(f_i - f^eq_i(rho,u))`).
+    Superposition,
+    /// Original non-equilibrium bounce-back operator of Noble & Torczynski (1998), eq. 9:
+    /// `Omega^s_i = f_{-i} - f^eq_{-i}(rho,u) + f^eq_i(rho,u_s) - f_i`.
+    NonEquilibriumBounceBack,
+}
+
+/// The weighting `B(eps, tau)` of the solid operator in a partially saturated node.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Weighting {
+    /// Noble & Torczynski (1998), eq. 8: `B = eps (tau - 1/2) / ((1 - eps) + (tau - 1/2))`.
+    NobleTorczynski,
+    /// The linear choice `B = eps` (the paper's; the default).
+    SolidFraction,
+}
+
+/// Gap cutoffs (length): corrections act for h < outer; below inner the gap is held at inner.
+/// Each mode has its own outer cutoff (the squeeze mode's is `outer`), where its correction
+/// starts from zero; `LubricationCutoffs::new` gives every mode `outer` (the paper's model).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct LubricationCutoffs {
+    pub inner: f64,
+    /// The squeeze mode's cutoff and the reach of the pair search.
+    pub outer: f64,
+    /// Outer cutoff of the sliding mode (Y^A), inner < sliding <= outer.
+    pub sliding: f64,
+    /// Outer cutoff of the rotation mode (Y^C), inner < rotation <= outer.
+    pub rotation: f64,
+}
+
+impl LubricationCutoffs {
+    /// One outer cutoff for all modes (the paper: inner 1e-3 d, outer dx).
+    pub fn new(inner: f64, outer: f64) -> LubricationCutoffs {
+        LubricationCutoffs { inner, outer, sliding: outer, rotation: outer }
     }
 }
 

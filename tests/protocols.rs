@@ -45,7 +45,12 @@ fn run_input(input: &str, np: usize, vars: &[(&str, String)]) -> Out {
 /// As `run_input` on one rank, with LAMMPS's screen output in `text`.
 fn run_input_on_screen(input: &str, vars: &[(&str, String)]) -> Out {
     let mut cmd = Command::new(lmp());
-    cmd.current_dir(ROOT).env("RAYON_NUM_THREADS", "1").args(["-in", &format!("lammps-inputs/{input}"), "-log", "none"]);
+    cmd.current_dir(ROOT).env("RAYON_NUM_THREADS", "1").args([
+        "-in",
+        &format!("lammps-inputs/{input}"),
+        "-log",
+        "none",
+    ]);
     for (k, val) in vars {
         cmd.args(["-var", k, val]);
     }
@@ -675,7 +680,13 @@ fn the_reproduction_driver_runs_skips_and_resumes() {
         .output()
         .unwrap();
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
-    for f in ["comparison.md", "runs.csv", "largest_fraction.png", "largest_fraction.csv", "frames_whole_Re0.5_phi0.4_seed2.csv"] {
+    for f in [
+        "comparison.md",
+        "runs.csv",
+        "largest_fraction.png",
+        "largest_fraction.csv",
+        "frames_whole_Re0.5_phi0.4_seed2.csv",
+    ] {
         assert!(publish.join(f).is_file(), "--publish wrote no {f}");
     }
     let dry = Command::new("bash")

@@ -6,11 +6,10 @@ use crate::error::Result;
 mod drag;
 mod held;
 mod lb;
-mod spheres;
 
+pub use crate::spheres::{SphereLoads, Spheres};
 pub use drag::Drag;
 pub use lb::LbCoupling;
-pub use spheres::{SphereLoads, Spheres};
 
 /// A hydrodynamic model: sphere kinematics in, force and torque on every sphere entry out.
 pub trait HydroCoupling: Send {

@@ -11,9 +11,10 @@
 //! same order and no fused multiply-add (Rust does not contract), so the loads are bitwise
 //! those of `pair_lubrication` on every instruction set.
 
-use super::pair::{pair_load, LubricationCutoffs};
-use crate::coupling::{SphereLoads, Spheres};
+use super::pair::pair_load;
 use crate::fluid::Isa;
+use crate::params::LubricationCutoffs;
+use crate::spheres::{SphereLoads, Spheres};
 
 /// Pairs per block: the block's arrays (about 30 KB) stay in the first-level cache.
 pub(crate) const BLOCK: usize = 128;

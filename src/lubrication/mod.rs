@@ -10,7 +10,8 @@ mod pair;
 mod pairs;
 mod wall;
 
+pub use crate::params::LubricationCutoffs;
 pub use near_pairs::{NearPairs, SKIN_PER_RADIUS};
-pub use pair::{pair_lubrication, LubricationCutoffs, PairLoad};
+pub use pair::{pair_lubrication, PairLoad};
 pub use pairs::{lubricate, lubricate_walls};
 pub use wall::wall_lubrication;

@@ -9,9 +9,9 @@
 //! The pairs are kept sorted by (i, j), and the loads are added in that order, so the result is
 //! the same to the bit as that of any complete search visiting the pairs in the same order.
 
-use crate::coupling::{SphereLoads, Spheres};
 use crate::error::Result;
 use crate::fluid::Isa;
+use crate::spheres::{SphereLoads, Spheres};
 
 use super::block::moved_beyond;
 use super::pairs::{add_pairs, search_pairs, PassScratch};

@@ -16,28 +16,10 @@
 //! torque with 1 and 2 exchanged; together with the lever arms the pair conserves momentum
 //! and (to O(h)) angular momentum.
 
+use crate::params::LubricationCutoffs;
 use std::f64::consts::PI;
 
-/// Gap cutoffs (length): corrections act for h < outer; below inner the gap is held at inner.
-/// Each mode has its own outer cutoff (the squeeze mode's is `outer`), where its correction
-/// starts from zero; `LubricationCutoffs::new` gives every mode `outer` (the paper's model).
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct LubricationCutoffs {
-    pub inner: f64,
-    /// The squeeze mode's cutoff and the reach of the pair search.
-    pub outer: f64,
-    /// Outer cutoff of the sliding mode (Y^A), inner < sliding <= outer.
-    pub sliding: f64,
-    /// Outer cutoff of the rotation mode (Y^C), inner < rotation <= outer.
-    pub rotation: f64,
-}
-
 impl LubricationCutoffs {
-    /// One outer cutoff for all modes (the paper: inner 1e-3 d, outer dx).
-    pub fn new(inner: f64, outer: f64) -> LubricationCutoffs {
-        LubricationCutoffs { inner, outer, sliding: outer, rotation: outer }
-    }
-
     /// The logarithms ln(h_m / h) of the sliding, rotation and coupling terms at the (held)
     /// gap `h`, zero beyond each mode's cutoff. The coupling terms (Y^B: torque from sliding,
     /// force from rotation) take the smaller of the two cutoffs: the correction's resistance

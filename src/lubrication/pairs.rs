@@ -7,8 +7,8 @@ use crate::error::Result;
 
 use super::block::{add_pairs_with, BlockScratch};
 use super::{wall_lubrication, LubricationCutoffs};
-use crate::coupling::{SphereLoads, Spheres};
 use crate::fluid::Isa;
+use crate::spheres::{SphereLoads, Spheres};
 
 /// Should this rank compute the pair of entries `i < j`? Owned-owned: yes. Owned-ghost: only on
 /// the rank where the owned sphere has the smaller ID (the other rank sees the mirror case).

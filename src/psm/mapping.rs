@@ -440,7 +440,7 @@ pub(super) mod tests {
         dr: f64,
         seed: u64,
     ) -> Vec<LatticeSphere> {
-        let mut stream = crate::workload::XorShift::new(seed);
+        let mut stream = crate::random::XorShift::new(seed);
         let mut rand = move || stream.next_f64();
         (0..count)
             .map(|_| LatticeSphere {
@@ -573,7 +573,7 @@ pub(super) mod tests {
         let mut field = SolidField::empty(grid.n_nodes());
         let mut fresh = SolidField::empty(grid.n_nodes());
         map_spheres(&grid, &spheres, &mut field);
-        let mut stream = crate::workload::XorShift::new(99);
+        let mut stream = crate::random::XorShift::new(99);
         let mut rand = move || stream.next_f64();
         let (mut patched, mut reordered, mut most_tombstones, mut most_unsorted) = (0, 0, 0, 0);
         for step in 0..200 {

@@ -8,9 +8,9 @@ mod mapping;
 mod momentum;
 mod operator;
 mod reference_mapping;
-mod scheme;
 mod solid_field;
 
+pub use crate::params::{SolidOperator, Weighting};
 pub use cover_rows::{CoverRows, InNodeOrder, RowCovers};
 pub use fraction::solid_fraction;
 pub use mapping::{map_clipped_spheres, map_spheres, LatticeSphere, NodeClip, RowVelocity};
@@ -18,5 +18,4 @@ pub use momentum::{cross, momentum_exchange, MomentumExchange, RowLoad, RowLoads
 pub(crate) use operator::superposition_terms;
 pub use operator::{add_superposition, psm_collide, weighting};
 pub use reference_mapping::{reference_map_spheres, reference_sphere_nodes};
-pub use scheme::{SolidOperator, Weighting};
 pub use solid_field::{Cover, SolidField, MAX_COVER};

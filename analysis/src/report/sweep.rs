@@ -39,7 +39,9 @@ pub fn report_sweep(runs: &[PathBuf], out: &Path, opts: &Options, index: &mut In
         let info = RunInfo::read(&dir.join("run_info.txt").to_string_lossy())?;
         let (re, phi) = (info.get_f64("Re").unwrap_or(f64::NAN), info.get_f64("phi").unwrap_or(f64::NAN));
         if !re.is_finite() || !phi.is_finite() {
-            index.notes.push(format!("run {name}: run_info.txt gives no Re or phi, so it is not on the Re and phi axes"));
+            index
+                .notes
+                .push(format!("run {name}: run_info.txt gives no Re or phi, so it is not on the Re and phi axes"));
         }
         // Each run's own report.
         let sub = out.join(&name);

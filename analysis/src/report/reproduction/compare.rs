@@ -62,6 +62,9 @@ type Cell = fn(&Group, Option<&Group>) -> String;
 fn rows() -> Vec<(&'static str, &'static str, Cell)> {
     vec![
         ("Clusters by omega t = 20 (Fig. 2a): mean size of clusters of 2 or more; largest", "about ten spinners", |g, _| {
+            if g.mode == Mode::Colloid {
+                return "(no spin: no omega t)".into();
+            }
             format!(
                 "{}; largest {}",
                 stat(&each(g, |r| at_or_nan(r, 20.0, |f| f.mean_cluster)), 1),
@@ -69,6 +72,9 @@ fn rows() -> Vec<(&'static str, &'static str, Cell)> {
             )
         }),
         ("Chirality <sin 2a> at omega t = 20 (Fig. 2a)", "S-shaped, chiral clusters", |g, _| {
+            if g.mode == Mode::Colloid {
+                return "(no spin: no omega t)".into();
+            }
             stat(&each(g, |r| at_or_nan(r, 20.0, |f| f.stats.chirality)), 3)
         }),
         ("Chirality: its value of largest magnitude, when, and at the end (Fig. 2a)", "rises, vanishes by omega t ~ 40", |g, _| {

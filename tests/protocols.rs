@@ -475,7 +475,7 @@ type BadCase<'a> = (&'a str, Vec<(&'a str, String)>, &'a str);
 fn bad_protocol_variables_stop_the_run_with_a_message_naming_them() {
     let base = scratch_dir("bad");
     let need = "ERROR: spinner_gel.in: need L >= 4, 0 < phi < 0.9 with at least 2 spheres";
-    let cases: [BadCase; 26] = [
+    let cases: [BadCase; 27] = [
         ("spinner_gel.in", vec![v("L", 1)], "(L = 1, phi = 0.4"),
         ("spinner_gel.in", vec![v("L", 2)], "(L = 2, phi = 0.4"),
         ("spinner_gel.in", vec![v("phi", 0.95)], "phi = 0.95, Re"),
@@ -496,6 +496,7 @@ fn bad_protocol_variables_stop_the_run_with_a_message_naming_them() {
         ("rheology.in", vec![v("gdot", -1)], "gdot = -1"),
         ("spinner_gel.in", vec![v("restart_laps", -1)], "restart_laps = -1)"),
         ("colloid_gel.in", vec![v("restart_tb", -1)], "restart_tb = -1"),
+        ("colloid_gel.in", vec![v("restart_laps", 1)], "a colloidal gel has none: give restart_tb, in t_B"),
         ("counter_spinners.in", vec![v("L", 1)], "L = 1, h = 3"),
         ("counter_spinners.in", vec![v("nevery", 0)], "nevery = 0)"),
         ("spinner_pair.in", vec![v("gap", -1)], "ERROR: spinner_pair.in: need L >= 4"),

@@ -12,7 +12,8 @@
 //! `decomposition` (ranks and halo exchange), `units` (lattice units and every conversion);
 //! `lattice` (D3Q19 tables, the grid and populations), `spheres` (the spheres' arrays in and
 //! loads out), `params` (the one parameter struct, its parser and the model choices), `timing`;
-//! `error` (the one error type) and `random` (a reproducible xorshift stream).
+//! `error` (the one error type), `random` (a reproducible xorshift stream) and `disjoint` (the
+//! one view of a slice that threads write at disjoint indices).
 
 // The kernels index several per-direction arrays in lock step; index loops say that best.
 #![allow(clippy::needless_range_loop)]
@@ -20,6 +21,7 @@
 pub mod bridge;
 pub mod coupling;
 pub mod decomposition;
+pub mod disjoint;
 pub mod error;
 pub mod fluid;
 pub mod io;

@@ -12,7 +12,7 @@ const LAYERS: [&[&str]; 6] = [
     &["coupling", "lubrication", "io", "setup", "workload"],
     &["fluid", "psm", "decomposition", "units"],
     &["lattice", "spheres", "params", "timing"],
-    &["error", "random"],
+    &["error", "random", "disjoint"],
 ];
 
 fn layer_of(m: &str) -> usize {

@@ -576,15 +576,15 @@ fn a_run_killed_mid_way_and_resumed_is_the_uninterrupted_run() {
         v("lubrication", "off"),
         v("held_loads", "partial"),
     ];
-    let colloid =
-        [v("L", 6), v("phi", 0.6), v("tb_run", 0.5), v("restart_tb", 0.05), v("dump_tb", 0.01), v("start_d", 1.02)];
+    let colloid = [v("L", 8), v("tb_run", 4), v("restart_tb", 0.4), v("dump_tb", 0.02), v("start_d", 1.02)];
     for (input, vars) in [("spinner_gel.in", &spinner[..]), ("colloid_gel.in", &colloid[..])] {
         let whole = base.join(format!("{input}_whole"));
         let rows = run_ok(input, 0, &whole, vars);
         let bonds = rows.last().expect("thermo rows")[if input == "spinner_gel.in" { 3 } else { 2 }];
         assert!(bonds >= 1.0, "{input}: no bond formed ({bonds}), so friction history is not exercised");
 
-        // the same run, killed once its first restart file is there and a little more has run
+        // the same run, killed once its first restart file is there and the dump has grown past
+        // it (the first of ten chunks: nine are left to kill it in)
         let cut = base.join(format!("{input}_cut"));
         let mut cmd = Command::new(lmp());
         cmd.current_dir(ROOT).env("RAYON_NUM_THREADS", "1").args([
@@ -604,7 +604,11 @@ fn a_run_killed_mid_way_and_resumed_is_the_uninterrupted_run() {
         while !restart.is_file() && t0.elapsed().as_secs() < 60 {
             std::thread::sleep(std::time::Duration::from_millis(5));
         }
-        std::thread::sleep(std::time::Duration::from_millis(300));
+        let dump = cut.join("particles.dump");
+        let at_restart = std::fs::metadata(&dump).map_or(0, |m| m.len());
+        while std::fs::metadata(&dump).map_or(0, |m| m.len()) <= at_restart && t0.elapsed().as_secs() < 60 {
+            std::thread::sleep(std::time::Duration::from_millis(2));
+        }
         child.kill().expect("kill");
         child.wait().expect("wait");
         let log = read(&cut.join("log.lammps"));

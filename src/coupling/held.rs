@@ -27,7 +27,7 @@ impl Blocks {
     /// unless both split into whole lattice planes.
     pub fn new([px, py]: [u32; 2], nodes: [usize; 2]) -> Result<Blocks> {
         let (px, py) = (px as usize, py as usize);
-        if nodes[0] % px != 0 || nodes[1] % py != 0 {
+        if !nodes[0].is_multiple_of(px) || !nodes[1].is_multiple_of(py) {
             return Err(fix_error!(
                 "held_loads partial {px} {py}: the lattice has {} x {} nodes along x and y, which {px} x {py} \
                  equal blocks do not split into whole lattice planes (Px must divide {} and Py {})",

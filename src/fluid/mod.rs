@@ -5,7 +5,6 @@
 mod fields;
 mod row;
 mod row_psm;
-mod shared;
 mod stepper;
 mod sweep;
 

@@ -4,7 +4,7 @@
 
 use super::row::RowScratch;
 pub use super::row::{Isa, RowKernel};
-use super::shared::SharedMut;
+use crate::disjoint::Disjoint;
 use crate::lattice::bgk::{bgk, lane_moments, squared};
 use crate::lattice::lanes::Lane;
 use crate::lattice::{Grid, Populations, Storage, Stored, ZBoundary};
@@ -135,7 +135,7 @@ fn for_each_row<S>(rows: usize, init: impl Fn() -> S, body: impl Fn(&mut S, usiz
 
 /// Where the rows leave their loads on the spheres (one entry per row).
 pub(super) struct ExchangeOut {
-    rows: SharedMut<RowLoads>,
+    rows: Disjoint<RowLoads>,
 }
 
 impl ExchangeOut {
@@ -173,7 +173,7 @@ pub(super) struct Sweep<'a, T> {
     pub stride: usize,
     pub solids: &'a SolidField,
     pub offsets: [isize; Q],
-    pub out: SharedMut<T>,
+    pub out: Disjoint<T>,
     pub exchange: ExchangeOut,
     pub max_u2: f64,
     /// 1 / tau, and whether a body force acts (computed once per sweep).
@@ -384,8 +384,8 @@ fn sweep_rows<T: Stored>(
         stride,
         solids,
         offsets,
-        out: SharedMut::new(dst),
-        exchange: ExchangeOut { rows: SharedMut::new(&mut exchange.rows) },
+        out: Disjoint::new(dst),
+        exchange: ExchangeOut { rows: Disjoint::new(&mut exchange.rows) },
         max_u2,
         omega: 1.0 / collision.tau,
         forced: collision.body_force != [0.0; 3],
@@ -395,7 +395,7 @@ fn sweep_rows<T: Stored>(
     };
     let (ny, nz) = (grid.n[1], grid.n[2]);
     let mut row_flags = vec![false; nz * ny];
-    let flags = SharedMut::new(&mut row_flags);
+    let flags = Disjoint::new(&mut row_flags);
     for_each_row(nz * ny, RowScratch::new, |scratch, row| {
         let (z, y) = (row / ny, row % ny + 1);
         scratch.loads.clear();

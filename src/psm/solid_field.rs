@@ -2,6 +2,7 @@
 //! solid fractions and solid velocities. Uncovered nodes take the plain BGK path.
 
 use super::LatticeSphere;
+use crate::disjoint::Disjoint;
 use std::sync::atomic::{AtomicU32, Ordering::Relaxed};
 
 /// At most this many spheres share one node; more (a rare triple junction) keep the largest.
@@ -182,46 +183,6 @@ struct SharedNode {
 }
 
 const SHARED_REJECTED: u8 = u8::MAX;
-
-/// A view of a slice that threads write at disjoint indices.
-struct Disjoint<T> {
-    ptr: *mut T,
-    len: usize,
-}
-
-unsafe impl<T: Send> Sync for Disjoint<T> {}
-unsafe impl<T: Send> Send for Disjoint<T> {}
-
-impl<T> Disjoint<T> {
-    fn new(slice: &mut [T]) -> Disjoint<T> {
-        Disjoint { ptr: slice.as_mut_ptr(), len: slice.len() }
-    }
-
-    /// # Safety
-    /// No other thread may access index `i` while the view lives.
-    #[inline(always)]
-    unsafe fn write(&self, i: usize, value: T) {
-        assert!(i < self.len);
-        self.ptr.add(i).write(value);
-    }
-
-    /// # Safety
-    /// No other thread may write index `i` while the reference lives.
-    #[inline(always)]
-    unsafe fn get(&self, i: usize) -> &T {
-        assert!(i < self.len);
-        &*self.ptr.add(i)
-    }
-
-    /// # Safety
-    /// No other thread may access index `i` while the reference lives.
-    #[inline(always)]
-    #[allow(clippy::mut_from_ref)]
-    unsafe fn get_mut(&self, i: usize) -> &mut T {
-        assert!(i < self.len);
-        &mut *self.ptr.add(i)
-    }
-}
 
 /// `node_cover` as atomics: the assembly's threads claim nodes through it.
 fn atomic(node_cover: &mut [u32]) -> &[AtomicU32] {
@@ -498,8 +459,8 @@ impl SolidField {
                 let (n, k) = (from_nodes[c], node_cover[from_nodes[c]] as usize);
                 // SAFETY: each covered node has one cover, so each rank k comes once
                 unsafe {
-                    to_covers.write(k, from_covers[c]);
-                    to_nodes.write(k, n);
+                    to_covers.write_checked(k, from_covers[c]);
+                    to_nodes.write_checked(k, n);
                 }
             };
             #[cfg(feature = "parallel")]
@@ -621,8 +582,8 @@ impl SolidField {
                     cap_fractions(&mut alone);
                     // SAFETY: the cover of a node of entry j's alone is written by entry j alone
                     unsafe {
-                        covers.write(c as usize, alone);
-                        nodes.write(c as usize, n);
+                        covers.write_checked(c as usize, alone);
+                        nodes.write_checked(c as usize, n);
                     }
                     slots.push((c, 0));
                 }

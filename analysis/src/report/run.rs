@@ -119,7 +119,8 @@ fn dump_figures(dump: &str, out: &Path, opts: &Options, axis: &TimeAxis, index: 
     }
     let xl = format!("time ({tl})");
     // (figure, title, stem, y label, series, where the legend leaves the data free)
-    let time_plots: Vec<(&str, &str, &str, &str, Vec<Series>, Legend)> = vec![
+    type TimePlot<'a> = (&'a str, &'a str, &'a str, &'a str, Vec<Series>, Legend);
+    let time_plots: Vec<TimePlot> = vec![
         ("3c", "Largest cluster fraction", "largest_fraction", "N_lc / N", lc, Legend::UpperLeft),
         (
             "3d",

@@ -74,9 +74,15 @@ fn mean_curve(g: &Group, curve: impl Fn(&RunData) -> Vec<(f64, f64)>) -> Vec<(f6
     (0..n).map(|i| (curves[0][i].0, curves.iter().map(|c| c[i].1).sum::<f64>() / curves.len() as f64)).collect()
 }
 
+/// One timeline figure: figure, stem, title, y label, the per-frame value, the legend's place.
+type Timeline = (&'static str, &'static str, &'static str, &'static str, fn(&FramePoint) -> f64, SeriesLabelPosition);
+
+/// A point of a moduli figure: label, x, G, colour.
+type ModulusPoint = (String, f64, f64, (u8, u8, u8));
+
 pub fn draw(groups: &[Group], out: &Path, index: &mut Index) -> Result<(), String> {
     use SeriesLabelPosition::{LowerLeft, UpperLeft, UpperRight};
-    let timelines: [(&str, &str, &str, &str, fn(&FramePoint) -> f64, SeriesLabelPosition); 8] = [
+    let timelines: [Timeline; 8] = [
         ("3c", "largest_fraction", "Largest cluster N_lc / N", "N_lc / N", |f| f.stats.largest_fraction, UpperLeft),
         ("3c", "bonds_per_sphere", "Bonds per sphere", "bonds / N", |f| f.bonds_per_sphere, UpperLeft),
         ("2a", "chirality", "Structural chirality", "<sin 2a> over bonds", |f| f.stats.chirality, UpperRight),
@@ -201,8 +207,8 @@ pub fn draw(groups: &[Group], out: &Path, index: &mut Index) -> Result<(), Strin
     }
 
     // moduli (4b-d): G against Re and against the cycle rank of the gel sheared
-    let mut by_re = Vec::new();
-    let mut by_loops = Vec::new();
+    let mut by_re: Vec<ModulusPoint> = Vec::new();
+    let mut by_loops: Vec<ModulusPoint> = Vec::new();
     for g in groups {
         for r in &g.runs {
             for (d, gm) in &r.moduli {
@@ -217,7 +223,7 @@ pub fn draw(groups: &[Group], out: &Path, index: &mut Index) -> Result<(), Strin
             "no rheology/stress.csv in any run: no Figs. 4b-d (reproduce.sh shears the gels that percolated)".into(),
         );
     } else {
-        let s = |v: &[(String, f64, f64, (u8, u8, u8))]| -> Vec<Series> {
+        let s = |v: &[ModulusPoint]| -> Vec<Series> {
             v.iter().map(|(l, x, y, c)| Series::markers(l.clone(), vec![(*x, *y)]).coloured(*c)).collect()
         };
         let mut f = time_figure("4c", "modulus_re", "Shear modulus G against Re", "G (stress units)", UpperLeft);

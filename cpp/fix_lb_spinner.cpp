@@ -235,6 +235,8 @@ lbspinner::BoxInfo FixLbSpinner::box_info()
 
 void FixLbSpinner::setup(int /*vflag*/)
 {
+  // atoms may have been deleted or created since the totals were cached at this same step
+  totals_step = -1;
   shim_seconds = 0.0;
   run_first_step = update->ntimestep;
   lbspinner::SphereSummary summary = summarize_spheres();

@@ -347,3 +347,24 @@ fn load_balancing_that_moves_the_subdomains_is_refused() {
     assert!(run.text.contains("balance before the fix's first run"), "{}", run.text);
     fails_with("tiled", 0, &lb_input(6.0, &TWO, "", "comm_style tiled\nrun 10"), "requires comm_style brick");
 }
+
+/// The fix's thermo totals after `delete_atoms` between runs: the setup line of the next run
+/// at the same step sums the loads of the spheres that remain (the per-atom loads summed by
+/// `compute reduce`), not the totals cached at that step before the deletion.
+#[test]
+fn thermo_totals_after_delete_atoms_are_the_remaining_spheres() {
+    let body = "compute fsum all reduce sum f_hydro[1] f_hydro[6]\n\
+                thermo_style custom step f_hydro[1] c_fsum[1] f_hydro[6] c_fsum[2]\n\
+                thermo_modify format float %.17g\nthermo 10\nrun 20\n\
+                group gone id 2\ndelete_atoms group gone\nrun 0";
+    let run = run_lammps(&scratch("delete_totals"), 0, &lb_input(6.0, &TWO, "", body), &[]);
+    assert!(run.ok, "{}", run.text);
+    let rows = thermo(&run.log);
+    let last = rows.last().expect("thermo rows");
+    assert_eq!(last[0], 20.0);
+    // one sphere left: the fix's total equals the per-atom sum, force and torque alike
+    assert_eq!(last[1].to_bits(), last[2].to_bits(), "force total {} vs per-atom sum {}", last[1], last[2]);
+    assert_eq!(last[3].to_bits(), last[4].to_bits(), "torque total {} vs per-atom sum {}", last[3], last[4]);
+    let before = &rows[rows.len() - 2];
+    assert!(before[3] != last[3], "the deleted sphere's torque is still in the total: {before:?} {last:?}");
+}

@@ -43,6 +43,46 @@ pub fn random_monolayer(nx: usize, ny: usize, r: f64, phi: f64, seed: u64) -> Ve
     out
 }
 
+/// A sphere of d = 4 dx between walls (24 x 24 x 12 nodes, tau = 0.68) translating along x at
+/// `speed` dx per step and turning about z at 1e-3 rad per step, mapped with `tolerance`: its
+/// drag F_x and torque T_z averaged over the second half of `steps`, and the fraction of those
+/// steps on which it was mapped again (examples/map_tolerance.rs, tests/map_tolerance.rs).
+pub fn moving_sphere_loads(tolerance: f64, steps: usize, speed: f64) -> (f64, f64, f64) {
+    use crate::decomposition::LocalTransport;
+    use crate::fluid::{Collision, LbFluid};
+    use crate::lattice::{Grid, ZBoundary};
+    use crate::psm::{SolidOperator, Weighting};
+    let collision = Collision {
+        tau: 0.68,
+        body_force: [0.0; 3],
+        solid: SolidOperator::Superposition,
+        weighting: Weighting::SolidFraction,
+    };
+    let grid = Grid::single([24, 24, 12], ZBoundary::Walls { top_velocity: [0.0; 2] });
+    let mut fluid = LbFluid::new(grid, collision);
+    fluid.solids.set_map_tolerance(tolerance);
+    let mut sphere =
+        LatticeSphere { centre: [8.3, 12.1, 6.0], radius: 2.0, velocity: [speed, 0.0, 0.0], omega: [0.0, 0.0, 1e-3] };
+    let mut t = LocalTransport;
+    let (mut f_sum, mut t_sum, mut n, mut remapped) = (0.0, 0.0, 0usize, 0usize);
+    for step in 0..steps {
+        fluid.map(&[sphere]);
+        if step == 0 {
+            fluid.equilibrate_solid_nodes();
+        }
+        fluid.step(&mut t).expect("a stable fluid");
+        let m = fluid.sphere_momentum()[0];
+        if step >= steps / 2 {
+            f_sum += m.force[0];
+            t_sum += m.torque[2];
+            n += 1;
+            remapped += fluid.solids.remapped;
+        }
+        sphere.centre[0] += speed;
+    }
+    (f_sum / n as f64, t_sum / n as f64, remapped as f64 / n as f64)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

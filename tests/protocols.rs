@@ -18,9 +18,10 @@ struct Out {
     text: String,
 }
 
-/// Run `lammps-inputs/<input>` from the repository root on `np` ranks (0: no mpirun) with
-/// `-var name value` pairs; the input writes its own log into its outdir.
-fn run_input(input: &str, np: usize, vars: &[(&str, String)]) -> Out {
+/// The command that runs `lammps-inputs/<input>` from the repository root on `np` ranks (0: no
+/// mpirun) with `-var name value` pairs, LAMMPS's screen output off unless `screen`; the
+/// inputs write their own log into their outdir.
+fn input_command(input: &str, np: usize, vars: &[(&str, String)], screen: bool) -> Command {
     let mut cmd = if np == 0 {
         Command::new(lmp())
     } else {
@@ -33,30 +34,30 @@ fn run_input(input: &str, np: usize, vars: &[(&str, String)]) -> Out {
         .env("OMPI_ALLOW_RUN_AS_ROOT_CONFIRM", "1")
         .env("OMPI_MCA_rmaps_base_oversubscribe", "1")
         .env("RAYON_NUM_THREADS", "1")
-        .args(["-in", &format!("lammps-inputs/{input}"), "-log", "none", "-screen", "none"]);
+        .args(["-in", &format!("lammps-inputs/{input}"), "-log", "none"]);
+    if !screen {
+        cmd.args(["-screen", "none"]);
+    }
     for (k, v) in vars {
         cmd.args(["-var", k, v]);
     }
+    cmd
+}
+
+fn finished(mut cmd: Command) -> Out {
     let out = cmd.output().expect("failed to start lmp_spinner");
     let text = format!("{}\n{}", String::from_utf8_lossy(&out.stdout), String::from_utf8_lossy(&out.stderr));
     Out { ok: out.status.success(), code: out.status.code(), text }
 }
 
+/// Run `input` (see `input_command`) and collect its status and output.
+fn run_input(input: &str, np: usize, vars: &[(&str, String)]) -> Out {
+    finished(input_command(input, np, vars, false))
+}
+
 /// As `run_input` on one rank, with LAMMPS's screen output in `text`.
 fn run_input_on_screen(input: &str, vars: &[(&str, String)]) -> Out {
-    let mut cmd = Command::new(lmp());
-    cmd.current_dir(ROOT).env("RAYON_NUM_THREADS", "1").args([
-        "-in",
-        &format!("lammps-inputs/{input}"),
-        "-log",
-        "none",
-    ]);
-    for (k, val) in vars {
-        cmd.args(["-var", k, val]);
-    }
-    let out = cmd.output().expect("failed to start lmp_spinner");
-    let text = format!("{}\n{}", String::from_utf8_lossy(&out.stdout), String::from_utf8_lossy(&out.stderr));
-    Out { ok: out.status.success(), code: out.status.code(), text }
+    finished(input_command(input, 0, vars, true))
 }
 
 fn v(name: &str, value: impl ToString) -> (&str, String) {
@@ -586,19 +587,9 @@ fn a_run_killed_mid_way_and_resumed_is_the_uninterrupted_run() {
         // the same run, killed once its first restart file is there and the dump has grown past
         // it (the first of ten chunks: nine are left to kill it in)
         let cut = base.join(format!("{input}_cut"));
-        let mut cmd = Command::new(lmp());
-        cmd.current_dir(ROOT).env("RAYON_NUM_THREADS", "1").args([
-            "-in",
-            &format!("lammps-inputs/{input}"),
-            "-log",
-            "none",
-            "-screen",
-            "none",
-        ]);
-        for (k, val) in vars.iter().chain([&v("outdir", path(&cut))]) {
-            cmd.args(["-var", k, val]);
-        }
-        let mut child = cmd.spawn().expect("failed to start lmp_spinner");
+        let mut all = vars.to_vec();
+        all.push(v("outdir", path(&cut)));
+        let mut child = input_command(input, 0, &all, false).spawn().expect("failed to start lmp_spinner");
         let restart = cut.join("last.restart");
         let t0 = std::time::Instant::now();
         while !restart.is_file() && t0.elapsed().as_secs() < 60 {

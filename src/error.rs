@@ -26,7 +26,7 @@ pub enum Error {
 /// `Result` with the crate's error.
 pub type Result<T, E = Error> = std::result::Result<T, E>;
 
-/// `Error::Fix` from a format string: `fix_error!("dx must be positive, got {}", g(dx))`.
+/// `Error::Fix` from a format string: `fix_error!("dx must be positive, got {}", fmt_g(dx))`.
 #[macro_export]
 macro_rules! fix_error {
     ($($arg:tt)*) => { $crate::error::Error::Fix(format!($($arg)*)) };
@@ -39,7 +39,7 @@ pub fn warning(text: impl std::fmt::Display) -> String {
 
 /// A number as C's `%g` prints it (6 significant digits, trailing zeros dropped), so messages
 /// show `1e+300` rather than three hundred digits.
-pub fn g(x: f64) -> String {
+pub fn fmt_g(x: f64) -> String {
     if x == 0.0 || !x.is_finite() {
         return format!("{x}");
     }
@@ -101,13 +101,13 @@ mod tests {
 
     #[test]
     fn g_prints_like_printf() {
-        assert_eq!(g(1e300), "1e+300");
-        assert_eq!(g(0.25), "0.25");
-        assert_eq!(g(123456.0), "123456");
-        assert_eq!(g(1234567.0), "1.23457e+06");
-        assert_eq!(g(-1.5e-7), "-1.5e-07");
-        assert_eq!(g(0.0001), "0.0001");
-        assert_eq!(g(3.0), "3");
+        assert_eq!(fmt_g(1e300), "1e+300");
+        assert_eq!(fmt_g(0.25), "0.25");
+        assert_eq!(fmt_g(123456.0), "123456");
+        assert_eq!(fmt_g(1234567.0), "1.23457e+06");
+        assert_eq!(fmt_g(-1.5e-7), "-1.5e-07");
+        assert_eq!(fmt_g(0.0001), "0.0001");
+        assert_eq!(fmt_g(3.0), "3");
     }
 
     #[test]

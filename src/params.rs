@@ -4,7 +4,7 @@
 //! The C++ shim hands over the words after `fix ID group lb/spinner` unchanged; every message
 //! about a keyword or value comes from here, names the keyword and shows the value as typed.
 
-use crate::error::{g, Error, Result};
+use crate::error::{fmt_g, Error, Result};
 use crate::fix_error;
 use crate::lattice::Precision;
 use std::collections::HashSet;
@@ -62,8 +62,9 @@ pub struct FixParams {
     pub weighting: Weighting,
     /// `lubrication inner outer`: pairwise lubrication corrections for surface gaps below the
     /// outer cutoff, the gap held at the inner cutoff below it (lengths, 0 < inner < outer; the
-    /// paper: inner 1e-3 d, outer dx). Equal spheres only. Default off.
-    pub lubrication: Option<LubricationCutoffs>,
+    /// paper: inner 1e-3 d, outer dx). Equal spheres only. Default off. The corrections take
+    /// their cutoffs from `crate::lubrication::LubricationCutoffs::of`.
+    pub lubrication: Option<[f64; 2]>,
     /// `lubrication/tangential h_sliding h_rotation`: outer cutoffs of the sliding (Y^A) and
     /// rotation (Y^C) corrections (lengths, inner < h <= outer; the coupling terms take the
     /// smaller), where each mode's correction starts from zero, so that it adds only what the
@@ -148,26 +149,83 @@ pub struct VtkOutput {
     pub prefix: String,
 }
 
-/// The keywords and the number of values each takes (`model` takes 1, or 3 for drag).
-const KEYWORDS: &[(&str, usize)] = &[
-    ("dx", 1),
-    ("density", 1),
-    ("viscosity", 1),
-    ("nevery", 1),
-    ("torque", 3),
-    ("solid", 1),
-    ("weighting", 1),
-    ("lubrication", 2),
-    ("lubrication/tangential", 2),
-    ("lubrication/wall", 1),
-    ("output", 3),
-    ("vtk", 2),
-    ("stiffness", 1),
-    ("model", 1),
-    ("precision", 1),
-    ("map_tolerance", 1),
-    ("held_loads", 1),
+/// One keyword of the fix: its name, its values (how many, of what kind and range), its default
+/// and where it applies, each written once. Parsing, the checks of what applies to which model
+/// and what needs what, and the README's keyword table (tested against it) come from `KEYWORDS`;
+/// the meaning of each keyword is on its field of `FixParams`.
+#[derive(Clone, Copy, Debug)]
+pub struct Keyword {
+    pub name: &'static str,
+    /// Values it takes (`model drag` takes 3, `held_loads partial` 1 or 3: `values_after`).
+    pub values: usize,
+    /// The values' kind and range, as the README's table shows them.
+    pub kind: &'static str,
+    /// The default: "required", a value as typed (what `impl Default` holds), or a word such
+    /// as "off" or "unset".
+    pub default: &'static str,
+    /// Model lb only (refused with model drag).
+    pub lb_only: bool,
+    /// A keyword it needs beside it.
+    pub needs: Option<&'static str>,
+}
+
+const fn kw(name: &'static str, values: usize, kind: &'static str, default: &'static str) -> Keyword {
+    Keyword { name, values, kind, default, lb_only: false, needs: None }
+}
+
+const fn lb(name: &'static str, values: usize, kind: &'static str, default: &'static str) -> Keyword {
+    Keyword { lb_only: true, ..kw(name, values, kind, default) }
+}
+
+const fn lub(name: &'static str, values: usize, kind: &'static str, default: &'static str) -> Keyword {
+    Keyword { needs: Some("lubrication"), ..kw(name, values, kind, default) }
+}
+
+/// Every keyword of `fix lb/spinner`, in the README's order.
+pub const KEYWORDS: &[Keyword] = &[
+    kw("dx", 1, "length > 0", "required"),
+    kw("density", 1, "mass/length^3 > 0", "required"),
+    kw("viscosity", 1, "mass/(length time) > 0", "required"),
+    kw("nevery", 1, "integer 1 to 2147483647", "1"),
+    kw("torque", 3, "Tx Ty Tz (torque); each a number or `v_name`", "0 0 0"),
+    lb("solid", 1, "`superposition` or `nebb`", "superposition"),
+    lb("weighting", 1, "`eps` or `nt`", "eps"),
+    kw("lubrication", 2, "inner outer (lengths)", "off"),
+    lub("lubrication/tangential", 2, "h_s h_r (lengths)", "both = outer"),
+    lub("lubrication/wall", 1, "`yes` or `no`", "no"),
+    lb("output", 3, "N prefix Z", "off"),
+    lb("vtk", 2, "N prefix", "off"),
+    kw("stiffness", 1, "K (force/length) > 0", "unset"),
+    lb("precision", 1, "`double` or `single`", "double"),
+    lb("map_tolerance", 1, "T (lattice spacings), 0 to 0.5", "0"),
+    lb("held_loads", 1, "`whole`, or `partial` with optional `Px Py` (integers >= 1)", "whole"),
+    kw("model", 1, "`lb` or `drag gamma gamma_r`", "lb"),
 ];
+
+fn keyword(name: &str) -> Option<&'static Keyword> {
+    KEYWORDS.iter().find(|k| k.name == name)
+}
+
+/// The values keyword `key` takes when `rest` follows it: `model drag` takes gamma and gamma_r,
+/// `held_loads partial` an optional Px Py (a word after it that is no keyword starts them).
+fn values_after(key: &Keyword, rest: &[&str]) -> usize {
+    match (key.name, rest) {
+        ("model", ["drag", ..]) => 3,
+        ("held_loads", ["partial", next, ..]) if keyword(next).is_none() => 3,
+        _ => key.values,
+    }
+}
+
+/// One of the words `options` names, as `key`'s value.
+fn choice<T: Copy, const N: usize>(key: &str, text: &str, options: [(&str, T); N]) -> Result<T> {
+    match options.iter().find(|(word, _)| *word == text) {
+        Some(&(_, value)) => Ok(value),
+        None => {
+            let words: Vec<&str> = options.iter().map(|(w, _)| *w).collect();
+            Err(fix_error!("{key} must be {}, got {text}", words.join(" or ")))
+        }
+    }
+}
 
 /// A real number as typed, finite.
 fn number(what: &str, text: &str) -> Result<f64> {
@@ -235,19 +293,8 @@ impl FixParams {
         let mut i = 0;
         while i < words.len() {
             let key = words[i];
-            let Some(&(_, mut n)) = KEYWORDS.iter().find(|(k, _)| *k == key) else {
-                return Err(Error::UnknownKeyword(key.to_string()));
-            };
-            if key == "model" && words.get(i + 1) == Some(&"drag") {
-                n = 3;
-            }
-            // partial takes an optional Px Py: a word after it that is no keyword starts them
-            if key == "held_loads"
-                && words.get(i + 1) == Some(&"partial")
-                && words.get(i + 2).is_some_and(|w| !KEYWORDS.iter().any(|(k, _)| k == w))
-            {
-                n = 3;
-            }
+            let spec = keyword(key).ok_or_else(|| Error::UnknownKeyword(key.to_string()))?;
+            let n = values_after(spec, &words[i + 1..]);
             if i + n >= words.len() {
                 let plural = if n == 1 { "value" } else { "values" };
                 return Err(Error::Syntax(format!("keyword {key} needs {n} {plural}")));
@@ -258,11 +305,9 @@ impl FixParams {
             given.push((key, &words[i + 1..i + 1 + n]));
             i += n + 1;
         }
-        for (key, what) in
-            [("dx", "lattice spacing"), ("density", "fluid mass density"), ("viscosity", "dynamic viscosity")]
-        {
-            if !seen.contains(key) {
-                return Err(fix_error!("requires keyword {key} ({what})"));
+        for spec in KEYWORDS.iter().filter(|k| k.default == "required") {
+            if !seen.contains(spec.name) {
+                return Err(fix_error!("requires keyword {} ({})", spec.name, spec.kind));
             }
         }
         // pass 2: values; nevery first, since output intervals are checked against it
@@ -271,138 +316,121 @@ impl FixParams {
             p.nevery = count("nevery", v[0])?;
         }
         for &(key, v) in &given {
-            match key {
-                "dx" => p.dx = positive("dx", v[0])?,
-                "density" => p.density = positive("density", v[0])?,
-                "viscosity" => p.viscosity = positive("viscosity", v[0])?,
-                "nevery" => {}
-                "torque" => {
-                    for k in 0..3 {
-                        match v[k].strip_prefix("v_") {
-                            Some("") => return Err(fix_error!("torque: variable name missing after v_")),
-                            Some(name) => p.torque_variables[k] = Some(name.to_string()),
-                            None => p.active_torque[k] = number("torque", v[k])?,
-                        }
-                    }
-                }
-                "solid" => {
-                    p.solid = match v[0] {
-                        "superposition" => SolidOperator::Superposition,
-                        "nebb" => SolidOperator::NonEquilibriumBounceBack,
-                        other => return Err(fix_error!("solid must be superposition or nebb, got {other}")),
-                    }
-                }
-                "weighting" => {
-                    p.weighting = match v[0] {
-                        "eps" => Weighting::SolidFraction,
-                        "nt" => Weighting::NobleTorczynski,
-                        other => return Err(fix_error!("weighting must be nt or eps, got {other}")),
-                    }
-                }
-                "lubrication" => {
-                    let inner = positive("lubrication inner cutoff", v[0])?;
-                    let outer = positive("lubrication outer cutoff", v[1])?;
-                    if inner >= outer {
-                        return Err(fix_error!(
-                            "lubrication inner cutoff ({}) must be smaller than the outer cutoff ({})",
-                            v[0],
-                            v[1]
-                        ));
-                    }
-                    p.lubrication = Some(LubricationCutoffs::new(inner, outer));
-                }
-                "lubrication/tangential" => {
-                    let sliding = positive("lubrication/tangential sliding cutoff", v[0])?;
-                    let rotation = positive("lubrication/tangential rotation cutoff", v[1])?;
-                    p.lubrication_tangential = Some([sliding, rotation]);
-                }
-                "lubrication/wall" => {
-                    p.lubrication_wall = match v[0] {
-                        "yes" => true,
-                        "no" => false,
-                        other => return Err(fix_error!("lubrication/wall must be yes or no, got {other}")),
-                    }
-                }
-                "output" => {
-                    let every = output_interval("output", v[0], p.nevery)?;
-                    file_prefix("output", v[1])?;
-                    let z = number("output height Z", v[2])?;
-                    p.output = Some(SliceOutput { every, prefix: v[1].to_string(), z });
-                }
-                "vtk" => {
-                    let every = output_interval("vtk", v[0], p.nevery)?;
-                    file_prefix("vtk", v[1])?;
-                    p.vtk = Some(VtkOutput { every, prefix: v[1].to_string() });
-                }
-                "stiffness" => p.stiffness = Some(positive("stiffness", v[0])?),
-                "map_tolerance" => {
-                    p.map_tolerance = non_negative("map_tolerance", v[0])?;
-                    if p.map_tolerance > 0.5 {
-                        return Err(fix_error!("map_tolerance must be at most 0.5 (lattice spacings), got {}", v[0]));
-                    }
-                }
-                "model" => {
-                    p.model = match v[0] {
-                        "lb" => Model::LatticeBoltzmann,
-                        "drag" => Model::Drag {
-                            gamma: non_negative("model drag gamma", v[1])?,
-                            gamma_r: non_negative("model drag gamma_r", v[2])?,
-                        },
-                        other => return Err(fix_error!("model must be lb or drag, got {other}")),
-                    }
-                }
-                "precision" => {
-                    p.precision = match v[0] {
-                        "double" => Precision::Double,
-                        "single" => Precision::Single,
-                        other => return Err(fix_error!("precision must be double or single, got {other}")),
-                    }
-                }
-                "held_loads" => {
-                    p.held_loads = match v {
-                        ["whole"] => HeldLoads::Whole,
-                        ["partial"] => HeldLoads::Partial(None),
-                        ["partial", px, py] => HeldLoads::Partial(Some([
-                            count("held_loads partial Px", px)?,
-                            count("held_loads partial Py", py)?,
-                        ])),
-                        [other, ..] => {
-                            return Err(fix_error!("held_loads must be whole or partial [Px Py], got {other}"))
-                        }
-                        [] => unreachable!("held_loads has a value"),
-                    }
-                }
-                _ => unreachable!("keyword {key} is in KEYWORDS"),
+            p.set(key, v)?;
+        }
+        for spec in KEYWORDS.iter().filter(|k| seen.contains(k.name)) {
+            if let Some(need) = spec.needs.filter(|n| !seen.contains(n)) {
+                return Err(fix_error!("keyword {} needs keyword {need} (its cutoffs)", spec.name));
+            }
+            if spec.lb_only && !p.has_fluid() {
+                return Err(fix_error!("keyword {} applies to model lb only, not to model drag", spec.name));
             }
         }
-        for keyword in ["lubrication/tangential", "lubrication/wall"] {
-            if seen.contains(keyword) && p.lubrication.is_none() {
-                return Err(fix_error!("keyword {keyword} needs keyword lubrication (its cutoffs)"));
-            }
-        }
-        if let (Some(cut), Some([sliding, rotation])) = (p.lubrication.as_mut(), p.lubrication_tangential) {
+        if let (Some([inner, outer]), Some([sliding, rotation])) = (p.lubrication, p.lubrication_tangential) {
             for (what, h) in [("sliding", sliding), ("rotation", rotation)] {
-                if h <= cut.inner || h > cut.outer {
+                if h <= inner || h > outer {
                     return Err(fix_error!(
                         "lubrication/tangential {what} cutoff ({}) must be above the inner cutoff ({}) and at most \
                          the outer cutoff ({})",
-                        g(h),
-                        g(cut.inner),
-                        g(cut.outer)
+                        fmt_g(h),
+                        fmt_g(inner),
+                        fmt_g(outer)
                     ));
-                }
-            }
-            cut.sliding = sliding;
-            cut.rotation = rotation;
-        }
-        if let Model::Drag { .. } = p.model {
-            for keyword in ["solid", "weighting", "output", "vtk", "precision", "map_tolerance", "held_loads"] {
-                if seen.contains(keyword) {
-                    return Err(fix_error!("keyword {keyword} applies to model lb only, not to model drag"));
                 }
             }
         }
         Ok(p)
+    }
+
+    /// Set keyword `key` from its values `v` (checked against `nevery` where it matters).
+    fn set(&mut self, key: &str, v: &[&str]) -> Result<()> {
+        let p = self;
+        match key {
+            "dx" => p.dx = positive("dx", v[0])?,
+            "density" => p.density = positive("density", v[0])?,
+            "viscosity" => p.viscosity = positive("viscosity", v[0])?,
+            "nevery" => {}
+            "torque" => {
+                for k in 0..3 {
+                    match v[k].strip_prefix("v_") {
+                        Some("") => return Err(fix_error!("torque: variable name missing after v_")),
+                        Some(name) => p.torque_variables[k] = Some(name.to_string()),
+                        None => p.active_torque[k] = number("torque", v[k])?,
+                    }
+                }
+            }
+            "solid" => {
+                use SolidOperator::*;
+                p.solid = choice(key, v[0], [("superposition", Superposition), ("nebb", NonEquilibriumBounceBack)])?
+            }
+            "weighting" => {
+                p.weighting =
+                    choice(key, v[0], [("nt", Weighting::NobleTorczynski), ("eps", Weighting::SolidFraction)])?
+            }
+            "lubrication" => {
+                let inner = positive("lubrication inner cutoff", v[0])?;
+                let outer = positive("lubrication outer cutoff", v[1])?;
+                if inner >= outer {
+                    return Err(fix_error!(
+                        "lubrication inner cutoff ({}) must be smaller than the outer cutoff ({})",
+                        v[0],
+                        v[1]
+                    ));
+                }
+                p.lubrication = Some([inner, outer]);
+            }
+            "lubrication/tangential" => {
+                let sliding = positive("lubrication/tangential sliding cutoff", v[0])?;
+                let rotation = positive("lubrication/tangential rotation cutoff", v[1])?;
+                p.lubrication_tangential = Some([sliding, rotation]);
+            }
+            "lubrication/wall" => p.lubrication_wall = choice(key, v[0], [("yes", true), ("no", false)])?,
+            "output" => {
+                let every = output_interval("output", v[0], p.nevery)?;
+                file_prefix("output", v[1])?;
+                let z = number("output height Z", v[2])?;
+                p.output = Some(SliceOutput { every, prefix: v[1].to_string(), z });
+            }
+            "vtk" => {
+                let every = output_interval("vtk", v[0], p.nevery)?;
+                file_prefix("vtk", v[1])?;
+                p.vtk = Some(VtkOutput { every, prefix: v[1].to_string() });
+            }
+            "stiffness" => p.stiffness = Some(positive("stiffness", v[0])?),
+            "map_tolerance" => {
+                p.map_tolerance = non_negative("map_tolerance", v[0])?;
+                if p.map_tolerance > 0.5 {
+                    return Err(fix_error!("map_tolerance must be at most 0.5 (lattice spacings), got {}", v[0]));
+                }
+            }
+            "model" => {
+                p.model = match v[0] {
+                    "lb" => Model::LatticeBoltzmann,
+                    "drag" => Model::Drag {
+                        gamma: non_negative("model drag gamma", v[1])?,
+                        gamma_r: non_negative("model drag gamma_r", v[2])?,
+                    },
+                    other => return Err(fix_error!("model must be lb or drag, got {other}")),
+                }
+            }
+            "precision" => {
+                p.precision = choice(key, v[0], [("double", Precision::Double), ("single", Precision::Single)])?
+            }
+            "held_loads" => {
+                p.held_loads = match v {
+                    ["whole"] => HeldLoads::Whole,
+                    ["partial"] => HeldLoads::Partial(None),
+                    ["partial", px, py] => HeldLoads::Partial(Some([
+                        count("held_loads partial Px", px)?,
+                        count("held_loads partial Py", py)?,
+                    ])),
+                    [other, ..] => return Err(fix_error!("held_loads must be whole or partial [Px Py], got {other}")),
+                    [] => unreachable!("held_loads has a value"),
+                }
+            }
+            _ => unreachable!("keyword {key} is in KEYWORDS"),
+        }
+        Ok(())
     }
 
     /// Kinematic viscosity nu = eta / rho (length^2/time).
@@ -436,27 +464,6 @@ pub enum Weighting {
     SolidFraction,
 }
 
-/// Gap cutoffs (length): corrections act for h < outer; below inner the gap is held at inner.
-/// Each mode has its own outer cutoff (the squeeze mode's is `outer`), where its correction
-/// starts from zero; `LubricationCutoffs::new` gives every mode `outer` (the paper's model).
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct LubricationCutoffs {
-    pub inner: f64,
-    /// The squeeze mode's cutoff and the reach of the pair search.
-    pub outer: f64,
-    /// Outer cutoff of the sliding mode (Y^A), inner < sliding <= outer.
-    pub sliding: f64,
-    /// Outer cutoff of the rotation mode (Y^C), inner < rotation <= outer.
-    pub rotation: f64,
-}
-
-impl LubricationCutoffs {
-    /// One outer cutoff for all modes (the paper: inner 1e-3 d, outer dx).
-    pub fn new(inner: f64, outer: f64) -> LubricationCutoffs {
-        LubricationCutoffs { inner, outer, sliding: outer, rotation: outer }
-    }
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -481,14 +488,13 @@ mod tests {
         assert!((p.kinematic_viscosity() - 0.1).abs() < 1e-15);
         assert_eq!(parse(&format!("{BASE} map_tolerance 0.05")).unwrap().map_tolerance, 0.05);
         let p = parse(&format!("{BASE} lubrication 0.001 0.25 output 20 out/slice 0.5 stiffness 1e4")).unwrap();
-        assert_eq!(p.lubrication, Some(LubricationCutoffs::new(0.001, 0.25)));
+        assert_eq!((p.lubrication, p.lubrication_tangential), (Some([0.001, 0.25]), None));
         assert!(!p.lubrication_wall);
         assert_eq!(p.output, Some(SliceOutput { every: 20, prefix: "out/slice".into(), z: 0.5 }));
         assert_eq!(p.stiffness, Some(1e4));
         let p = parse(&format!("{BASE} lubrication/wall yes lubrication/tangential 0.12 0.07 lubrication 0.001 0.25"))
             .unwrap();
-        let cut = LubricationCutoffs { inner: 0.001, outer: 0.25, sliding: 0.12, rotation: 0.07 };
-        assert_eq!(p.lubrication, Some(cut));
+        assert_eq!((p.lubrication, p.lubrication_tangential), (Some([0.001, 0.25]), Some([0.12, 0.07])));
         assert!(p.lubrication_wall);
         let p = parse("dx 0.25 density 1 viscosity 1 torque 0 0.5 v_tz").unwrap();
         assert_eq!(p.active_torque, [0.0, 0.5, 0.0]);
@@ -502,6 +508,20 @@ mod tests {
         assert_eq!((p.held_loads, p.precision), (HeldLoads::Partial(Some([3, 2])), Precision::Single));
         let p = parse("dx 0.25 density 1 viscosity 1 model drag 2 0.5").unwrap();
         assert_eq!(p.model, Model::Drag { gamma: 2.0, gamma_r: 0.5 });
+    }
+
+    /// Every default the keyword table states as a value is what `impl Default` holds: giving
+    /// it changes nothing.
+    #[test]
+    fn the_tables_defaults_are_the_defaults() {
+        let base = "dx 0.25 density 1 viscosity 1 lubrication 0.001 0.25";
+        let mut checked = 0;
+        for k in KEYWORDS.iter().filter(|k| !["required", "off", "unset", "both = outer"].contains(&k.default)) {
+            let given = parse(&format!("{base} {} {}", k.name, k.default));
+            assert_eq!(given.unwrap(), parse(base).unwrap(), "keyword {} given its default {}", k.name, k.default);
+            checked += 1;
+        }
+        assert_eq!(checked, 9);
     }
 
     #[test]

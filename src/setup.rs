@@ -1,7 +1,7 @@
 //! What the fix checks and prints at setup: the spheres and the box it admits, and the table of
 //! dimensionless groups with the warnings it raises.
 
-use crate::error::{exact, g, sig, warning, Result};
+use crate::error::{exact, fmt_g, sig, warning, Result};
 use crate::fix_error;
 use crate::params::{FixParams, HeldLoads, Model};
 use crate::units::{LatticeUnits, SphereStats};
@@ -19,7 +19,7 @@ pub struct BoxChecks {
 
 /// The reach ghosts must have: one diameter (a ghost's nodes) plus the lubrication cutoff.
 pub fn ghost_reach(params: &FixParams, stats: &SphereStats) -> f64 {
-    stats.d_max + params.lubrication.map_or(0.0, |c| c.outer)
+    stats.d_max + params.lubrication.map_or(0.0, |[_, outer]| outer)
 }
 
 /// Refuse what the lattice and the ranks cannot represent.
@@ -58,18 +58,18 @@ pub fn admit(params: &FixParams, stats: &SphereStats, run: &BoxChecks) -> Result
         return Err(fix_error!(
             "needs ghost atoms out to one diameter plus the lubrication cutoff ({}), but the ghost cutoff is {}: \
              add 'comm_modify cutoff {}' (or larger)",
-            g(reach),
-            g(run.cutghost),
-            g(reach)
+            fmt_g(reach),
+            fmt_g(run.cutghost),
+            fmt_g(reach)
         ));
     }
     if let Some(out) = &params.output {
         if !(out.z >= run.lo[2] && out.z <= run.hi[2]) {
             return Err(fix_error!(
                 "output height Z = {} is outside the box (zlo {} to zhi {})",
-                g(out.z),
-                g(run.lo[2]),
-                g(run.hi[2])
+                fmt_g(out.z),
+                fmt_g(run.lo[2]),
+                fmt_g(run.hi[2])
             ));
         }
     }
@@ -235,7 +235,7 @@ mod tests {
         let wide = SphereStats { d_max: 3.0, ..stats(1.0, 0.0) };
         assert!(err(&params(), &wide, &run()).contains("a sphere of diameter 3 does not fit the box (6 x 6 x 3)"));
         let mut lub = params();
-        lub.lubrication = Some(crate::lubrication::LubricationCutoffs::new(0.001, 0.25));
+        lub.lubrication = Some([0.001, 0.25]);
         let unequal = SphereStats { d_max: 1.0000001, ..stats(1.0, 0.0) };
         assert!(err(&lub, &unequal, &run()).contains("diameters range from 1 to 1.0000001"));
         let short = BoxChecks { cutghost: 0.9, ..run() };

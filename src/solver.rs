@@ -4,10 +4,10 @@
 
 use crate::coupling::{Drag, HydroCoupling, LbCoupling, SphereLoads, Spheres};
 use crate::decomposition::{local_grid, LocalTransport, MpiTransport, Subdomain, Transport};
-use crate::error::{g, warning, Error, Result};
+use crate::error::{fmt_g, warning, Error, Result};
 use crate::fix_error;
 use crate::io::restart::{Checksum, FluidConstants, RecordHeader};
-use crate::lubrication::NearPairs;
+use crate::lubrication::{LubricationCutoffs, NearPairs};
 use crate::params::{FixParams, Model};
 use crate::setup::{admit, setup_report, BoxChecks, SetupReport};
 use crate::timing::{timed, RunTimes};
@@ -29,14 +29,9 @@ pub struct RunContext {
     pub dt: f64,
 }
 
-enum Hydro {
-    Drag(Drag),
-    Lb(Box<LbCoupling>),
-}
-
 pub struct Solver {
     params: FixParams,
-    model: Option<Hydro>,
+    model: Option<Box<dyn HydroCoupling>>,
     /// The box the model was built for; a different box is refused, never followed silently.
     built_box: Option<BoxGeometry>,
     /// This rank's sub-domain (sublo, subhi) when the lattice was split over the ranks: a
@@ -58,11 +53,14 @@ pub struct Solver {
     run_start: RunTimes,
     /// The Verlet list of near pairs, kept across DEM steps (its content never changes a result).
     near_pairs: RefCell<NearPairs>,
+    /// The lubrication cutoffs of `params` (lubrication on).
+    cutoffs: Option<LubricationCutoffs>,
 }
 
 impl Solver {
     pub fn new(params: FixParams) -> Solver {
         Solver {
+            cutoffs: LubricationCutoffs::of(&params),
             params,
             model: None,
             built_box: None,
@@ -90,12 +88,8 @@ impl Solver {
             lubrication: self.lubrication_seconds.get(),
             ..RunTimes::default()
         };
-        if let Some(Hydro::Lb(lb)) = &self.model {
-            t.map = lb.map_seconds;
-            (t.full_maps, t.full_map) = (lb.fluid.solids.assemblies, lb.full_map_seconds);
-            t.halo = lb.fluid.halo_seconds;
-            t.sweep = lb.fluid.sweep_seconds;
-            t.forces = lb.forces_seconds;
+        if let Some(model) = &self.model {
+            model.add_phase_times(&mut t);
         }
         t
     }
@@ -114,19 +108,24 @@ impl Solver {
         };
         let phases: [f64; 6] = std::array::from_fn(|k| now.phases()[k] - start.phases()[k]);
         let (slowest, average) = match &self.model {
-            Some(Hydro::Lb(lb)) => lb.slowest_and_average(phases),
-            _ => (phases, phases),
+            Some(model) => model.slowest_and_average(phases),
+            None => (phases, phases),
         };
         run.report(&slowest, &average, shim_seconds, steps, self.params.nevery)
+    }
+
+    /// The model, once built.
+    fn model(&self) -> Result<&dyn HydroCoupling> {
+        self.model.as_deref().ok_or_else(|| Error::Internal("the fix's model asked for before setup".into()))
     }
 
     pub fn params(&self) -> &FixParams {
         &self.params
     }
 
-    fn build_model(&self, run: &RunContext, units: &LatticeUnits) -> Result<Hydro> {
+    fn build_model(&self, run: &RunContext, units: &LatticeUnits) -> Result<Box<dyn HydroCoupling>> {
         Ok(match self.params.model {
-            Model::Drag { gamma, gamma_r } => Hydro::Drag(Drag { gamma, gamma_r }),
+            Model::Drag { gamma, gamma_r } => Box::new(Drag { gamma, gamma_r }),
             Model::LatticeBoltzmann => {
                 let grid = local_grid(&run.subdomain, units.dx, units.nodes)?;
                 let transport: Box<dyn Transport> = if run.nprocs == 1 {
@@ -136,7 +135,7 @@ impl Solver {
                     // SAFETY: the handle is LAMMPS's live world communicator.
                     Box::new(unsafe { MpiTransport::from_fortran(run.comm_fortran, [[n[0], n[1]], [n[2], n[3]]]) })
                 };
-                Hydro::Lb(Box::new(LbCoupling::new(&self.params, *units, run.geometry.lo, grid, transport)?))
+                Box::new(LbCoupling::new(&self.params, *units, run.geometry.lo, grid, transport)?)
             }
         })
     }
@@ -158,19 +157,18 @@ impl Solver {
                         box_text(&run.geometry)
                     ));
                 }
-                if let (Hydro::Lb(_), Some(split)) = (model, self.built_subdomain) {
+                if let (true, Some(split)) = (model.has_fluid(), self.built_subdomain) {
                     if let Some(e) = subdomain_moved(split, (run.subdomain.sublo, run.subdomain.subhi), None) {
                         return Err(fix_error!("{e}"));
                     }
                 }
-                if let Hydro::Lb(lb) = model {
-                    let old = lb.units().dt_lb;
+                if let Some(old) = model.lb_time_step() {
                     if (old - units.dt_lb).abs() > 1e-12 * old {
                         return Err(fix_error!(
                             "LB time step nevery * dt changed from {} to {}; the fluid state cannot follow \
                              (keep nevery and the timestep, or unfix and define the fix again to start a new fluid)",
-                            g(old),
-                            g(units.dt_lb)
+                            fmt_g(old),
+                            fmt_g(units.dt_lb)
                         ));
                     }
                 }
@@ -217,28 +215,25 @@ impl Solver {
         }
         let mut warnings = Vec::new();
         let model = self.model.as_mut().ok_or_else(|| Error::Internal("couple called before setup".into()))?;
-        match model {
-            Hydro::Drag(d) => d.couple(step, spheres, loads)?,
-            Hydro::Lb(lb) => {
-                // a re-balance during the run (fix balance) moves the sub-domains under the
-                // lattice's split: every rank stops, with the first moved rank's message
-                let split = self.built_subdomain.ok_or_else(|| Error::Internal("couple called before setup".into()))?;
-                if let Some(e) = lb.first_of_ranks(subdomain_moved(split, subdomain_now, Some(step))) {
-                    return Err(Error::Run(e));
-                }
-                // once over all ranks: the first rank's warning, printed by rank 0
-                if !self.warned_wall {
-                    if let Some(w) = lb.first_of_ranks(wall_overlap(spheres, &built)) {
-                        if lb.is_root() {
-                            warnings.push(w);
-                        }
-                        self.warned_wall = true;
+        if model.has_fluid() {
+            // a re-balance during the run (fix balance) moves the sub-domains under the
+            // lattice's split: every rank stops, with the first moved rank's message
+            let split = self.built_subdomain.ok_or_else(|| Error::Internal("couple called before setup".into()))?;
+            if let Some(e) = model.first_of_ranks(subdomain_moved(split, subdomain_now, Some(step))) {
+                return Err(Error::Run(e));
+            }
+            // once over all ranks: the first rank's warning, printed by rank 0
+            if !self.warned_wall {
+                if let Some(w) = model.first_of_ranks(wall_overlap(spheres, &built)) {
+                    if model.is_root() {
+                        warnings.push(w);
                     }
+                    self.warned_wall = true;
                 }
-                lb.couple(step, spheres, loads)?;
-                timed(&mut self.output_seconds, || lb.write_outputs(step, &self.params))?;
             }
         }
+        model.couple(step, spheres, loads)?;
+        timed(&mut self.output_seconds, || model.write_outputs(step, &self.params))?;
         self.updates += 1;
         self.last_coupled = Some(step);
         Ok(warnings)
@@ -247,16 +242,13 @@ impl Solver {
     /// The held part of each entry's load from the last coupling call (`held_loads partial`;
     /// see `LbCoupling::held_part`).
     pub fn held_part(&self, force: &mut [f64], torque: &mut [f64]) -> Result<()> {
-        match &self.model {
-            Some(Hydro::Lb(lb)) => lb.held_part(force, torque),
-            _ => Err(Error::Internal("held loads asked of a fix without fluid".into())),
-        }
+        self.model()?.held_part(force, torque)
     }
 
     /// Lubrication corrections of one DEM step (see `crate::lubrication`), from the list of near
     /// pairs kept across steps.
     pub fn lubricate(&self, spheres: &Spheres, loads: &mut SphereLoads) -> Result<()> {
-        let cut = self.params.lubrication.ok_or_else(|| Error::Internal("lubrication is off".into()))?;
+        let cut = self.cutoffs.ok_or_else(|| Error::Internal("lubrication is off".into()))?;
         let mut seconds = self.lubrication_seconds.get();
         let result = timed(&mut seconds, || -> Result<()> {
             self.near_pairs.borrow_mut().lubricate(spheres, self.params.viscosity, cut, loads)?;
@@ -277,34 +269,20 @@ impl Solver {
     /// Kinetic energy, fastest speed, its lattice Mach number and mass of the fluid, LAMMPS
     /// units (collective for model lb; zeros for model drag, which has no fluid).
     pub fn fluid_totals(&self) -> (f64, f64, f64, f64) {
-        match &self.model {
-            Some(Hydro::Lb(lb)) => lb.units().totals_to_lammps(&lb.summary()),
-            _ => (0.0, 0.0, 0.0, 0.0),
-        }
+        self.model.as_ref().map_or((0.0, 0.0, 0.0, 0.0), |m| m.fluid_totals())
     }
 
     /// Bytes of the fluid on this rank.
     pub fn memory_bytes(&self) -> usize {
-        match &self.model {
-            Some(Hydro::Lb(lb)) => lb.memory_bytes(),
-            _ => 0,
-        }
+        self.model.as_ref().map_or(0, |m| m.memory_bytes())
     }
 
     /// The restart record's header; starts the record's checksum.
     pub fn restart_header(&mut self) -> Result<RecordHeader> {
         self.restart_sum = Checksum::default();
         let header = match &self.model {
-            Some(Hydro::Lb(lb)) => lb.restart_header(self.last_coupled),
-            _ => RecordHeader {
-                has_fluid: false,
-                precision: crate::lattice::Precision::Double,
-                last_coupled: self.last_coupled,
-                dt_lb: 1.0,
-                nodes: [0; 3],
-                lb_steps: 0,
-                constants: false,
-            },
+            Some(model) => model.restart_header(self.last_coupled),
+            None => RecordHeader::without_fluid(self.last_coupled),
         };
         header.bytes()?;
         Ok(header)
@@ -313,18 +291,18 @@ impl Solver {
     /// Chunk `c` of the record after the header (collective): planes 0..nz of the fluid, then
     /// the checksum. Empty on ranks other than 0.
     pub fn restart_chunk(&mut self, c: usize) -> Result<Vec<f64>> {
-        let Some(Hydro::Lb(lb)) = &self.model else {
-            return Err(Error::Internal("restart chunk of a fix without fluid".into()));
-        };
-        let nz = lb.fluid.grid.global[2];
+        let model = self.model()?;
+        let nz = model.restart_planes();
         if c < nz {
-            let plane = lb.restart_plane(c).unwrap_or_default();
+            let plane = model.restart_plane(c).unwrap_or_default();
             self.restart_sum.add(&plane);
             Ok(plane)
         } else if c == nz {
             Ok(self.restart_sum.encode().to_vec())
         } else {
-            Ok(lb.restart_constants().encode().to_vec())
+            let constants = model.restart_constants();
+            let constants = constants.ok_or_else(|| Error::Internal("restart chunk of a fix without fluid".into()))?;
+            Ok(constants.encode().to_vec())
         }
     }
 
@@ -332,7 +310,7 @@ impl Solver {
     /// (0 without fluid).
     pub fn restart_chunks(&self) -> usize {
         match &self.model {
-            Some(Hydro::Lb(lb)) => lb.fluid.grid.global[2] + 2,
+            Some(model) if model.has_fluid() => model.restart_planes() + 2,
             _ => 0,
         }
     }
@@ -378,17 +356,15 @@ impl Solver {
             return Err(fix_error!(
                 "restart: the fluid was written with an LB time step of {} but this fix has nevery * dt = {} \
                  ({} x {}): keep nevery and the timestep of the run that wrote it",
-                g(header.dt_lb),
-                g(units.dt_lb),
+                fmt_g(header.dt_lb),
+                fmt_g(units.dt_lb),
                 self.params.nevery,
-                g(run.dt)
+                fmt_g(run.dt)
             ));
         }
         let mut model = self.build_model(run, &units)?;
-        if let Hydro::Lb(lb) = &mut model {
-            if let Some(written) = lb.restore(&header, record)? {
-                self.restart_note = self.fluid_change(&written, &units)?;
-            }
+        if let Some(written) = model.restore(&header, record)? {
+            self.restart_note = self.fluid_change(&written, &units)?;
         }
         self.model = Some(model);
         self.built_box = Some(run.geometry);
@@ -412,15 +388,23 @@ impl Solver {
         Ok(((written.tau - units.tau).abs() > 1e-12 * written.tau).then(|| {
             warning(format!(
                 "restart: the viscosity changed: tau {} when the fluid was written, {} now",
-                g(written.tau),
-                g(units.tau)
+                fmt_g(written.tau),
+                fmt_g(units.tau)
             ))
         }))
     }
 }
 
 fn box_text(b: &BoxGeometry) -> String {
-    format!("({}, {}, {}) to ({}, {}, {})", g(b.lo[0]), g(b.lo[1]), g(b.lo[2]), g(b.hi[0]), g(b.hi[1]), g(b.hi[2]))
+    format!(
+        "({}, {}, {}) to ({}, {}, {})",
+        fmt_g(b.lo[0]),
+        fmt_g(b.lo[1]),
+        fmt_g(b.lo[2]),
+        fmt_g(b.hi[0]),
+        fmt_g(b.hi[1]),
+        fmt_g(b.hi[2])
+    )
 }
 
 /// The first owned sphere that reaches through a wall, as a warning.
@@ -428,9 +412,9 @@ fn wall_overlap(spheres: &Spheres, b: &BoxGeometry) -> Option<String> {
     (0..spheres.n_owned).find_map(|j| {
         let (z, r) = (spheres.position(j)[2], spheres.radius[j]);
         let wall = if z - r < b.lo[2] {
-            format!("zlo = {}", g(b.lo[2]))
+            format!("zlo = {}", fmt_g(b.lo[2]))
         } else if z + r > b.hi[2] {
-            format!("zhi = {}", g(b.hi[2]))
+            format!("zhi = {}", fmt_g(b.hi[2]))
         } else {
             return None;
         };
@@ -438,8 +422,8 @@ fn wall_overlap(spheres: &Spheres, b: &BoxGeometry) -> Option<String> {
             "sphere {} overlaps the wall at {wall} (centre z = {}, radius {}): the fluid beyond the \
              wall is not modelled and its hydrodynamic load is wrong (reported once)",
             spheres.tag[j],
-            g(z),
-            g(r)
+            fmt_g(z),
+            fmt_g(r)
         )))
     })
 }
@@ -450,7 +434,9 @@ fn subdomain_moved(split: ([f64; 3], [f64; 3]), now: ([f64; 3], [f64; 3]), step:
         return None;
     }
     let when = step.map_or("since the fluid was built".to_string(), |s| format!("at step {s}"));
-    let show = |b: ([f64; 3], [f64; 3])| format!("[{}, {}) x [{}, {})", g(b.0[0]), g(b.1[0]), g(b.0[1]), g(b.1[1]));
+    let show = |b: ([f64; 3], [f64; 3])| {
+        format!("[{}, {}) x [{}, {})", fmt_g(b.0[0]), fmt_g(b.1[0]), fmt_g(b.0[1]), fmt_g(b.1[1]))
+    };
     Some(format!(
         "cannot follow sub-domains that moved {when} (balance, fix balance): this rank's part of the box was {} \
          when the lattice was split over the ranks and is now {}; balance before the fix's first run (its lattice \

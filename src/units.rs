@@ -4,7 +4,7 @@
 //! Lattice units: length dx, time dt_LB = nevery dt, mass rho dx^3. So a physical velocity is
 //! `u_lat * dx / dt_LB`, a force `F_lat * rho dx^4 / dt_LB^2` and a torque that times dx.
 
-use crate::error::{g, Result};
+use crate::error::{fmt_g, Result};
 use crate::fix_error;
 use crate::fluid::FluidSummary;
 use crate::params::FixParams;
@@ -58,13 +58,13 @@ fn whole_cells(axis: &str, length: f64, dx: f64) -> Result<usize> {
     if rounded < 1.0 || (cells - rounded).abs() > 1e-6 * rounded.max(1.0) {
         return Err(fix_error!(
             "needs a box that is a whole number of dx along {axis}: L{axis} = {} is {} times dx = {}",
-            g(length),
-            g(cells),
-            g(dx)
+            fmt_g(length),
+            fmt_g(cells),
+            fmt_g(dx)
         ));
     }
     if rounded > (1u64 << 31) as f64 {
-        return Err(fix_error!("lattice of {} nodes along {axis} is too large", g(rounded)));
+        return Err(fix_error!("lattice of {} nodes along {axis} is too large", fmt_g(rounded)));
     }
     Ok(rounded as usize)
 }
@@ -73,7 +73,7 @@ impl LatticeUnits {
     /// Derive the lattice of a run and refuse the impossible ones.
     pub fn new(params: &FixParams, dt: f64, geometry: &BoxGeometry) -> Result<LatticeUnits> {
         if !(dt.is_finite() && dt > 0.0) {
-            return Err(fix_error!("needs a positive timestep, got {}", g(dt)));
+            return Err(fix_error!("needs a positive timestep, got {}", fmt_g(dt)));
         }
         for (axis, &periodic) in ["x", "y"].iter().zip(&geometry.periodic[..2]) {
             if !periodic {
@@ -98,7 +98,7 @@ impl LatticeUnits {
         if tau.is_nan() || tau <= 0.5 || !tau.is_finite() {
             return Err(fix_error!(
                 "relaxation time tau = {} must be > 0.5 (tau = 1/2 + 3 (viscosity/density) nevery dt / dx^2)",
-                g(tau)
+                fmt_g(tau)
             ));
         }
         Ok(LatticeUnits { dx, dt_lb, nu_lattice, tau, density: params.density, nodes })

@@ -257,34 +257,8 @@ fn main() {
         weighting: Weighting::SolidFraction,
     };
     let grid = Grid::single(size, ZBoundary::Walls { top_velocity: [0.0; 2] });
-    let nodes = grid.n_interior() as f64;
     let spheres = random_monolayer(size[0], size[1], 2.0, phi, 12345);
-    // the node-by-node reference sweep (the row kernel must beat it)
-    {
-        let mut fluid = LbFluid::new(grid.clone(), collision);
-        let mut other = fluid.f.clone();
-        let solids = lbspinner::psm::SolidField::empty(grid.n_nodes());
-        let mut exchange = lbspinner::psm::MomentumExchange::default();
-        let a = Instant::now();
-        for _ in 0..steps {
-            lbspinner::fluid::stream_collide_with(
-                None,
-                &grid,
-                &collision,
-                &fluid.f,
-                &mut other,
-                &solids,
-                &mut exchange,
-            );
-            std::mem::swap(&mut fluid.f, &mut other);
-        }
-        let mlups = nodes * steps as f64 / a.elapsed().as_secs_f64() / 1e6;
-        println!(
-            "{:>13}: {mlups:6.2} MLUPS ({:.1}% of the 304 B limit), sweep only",
-            "node by node",
-            100.0 * mlups / (bw / 304e6)
-        );
-    }
+    reference_sweep(&grid, &collision, steps, bw);
     let traffic = [sweep_traffic::<f64>(&grid, 5), sweep_traffic::<f32>(&grid, 5)];
     println!(
         "the sweep's traffic alone (19 shifted runs in, 19 out, streaming stores): {:.1} MLUPS double ({:.1} GB/s at 304 B), {:.1} MLUPS single ({:.1} GB/s at 152 B)",
@@ -294,7 +268,44 @@ fn main() {
         traffic[1] * 152e-9
     );
     kernel_variants(&grid, &collision, steps, bw, traffic);
-    // (precision, LB step with spheres and its mapping, in seconds)
+    let lb_step_with_spheres = lb_steps(&grid, &collision, &spheres, steps, bw);
+    let map_with_tolerance = map_cases(&grid, &spheres, steps) * spheres.len() as f64;
+    let lubrication = lubrication_passes(&spheres);
+    projection(&lb_step_with_spheres, map_with_tolerance, lubrication, threads);
+}
+
+/// The node-by-node reference sweep (the row kernel must beat it).
+fn reference_sweep(grid: &Grid, collision: &Collision, steps: usize, bw: f64) {
+    let (nodes, collision) = (grid.n_interior() as f64, *collision);
+    let mut fluid = LbFluid::new(grid.clone(), collision);
+    let mut other = fluid.f.clone();
+    let solids = lbspinner::psm::SolidField::empty(grid.n_nodes());
+    let mut exchange = lbspinner::psm::MomentumExchange::default();
+    let a = Instant::now();
+    for _ in 0..steps {
+        lbspinner::fluid::stream_collide_with(None, &grid, &collision, &fluid.f, &mut other, &solids, &mut exchange);
+        std::mem::swap(&mut fluid.f, &mut other);
+    }
+    let mlups = nodes * steps as f64 / a.elapsed().as_secs_f64() / 1e6;
+    println!(
+        "{:>13}: {mlups:6.2} MLUPS ({:.1}% of the 304 B limit), sweep only",
+        "node by node",
+        100.0 * mlups / (bw / 304e6)
+    );
+}
+
+/// The solver's LB step, fluid only and with `spheres` (each moved 1e-3 dx along x per step,
+/// so each is mapped again), in both precisions: (precision, seconds per LB step with the
+/// spheres, of them mapping).
+fn lb_steps(
+    grid: &Grid,
+    collision: &Collision,
+    spheres: &[LatticeSphere],
+    steps: usize,
+    bw: f64,
+) -> Vec<(Precision, f64, f64)> {
+    let nodes = grid.n_interior() as f64;
+    let collision = *collision;
     let mut lb_step_with_spheres = Vec::new();
     for (precision, bytes) in [(Precision::Double, 304.0), (Precision::Single, 152.0)] {
         let limit = bw / bytes / 1e6;
@@ -304,7 +315,7 @@ fn main() {
             let mut fluid = LbFluid::with_precision(grid.clone(), collision, precision);
             let mut t = LocalTransport;
             // every sphere moves (1e-3 dx per step along x), so every sphere is mapped again
-            let mut list: Vec<LatticeSphere> = if with_spheres { spheres.clone() } else { Vec::new() };
+            let mut list: Vec<LatticeSphere> = if with_spheres { spheres.to_vec() } else { Vec::new() };
             for _ in 0..2 {
                 fluid.map(&list);
                 fluid.step(&mut t).unwrap();
@@ -354,10 +365,13 @@ fn main() {
             }
         }
     }
+    lb_step_with_spheres
+}
 
-    let map_with_tolerance = map_cases(&grid, &spheres, steps) * spheres.len() as f64;
-
-    // per DEM step: the lubrication pass over the same spheres in LAMMPS units (d = 1, dx = d/4)
+/// The lubrication pass per DEM step over `spheres` in LAMMPS units (d = 1, dx = d/4): a cell
+/// search every step, and the Verlet list with the spheres drifting; the seconds per DEM step
+/// of the list on the best kernel at 1e-4 d per step.
+fn lubrication_passes(spheres: &[LatticeSphere]) -> f64 {
     let dx = 0.25;
     let n = spheres.len();
     let x: Vec<f64> = spheres.iter().flat_map(|s| s.centre.map(|c| c * dx)).collect();
@@ -412,10 +426,20 @@ fn main() {
             }
         }
     }
+    lubrication
+}
 
+/// The paper's run projected from the LB steps with spheres, the tolerant mapping and the
+/// lubrication pass.
+fn projection(
+    lb_step_with_spheres: &[(Precision, f64, f64)],
+    map_with_tolerance: f64,
+    lubrication: f64,
+    threads: usize,
+) {
     // the paper's run: 50 laps at Re = 0.1 are 8.4e5 LB steps; at nevery = 10, 8.4e6 DEM steps
     let (lb_steps, dem_steps) = (8.4e5, 8.4e6);
-    for (precision, lb_step, map) in lb_step_with_spheres {
+    for &(precision, lb_step, map) in lb_step_with_spheres {
         let hours = (lb_steps * lb_step + dem_steps * lubrication) / 3600.0;
         // the same with the mapping of `map_tolerance 0.05` (drifting spheres) for the exact one
         let tolerant = hours + lb_steps * (map_with_tolerance - map) / 3600.0;

@@ -6,17 +6,18 @@
 use super::held::HeldParts;
 use super::{HydroCoupling, SphereLoads, Spheres};
 use crate::decomposition::Transport;
-use crate::error::{exact, g, Error, Result};
+use crate::error::{exact, fmt_g, Error, Result};
 use crate::fluid::{summarize, Collision, FluidSummary, LbFluid, Unstable, MAX_LATTICE_MACH};
 use crate::io::restart::{check_fluid, FluidConstants, RecordHeader, HEADER_LEN};
 use crate::io::{gather_planes, interpolate_plane, write_slice_csv, write_vtk};
 use crate::lattice::{Grid, Precision, Q, W};
 use crate::params::FixParams;
 use crate::psm::LatticeSphere;
+use crate::timing::RunTimes;
 use crate::units::{LatticeUnits, CS_LATTICE};
 
 pub struct LbCoupling {
-    pub fluid: LbFluid,
+    fluid: LbFluid,
     units: LatticeUnits,
     /// Box lower corner (length): the lattice origin.
     lo: [f64; 3],
@@ -28,11 +29,11 @@ pub struct LbCoupling {
     held_force: Vec<f64>,
     held_torque: Vec<f64>,
     /// Seconds mapping the spheres and summing their loads, accumulated over calls.
-    pub map_seconds: f64,
+    map_seconds: f64,
     /// Of those, the seconds of the calls that assembled the whole solid field (how many:
     /// `SolidField::assemblies`).
-    pub full_map_seconds: f64,
-    pub forces_seconds: f64,
+    full_map_seconds: f64,
+    forces_seconds: f64,
 }
 
 impl LbCoupling {
@@ -63,139 +64,8 @@ impl LbCoupling {
         })
     }
 
-    /// The held part of each entry's load from the last coupling call (`held_loads partial`),
-    /// into `force` and `torque`, 3 values per entry; ghosts' parts are summed onto their owners
-    /// by the caller, as the whole loads.
-    pub fn held_part(&self, force: &mut [f64], torque: &mut [f64]) -> Result<()> {
-        if force.len() != self.held_force.len() || torque.len() != self.held_torque.len() {
-            return Err(Error::Internal(format!(
-                "held loads of {} entries asked into arrays of {}/{} values",
-                self.held_force.len() / 3,
-                force.len(),
-                torque.len()
-            )));
-        }
-        force.copy_from_slice(&self.held_force);
-        torque.copy_from_slice(&self.held_torque);
-        Ok(())
-    }
-
     pub fn units(&self) -> &LatticeUnits {
         &self.units
-    }
-
-    /// Bytes of the fluid on this rank.
-    pub fn memory_bytes(&self) -> usize {
-        self.fluid.memory_bytes()
-    }
-
-    /// Write the slice and VTK outputs due at `step` (collective; rank 0 writes).
-    pub fn write_outputs(&self, step: i64, params: &FixParams) -> Result<()> {
-        let time = step as f64 * self.units.dt_lb / params.nevery as f64;
-        let (dx, nz) = (self.units.dx, self.fluid.grid.n[2]);
-        if let Some(out) = &params.output {
-            if step % out.every as i64 == 0 {
-                // linear interpolation between the two lattice planes around z (nodes at (k + 1/2) dx)
-                let s = ((out.z - self.lo[2]) / dx - 0.5).clamp(0.0, (nz - 1) as f64);
-                let k = (s.floor() as usize).min(nz.saturating_sub(2));
-                let planes = gather_planes(&self.fluid, &self.units, self.transport.as_ref(), k, (k + 2).min(nz));
-                if let Some(planes) = planes {
-                    let plane = interpolate_plane(&planes, s - k as f64);
-                    write_slice_csv(&format!("{}.{step}.csv", out.prefix), &plane, self.lo, out.z, dx, step, time)?;
-                }
-            }
-        }
-        if let Some(out) = &params.vtk {
-            if step % out.every as i64 == 0 {
-                if let Some(planes) = gather_planes(&self.fluid, &self.units, self.transport.as_ref(), 0, nz) {
-                    write_vtk(&format!("{}.{step}.vtk", out.prefix), &planes, self.lo, dx, step)?;
-                }
-            }
-        }
-        Ok(())
-    }
-
-    /// The restart header of this fluid (see `io::restart`).
-    pub fn restart_header(&self, last_coupled: Option<i64>) -> RecordHeader {
-        RecordHeader {
-            has_fluid: true,
-            precision: self.fluid.f.precision(),
-            last_coupled,
-            dt_lb: self.units.dt_lb,
-            nodes: self.fluid.grid.global,
-            lb_steps: self.fluid.steps,
-            constants: true,
-        }
-    }
-
-    /// The fluid's constants for the restart record (after its checksum).
-    pub fn restart_constants(&self) -> FluidConstants {
-        FluidConstants { density: self.units.density, tau: self.units.tau }
-    }
-
-    /// The stored populations of global plane `z`, direction by direction, x fastest, on rank 0
-    /// (collective; `None` on the other ranks). One plane at a time keeps a restart write
-    /// near each rank's own sub-grid in memory.
-    pub fn restart_plane(&self, z: usize) -> Option<Vec<f64>> {
-        let g = &self.fluid.grid;
-        let (nx, ny) = (g.global[0], g.global[1]);
-        let mut plane = vec![0.0; Q * nx * ny];
-        for y in 1..=g.n[1] {
-            for x in 1..=g.n[0] {
-                let (gx, gy) = g.global_xy(x, y);
-                let node = g.index(x, y, z);
-                for i in 0..Q {
-                    plane[(i * ny + gy) * nx + gx] = self.fluid.f.raw(i, node);
-                }
-            }
-        }
-        self.transport.sum_to_root(&mut plane);
-        (self.transport.rank() == 0).then_some(plane)
-    }
-
-    /// Load this rank's part of the fluid from a whole restart record (checked here first).
-    /// A record of the fix's own precision loads exactly; one of the other precision is
-    /// converted (f_i = value + w_i from single, rounded to single from double). Returns the
-    /// constants of the fluid that wrote it, where the record holds them.
-    pub fn restore(&mut self, header: &RecordHeader, record: &[f64]) -> Result<Option<FluidConstants>> {
-        let constants = check_fluid(header, record)?;
-        let g = &self.fluid.grid;
-        let [nx, ny, _] = g.global;
-        let body = &record[HEADER_LEN..];
-        let f = &mut self.fluid.f;
-        let same = header.precision == f.precision();
-        for (x, y, z, node) in g.interior() {
-            let (gx, gy) = g.global_xy(x, y);
-            for i in 0..Q {
-                let value = body[((z * Q + i) * ny + gy) * nx + gx];
-                match header.precision {
-                    _ if same => f.set_raw(i, node, value),
-                    Precision::Single => f.set(i, node, value + W[i]),
-                    Precision::Double => f.set(i, node, value),
-                }
-            }
-        }
-        self.fluid.steps = header.lb_steps;
-        Ok(constants)
-    }
-
-    /// The message of the lowest rank that has one, on every rank (collective).
-    pub fn first_of_ranks(&self, local: Option<String>) -> Option<String> {
-        self.transport.agree_on_fault(local)
-    }
-
-    /// Whether this is rank 0, which prints.
-    pub fn is_root(&self) -> bool {
-        self.transport.rank() == 0
-    }
-
-    /// The slowest rank's and the average of `values` (collective).
-    pub fn slowest_and_average<const N: usize>(&self, values: [f64; N]) -> ([f64; N], [f64; N]) {
-        let (mut max, mut sum) = (values, values);
-        self.transport.max(&mut max);
-        self.transport.sum(&mut sum);
-        let ranks = self.transport.size() as f64;
-        (max, sum.map(|v| v / ranks))
     }
 
     /// Totals over the whole fluid (all ranks), lattice units.
@@ -235,12 +105,12 @@ impl LbCoupling {
                 "fluid is unstable at step {step}: node (i, j, k) = ({i}, {j}, {k}) at (x, y, z) = ({}, {}, {}) has \
                  lattice density {} and speed {} (Mach {}; the limit is {MAX_LATTICE_MACH}): \
                  reduce the timestep, nevery or the forcing",
-                g(self.lo[0] + (i as f64 + 0.5) * dx),
-                g(self.lo[1] + (j as f64 + 0.5) * dx),
-                g(self.lo[2] + (k as f64 + 0.5) * dx),
-                g(u.density),
-                g(u.speed),
-                g(u.speed / CS_LATTICE),
+                fmt_g(self.lo[0] + (i as f64 + 0.5) * dx),
+                fmt_g(self.lo[1] + (j as f64 + 0.5) * dx),
+                fmt_g(self.lo[2] + (k as f64 + 0.5) * dx),
+                fmt_g(u.density),
+                fmt_g(u.speed),
+                fmt_g(u.speed / CS_LATTICE),
             ));
         }
         // spheres may shrink during a run (fix adapt): the lattice resolves them down to 2 dx
@@ -262,12 +132,12 @@ impl LbCoupling {
         Some(format!(
             "hydrodynamic load on sphere {} is not finite at step {step}: force ({}, {}, {}), torque ({}, {}, {})",
             spheres.tag[bad],
-            g(f[0]),
-            g(f[1]),
-            g(f[2]),
-            g(t[0]),
-            g(t[1]),
-            g(t[2])
+            fmt_g(f[0]),
+            fmt_g(f[1]),
+            fmt_g(f[2]),
+            fmt_g(t[0]),
+            fmt_g(t[1]),
+            fmt_g(t[2])
         ))
     }
 }
@@ -311,6 +181,161 @@ impl HydroCoupling for LbCoupling {
             Some(message) => Err(Error::Run(message)),
             None => Ok(()),
         }
+    }
+
+    fn has_fluid(&self) -> bool {
+        true
+    }
+
+    fn lb_time_step(&self) -> Option<f64> {
+        Some(self.units.dt_lb)
+    }
+
+    fn add_phase_times(&self, t: &mut RunTimes) {
+        t.map = self.map_seconds;
+        (t.full_maps, t.full_map) = (self.fluid.solids.assemblies, self.full_map_seconds);
+        t.halo = self.fluid.halo_seconds;
+        t.sweep = self.fluid.sweep_seconds;
+        t.forces = self.forces_seconds;
+    }
+
+    fn fluid_totals(&self) -> (f64, f64, f64, f64) {
+        self.units.totals_to_lammps(&self.summary())
+    }
+
+    fn restart_planes(&self) -> usize {
+        self.fluid.grid.global[2]
+    }
+
+    /// The held part of each entry's load from the last coupling call (`held_loads partial`),
+    /// into `force` and `torque`, 3 values per entry; ghosts' parts are summed onto their owners
+    /// by the caller, as the whole loads.
+    fn held_part(&self, force: &mut [f64], torque: &mut [f64]) -> Result<()> {
+        if force.len() != self.held_force.len() || torque.len() != self.held_torque.len() {
+            return Err(Error::Internal(format!(
+                "held loads of {} entries asked into arrays of {}/{} values",
+                self.held_force.len() / 3,
+                force.len(),
+                torque.len()
+            )));
+        }
+        force.copy_from_slice(&self.held_force);
+        torque.copy_from_slice(&self.held_torque);
+        Ok(())
+    }
+
+    /// Bytes of the fluid on this rank.
+    fn memory_bytes(&self) -> usize {
+        self.fluid.memory_bytes()
+    }
+
+    /// Write the slice and VTK outputs due at `step` (collective; rank 0 writes).
+    fn write_outputs(&self, step: i64, params: &FixParams) -> Result<()> {
+        let time = step as f64 * self.units.dt_lb / params.nevery as f64;
+        let (dx, nz) = (self.units.dx, self.fluid.grid.n[2]);
+        if let Some(out) = &params.output {
+            if step % out.every as i64 == 0 {
+                // linear interpolation between the two lattice planes around z (nodes at (k + 1/2) dx)
+                let s = ((out.z - self.lo[2]) / dx - 0.5).clamp(0.0, (nz - 1) as f64);
+                let k = (s.floor() as usize).min(nz.saturating_sub(2));
+                let planes = gather_planes(&self.fluid, &self.units, self.transport.as_ref(), k, (k + 2).min(nz));
+                if let Some(planes) = planes {
+                    let plane = interpolate_plane(&planes, s - k as f64);
+                    write_slice_csv(&format!("{}.{step}.csv", out.prefix), &plane, self.lo, out.z, dx, step, time)?;
+                }
+            }
+        }
+        if let Some(out) = &params.vtk {
+            if step % out.every as i64 == 0 {
+                if let Some(planes) = gather_planes(&self.fluid, &self.units, self.transport.as_ref(), 0, nz) {
+                    write_vtk(&format!("{}.{step}.vtk", out.prefix), &planes, self.lo, dx, step)?;
+                }
+            }
+        }
+        Ok(())
+    }
+
+    /// The restart header of this fluid (see `io::restart`).
+    fn restart_header(&self, last_coupled: Option<i64>) -> RecordHeader {
+        RecordHeader {
+            has_fluid: true,
+            precision: self.fluid.f.precision(),
+            last_coupled,
+            dt_lb: self.units.dt_lb,
+            nodes: self.fluid.grid.global,
+            lb_steps: self.fluid.steps,
+            constants: true,
+        }
+    }
+
+    /// The fluid's constants for the restart record (after its checksum).
+    fn restart_constants(&self) -> Option<FluidConstants> {
+        Some(FluidConstants { density: self.units.density, tau: self.units.tau })
+    }
+
+    /// The stored populations of global plane `z`, direction by direction, x fastest, on rank 0
+    /// (collective; `None` on the other ranks). One plane at a time keeps a restart write
+    /// near each rank's own sub-grid in memory.
+    fn restart_plane(&self, z: usize) -> Option<Vec<f64>> {
+        let g = &self.fluid.grid;
+        let (nx, ny) = (g.global[0], g.global[1]);
+        let mut plane = vec![0.0; Q * nx * ny];
+        for y in 1..=g.n[1] {
+            for x in 1..=g.n[0] {
+                let (gx, gy) = g.global_xy(x, y);
+                let node = g.index(x, y, z);
+                for i in 0..Q {
+                    plane[(i * ny + gy) * nx + gx] = self.fluid.f.raw(i, node);
+                }
+            }
+        }
+        self.transport.sum_to_root(&mut plane);
+        (self.transport.rank() == 0).then_some(plane)
+    }
+
+    /// Load this rank's part of the fluid from a whole restart record (checked here first).
+    /// A record of the fix's own precision loads exactly; one of the other precision is
+    /// converted (f_i = value + w_i from single, rounded to single from double). Returns the
+    /// constants of the fluid that wrote it, where the record holds them.
+    fn restore(&mut self, header: &RecordHeader, record: &[f64]) -> Result<Option<FluidConstants>> {
+        let constants = check_fluid(header, record)?;
+        let g = &self.fluid.grid;
+        let [nx, ny, _] = g.global;
+        let body = &record[HEADER_LEN..];
+        let f = &mut self.fluid.f;
+        let same = header.precision == f.precision();
+        for (x, y, z, node) in g.interior() {
+            let (gx, gy) = g.global_xy(x, y);
+            for i in 0..Q {
+                let value = body[((z * Q + i) * ny + gy) * nx + gx];
+                match header.precision {
+                    _ if same => f.set_raw(i, node, value),
+                    Precision::Single => f.set(i, node, value + W[i]),
+                    Precision::Double => f.set(i, node, value),
+                }
+            }
+        }
+        self.fluid.steps = header.lb_steps;
+        Ok(constants)
+    }
+
+    /// The message of the lowest rank that has one, on every rank (collective).
+    fn first_of_ranks(&self, local: Option<String>) -> Option<String> {
+        self.transport.agree_on_fault(local)
+    }
+
+    /// Whether this is rank 0, which prints.
+    fn is_root(&self) -> bool {
+        self.transport.rank() == 0
+    }
+
+    /// The slowest rank's and the average of `values` (collective).
+    fn slowest_and_average(&self, values: [f64; 6]) -> ([f64; 6], [f64; 6]) {
+        let (mut max, mut sum) = (values, values);
+        self.transport.max(&mut max);
+        self.transport.sum(&mut sum);
+        let ranks = self.transport.size() as f64;
+        (max, sum.map(|v| v / ranks))
     }
 }
 

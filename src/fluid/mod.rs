@@ -3,11 +3,13 @@
 //! and the macroscopic fields.
 
 mod fields;
+mod kernel;
 mod row;
 mod row_psm;
 mod stepper;
 mod sweep;
 
 pub use fields::{summarize, total_mass, velocity_field, FluidSummary};
+pub use kernel::{Collision, Isa, RowKernel, Unstable, MAX_LATTICE_MACH};
 pub use stepper::LbFluid;
-pub use sweep::{stream_collide, stream_collide_with, Collision, Isa, RowKernel, Unstable, MAX_LATTICE_MACH};
+pub use sweep::{stream_collide, stream_collide_with};

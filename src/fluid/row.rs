@@ -17,115 +17,16 @@
 //! once over `Lane` for every width), and the PSM term is `psm_collide`'s; the IEEE results are
 //! the same, so the nodes come out bitwise as node by node.
 
+use super::kernel::{Isa, RowKernel, RowScratch, Sweep, CHUNK};
 use super::row_psm::{covered_nodes, first_spheres, CoveredBits};
-use super::sweep::Sweep;
 use crate::lattice::bgk::{bgk, lane_moments};
 use crate::lattice::lanes::Lane;
 #[cfg(target_arch = "x86_64")]
 use crate::lattice::lanes::{V2, V4, V8};
 use crate::lattice::{Stored, ZBoundary, C, MINUS_X, OPPOSITE, PLUS_X, Q, W};
-use crate::psm::{cross, superposition_terms, RowCovers, RowLoads, SolidOperator};
-
-/// Nodes per chunk: a multiple of 16, so full chunks are whole cache lines in either precision.
-pub const CHUNK: usize = 64;
-const _: () = assert!(CHUNK <= 64, "a chunk's covered nodes are the bits of a u64");
-
-/// Populations (both grids) above this size take streaming stores: they cannot stay in cache
-/// from one step to the next, so reading the written lines first (write-allocate) is waste.
-pub const STREAMING_BYTES: usize = 64 << 20;
-
-/// Per-thread scratch of the row kernel (about 25 KB: stays in L1).
-pub struct RowScratch {
-    /// Streamed-in populations of the chunk, direction-major (kept for covered nodes under the
-    /// solid operators other than superposition).
-    pub(super) f: [[f64; CHUNK]; Q],
-    /// Post-collision populations of the chunk.
-    pub(super) post: [[f64; CHUNK]; Q],
-    /// Density and velocity of covered chunks (for the further spheres).
-    pub(super) rho: [f64; CHUNK],
-    pub(super) u: [[f64; CHUNK]; 3],
-    /// Weight B and solid velocity of each node's first sphere (0 on fluid nodes), and the
-    /// momentum it receives.
-    pub(super) b: [f64; CHUNK],
-    pub(super) us: [[f64; CHUNK]; 3],
-    pub(super) p: [[f64; CHUNK]; 3],
-    /// The node's position less the first sphere's centre, and the torque about it.
-    pub(super) lever: [[f64; CHUNK]; 3],
-    pub(super) t: [[f64; CHUNK]; 3],
-    /// Each covered node's cover and first sphere.
-    pub(super) cover: [u32; CHUNK],
-    pub(super) sphere: [u32; CHUNK],
-    /// The loads of the row's covered nodes on their spheres.
-    pub(super) loads: RowLoads,
-}
-
-impl RowScratch {
-    pub fn new() -> Box<RowScratch> {
-        Box::new(RowScratch {
-            f: [[0.0; CHUNK]; Q],
-            post: [[0.0; CHUNK]; Q],
-            rho: [0.0; CHUNK],
-            u: [[0.0; CHUNK]; 3],
-            b: [0.0; CHUNK],
-            us: [[0.0; CHUNK]; 3],
-            p: [[0.0; CHUNK]; 3],
-            lever: [[0.0; CHUNK]; 3],
-            t: [[0.0; CHUNK]; 3],
-            cover: [0; CHUNK],
-            sphere: [0; CHUNK],
-            loads: RowLoads::default(),
-        })
-    }
-}
-
-/// The instruction set the row kernel is compiled for.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Isa {
-    /// The target's baseline (SSE2 on x86_64).
-    Baseline,
-    /// AVX2 with FMA.
-    Avx2,
-    Avx512,
-}
-
-impl Isa {
-    /// The widest this CPU runs.
-    pub fn detect() -> Isa {
-        #[cfg(target_arch = "x86_64")]
-        {
-            use std::arch::is_x86_feature_detected as has;
-            // the features `row_avx512` is compiled with
-            if has!("avx512f") && has!("avx512dq") && has!("avx512vl") && has!("avx2") && has!("fma") {
-                return Isa::Avx512;
-            }
-            if has!("avx2") && has!("fma") {
-                return Isa::Avx2;
-            }
-        }
-        Isa::Baseline
-    }
-
-    /// Every instruction set this CPU runs (tests compare them).
-    pub fn available() -> Vec<Isa> {
-        let best = Isa::detect();
-        [Isa::Baseline, Isa::Avx2, Isa::Avx512].into_iter().filter(|&i| i as u8 <= best as u8).collect()
-    }
-}
-
-/// How the rows of one sweep run.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub struct RowKernel {
-    pub isa: Isa,
-    /// Streaming stores for the whole cache lines of a row.
-    pub streaming: bool,
-}
+use crate::psm::{cross, superposition_terms, RowCovers, SolidOperator};
 
 impl RowKernel {
-    /// The best kernel for populations of `bytes` (one grid) on this CPU.
-    pub fn for_populations(bytes: usize) -> RowKernel {
-        RowKernel { isa: Isa::detect(), streaming: 2 * bytes > STREAMING_BYTES }
-    }
-
     /// Stream and collide row (y, z); returns whether every node is sound.
     pub(super) fn run<T: Stored>(self, sweep: &Sweep<T>, y: usize, z: usize, s: &mut RowScratch) -> bool {
         match self.isa {

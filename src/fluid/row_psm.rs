@@ -6,8 +6,7 @@
 //! operators take `collide_node` node by node. Both passes visit only the chunk's covers
 //! (`CoverRows`).
 
-use super::row::{RowScratch, CHUNK};
-use super::sweep::Sweep;
+use super::kernel::{RowScratch, Sweep, CHUNK};
 use crate::lattice::bgk::squared;
 use crate::lattice::{Stored, Q};
 use crate::psm::{add_superposition, weighting, RowCovers, RowVelocity, SolidOperator};

@@ -2,41 +2,12 @@
 //! `x - c_i` (post-collision values of the last step, halo included), collides and stores its
 //! post-collision populations. Walls at z are half-way bounce-back inside the gather.
 
-use super::row::RowScratch;
-pub use super::row::{Isa, RowKernel};
+use super::kernel::{node_velocity, Collision, ExchangeOut, RowKernel, RowScratch, Sweep, Unstable, MAX_LATTICE_MACH};
 use crate::disjoint::Disjoint;
-use crate::lattice::bgk::{bgk, lane_moments, squared};
 use crate::lattice::lanes::Lane;
 use crate::lattice::{Grid, Populations, Storage, Stored, ZBoundary};
 use crate::lattice::{C, CS2, MINUS_X, OPPOSITE, PLUS_X, Q, W};
-use crate::psm::{
-    psm_collide, Cover, CoverRows, MomentumExchange, RowLoads, SolidField, SolidOperator, Weighting, MAX_COVER,
-};
-
-/// Fastest lattice speed a node may have before the sweep reports it unstable: Mach 0.5
-/// (`|u| / c_s`). Spinner runs stay below Mach 0.02; past 0.5 BGK is meaningless.
-pub const MAX_LATTICE_MACH: f64 = 0.5;
-
-/// A node the sweep found unstable: NaN, a density that is not positive, or a speed past
-/// `MAX_LATTICE_MACH`, from the populations streamed into it (lattice units).
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Unstable {
-    /// Global lattice indices (i, j, k) of the node.
-    pub node: [usize; 3],
-    pub density: f64,
-    pub speed: f64,
-}
-
-/// Collision parameters of one sweep (lattice units).
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Collision {
-    /// BGK relaxation time.
-    pub tau: f64,
-    /// Uniform body force density (Guo et al. 2002 forcing); zero for none.
-    pub body_force: [f64; 3],
-    pub solid: SolidOperator,
-    pub weighting: Weighting,
-}
+use crate::psm::{CoverRows, MomentumExchange, RowLoads, SolidField};
 
 /// Per-direction linear offset of the source node `x - c_i`.
 fn source_offsets(grid: &Grid) -> [isize; Q] {
@@ -90,36 +61,6 @@ fn gather<T: Stored>(
     }
 }
 
-/// Density, velocity and u^2 of a node as the sweep collides it from its values `f` (f_i, or
-/// f_i - w_i with `deviations`; `lane_moments`, the row kernel's), with the Guo velocity shift
-/// u += F / (2 rho) when `forced`.
-#[inline(always)]
-fn node_velocity(f: &[f64; Q], collision: &Collision, forced: bool, deviations: bool) -> (f64, [f64; 3], f64) {
-    let (rho, mut u, u2) = lane_moments(|i| f[i], deviations);
-    if !forced {
-        return (rho, u, u2);
-    }
-    for k in 0..3 {
-        u[k] += 0.5 * collision.body_force[k] / rho;
-    }
-    (rho, u, squared(u))
-}
-
-/// Guo forcing source term and the velocity shift: u = (j + F/2) / rho.
-#[inline(always)]
-fn guo_source(tau: f64, force: [f64; 3], u: [f64; 3], s: &mut [f64; Q]) {
-    let pref = 1.0 - 0.5 / tau;
-    for i in 0..Q {
-        let c = [C[i][0] as f64, C[i][1] as f64, C[i][2] as f64];
-        let cu = c[0] * u[0] + c[1] * u[1] + c[2] * u[2];
-        let mut sum = 0.0;
-        for k in 0..3 {
-            sum += (3.0 * (c[k] - u[k]) + 9.0 * cu * c[k]) * force[k];
-        }
-        s[i] = pref * W[i] * sum;
-    }
-}
-
 /// Run `body(scratch, row)` for every row, in parallel, each thread with its own scratch.
 #[cfg(feature = "parallel")]
 fn for_each_row<S: Send>(rows: usize, init: impl Fn() -> S + Sync + Send, body: impl Fn(&mut S, usize) + Sync + Send) {
@@ -133,145 +74,7 @@ fn for_each_row<S>(rows: usize, init: impl Fn() -> S, body: impl Fn(&mut S, usiz
     (0..rows).for_each(|row| body(&mut scratch, row));
 }
 
-/// Where the rows leave their loads on the spheres (one entry per row).
-pub(super) struct ExchangeOut {
-    rows: Disjoint<RowLoads>,
-}
-
-impl ExchangeOut {
-    /// Swap the loads of row `row` with `loads` (the row's old list comes back to be reused).
-    ///
-    /// # Safety
-    /// Row `row` must be written by one thread only.
-    #[inline(always)]
-    pub unsafe fn swap(&self, row: usize, loads: &mut RowLoads) {
-        std::mem::swap(&mut self.rows.slice_mut(row, 1)[0], loads);
-    }
-}
-
-/// Add the momentum `momentum[k]` a covered node at `position` gives each of its spheres to
-/// its row's loads, in slot order.
-#[inline(always)]
-pub(super) fn add_node_loads(
-    solids: &SolidField,
-    cover: &Cover,
-    position: [f64; 3],
-    momentum: &[[f64; 3]; MAX_COVER],
-    loads: &mut RowLoads,
-) {
-    for k in 0..cover.count {
-        let j = cover.sphere[k];
-        loads.add(j, solids.spheres[j as usize].lever(position), momentum[k]);
-    }
-}
-
-/// What every row of one sweep shares; `T` is the storage type of the populations.
-pub(super) struct Sweep<'a, T> {
-    pub grid: &'a Grid,
-    pub collision: &'a Collision,
-    pub src: &'a [T],
-    pub stride: usize,
-    pub solids: &'a SolidField,
-    pub offsets: [isize; Q],
-    pub out: Disjoint<T>,
-    pub exchange: ExchangeOut,
-    pub max_u2: f64,
-    /// 1 / tau, and whether a body force acts (computed once per sweep).
-    pub omega: f64,
-    pub forced: bool,
-    /// The covers of each row (row kernel only): rows without skip the PSM passes, which
-    /// visit the covered nodes only.
-    pub cover_rows: Option<CoverRows<'a>>,
-    /// Each row writes its own periodic x halo (`Grid::wraps_x`; `fill_x_halo`).
-    pub fill_x_halo: bool,
-}
-
-impl<'a, T: Stored> Sweep<'a, T> {
-    /// The covers of the rows (the row kernel's sweep has them).
-    #[inline(always)]
-    pub fn cover_rows(&self) -> &CoverRows<'a> {
-        self.cover_rows.as_ref().expect("the row kernel's sweep has the rows' covers")
-    }
-
-    /// Write row (y, z)'s x halo as the halo exchange would copy it on a grid periodic along x
-    /// on one rank: into x = 0 the post-collision values at x = nx of the directions with
-    /// c_x = +1 (`last`, in `PLUS_X` order), into x = nx + 1 those at x = 1 with c_x = -1
-    /// (`first`, in `MINUS_X` order).
-    ///
-    /// # Safety
-    /// Row (y, z) is written by one thread only.
-    #[inline(always)]
-    pub unsafe fn fill_x_halo(&self, y: usize, z: usize, first: [f64; 5], last: [f64; 5]) {
-        let (stride, nx) = (self.stride, self.grid.n[0]);
-        for k in 0..5 {
-            // SAFETY: the caller's promise; the halo nodes of a row belong to that row.
-            unsafe {
-                self.out.write(PLUS_X[k] * stride + self.grid.index(0, y, z), T::from_raw(last[k]));
-                self.out.write(MINUS_X[k] * stride + self.grid.index(nx + 1, y, z), T::from_raw(first[k]));
-            }
-        }
-    }
-
-    /// Collide node `n` at (x, y, z) from its streamed-in values `f` (f_i, or f_i - w_i for
-    /// `T::DEVIATIONS`) into `fpost`, values of the same kind (and,
-    /// for a covered node, add its momentum exchange to the row's `loads`). Returns whether the
-    /// node is sound.
-    #[inline(always)]
-    #[allow(clippy::too_many_arguments)]
-    pub fn collide_node(
-        &self,
-        x: usize,
-        y: usize,
-        z: usize,
-        n: usize,
-        f: &[f64; Q],
-        fpost: &mut [f64; Q],
-        loads: &mut RowLoads,
-    ) -> bool {
-        let collision = self.collision;
-        let (forced, omega) = (self.forced, self.omega);
-        let mut source = [0.0; Q];
-        let (rho, u, u2) = node_velocity(f, collision, forced, T::DEVIATIONS);
-        if forced {
-            guo_source(collision.tau, collision.body_force, u, &mut source);
-        }
-        let sound = f64::sound(rho, u2, self.max_u2);
-        match self.solids.cover_of(n) {
-            None => {
-                *fpost = bgk(f, rho, u, u2, omega, T::DEVIATIONS);
-                if forced {
-                    for i in 0..Q {
-                        fpost[i] += source[i];
-                    }
-                }
-            }
-            Some(c) => {
-                let mut momentum = [[0.0; 3]; MAX_COVER];
-                let cover = &self.solids.covers[c];
-                let position = self.grid.position(x, y, z);
-                let solid_velocity = self.solids.solid_velocities(cover, position);
-                let b_n = psm_collide(
-                    collision.solid,
-                    collision.weighting,
-                    collision.tau,
-                    (f, T::DEVIATIONS),
-                    (rho, u, u2),
-                    cover,
-                    &solid_velocity,
-                    fpost,
-                    &mut momentum,
-                );
-                if forced {
-                    for i in 0..Q {
-                        fpost[i] += (1.0 - b_n) * source[i];
-                    }
-                }
-                add_node_loads(self.solids, cover, position, &momentum, loads);
-            }
-        }
-        sound
-    }
-
+impl<T: Stored> Sweep<'_, T> {
     /// One row, node by node (forcing, periodic z): returns whether every node is sound.
     fn scalar_row(&self, y: usize, z: usize, loads: &mut RowLoads) -> bool {
         let grid = self.grid;

@@ -13,7 +13,7 @@
 //! Everything read back is validated before anything is allocated or loaded: a record that is
 //! corrupt or truncated, or belongs to another lattice, gives an error naming the record.
 
-use crate::error::{g, Result};
+use crate::error::{fmt_g, Result};
 use crate::fix_error;
 use crate::lattice::{Precision, Q};
 
@@ -61,6 +61,19 @@ pub fn fluid_values(nodes: [usize; 3]) -> usize {
 }
 
 impl RecordHeader {
+    /// The header of a fix without fluid (model drag): only when it last coupled.
+    pub fn without_fluid(last_coupled: Option<i64>) -> RecordHeader {
+        RecordHeader {
+            has_fluid: false,
+            precision: Precision::Double,
+            last_coupled,
+            dt_lb: 1.0,
+            nodes: [0; 3],
+            lb_steps: 0,
+            constants: false,
+        }
+    }
+
     /// Length of the whole record in values.
     pub fn total(&self) -> usize {
         let constants = if self.constants { CONSTANTS_LEN } else { 0 };
@@ -73,7 +86,7 @@ impl RecordHeader {
         if bytes as f64 > MAX_BYTES {
             return Err(fix_error!(
                 "restart: the fluid ({} GB) is too large for a LAMMPS restart file (2 GB at most per fix)",
-                g(bytes as f64 / 1e9)
+                fmt_g(bytes as f64 / 1e9)
             ));
         }
         Ok(bytes)
@@ -108,20 +121,20 @@ impl RecordHeader {
             ));
         }
         if head[1] != VERSION && head[1] != 2.0 {
-            return Err(bad(&format!("format version {}", g(head[1]))));
+            return Err(bad(&format!("format version {}", fmt_g(head[1]))));
         }
         let whole = |v: f64, what: &str, max: f64| -> Result<f64> {
             if v.is_finite() && v >= 0.0 && v.fract() == 0.0 && v <= max {
                 Ok(v)
             } else {
-                Err(bad(&format!("{what} = {}", g(v))))
+                Err(bad(&format!("{what} = {}", fmt_g(v))))
             }
         };
         let (has_fluid, precision) = match head[2] {
             0.0 => (false, Precision::Double),
             1.0 => (true, Precision::Double),
             2.0 => (true, Precision::Single),
-            other => return Err(bad(&format!("fluid flag {}", g(other)))),
+            other => return Err(bad(&format!("fluid flag {}", fmt_g(other)))),
         };
         let total = whole(head[3], "record length", MAX_BYTES / 8.0)? as usize;
         let last_coupled = match head[4] {
@@ -130,7 +143,7 @@ impl RecordHeader {
         };
         let dt_lb = head[5];
         if !(dt_lb.is_finite() && dt_lb > 0.0) {
-            return Err(bad(&format!("LB time step {}", g(dt_lb))));
+            return Err(bad(&format!("LB time step {}", fmt_g(dt_lb))));
         }
         let mut nodes = [0usize; 3];
         for k in 0..3 {
@@ -207,7 +220,11 @@ pub fn check_fluid(header: &RecordHeader, record: &[f64]) -> Result<Option<Fluid
     }
     let c = &record[HEADER_LEN + n + TRAILER_LEN..];
     if !c.iter().all(|v| v.is_finite() && *v > 0.0) {
-        return Err(fix_error!("restart: the fix's record is corrupt (fluid density {} and tau {})", g(c[0]), g(c[1])));
+        return Err(fix_error!(
+            "restart: the fix's record is corrupt (fluid density {} and tau {})",
+            fmt_g(c[0]),
+            fmt_g(c[1])
+        ));
     }
     Ok(Some(FluidConstants { density: c[0], tau: c[1] }))
 }

@@ -3,15 +3,20 @@
 //! analytic resistance minus its value at the outer cutoff, so the lattice carries the rest;
 //! optionally also between each sphere and the walls at zlo and zhi. The fix keeps a Verlet list
 //! of the near pairs across DEM steps (`NearPairs`); `lubricate` searches afresh (the reference).
+//!
+//! Files: `resistance.rs` (one pair's loads), `wall.rs` (one sphere and a wall), `cutoffs.rs`,
+//! `cell_search.rs` (the pairs within a reach, and the pass over them), `verlet_list.rs`
+//! (`NearPairs`), `simd_pass.rs` (the pass over a list in vectorised blocks of pairs).
 
-mod block;
-mod near_pairs;
-mod pair;
-mod pairs;
+mod cell_search;
+mod cutoffs;
+mod resistance;
+mod simd_pass;
+mod verlet_list;
 mod wall;
 
-pub use crate::params::LubricationCutoffs;
-pub use near_pairs::{NearPairs, SKIN_PER_RADIUS};
-pub use pair::{pair_lubrication, PairLoad};
-pub use pairs::{lubricate, lubricate_walls};
+pub use cell_search::{lubricate, lubricate_walls};
+pub use cutoffs::LubricationCutoffs;
+pub use resistance::{pair_lubrication, PairLoad};
+pub use verlet_list::{NearPairs, SKIN_PER_RADIUS};
 pub use wall::wall_lubrication;

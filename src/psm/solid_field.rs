@@ -314,17 +314,40 @@ impl SolidField {
     /// touched cover holds or would hold MAX_COVER entries (where `assemble` may leave some out):
     /// the field is then half patched and must be assembled again.
     pub(super) fn patch(&mut self, changed: &[usize]) -> bool {
+        let Some(touched) = self.move_entries(changed) else { return false };
+        let Some(holes) = self.refresh_covers(&touched, changed) else { return false };
+        for &j in changed {
+            let slots = &mut self.sphere_slots[j];
+            slots.clear();
+            for &(n, _) in &self.mapped[j] {
+                let c = self.node_cover[n] as usize;
+                let k = self.covers[c].sphere[..self.covers[c].count].iter().position(|&s| s as usize == j);
+                slots.push((c as u32, k.expect("entry j is in the cover of its node") as u8));
+            }
+        }
+        self.fill_holes(&holes);
+        self.unsorted.clear();
+        self.unsorted.extend(self.sorted as u32..self.covers.len() as u32);
+        let nodes = &self.nodes;
+        self.unsorted.sort_unstable_by_key(|&c| nodes[c as usize]);
+        true
+    }
+
+    /// `patch`'s first pass: each changed entry leaves the covers of the nodes it left and
+    /// joins those of the nodes it joined (spheres in entry order). The covers it touched
+    /// (sorted, once each), or None where one holds or would hold MAX_COVER entries.
+    fn move_entries(&mut self, changed: &[usize]) -> Option<Vec<usize>> {
         let mut touched: Vec<usize> = Vec::new();
         for &j in changed {
             let old: Vec<usize> = self.sphere_slots[j].iter().map(|&(c, _)| self.nodes[c as usize]).collect();
-            let (j, new) = (j as u32, &self.mapped[j]);
             let (mut a, mut b) = (0, 0);
-            while a < old.len() || b < new.len() {
-                let (o, m) = (old.get(a).copied(), new.get(b).map(|e| e.0));
+            while a < old.len() || b < self.mapped[j].len() {
+                let (o, m) = (old.get(a).copied(), self.mapped[j].get(b).map(|e| e.0));
+                let j = j as u32;
                 if let Some(o) = o.filter(|&o| Some(o) == m) {
                     let c = self.node_cover[o] as usize;
                     if self.covers[c].count == MAX_COVER {
-                        return false;
+                        return None;
                     }
                     touched.push(c);
                     (a, b) = (a + 1, b + 1);
@@ -332,9 +355,9 @@ impl SolidField {
                     // left node o
                     let c = self.node_cover[o] as usize;
                     let cover = &mut self.covers[c];
-                    let Some(k) = cover.sphere[..cover.count].iter().position(|&s| s == j) else { return false };
+                    let k = cover.sphere[..cover.count].iter().position(|&s| s == j)?;
                     if cover.count == MAX_COVER {
-                        return false;
+                        return None;
                     }
                     cover.sphere.copy_within(k + 1..cover.count, k);
                     cover.count -= 1;
@@ -342,28 +365,10 @@ impl SolidField {
                     a += 1;
                 } else {
                     // joined node m
-                    let m = m.expect("a node of the new list");
-                    let c = match self.cover_of(m) {
-                        Some(c) => c,
-                        // a tombstone of the node, else a new cover after the others
-                        None => match self.nodes[..self.sorted].binary_search(&m) {
-                            Ok(c) => {
-                                debug_assert_eq!(self.covers[c].count, 0, "a node without a cover has a tombstone");
-                                self.tombstones -= 1;
-                                self.node_cover[m] = c as u32;
-                                c
-                            }
-                            Err(_) => {
-                                self.node_cover[m] = self.covers.len() as u32;
-                                self.covers.push(Cover::default());
-                                self.nodes.push(m);
-                                self.covers.len() - 1
-                            }
-                        },
-                    };
+                    let c = self.cover_for(m.expect("a node of the new list"));
                     let cover = &mut self.covers[c];
                     if cover.count + 1 >= MAX_COVER {
-                        return false;
+                        return None;
                     }
                     let k = cover.sphere[..cover.count].partition_point(|&s| s < j);
                     cover.sphere.copy_within(k..cover.count, k + 1);
@@ -376,9 +381,38 @@ impl SolidField {
         }
         touched.sort_unstable();
         touched.dedup();
+        Some(touched)
+    }
+
+    /// The cover of node `m`: its own, its tombstone in the sorted run, else a new one after
+    /// the others.
+    fn cover_for(&mut self, m: usize) -> usize {
+        if let Some(c) = self.cover_of(m) {
+            return c;
+        }
+        match self.nodes[..self.sorted].binary_search(&m) {
+            Ok(c) => {
+                debug_assert_eq!(self.covers[c].count, 0, "a node without a cover has a tombstone");
+                self.tombstones -= 1;
+                self.node_cover[m] = c as u32;
+                c
+            }
+            Err(_) => {
+                self.node_cover[m] = self.covers.len() as u32;
+                self.covers.push(Cover::default());
+                self.nodes.push(m);
+                self.covers.len() - 1
+            }
+        }
+    }
+
+    /// `patch`'s second pass: the fractions of the `touched` covers from the node lists
+    /// (capped), and the slots of the unchanged entries in them. The covers left empty (the
+    /// holes, ascending), or None where a list lacks a node its cover names.
+    fn refresh_covers(&mut self, touched: &[usize], changed: &[usize]) -> Option<Vec<usize>> {
         let is_changed = |s: u32| changed.binary_search(&(s as usize)).is_ok();
         let mut holes = Vec::new();
-        for &c in &touched {
+        for &c in touched {
             let n = self.nodes[c];
             let cover = &mut self.covers[c];
             if cover.count == 0 {
@@ -387,7 +421,7 @@ impl SolidField {
             }
             for k in 0..cover.count {
                 let list = &self.mapped[cover.sphere[k] as usize];
-                let Ok(i) = list.binary_search_by_key(&n, |e| e.0) else { return false };
+                let i = list.binary_search_by_key(&n, |e| e.0).ok()?;
                 cover.eps[k] = list[i].1;
             }
             cap_fractions(cover);
@@ -395,21 +429,16 @@ impl SolidField {
             for k in 0..cover.count {
                 if !is_changed(cover.sphere[k]) {
                     let slots = &mut self.sphere_slots[cover.sphere[k] as usize];
-                    let Ok(i) = slots.binary_search_by_key(&n, |&(c, _)| self.nodes[c as usize]) else { return false };
+                    let i = slots.binary_search_by_key(&n, |&(c, _)| self.nodes[c as usize]).ok()?;
                     slots[i] = (c as u32, k as u8);
                 }
             }
         }
-        for &j in changed {
-            let slots = &mut self.sphere_slots[j];
-            slots.clear();
-            for &(n, _) in &self.mapped[j] {
-                let c = self.node_cover[n] as usize;
-                let k = self.covers[c].sphere[..self.covers[c].count].iter().position(|&s| s as usize == j);
-                slots.push((c as u32, k.expect("entry j is in the cover of its node") as u8));
-            }
-        }
-        // empty covers: tombstones in the sorted run, filled from the end after it (last first)
+        Some(holes)
+    }
+
+    /// Empty covers: tombstones in the sorted run, filled from the end after it (last first).
+    fn fill_holes(&mut self, holes: &[usize]) {
         for &hole in holes.iter().rev() {
             self.node_cover[self.nodes[hole]] = NONE;
             if hole < self.sorted {
@@ -433,11 +462,6 @@ impl SolidField {
             self.covers.pop();
             self.nodes.pop();
         }
-        self.unsorted.clear();
-        self.unsorted.extend(self.sorted as u32..self.covers.len() as u32);
-        let nodes = &self.nodes;
-        self.unsorted.sort_unstable_by_key(|&c| nodes[c as usize]);
-        true
     }
 
     /// Put the covers in node order, so that the sweep, which visits the nodes in order, reads
@@ -496,6 +520,32 @@ impl SolidField {
         self.reserve_spheres(n_entries);
         self.sphere_slots.truncate(n_entries);
         let mut shared = std::mem::take(&mut self.shared);
+        self.claim(&mapped, &mut shared[..n_entries]);
+        let shared_covers = share_nodes(&mapped, &mut shared[..n_entries]);
+        shared[..n_entries].iter_mut().for_each(|s| s.sort_unstable_by_key(|f| f.index));
+        // covers in node order: every claimed node's cover is its rank among the claimed nodes
+        let total = number_in_node_order(&mut self.node_cover);
+        debug_assert_eq!(
+            total,
+            mapped.iter().zip(&shared).map(|(m, s)| m.len() - s.len()).sum::<usize>() + shared_covers.len()
+        );
+        self.covers.resize(total, Cover::default());
+        self.nodes.resize(total, 0);
+        self.write_alone_covers(&mapped, &shared);
+        for &(n, c) in &shared_covers {
+            let k = self.node_cover[n] as usize;
+            self.covers[k] = c;
+            self.nodes[k] = n;
+        }
+        (self.sorted, self.tombstones) = (total, 0);
+        self.unsorted.clear();
+        self.shared = shared;
+        self.mapped = mapped;
+    }
+
+    /// `assemble`'s first pass: every node of every entry claimed by one of its entries (the
+    /// last to write), and in `shared[j]` entry j's nodes that another entry holds.
+    fn claim(&mut self, mapped: &[Vec<(usize, f64)>], shared: &mut [Vec<SharedNode>]) {
         {
             let cover = atomic(&mut self.node_cover);
             // the last mapping's nodes are free again
@@ -507,12 +557,12 @@ impl SolidField {
             #[cfg(not(feature = "parallel"))]
             self.nodes.iter().for_each(|&n| cover[n].store(NONE, Relaxed));
             // claim, then read back; the threads are joined between the two passes
-            each_mut(&mut shared[..n_entries], |j, _| {
+            each_mut(shared, |j, _| {
                 for &(n, _) in &mapped[j] {
                     cover[n].store(j as u32, Relaxed);
                 }
             });
-            each_mut(&mut shared[..n_entries], |j, found| {
+            each_mut(shared, |j, found| {
                 found.clear();
                 for (i, &(n, _)) in mapped[j].iter().enumerate() {
                     let holder = cover[n].load(Relaxed);
@@ -522,45 +572,11 @@ impl SolidField {
                 }
             });
         }
-        // every entry of each shared node: (node, entry, place in the entry's list)
-        let mut sharing: Vec<(usize, u32, u32)> = Vec::new();
-        for (j, found) in shared[..n_entries].iter().enumerate() {
-            for f in found {
-                let n = mapped[j][f.index as usize].0;
-                sharing.push((n, j as u32, f.index));
-                let holder = f.cover as usize;
-                let i = mapped[holder].binary_search_by_key(&n, |&(m, _)| m).expect("the holder covers the node");
-                sharing.push((n, holder as u32, i as u32));
-            }
-        }
-        sharing.sort_unstable();
-        sharing.dedup();
-        shared[..n_entries].iter_mut().for_each(Vec::clear);
-        let mut shared_covers: Vec<(usize, Cover)> = Vec::new();
-        for (k, &(n, j, i)) in sharing.iter().enumerate() {
-            if k == 0 || sharing[k - 1].0 != n {
-                shared_covers.push((n, Cover::default()));
-            }
-            let g = shared_covers.len() - 1;
-            let slot = add_to_cover(&mut shared_covers[g].1, j, mapped[j as usize][i as usize].1);
-            shared[j as usize].push(SharedNode {
-                index: i,
-                cover: g as u32,
-                slot: slot.map_or(SHARED_REJECTED, |k| k as u8),
-            });
-        }
-        for (_, c) in &mut shared_covers {
-            cap_fractions(c);
-        }
-        shared[..n_entries].iter_mut().for_each(|s| s.sort_unstable_by_key(|f| f.index));
-        // covers in node order: every claimed node's cover is its rank among the claimed nodes
-        let total = number_in_node_order(&mut self.node_cover);
-        debug_assert_eq!(
-            total,
-            mapped.iter().zip(&shared).map(|(m, s)| m.len() - s.len()).sum::<usize>() + shared_covers.len()
-        );
-        self.covers.resize(total, Cover::default());
-        self.nodes.resize(total, 0);
+    }
+
+    /// `assemble`'s last pass: the covers of the nodes one entry covers, and every entry's slots.
+    fn write_alone_covers(&mut self, mapped: &[Vec<(usize, f64)>], shared: &[Vec<SharedNode>]) {
+        let n_entries = mapped.len();
         {
             let covers = Disjoint::new(&mut self.covers);
             let nodes = Disjoint::new(&mut self.nodes);
@@ -589,16 +605,43 @@ impl SolidField {
                 }
             });
         }
-        for &(n, c) in &shared_covers {
-            let k = self.node_cover[n] as usize;
-            self.covers[k] = c;
-            self.nodes[k] = n;
-        }
-        (self.sorted, self.tombstones) = (total, 0);
-        self.unsorted.clear();
-        self.shared = shared;
-        self.mapped = mapped;
     }
+}
+
+/// `assemble`'s second pass: the covers of the nodes several entries cover (node, cover), in
+/// node order, and in `shared[j]` each of entry j's shared nodes with its cover and slot.
+fn share_nodes(mapped: &[Vec<(usize, f64)>], shared: &mut [Vec<SharedNode>]) -> Vec<(usize, Cover)> {
+    // every entry of each shared node: (node, entry, place in the entry's list)
+    let mut sharing: Vec<(usize, u32, u32)> = Vec::new();
+    for (j, found) in shared[..].iter().enumerate() {
+        for f in found {
+            let n = mapped[j][f.index as usize].0;
+            sharing.push((n, j as u32, f.index));
+            let holder = f.cover as usize;
+            let i = mapped[holder].binary_search_by_key(&n, |&(m, _)| m).expect("the holder covers the node");
+            sharing.push((n, holder as u32, i as u32));
+        }
+    }
+    sharing.sort_unstable();
+    sharing.dedup();
+    shared[..].iter_mut().for_each(Vec::clear);
+    let mut shared_covers: Vec<(usize, Cover)> = Vec::new();
+    for (k, &(n, j, i)) in sharing.iter().enumerate() {
+        if k == 0 || sharing[k - 1].0 != n {
+            shared_covers.push((n, Cover::default()));
+        }
+        let g = shared_covers.len() - 1;
+        let slot = add_to_cover(&mut shared_covers[g].1, j, mapped[j as usize][i as usize].1);
+        shared[j as usize].push(SharedNode {
+            index: i,
+            cover: g as u32,
+            slot: slot.map_or(SHARED_REJECTED, |k| k as u8),
+        });
+    }
+    for (_, c) in &mut shared_covers {
+        cap_fractions(c);
+    }
+    shared_covers
 }
 
 /// Add sphere `sphere` with fraction `eps` to `cover`: the slot it takes, or None where the

@@ -5,7 +5,7 @@
 
 use crate::error::Result;
 
-use super::block::{add_pairs_with, BlockScratch};
+use super::simd_pass::{add_pairs_with, BlockScratch};
 use super::{wall_lubrication, LubricationCutoffs};
 use crate::fluid::Isa;
 use crate::spheres::{SphereLoads, Spheres};
@@ -162,7 +162,7 @@ impl std::fmt::Debug for PassScratch {
 }
 
 /// Add the corrections of the listed pairs (in their order) to `loads`, block by block
-/// (`block.rs`: structure of arrays, vectorised across the pairs of a block).
+/// (`simd_pass.rs`: structure of arrays, vectorised across the pairs of a block).
 pub(crate) fn add_pairs(
     pairs: &[[u32; 2]],
     spheres: &Spheres,

@@ -16,21 +16,8 @@
 //! torque with 1 and 2 exchanged; together with the lever arms the pair conserves momentum
 //! and (to O(h)) angular momentum.
 
-use crate::params::LubricationCutoffs;
+use super::LubricationCutoffs;
 use std::f64::consts::PI;
-
-impl LubricationCutoffs {
-    /// The logarithms ln(h_m / h) of the sliding, rotation and coupling terms at the (held)
-    /// gap `h`, zero beyond each mode's cutoff. The coupling terms (Y^B: torque from sliding,
-    /// force from rotation) take the smaller of the two cutoffs: the correction's resistance
-    /// matrix stays symmetric and its dissipation non-negative (L_c^2 <= L_s L_r).
-    pub fn logs(&self, h: f64) -> (f64, f64, f64) {
-        let log = |cut: f64| (cut / h).ln().max(0.0);
-        let slide = log(self.sliding);
-        let spin = if self.rotation == self.sliding { slide } else { log(self.rotation) };
-        (slide, spin, if self.sliding <= self.rotation { slide } else { spin })
-    }
-}
 
 /// Force on sphere 1 (sphere 2 gets its opposite) and the torques on both.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]

@@ -11,9 +11,9 @@
 //! same order and no fused multiply-add (Rust does not contract), so the loads are bitwise
 //! those of `pair_lubrication` on every instruction set.
 
-use super::pair::pair_load;
+use super::resistance::pair_load;
+use super::LubricationCutoffs;
 use crate::fluid::Isa;
-use crate::params::LubricationCutoffs;
 use crate::spheres::{SphereLoads, Spheres};
 
 /// Pairs per block: the block's arrays (about 30 KB) stay in the first-level cache.

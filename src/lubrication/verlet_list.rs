@@ -13,8 +13,8 @@ use crate::error::Result;
 use crate::fluid::Isa;
 use crate::spheres::{SphereLoads, Spheres};
 
-use super::block::moved_beyond;
-use super::pairs::{add_pairs, search_pairs, PassScratch};
+use super::cell_search::{add_pairs, search_pairs, PassScratch};
+use super::simd_pass::moved_beyond;
 use super::LubricationCutoffs;
 
 /// The skin, in sphere radii. The spheres of the runs this fix is for move slowly on the DEM
@@ -139,9 +139,9 @@ impl NearPairs {
 
 #[cfg(test)]
 mod tests {
-    use super::super::block::BLOCK;
-    use super::super::pair::pair_geometry;
-    use super::super::pairs::computes_pair;
+    use super::super::cell_search::computes_pair;
+    use super::super::resistance::pair_geometry;
+    use super::super::simd_pass::BLOCK;
     use super::*;
     use crate::lubrication::pair_lubrication;
 

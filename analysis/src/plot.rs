@@ -2,6 +2,7 @@
 //! `SPINNER_ANALYSIS_FONT`, else DejaVu Sans from Debian's `fonts-dejavu-core`.
 
 use plotters::coord::ranged1d::{AsRangedCoord, ValueFormatter};
+use plotters::coord::types::RangedCoordf64;
 use plotters::coord::Shift;
 use plotters::prelude::*;
 use plotters::style::colors::colormaps::ViridisRGB;
@@ -70,6 +71,22 @@ pub struct LinePlot {
     pub series: Vec<Series>,
     pub logx: bool,
     pub logy: bool,
+}
+
+impl LinePlot {
+    /// Linear axes; `log` sets log axes.
+    pub fn new(
+        title: impl Into<String>,
+        xlabel: impl Into<String>,
+        ylabel: impl Into<String>,
+        series: Vec<Series>,
+    ) -> Self {
+        LinePlot { title: title.into(), xlabel: xlabel.into(), ylabel: ylabel.into(), series, logx: false, logy: false }
+    }
+    pub fn log(mut self, logx: bool, logy: bool) -> Self {
+        (self.logx, self.logy) = (logx, logy);
+        self
+    }
 }
 
 /// A tick label on an axis spanning `span`: a value within round-off of zero is "0".
@@ -245,6 +262,38 @@ where
     Ok(())
 }
 
+/// A chart in the plane (both axes in d).
+type PlaneChart<'a, 'b> = ChartContext<'a, BitMapBackend<'b>, Cartesian2d<RangedCoordf64, RangedCoordf64>>;
+
+/// The axes of a chart in the plane: no grid, compact ticks.
+fn plane_mesh(chart: &mut PlaneChart, xdesc: &str, ydesc: &str, path: &Path) -> Result<(), String> {
+    chart
+        .configure_mesh()
+        .disable_mesh()
+        .x_desc(xdesc)
+        .y_desc(ydesc)
+        .x_label_formatter(&tick)
+        .y_label_formatter(&tick)
+        .label_style(("sans-serif", 15))
+        .axis_desc_style(("sans-serif", 17))
+        .draw()
+        .map_err(perr(path))
+}
+
+/// The corners of `bx` in order round it.
+fn box_corners(bx: &crate::geometry::PeriodicBox) -> [[f64; 2]; 4] {
+    let (x0, y0, x1, y1) = (bx.lo[0], bx.lo[1], bx.lo[0] + bx.len[0], bx.lo[1] + bx.len[1]);
+    [[x0, y0], [x1, y0], [x1, y1], [x0, y1]]
+}
+
+/// The closed outline through `corners`, a thin black line.
+fn outline(chart: &mut PlaneChart, corners: &[[f64; 2]], path: &Path) -> Result<(), String> {
+    let mut line: Vec<(f64, f64)> = corners.iter().map(|p| (p[0], p[1])).collect();
+    line.push(line[0]);
+    chart.draw_series(std::iter::once(PathElement::new(line, BLACK.stroke_width(1)))).map_err(perr(path))?;
+    Ok(())
+}
+
 /// A square map (x fastest) on [-half, half]^2 coloured with viridis between its min and max
 /// (`vmax` caps the top of the scale when given).
 pub fn heat_map(
@@ -269,17 +318,7 @@ pub fn heat_map(
         .y_label_area_size(60)
         .build_cartesian_2d(-h..h, -h..h)
         .map_err(perr(path))?;
-    chart
-        .configure_mesh()
-        .disable_mesh()
-        .x_desc(labels[0])
-        .y_desc(labels[1])
-        .x_label_formatter(&tick)
-        .y_label_formatter(&tick)
-        .label_style(("sans-serif", 15))
-        .axis_desc_style(("sans-serif", 17))
-        .draw()
-        .map_err(perr(path))?;
+    plane_mesh(&mut chart, labels[0], labels[1], path)?;
     let w = 2.0 * h / map.nbin as f64;
     chart
         .draw_series((0..map.nbin * map.nbin).map(|i| {
@@ -290,22 +329,24 @@ pub fn heat_map(
             Rectangle::new([(x0, y0), (x0 + w, y0 + w)], c.filled())
         }))
         .map_err(perr(path))?;
-    colour_bar(&bar, lo, hi, labels[2], path)?;
+    colour_bar(&bar, lo, hi, labels[2], 60, path)?;
     root.present().map_err(perr(path))
 }
 
+/// A vertical viridis bar from `lo` to `hi`, labelled `label`, its tick labels in `label_area` px.
 fn colour_bar(
     area: &DrawingArea<BitMapBackend, Shift>,
     lo: f64,
     hi: f64,
     label: &str,
+    label_area: u32,
     path: &Path,
 ) -> Result<(), String> {
     let mut c = ChartBuilder::on(area)
         .margin_top(50)
         .margin_bottom(55)
         .margin_right(5)
-        .y_label_area_size(60)
+        .y_label_area_size(label_area)
         .build_cartesian_2d(0.0..1.0, lo..hi)
         .map_err(perr(path))?;
     c.configure_mesh()
@@ -357,24 +398,8 @@ pub fn snapshot(
     let (wx, wy) = (px as f64 / scale, py as f64 / scale);
     main.fill(&WHITE).map_err(perr(path))?;
     let mut chart = build(x0..x0 + wx, y0..y0 + wy).map_err(perr(path))?;
-    chart
-        .configure_mesh()
-        .disable_mesh()
-        .x_desc("x (d)")
-        .y_desc("y (d)")
-        .x_label_formatter(&tick)
-        .y_label_formatter(&tick)
-        .label_style(("sans-serif", 15))
-        .axis_desc_style(("sans-serif", 17))
-        .draw()
-        .map_err(perr(path))?;
-    let (x1, y1) = (x0 + bx.len[0], y0 + bx.len[1]);
-    chart
-        .draw_series(std::iter::once(PathElement::new(
-            vec![(x0, y0), (x1, y0), (x1, y1), (x0, y1), (x0, y0)],
-            BLACK.stroke_width(1),
-        )))
-        .map_err(perr(path))?;
+    plane_mesh(&mut chart, "x (d)", "y (d)", path)?;
+    outline(&mut chart, &box_corners(bx), path)?;
     chart
         .draw_series(pos.iter().zip(radius).zip(value).map(|((p, &r), &v)| {
             let q = bx.wrap(*p);
@@ -382,28 +407,7 @@ pub fn snapshot(
             Circle::new((q[0], q[1]), ((r * scale).round() as i32).max(1), c.filled())
         }))
         .map_err(perr(path))?;
-    let mut cb = ChartBuilder::on(&bar)
-        .margin_top(50)
-        .margin_bottom(55)
-        .margin_right(5)
-        .y_label_area_size(80)
-        .build_cartesian_2d(0.0..1.0, 0.0..1.0)
-        .map_err(perr(path))?;
-    cb.configure_mesh()
-        .disable_mesh()
-        .disable_x_axis()
-        .y_desc(value_label)
-        .label_style(("sans-serif", 13))
-        .axis_desc_style(("sans-serif", 14))
-        .draw()
-        .map_err(perr(path))?;
-    cb.draw_series((0..100).map(|k| {
-        Rectangle::new(
-            [(0.0, k as f64 / 100.0), (1.0, (k + 1) as f64 / 100.0)],
-            ViridisRGB::get_color(k as f64 / 99.0).filled(),
-        )
-    }))
-    .map_err(perr(path))?;
+    colour_bar(&bar, 0.0, 1.0, value_label, 80, path)?;
     root.present().map_err(perr(path))
 }
 
@@ -433,24 +437,8 @@ pub fn paths(
         .y_label_area_size(55)
         .build_cartesian_2d(lo[0]..lo[0] + side, lo[1]..lo[1] + side)
         .map_err(perr(path))?;
-    chart
-        .configure_mesh()
-        .disable_mesh()
-        .x_desc("x (d)")
-        .y_desc("y (d)")
-        .x_label_formatter(&tick)
-        .y_label_formatter(&tick)
-        .label_style(("sans-serif", 15))
-        .axis_desc_style(("sans-serif", 17))
-        .draw()
-        .map_err(perr(path))?;
-    let (x0, y0, x1, y1) = (bx.lo[0], bx.lo[1], bx.lo[0] + bx.len[0], bx.lo[1] + bx.len[1]);
-    chart
-        .draw_series(std::iter::once(PathElement::new(
-            vec![(x0, y0), (x1, y0), (x1, y1), (x0, y1), (x0, y0)],
-            BLACK.stroke_width(1),
-        )))
-        .map_err(perr(path))?;
+    plane_mesh(&mut chart, "x (d)", "y (d)", path)?;
+    outline(&mut chart, &box_corners(bx), path)?;
     let n = lines.len();
     for (k, l) in lines.iter().enumerate() {
         let c = series_colour(k, n);
@@ -496,26 +484,14 @@ pub fn force_chains(
     let scale = (px as f64 / (xmax - xmin)).min(py as f64 / (ymax - ymin));
     root.fill(&WHITE).map_err(perr(path))?;
     let mut chart = build(xmin..xmin + px as f64 / scale, ymin..ymin + py as f64 / scale).map_err(perr(path))?;
-    chart
-        .configure_mesh()
-        .disable_mesh()
-        .x_desc("x (d)")
-        .y_desc("y (d)")
-        .x_label_formatter(&tick)
-        .y_label_formatter(&tick)
-        .label_style(("sans-serif", 15))
-        .axis_desc_style(("sans-serif", 17))
-        .draw()
-        .map_err(perr(path))?;
+    plane_mesh(&mut chart, "x (d)", "y (d)", path)?;
     let grey = RGBColor(215, 215, 215);
     chart
         .draw_series(
             spheres.iter().map(|&(p, r)| Circle::new((p[0], p[1]), ((r * scale).round() as i32).max(1), grey.filled())),
         )
         .map_err(perr(path))?;
-    let mut outline: Vec<(f64, f64)> = c.iter().map(|p| (p[0], p[1])).collect();
-    outline.push(outline[0]);
-    chart.draw_series(std::iter::once(PathElement::new(outline, BLACK.stroke_width(1)))).map_err(perr(path))?;
+    outline(&mut chart, &c, path)?;
     let fmax = segments.iter().map(|s| s.force.abs()).fold(0.0, f64::max);
     let mut order: Vec<&ForceSegment> = segments.iter().collect();
     order.sort_by(|a, b| a.force.abs().total_cmp(&b.force.abs()));

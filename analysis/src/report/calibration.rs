@@ -3,10 +3,11 @@
 //! (`<dir>/{normal,sliding,rotation}_<variant>[_gap<g>].log`, `single_<mode>.log`).
 //! Lengths in d = 1, viscosity eta = 1 (the inputs' values).
 
-use super::Index;
+use super::{Figure, Index};
 use crate::io::lammps_log::Log;
-use crate::plot::{line_plot, LinePlot, Series};
+use crate::plot::{LinePlot, Series};
 use crate::table::Table;
+use plotters::prelude::SeriesLabelPosition as Legend;
 use std::f64::consts::PI;
 use std::path::{Path, PathBuf};
 
@@ -101,34 +102,39 @@ pub fn single_spinner_figures(dir: &Path, out: &Path, index: &mut Index) -> Resu
         .filter(|s| s.join("log.lammps").is_file())
         .map(|s| read_spinner_run(s))
         .collect::<Result<_, _>>()?;
-    // Fig. 1e: Ta against omega at h = 3 d (every h when there is no h = 3 run).
+    alpha_figure(&runs, out, index)?;
+    speed_profile_figure(dir, &runs, out, index)
+}
+
+/// Fig. 1e: Ta against omega at h = 3 d (every h when there is no h = 3 run), and alpha's fit.
+fn alpha_figure(runs: &[SpinnerRun], out: &Path, index: &mut Index) -> Result<(), String> {
     let h3: Vec<&SpinnerRun> = runs.iter().filter(|r| (r.h - 3.0).abs() < 1e-9).collect();
     let fit_runs = if h3.is_empty() { runs.iter().collect() } else { h3 };
     let alpha = fit_alpha(&fit_runs);
     let mut t = Table::new("run,Ta,h,omega,alpha_single,alpha_fit");
-    for r in &runs {
+    for r in runs {
         t.row(&[&r.name, &r.ta, &r.h, &r.omega.abs(), &(r.ta / (PI * ETA * D.powi(3) * r.omega.abs())), &alpha]);
     }
-    t.save(&out.join("alpha_fit.csv"))?;
     let wmax = fit_runs.iter().map(|r| r.omega.abs()).fold(0.0, f64::max) * 1.1;
     let line = |a: f64| vec![(0.0, 0.0), (wmax, a * PI * ETA * D.powi(3) * wmax)];
     let hs = if fit_runs.iter().all(|r| (r.h - 3.0).abs() < 1e-9) { "h = 3 d".to_string() } else { "all h".into() };
-    line_plot(
-        &out.join("alpha_fit.png"),
-        &LinePlot {
-            title: format!("Single spinner: Ta against omega ({hs})"),
-            xlabel: "omega (1/time)".into(),
-            ylabel: "active torque Ta (eta d^3 / time)".into(),
-            series: vec![
-                Series::guide("paper alpha = 1.31", line(1.31)),
-                Series::line(format!("fit: alpha = {alpha:.3}"), line(alpha)),
-                Series::markers("LB", fit_runs.iter().map(|r| (r.omega.abs(), r.ta)).collect()),
-            ],
-            ..Default::default()
-        },
-    )?;
-    index.add("1e", &format!("Single spinner: Ta = alpha pi eta d^3 omega, alpha = {alpha:.3}"), "alpha_fit");
-    // Fig. 1d: the equatorial speed profile, one run per h (Ta nearest 0.41).
+    let series = vec![
+        Series::guide("paper alpha = 1.31", line(1.31)),
+        Series::line(format!("fit: alpha = {alpha:.3}"), line(alpha)),
+        Series::markers("LB", fit_runs.iter().map(|r| (r.omega.abs(), r.ta)).collect()),
+    ];
+    let plot = LinePlot::new(
+        format!("Single spinner: Ta against omega ({hs})"),
+        "omega (1/time)",
+        "active torque Ta (eta d^3 / time)",
+        series,
+    );
+    let title = format!("Single spinner: Ta = alpha pi eta d^3 omega, alpha = {alpha:.3}");
+    Figure { fig: "1e", stem: "alpha_fit", title: &title }.line_plot(out, &t, &plot, Legend::UpperRight, index)
+}
+
+/// Fig. 1d: the equatorial speed profile, one run per h (Ta nearest 0.41).
+fn speed_profile_figure(dir: &Path, runs: &[SpinnerRun], out: &Path, index: &mut Index) -> Result<(), String> {
     let mut hs: Vec<f64> = runs.iter().filter(|r| r.slice.is_some()).map(|r| r.h).collect();
     hs.sort_by(f64::total_cmp);
     hs.dedup();
@@ -157,23 +163,14 @@ pub fn single_spinner_figures(dir: &Path, out: &Path, index: &mut Index) -> Resu
         }
         s.push(Series::line(format!("h = {h} d (Ta = {})", r.ta), p));
     }
-    t.save(&out.join("speed_profile.csv"))?;
     let guide: Vec<(f64, f64)> =
         (0..50).map(|k| 0.6 * (rmax_all / 0.6).powf(k as f64 / 49.0)).map(|r| (r, 0.125 / (r * r))).collect();
     s.push(Series::guide("unbounded rotlet 0.125 (r/d)^-2", guide));
-    line_plot(
-        &out.join("speed_profile.png"),
-        &LinePlot {
-            title: "Equatorial fluid speed around a single spinner (z = 0.5 d)".into(),
-            xlabel: "r / d".into(),
-            ylabel: "<|v|> / (omega d)".into(),
-            series: s,
-            logx: true,
-            logy: true,
-        },
-    )?;
-    index.add("1d", "Single spinner: equatorial speed profile", "speed_profile");
-    Ok(())
+    let plot =
+        LinePlot::new("Equatorial fluid speed around a single spinner (z = 0.5 d)", "r / d", "<|v|> / (omega d)", s)
+            .log(true, true);
+    let f = Figure { fig: "1d", stem: "speed_profile", title: "Single spinner: equatorial speed profile" };
+    f.line_plot(out, &t, &plot, Legend::UpperRight, index)
 }
 
 // ---------------------------------------------------------------- lubrication (Fig. 1f)
@@ -313,70 +310,73 @@ pub fn lubrication_figures(dir: &Path, out: &Path, index: &mut Index) -> Result<
             index.notes.push(format!("{}: no {m}_*.log: no {m} panel of Fig. 1f", dir.display()));
             continue;
         }
-        let mut variants: Vec<&str> = mine.iter().map(|r| r.1.as_str()).collect();
-        variants.dedup();
-        let excess = box_excess(dir, m)?;
-        let mut t = Table::new("mode,run,gap_over_d,load_over_stokes,theory,box_excess,reference");
-        let mut s = Vec::new();
-        let (mut gmin, mut gmax) = (f64::INFINITY, 0.0f64);
-        for var in variants {
-            let mut pts = Vec::new();
-            for r in mine.iter().filter(|r| r.1 == var) {
-                pts.extend(load_curve(&r.2, m)?);
-            }
-            pts.sort_by(|a, b| a.0.total_cmp(&b.0));
-            for &(g, v) in &pts {
-                let th = theory(m, g);
-                let (e, rf) = match &excess {
-                    Some(c) => {
-                        let e = interp(c, g);
-                        (e.to_string(), reference(m, g, e).to_string())
-                    }
-                    None => (String::new(), String::new()),
-                };
-                t.row(&[&m, &var, &g, &v, &th, &e, &rf]);
-                gmin = gmin.min(g);
-                gmax = gmax.max(g);
-            }
-            let label = match var {
-                "lub0" => "LB only".to_string(),
-                "lub1" => "LB + corrections (one cutoff dx)".to_string(),
-                v => format!("LB + corrections ({v})"),
-            };
-            let pts: Vec<(f64, f64)> = pts.into_iter().map(|(g, v)| (g, v.abs())).collect();
-            s.push(if m == "normal" { Series::line(label, pts) } else { Series::markers(label, pts) });
-        }
-        let stem = format!("lubrication_{m}");
-        t.save(&out.join(format!("{stem}.csv")))?;
-        let (g0, g1) = ((gmin * 0.8).max(1e-4), (gmax * 1.25).max(gmin * 2.0));
-        let grid: Vec<f64> = (0..100).map(|k| g0 * (g1 / g0).powf(k as f64 / 99.0)).collect();
-        s.push(Series::guide(
-            "theory: max(near-contact, far series), unbounded",
-            grid.iter().map(|&g| (g, theory(m, g))).collect(),
-        ));
-        if let Some(c) = &excess {
-            s.push(Series::line(
-                "theory + single-sphere excess (same box)",
-                grid.iter().map(|&g| (g, reference(m, g, interp(c, g)))).collect(),
-            ));
-        }
-        let what = match m {
-            "normal" => "normal approach: F / (6 pi eta a U)",
-            "sliding" => "sliding: F / (6 pi eta a U)",
-            _ => "rotation: T / (8 pi eta a^3 W)",
-        };
-        line_plot(
-            &out.join(format!("{stem}.png")),
-            &LinePlot {
-                title: format!("Two spheres, {m}: load against gap"),
-                xlabel: "surface gap / d".into(),
-                ylabel: what.into(),
-                series: s,
-                logx: true,
-                logy: true,
-            },
-        )?;
-        index.add("1f", &format!("Lubrication check, {m} mode: load over the Stokes scale against the gap"), &stem);
+        lubrication_figure(dir, m, &mine, out, index)?;
     }
     Ok(())
+}
+
+/// One panel of Fig. 1f: the load of each variant of mode `m` against the gap, with the theory.
+fn lubrication_figure(
+    dir: &Path,
+    m: &str,
+    mine: &[&(String, String, PathBuf)],
+    out: &Path,
+    index: &mut Index,
+) -> Result<(), String> {
+    let mut variants: Vec<&str> = mine.iter().map(|r| r.1.as_str()).collect();
+    variants.dedup();
+    let excess = box_excess(dir, m)?;
+    let mut t = Table::new("mode,run,gap_over_d,load_over_stokes,theory,box_excess,reference");
+    let mut s = Vec::new();
+    let (mut gmin, mut gmax) = (f64::INFINITY, 0.0f64);
+    for var in variants {
+        let mut pts = Vec::new();
+        for r in mine.iter().filter(|r| r.1 == var) {
+            pts.extend(load_curve(&r.2, m)?);
+        }
+        pts.sort_by(|a, b| a.0.total_cmp(&b.0));
+        for &(g, v) in &pts {
+            let th = theory(m, g);
+            let (e, rf) = match &excess {
+                Some(c) => {
+                    let e = interp(c, g);
+                    (e.to_string(), reference(m, g, e).to_string())
+                }
+                None => (String::new(), String::new()),
+            };
+            t.row(&[&m, &var, &g, &v, &th, &e, &rf]);
+            gmin = gmin.min(g);
+            gmax = gmax.max(g);
+        }
+        let label = match var {
+            "lub0" => "LB only".to_string(),
+            "lub1" => "LB + corrections (one cutoff dx)".to_string(),
+            v => format!("LB + corrections ({v})"),
+        };
+        let pts: Vec<(f64, f64)> = pts.into_iter().map(|(g, v)| (g, v.abs())).collect();
+        s.push(if m == "normal" { Series::line(label, pts) } else { Series::markers(label, pts) });
+    }
+    let (g0, g1) = ((gmin * 0.8).max(1e-4), (gmax * 1.25).max(gmin * 2.0));
+    let grid: Vec<f64> = (0..100).map(|k| g0 * (g1 / g0).powf(k as f64 / 99.0)).collect();
+    s.push(Series::guide(
+        "theory: max(near-contact, far series), unbounded",
+        grid.iter().map(|&g| (g, theory(m, g))).collect(),
+    ));
+    if let Some(c) = &excess {
+        s.push(Series::line(
+            "theory + single-sphere excess (same box)",
+            grid.iter().map(|&g| (g, reference(m, g, interp(c, g)))).collect(),
+        ));
+    }
+    let what = match m {
+        "normal" => "normal approach: F / (6 pi eta a U)",
+        "sliding" => "sliding: F / (6 pi eta a U)",
+        _ => "rotation: T / (8 pi eta a^3 W)",
+    };
+    let plot = LinePlot::new(format!("Two spheres, {m}: load against gap"), "surface gap / d", what, s).log(true, true);
+    let (stem, title) = (
+        format!("lubrication_{m}"),
+        format!("Lubrication check, {m} mode: load over the Stokes scale against the gap"),
+    );
+    Figure { fig: "1f", stem: &stem, title: &title }.line_plot(out, &t, &plot, Legend::UpperRight, index)
 }

@@ -2,7 +2,7 @@
 //! id1 id2 distance force fx fy fz, force > 0 compression) and `particles.<direction>.dump`
 //! (the spheres at the same strain, in the sheared, tilted box).
 
-use super::Index;
+use super::{Figure, Index};
 use crate::io::local::{read_contacts, read_particles};
 use crate::plot::{force_chains, ForceSegment};
 use crate::table::Table;
@@ -65,7 +65,6 @@ pub fn figure(dir: &Path, direction: &str, out: &Path, index: &mut Index) -> Res
     for c in &ch {
         t.row(&[&c.id1, &c.id2, &c.force, &c.distance, &c.a[0], &c.a[1], &c.b[0], &c.b[1]]);
     }
-    t.save(&out.join(format!("{stem}.csv")))?;
     // Each contact as two halves, from each sphere towards the other: a contact across the
     // periodic boundary shows on both sides of the cell.
     let mut segs = Vec::with_capacity(2 * ch.len());
@@ -80,20 +79,12 @@ pub fn figure(dir: &Path, direction: &str, out: &Path, index: &mut Index) -> Res
     let gamma = p.bx.xy / p.bx.len[1];
     let ncomp = ch.iter().filter(|c| c.force > 0.0).count();
     let sign = if direction == "minus_x" { "-x" } else { "+x" };
-    force_chains(
-        &out.join(format!("{stem}.png")),
-        &format!(
-            "Force chains, shear {sign}, gamma = {gamma:.3}: {ncomp} compressed, {} stretched",
-            ch.iter().filter(|c| c.force < 0.0).count()
-        ),
-        &p.bx,
-        &spheres,
-        &segs,
-    )?;
-    index.add(
-        "4a",
-        &format!("Force chains at gamma = {gamma:.3} (shear {sign}; red compression, blue tension, width by |force|)"),
-        &stem,
-    );
-    Ok(())
+    let title =
+        format!("Force chains at gamma = {gamma:.3} (shear {sign}; red compression, blue tension, width by |force|)");
+    Figure { fig: "4a", stem: &stem, title: &title }.write(out, &t.text, index, |png| {
+        let stretched = ch.iter().filter(|c| c.force < 0.0).count();
+        let caption =
+            format!("Force chains, shear {sign}, gamma = {gamma:.3}: {ncomp} compressed, {stretched} stretched");
+        force_chains(png, &caption, &p.bx, &spheres, &segs)
+    })
 }

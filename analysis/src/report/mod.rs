@@ -10,6 +10,9 @@ mod run;
 mod sweep;
 pub mod timelines;
 
+use crate::plot::{line_plot_with_legend, LinePlot};
+use crate::table::Table;
+use plotters::prelude::SeriesLabelPosition;
 use std::path::{Path, PathBuf};
 
 #[derive(Clone, Debug)]
@@ -58,6 +61,43 @@ impl Index {
             }
         }
         s
+    }
+}
+
+/// One figure of the report as it is listed in index.md: its panel in the paper, the stem of its
+/// files (STEM.png, STEM.csv) and its title.
+pub struct Figure<'a> {
+    pub fig: &'a str,
+    pub stem: &'a str,
+    pub title: &'a str,
+}
+
+impl Figure<'_> {
+    /// The figure's numbers as STEM.csv, the PNG drawn by `draw` as STEM.png, and its index line.
+    pub fn write(
+        &self,
+        out: &Path,
+        csv: &str,
+        index: &mut Index,
+        draw: impl FnOnce(&Path) -> Result<(), String>,
+    ) -> Result<(), String> {
+        let path = out.join(format!("{}.csv", self.stem));
+        std::fs::write(&path, csv).map_err(|e| format!("cannot write {}: {e}", path.display()))?;
+        draw(&out.join(format!("{}.png", self.stem)))?;
+        index.add(self.fig, self.title, self.stem);
+        Ok(())
+    }
+
+    /// `write` with a line plot, its legend at `legend`.
+    pub fn line_plot(
+        &self,
+        out: &Path,
+        table: &Table,
+        plot: &LinePlot,
+        legend: SeriesLabelPosition,
+        index: &mut Index,
+    ) -> Result<(), String> {
+        self.write(out, &table.text, index, |png| line_plot_with_legend(png, plot, legend))
     }
 }
 

@@ -2,12 +2,13 @@
 //! in a sub-folder; the sweep figures show the final-frame network statistics, the percolation
 //! time and the moduli against Re, one curve per phi.
 
-use super::{find_dump, Index, Options};
+use super::{find_dump, Figure, Index, Options};
 use crate::io::dump::for_each_frame;
 use crate::io::run_info::RunInfo;
 use crate::network::stats;
-use crate::plot::{line_plot, LinePlot, Series};
+use crate::plot::{LinePlot, Series};
 use crate::table::Table;
+use plotters::prelude::SeriesLabelPosition as Legend;
 use std::path::{Path, PathBuf};
 
 pub fn find_runs(dir: &Path) -> Vec<PathBuf> {
@@ -35,70 +36,88 @@ struct RunSummary {
 pub fn report_sweep(runs: &[PathBuf], out: &Path, opts: &Options, index: &mut Index) -> Result<(), String> {
     let mut sums = Vec::new();
     for dir in runs {
-        let name = dir.file_name().map_or("run".into(), |n| n.to_string_lossy().to_string());
-        let info = RunInfo::read(&dir.join("run_info.txt").to_string_lossy())?;
-        let (re, phi) = (info.get_f64("Re").unwrap_or(f64::NAN), info.get_f64("phi").unwrap_or(f64::NAN));
-        if !re.is_finite() || !phi.is_finite() {
-            index
-                .notes
-                .push(format!("run {name}: run_info.txt gives no Re or phi, so it is not on the Re and phi axes"));
+        if let Some(s) = summarise_run(dir, out, opts, index)? {
+            sums.push(s);
         }
-        // Each run's own report.
-        let sub = out.join(&name);
-        std::fs::create_dir_all(&sub).map_err(|e| format!("cannot create {}: {e}", sub.display()))?;
-        let mut sub_index = Index::default();
-        if let Err(e) = super::run::report_run(dir, &sub, opts, &mut sub_index) {
-            eprintln!("WARNING: run {name} left out of the sweep: {e}");
-            index.notes.push(format!("run {name} left out: {e}"));
-            continue;
-        }
-        std::fs::write(sub.join("index.md"), sub_index.markdown(&format!("Report: {}", dir.display())))
-            .map_err(|e| format!("cannot write {}: {e}", sub.join("index.md").display()))?;
-        let mut s =
-            RunSummary { name: name.clone(), re, phi, last: None, t_perc: None, largest: vec![], moduli: vec![] };
-        if let Some(d) = find_dump(dir) {
-            let csv = std::fs::read_to_string(sub.join("frames.csv"))
-                .map_err(|e| format!("cannot read frames.csv of {name}: {e}"))?;
-            // frames.csv: step,time,... as written by the run report.
-            for (k, line) in csv.lines().enumerate().skip(1) {
-                let w: Vec<&str> = line.split(',').collect();
-                let bad = || format!("{}/frames.csv line {}: not a frames row: '{line}'", sub.display(), k + 1);
-                let num = |i: usize| w.get(i).and_then(|v| v.parse::<f64>().ok()).ok_or_else(bad);
-                let (t, lf, p) = (num(1)?, num(5)?, w.get(6).ok_or_else(bad)? == &"1");
-                s.largest.push((t, lf));
-                if p && s.t_perc.is_none() {
-                    s.t_perc = Some(t);
-                }
-            }
-            let mut last = None;
-            for_each_frame(&d.to_string_lossy(), 1, |f| {
-                last = Some(f);
-                Ok(())
-            })?;
-            s.last = last.map(|f| stats::frame_stats(&f, opts.bond_gap));
-        }
-        // rheology.sh writes RUNDIR/rheology/stress.csv
-        let stress = super::run::rheology_dir(dir).join("stress.csv");
-        if stress.is_file() {
-            let pts = crate::io::stress::read_stress(&stress.to_string_lossy())?;
-            match crate::rheology::moduli(&pts, 0.01) {
-                Ok(m) => s.moduli = m.into_iter().map(|(d, g, _)| (d, g)).collect(),
-                Err(e) => index.notes.push(format!("run {name}: no modulus from {}: {e}", stress.display())),
-            }
-        }
-        index.entries.push(super::Entry {
-            figure: "run".into(),
-            title: format!("Run {name} (Re = {re}, phi = {phi}): see {name}/index.md"),
-            png: format!("{name}/largest_fraction.png"),
-            csv: format!("{name}/frames.csv"),
-        });
-        sums.push(s);
     }
-    // Summary table.
+    let t = summary_table(&sums);
+    t.save(&out.join("sweep.csv"))?;
+    against_re_figures(&sums, &t, out, index)?;
+    largest_fraction_figure(&sums, out, index)
+}
+
+/// The report of one run of the sweep in its sub-folder, its index line, and what the sweep
+/// figures take from it; None (and a note) when its report fails.
+fn summarise_run(dir: &Path, out: &Path, opts: &Options, index: &mut Index) -> Result<Option<RunSummary>, String> {
+    let name = dir.file_name().map_or("run".into(), |n| n.to_string_lossy().to_string());
+    let info = RunInfo::read(&dir.join("run_info.txt").to_string_lossy())?;
+    let (re, phi) = (info.get_f64("Re").unwrap_or(f64::NAN), info.get_f64("phi").unwrap_or(f64::NAN));
+    if !re.is_finite() || !phi.is_finite() {
+        index.notes.push(format!("run {name}: run_info.txt gives no Re or phi, so it is not on the Re and phi axes"));
+    }
+    // Each run's own report.
+    let sub = out.join(&name);
+    std::fs::create_dir_all(&sub).map_err(|e| format!("cannot create {}: {e}", sub.display()))?;
+    let mut sub_index = Index::default();
+    if let Err(e) = super::run::report_run(dir, &sub, opts, &mut sub_index) {
+        eprintln!("WARNING: run {name} left out of the sweep: {e}");
+        index.notes.push(format!("run {name} left out: {e}"));
+        return Ok(None);
+    }
+    std::fs::write(sub.join("index.md"), sub_index.markdown(&format!("Report: {}", dir.display())))
+        .map_err(|e| format!("cannot write {}: {e}", sub.join("index.md").display()))?;
+    let mut s = RunSummary { name: name.clone(), re, phi, last: None, t_perc: None, largest: vec![], moduli: vec![] };
+    if let Some(d) = find_dump(dir) {
+        read_timeline(&sub, &mut s)?;
+        let mut last = None;
+        for_each_frame(&d.to_string_lossy(), 1, |f| {
+            last = Some(f);
+            Ok(())
+        })?;
+        s.last = last.map(|f| stats::frame_stats(&f, opts.bond_gap));
+    }
+    // rheology.sh writes RUNDIR/rheology/stress.csv
+    let stress = super::run::rheology_dir(dir).join("stress.csv");
+    if stress.is_file() {
+        let pts = crate::io::stress::read_stress(&stress.to_string_lossy())?;
+        match crate::rheology::moduli(&pts, 0.01) {
+            Ok(m) => s.moduli = m.into_iter().map(|(d, g, _)| (d, g)).collect(),
+            Err(e) => index.notes.push(format!("run {name}: no modulus from {}: {e}", stress.display())),
+        }
+    }
+    index.entries.push(super::Entry {
+        figure: "run".into(),
+        title: format!("Run {name} (Re = {re}, phi = {phi}): see {name}/index.md"),
+        png: format!("{name}/largest_fraction.png"),
+        csv: format!("{name}/frames.csv"),
+    });
+    Ok(Some(s))
+}
+
+/// N_lc / N over time and the percolation time from the run report's frames.csv in `sub`.
+fn read_timeline(sub: &Path, s: &mut RunSummary) -> Result<(), String> {
+    let csv = std::fs::read_to_string(sub.join("frames.csv"))
+        .map_err(|e| format!("cannot read frames.csv of {}: {e}", s.name))?;
+    // frames.csv: step,time,... as written by the run report.
+    for (k, line) in csv.lines().enumerate().skip(1) {
+        let w: Vec<&str> = line.split(',').collect();
+        let bad = || format!("{}/frames.csv line {}: not a frames row: '{line}'", sub.display(), k + 1);
+        let num = |i: usize| w.get(i).and_then(|v| v.parse::<f64>().ok()).ok_or_else(bad);
+        let (t, lf, p) = (num(1)?, num(5)?, w.get(6).ok_or_else(bad)? == &"1");
+        s.largest.push((t, lf));
+        if p && s.t_perc.is_none() {
+            s.t_perc = Some(t);
+        }
+    }
+    Ok(())
+}
+
+/// sweep.csv: each run's last-frame statistics, percolation time and moduli.
+fn summary_table(sums: &[RunSummary]) -> Table {
     let mut t = Table::new("run,Re,phi,mean_z,monomer_fraction,branching_fraction,cycle_rank,largest_fraction,t_percolation,G_plus_x,G_minus_x");
     let g_of =
         |s: &RunSummary, d: &str| s.moduli.iter().find(|m| m.0 == d).map_or("NA".to_string(), |m| m.1.to_string());
-    for s in &sums {
+    for s in sums {
         let l = s.last.as_ref();
         let f = |v: Option<f64>| v.map_or("NA".to_string(), |x| x.to_string());
         t.row(&[
@@ -115,7 +134,11 @@ pub fn report_sweep(runs: &[PathBuf], out: &Path, opts: &Options, index: &mut In
             &g_of(s, "-x"),
         ]);
     }
-    t.save(&out.join("sweep.csv"))?;
+    t
+}
+
+/// The sweep's numbers against Re, one series per phi, each figure with sweep.csv beside it.
+fn against_re_figures(sums: &[RunSummary], t: &Table, out: &Path, index: &mut Index) -> Result<(), String> {
     let mut phis: Vec<f64> = sums.iter().map(|s| s.phi).collect();
     phis.sort_by(f64::total_cmp);
     phis.dedup();
@@ -133,35 +156,24 @@ pub fn report_sweep(runs: &[PathBuf], out: &Path, opts: &Options, index: &mut In
             .filter(|s| !s.points.is_empty())
             .collect()
     };
+    let last = |v: fn(&stats::FrameStats) -> f64| move |s: &RunSummary| s.last.as_ref().map(v);
     let plots: Vec<(&str, &str, &str, &str, Vec<Series>)> = vec![
-        (
-            "3d inset",
-            "Mean coordination number against Re",
-            "sweep_mean_z",
-            "<Z>",
-            by_phi(&|s| s.last.as_ref().map(|l| l.mean_z)),
-        ),
+        ("3d inset", "Mean coordination number against Re", "sweep_mean_z", "<Z>", by_phi(&last(|l| l.mean_z))),
         (
             "3d",
             "Monomer fraction against Re",
             "sweep_monomers",
             "fraction with Z = 0",
-            by_phi(&|s| s.last.as_ref().map(|l| l.monomer_fraction)),
+            by_phi(&last(|l| l.monomer_fraction)),
         ),
         (
             "3d",
             "Branching-point fraction against Re",
             "sweep_branching",
             "fraction with Z >= 3",
-            by_phi(&|s| s.last.as_ref().map(|l| l.branching_fraction)),
+            by_phi(&last(|l| l.branching_fraction)),
         ),
-        (
-            "4d",
-            "Cycle rank against Re",
-            "sweep_cycle_rank",
-            "loops / N",
-            by_phi(&|s| s.last.as_ref().map(|l| l.cycle_rank)),
-        ),
+        ("4d", "Cycle rank against Re", "sweep_cycle_rank", "loops / N", by_phi(&last(|l| l.cycle_rank))),
         ("3c", "Percolation time against Re", "sweep_percolation", "t_percolation (omega t)", by_phi(&|s| s.t_perc)),
         (
             "4c",
@@ -176,44 +188,29 @@ pub fn report_sweep(runs: &[PathBuf], out: &Path, opts: &Options, index: &mut In
             index.notes.push(format!("{title}: no data in the runs"));
             continue;
         }
-        line_plot(
-            &out.join(format!("{stem}.png")),
-            &LinePlot {
-                title: title.into(),
-                xlabel: "Re".into(),
-                ylabel: yl.into(),
-                series,
-                logx: true,
-                ..Default::default()
-            },
-        )?;
-        t.save(&out.join(format!("{stem}.csv")))?;
-        index.add(fig, title, stem);
+        let plot = LinePlot::new(title, "Re", yl, series).log(true, false);
+        Figure { fig, stem, title }.line_plot(out, t, &plot, Legend::UpperRight, index)?;
     }
+    Ok(())
+}
+
+/// N_lc / N against time for every run of the sweep (3c).
+fn largest_fraction_figure(sums: &[RunSummary], out: &Path, index: &mut Index) -> Result<(), String> {
     let curves: Vec<Series> = sums
         .iter()
         .filter(|s| !s.largest.is_empty())
         .map(|s| Series::line(format!("Re = {}, phi = {}", s.re, s.phi), s.largest.clone()))
         .collect();
-    if !curves.is_empty() {
-        let mut t = Table::new("run,Re,phi,time,largest_fraction");
-        for s in &sums {
-            for p in &s.largest {
-                t.row(&[&s.name, &s.re, &s.phi, &p.0, &p.1]);
-            }
-        }
-        t.save(&out.join("sweep_largest_fraction.csv"))?;
-        line_plot(
-            &out.join("sweep_largest_fraction.png"),
-            &LinePlot {
-                title: "Largest cluster fraction".into(),
-                xlabel: "time (omega t)".into(),
-                ylabel: "N_lc / N".into(),
-                series: curves,
-                ..Default::default()
-            },
-        )?;
-        index.add("3c", "Largest cluster fraction for each run", "sweep_largest_fraction");
+    if curves.is_empty() {
+        return Ok(());
     }
-    Ok(())
+    let mut t = Table::new("run,Re,phi,time,largest_fraction");
+    for s in sums {
+        for p in &s.largest {
+            t.row(&[&s.name, &s.re, &s.phi, &p.0, &p.1]);
+        }
+    }
+    let plot = LinePlot::new("Largest cluster fraction", "time (omega t)", "N_lc / N", curves);
+    let f = Figure { fig: "3c", stem: "sweep_largest_fraction", title: "Largest cluster fraction for each run" };
+    f.line_plot(out, &t, &plot, Legend::UpperRight, index)
 }

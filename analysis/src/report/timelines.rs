@@ -192,17 +192,8 @@ pub fn compare_timelines(runs: &[PathBuf], out: &Path, bond_gap: f64, group: &st
     means.save(&out.join("timelines_mean.csv"))?;
     let plot = |series: Vec<Series>, ylabel: &str, stem: &str| {
         // the timelines rise to the right: the legend goes top left
-        line_plot_with_legend(
-            &out.join(format!("{stem}.png")),
-            &LinePlot {
-                title: format!("{ylabel}, mean over each mode's runs"),
-                xlabel: "omega t".into(),
-                ylabel: ylabel.into(),
-                series,
-                ..LinePlot::default()
-            },
-            SeriesLabelPosition::UpperLeft,
-        )
+        let plot = LinePlot::new(format!("{ylabel}, mean over each mode's runs"), "omega t", ylabel, series);
+        line_plot_with_legend(&out.join(format!("{stem}.png")), &plot, SeriesLabelPosition::UpperLeft)
     };
     plot(bonds, "bonds per sphere", "bonds_per_sphere")?;
     plot(largest, "N_lc / N", "largest_fraction")?;

@@ -4,7 +4,7 @@
 
 use super::data::{FramePoint, Mode, RunData};
 use super::groups::{mean_series, Group};
-use crate::plot::{line_plot_with_legend, LinePlot, Series};
+use crate::plot::{LinePlot, Series};
 use crate::report::Index;
 use crate::table::Table;
 use plotters::prelude::SeriesLabelPosition;
@@ -30,18 +30,15 @@ impl Figure<'_> {
                 t.row(&[&format!("\"{}\"", s.label), &p.0, &p.1]);
             }
         }
-        t.save(&out.join(format!("{}.csv", self.stem)))?;
-        let plot = LinePlot {
-            title: self.title.clone(),
-            xlabel: self.xlabel.clone(),
-            ylabel: self.ylabel.clone(),
-            series,
-            logx: self.logx,
-            logy: self.logy,
-        };
-        line_plot_with_legend(&out.join(format!("{}.png", self.stem)), &plot, self.legend.clone())?;
-        index.add(self.fig, &self.title, self.stem);
-        Ok(())
+        let plot = LinePlot::new(self.title.clone(), self.xlabel.clone(), self.ylabel.clone(), series)
+            .log(self.logx, self.logy);
+        crate::report::Figure { fig: self.fig, stem: self.stem, title: &self.title }.line_plot(
+            out,
+            &t,
+            &plot,
+            self.legend.clone(),
+            index,
+        )
     }
 }
 
@@ -81,7 +78,16 @@ type Timeline = (&'static str, &'static str, &'static str, &'static str, fn(&Fra
 type ModulusPoint = (String, f64, f64, (u8, u8, u8));
 
 pub fn draw(groups: &[Group], out: &Path, index: &mut Index) -> Result<(), String> {
-    use SeriesLabelPosition::{LowerLeft, UpperLeft, UpperRight};
+    timeline_figures(groups, out, index)?;
+    curve_figures(groups, out, index)?;
+    spectrum_figures(groups, out, index)?;
+    re_figure(groups, out, index)?;
+    moduli_figures(groups, out, index)
+}
+
+/// Each group's mean timeline of a per-frame number, one figure per number.
+fn timeline_figures(groups: &[Group], out: &Path, index: &mut Index) -> Result<(), String> {
+    use SeriesLabelPosition::{UpperLeft, UpperRight};
     let timelines: [Timeline; 8] = [
         ("3c", "largest_fraction", "Largest cluster N_lc / N", "N_lc / N", |f| f.stats.largest_fraction, UpperLeft),
         ("3c", "bonds_per_sphere", "Bonds per sphere", "bonds / N", |f| f.bonds_per_sphere, UpperLeft),
@@ -115,6 +121,12 @@ pub fn draw(groups: &[Group], out: &Path, index: &mut Index) -> Result<(), Strin
         time_figure(fig, stem, title, ylabel, legend).draw(out, series, index)?;
     }
 
+    Ok(())
+}
+
+/// The curves of the last frames: MSD (2e), bond angles (2c), S(k) (3b).
+fn curve_figures(groups: &[Group], out: &Path, index: &mut Index) -> Result<(), String> {
+    use SeriesLabelPosition::{LowerLeft, UpperLeft, UpperRight};
     // MSD (2e): the colloidal gel's lag is in t_B
     let msd: Vec<Series> = groups
         .iter()
@@ -147,6 +159,12 @@ pub fn draw(groups: &[Group], out: &Path, index: &mut Index) -> Result<(), Strin
     (f.xlabel, f.logx, f.logy) = ("k (1/d)".into(), true, true);
     f.draw(out, sk, index)?;
 
+    Ok(())
+}
+
+/// xi (2h) and the fluid spectrum's peak and energy (2g), spinner groups only.
+fn spectrum_figures(groups: &[Group], out: &Path, index: &mut Index) -> Result<(), String> {
+    use SeriesLabelPosition::UpperRight;
     // xi (2h), the fluid spectrum (2g)
     let spinners = || groups.iter().filter(|g| g.mode != Mode::Colloid);
     let xi = spinners().map(|g| Series::markers(g.label(), mean_curve(g, |r| r.xi.clone())).coloured(g.colour));
@@ -177,6 +195,12 @@ pub fn draw(groups: &[Group], out: &Path, index: &mut Index) -> Result<(), Strin
     f.logy = true;
     f.draw(out, en.collect(), index)?;
 
+    Ok(())
+}
+
+/// The partial groups' network against Re at the omega t they all reached (3d).
+fn re_figure(groups: &[Group], out: &Path, index: &mut Index) -> Result<(), String> {
+    use SeriesLabelPosition::UpperLeft;
     // Re dependence (3d) at the omega t every partial run reached
     let partial: Vec<&Group> = groups.iter().filter(|g| g.mode == Mode::Partial).collect();
     if partial.len() >= 2 {
@@ -206,6 +230,12 @@ pub fn draw(groups: &[Group], out: &Path, index: &mut Index) -> Result<(), Strin
         f.draw(out, series, index)?;
     }
 
+    Ok(())
+}
+
+/// G against Re and against the cycle rank of the gel sheared (4b-d).
+fn moduli_figures(groups: &[Group], out: &Path, index: &mut Index) -> Result<(), String> {
+    use SeriesLabelPosition::UpperLeft;
     // moduli (4b-d): G against Re and against the cycle rank of the gel sheared
     let mut by_re: Vec<ModulusPoint> = Vec::new();
     let mut by_loops: Vec<ModulusPoint> = Vec::new();

@@ -162,6 +162,25 @@ enum Command {
         #[arg(long, value_name = "FILE")]
         out: Option<String>,
     },
+    /// Shear modulus from the thermo table of LAMMPS or LIGGGHTS logs (e.g. lammps-inputs/liggghts/shear.in), a row per log: run,G,intercept,points,peak_sigma,strain_at_peak
+    ShearLog {
+        #[arg(required = true)]
+        logs: Vec<String>,
+        /// Thermo column of the shear strain
+        #[arg(long, default_value = "v_strain_now")]
+        strain: String,
+        /// Thermo column of the shear stress
+        #[arg(long, default_value = "v_sigma")]
+        stress: String,
+        /// Fit only strains above this
+        #[arg(long, default_value_t = 0.002)]
+        min_strain: f64,
+        /// Fit only strains below this
+        #[arg(long, default_value_t = 0.012)]
+        max_strain: f64,
+        #[arg(long, value_name = "FILE")]
+        out: Option<String>,
+    },
     /// Every figure the run directory (or a sweep of run directories) allows: PNG + CSV + index.md
     Report {
         rundir: String,
@@ -290,6 +309,9 @@ fn run(cmd: Command) -> Result<(), String> {
             }
             t.write_to(out.as_deref())
         }
+        Command::ShearLog { logs, strain, stress, min_strain, max_strain, out } => {
+            shear_log(&logs, &strain, &stress, [min_strain, max_strain], out)
+        }
         Command::Report { rundir, out, bond_gap, snapshots } => report_cmd(rundir, out, bond_gap, snapshots),
         Command::Timelines { rundirs, out, bond_gap, group } => {
             check_nonneg_gap(bond_gap)?;
@@ -332,6 +354,25 @@ fn spectrum(slices: Vec<String>, out: Option<String>) -> Result<(), String> {
                 t.row(&[&k, &e]);
             }
         }
+    }
+    t.write_to(out.as_deref())
+}
+
+/// `shear-log`: the modulus and peak stress of each log's stress-strain curve.
+fn shear_log(logs: &[String], strain: &str, stress: &str, window: [f64; 2], out: Option<String>) -> Result<(), String> {
+    let [min_strain, max_strain] = window;
+    if !(min_strain.is_finite() && min_strain < max_strain && max_strain.is_finite()) {
+        return Err(format!("--min-strain {min_strain} must be below --max-strain {max_strain}"));
+    }
+    let mut t = Table::new("run,G,intercept,points,peak_sigma,strain_at_peak");
+    for log in logs {
+        let curve = io::lammps_log::Log::read(log)?.thermo_pairs(strain, stress);
+        if curve.is_empty() {
+            return Err(format!("{log}: no thermo table with columns {strain} and {stress}"));
+        }
+        let f = rheology::shear_fit(&curve, min_strain, max_strain).map_err(|e| format!("{log}: {e}"))?;
+        let run = std::path::Path::new(log).file_stem().map_or(log.clone(), |s| s.to_string_lossy().into());
+        t.row(&[&run, &f.g, &f.intercept, &f.points, &f.peak_sigma, &f.strain_at_peak]);
     }
     t.write_to(out.as_deref())
 }

@@ -42,3 +42,24 @@ pub fn moduli(points: &[StressPoint], max_strain: f64) -> Result<Vec<(String, f6
         })
         .collect()
 }
+
+/// The fit of one stress-strain curve over a strain window, and the curve's peak.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ShearFit {
+    /// Slope of sigma against gamma over lo < gamma < hi.
+    pub g: f64,
+    /// Its intercept (a constant viscous stress, say).
+    pub intercept: f64,
+    pub points: usize,
+    pub peak_sigma: f64,
+    pub strain_at_peak: f64,
+}
+
+/// Fit sigma = G gamma + c over lo < gamma < hi of `curve` (gamma, sigma); the peak over all of it.
+pub fn shear_fit(curve: &[(f64, f64)], lo: f64, hi: f64) -> Result<ShearFit, String> {
+    let window: Vec<(f64, f64)> = curve.iter().cloned().filter(|p| lo < p.0 && p.0 < hi).collect();
+    let (g, intercept) =
+        linear_fit(&window).ok_or_else(|| format!("fewer than 2 distinct strains between {lo} and {hi} to fit"))?;
+    let peak = curve.iter().cloned().fold((f64::NAN, f64::NEG_INFINITY), |a, p| if p.1 > a.1 { p } else { a });
+    Ok(ShearFit { g, intercept, points: window.len(), peak_sigma: peak.1, strain_at_peak: peak.0 })
+}

@@ -358,3 +358,40 @@ fn nonsense_options_are_refused_with_the_option_named() {
     let e = String::from_utf8_lossy(&o.stderr);
     assert!(e.contains(&format!("bad.dump line {}: bad number 'abc' in column 'z'", first_atom + 1)), "{e}");
 }
+
+#[test]
+fn shear_log_fits_the_thermo_curve_of_a_log_in_its_strain_window() {
+    // a LIGGGHTS-like log (shear.in's thermo: step v_strain_now v_sigma), a warning inside the
+    // table: sigma = 5 gamma + 0.1 up to gamma = 0.02, then falling (bonds break)
+    let dir = tmp("cli_shear_log");
+    // (LIGGGHTS 3.8 labels v_strain_now "strain_n" and v_sigma "sigma")
+    let mut s = String::from("LIGGGHTS (Version LIGGGHTS-PUBLIC 3.8.0)\n    Step       strain_n          sigma \n");
+    for k in 0..=40 {
+        let g = 0.001 * k as f64;
+        let sigma = if g <= 0.02 { 5.0 * g + 0.1 } else { 0.2 - 2.0 * (g - 0.02) };
+        if k == 3 {
+            s += "WARNING: something (../x.cpp:1)\n";
+        }
+        s += &format!("{} {g} {sigma}\n", 100 * k);
+    }
+    s += "Loop time of 1.5 on 1 procs for 4000 steps with 400 atoms\n";
+    let log = dir.join("shear_run_mu0.log");
+    std::fs::write(&log, s).unwrap();
+    let out = run_ok(&["shear-log", log.to_str().unwrap()]);
+    let mut lines = out.lines();
+    assert_eq!(lines.next(), Some("run,G,intercept,points,peak_sigma,strain_at_peak"));
+    let w: Vec<&str> = lines.next().unwrap().split(',').collect();
+    assert_eq!(w[0], "shear_run_mu0");
+    let num = |i: usize| w[i].parse::<f64>().unwrap();
+    assert!((num(1) - 5.0).abs() < 1e-9 && (num(2) - 0.1).abs() < 1e-9, "{out}");
+    assert_eq!(w[3], "9", "strains 0.003 to 0.011: {out}");
+    assert!((num(4) - 0.2).abs() < 1e-12 && (num(5) - 0.02).abs() < 1e-12, "{out}");
+    // a log without the columns, and an empty window, are errors that say so
+    let o = bin().args(["shear-log", log.to_str().unwrap(), "--stress", "v_nope"]).output().unwrap();
+    assert!(String::from_utf8_lossy(&o.stderr).contains("no thermo table with columns v_strain_now and v_nope"));
+    let o = bin()
+        .args(["shear-log", log.to_str().unwrap(), "--min-strain", "0.5", "--max-strain", "0.6"])
+        .output()
+        .unwrap();
+    assert!(String::from_utf8_lossy(&o.stderr).contains("fewer than 2 distinct strains"), "{o:?}");
+}

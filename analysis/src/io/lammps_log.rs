@@ -11,8 +11,12 @@ pub struct Thermo {
 }
 
 impl Thermo {
+    /// The column `name`, else the one LIGGGHTS 3.8 labels it by: a variable's `v_` dropped and
+    /// the rest cut to 8 characters (`v_strain_now` is `strain_n`, `v_sigma` is `sigma`).
     pub fn column(&self, name: &str) -> Option<usize> {
-        self.columns.iter().position(|c| c == name)
+        let bare = name.strip_prefix("v_").unwrap_or(name);
+        let short: String = bare.chars().take(8).collect();
+        self.columns.iter().position(|c| c == name).or_else(|| self.columns.iter().position(|c| *c == short))
     }
 }
 

@@ -52,6 +52,10 @@ pub struct SolidField {
     pub assemblies: u64,
     /// Each entry's nodes that other entries cover too (the assembly's scratch).
     shared: Vec<Vec<SharedNode>>,
+    /// Entries with a slot in a full cover (MAX_COVER spheres, where `assemble` may have left
+    /// one out), as the last assembly made them: `patch` gives up on a full cover and
+    /// `update_in_place` changes no cover's spheres, so this holds until the next assembly.
+    in_full_cover: Vec<bool>,
     /// How many covers, from the first, are in node order (`assemble`, `order_by_node`); `add`
     /// and `patch` put new ones after them.
     pub(super) sorted: usize,
@@ -79,6 +83,7 @@ impl SolidField {
             patched: false,
             assemblies: 0,
             shared: Vec::new(),
+            in_full_cover: Vec::new(),
             sorted: 0,
             tombstones: 0,
             unsorted: Vec::new(),
@@ -246,7 +251,7 @@ impl SolidField {
         old.len() == new.len()
             && slots.len() == old.len()
             && old.iter().zip(new).all(|(a, b)| a.0 == b.0)
-            && slots.iter().all(|&(c, _)| self.covers[c as usize].count < MAX_COVER)
+            && !self.in_full_cover.get(j).copied().unwrap_or(true)
     }
 
     /// Put the fractions of `entries` (each on the same nodes as before, see
@@ -522,6 +527,11 @@ impl SolidField {
         let mut shared = std::mem::take(&mut self.shared);
         self.claim(&mapped, &mut shared[..n_entries]);
         let shared_covers = share_nodes(&mapped, &mut shared[..n_entries]);
+        self.in_full_cover.clear();
+        self.in_full_cover.resize(n_entries, false);
+        for (_, c) in shared_covers.iter().filter(|(_, c)| c.count == MAX_COVER) {
+            c.sphere.iter().for_each(|&j| self.in_full_cover[j as usize] = true);
+        }
         shared[..n_entries].iter_mut().for_each(|s| s.sort_unstable_by_key(|f| f.index));
         // covers in node order: every claimed node's cover is its rank among the claimed nodes
         let total = number_in_node_order(&mut self.node_cover);

@@ -83,6 +83,136 @@ pub fn moving_sphere_loads(tolerance: f64, steps: usize, speed: f64) -> (f64, f6
     (f_sum / n as f64, t_sum / n as f64, remapped as f64 / n as f64)
 }
 
+/// A steady load measured against tau (examples/tau_scan.rs, tests/tau_dependence.rs): one
+/// sphere of diameter `d` dx held at a lattice cell corner, in lattice units at Reynolds
+/// number 0.01 (the drive scales with nu, so every tau runs the same Stokes flow).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum TauCase {
+    /// The lone spinner: turning about z on the bottom wall (centre at z = d/2, gap 0), walls at
+    /// z = 0 and 3 d, periodic 4 d x 4 d in x and y (the protocol inputs' slit). The load is
+    /// alpha = T / (pi eta d^3 omega), against Jeffery's 1.2021 at contact (continuum; the
+    /// second wall and the images change it by about 0.1%).
+    SpinAtWall,
+    /// Turning about z in a periodic cube of side 4 d: T / (8 pi eta a^3 omega) against Hofmann
+    /// et al.'s 1 / (1 - phi - 1.95708 phi^(10/3)), phi = pi / 384.
+    SpinPeriodic,
+    /// Held in a periodic cube of side 4 d, in a flow along x: the drag factor
+    /// K = F / (6 pi eta a <u>), <u> the mean velocity over the cube, against Sangani &
+    /// Acrivos's 1.5304 (chi = 0.25). The fluid starts at <u> and a body force puts back each
+    /// step the momentum the sphere took in the last (a fixed force would relax <u> over
+    /// N / (6 pi eta a K), some 20 viscous times a^2 / nu).
+    DragPeriodic,
+}
+
+impl TauCase {
+    pub const ALL: [TauCase; 3] = [TauCase::SpinAtWall, TauCase::SpinPeriodic, TauCase::DragPeriodic];
+
+    /// A short name for tables and CSV columns.
+    pub fn name(self) -> &'static str {
+        match self {
+            TauCase::SpinAtWall => "spin_wall",
+            TauCase::SpinPeriodic => "spin_periodic",
+            TauCase::DragPeriodic => "drag_periodic",
+        }
+    }
+
+    /// The tau-independent (continuum) value the load is compared with.
+    pub fn reference(self) -> f64 {
+        match self {
+            TauCase::SpinAtWall => 1.2021,
+            TauCase::SpinPeriodic => {
+                let phi = std::f64::consts::PI / 384.0;
+                1.0 / (1.0 - phi - 1.95708 * phi.powf(10.0 / 3.0))
+            }
+            TauCase::DragPeriodic => 1.5304,
+        }
+    }
+}
+
+/// The steady load of a [`TauCase`], how long it took and whether it settled.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SteadyLoad {
+    /// The dimensionless load (alpha, T / T_Stokes or K).
+    pub value: f64,
+    /// value / reference - 1.
+    pub error: f64,
+    pub steps: usize,
+    /// The viscous time a^2 / nu in LB steps, the window of the steadiness check.
+    pub window: usize,
+    /// Whether the load changed by less than `TAU_SCAN_STEADY` relative over the last two
+    /// windows (else the run hit `max_steps`).
+    pub steady: bool,
+}
+
+/// Relative change of the load over one viscous time a^2 / nu below which it is steady.
+pub const TAU_SCAN_STEADY: f64 = 1e-4;
+
+/// Measure a [`TauCase`] at `tau` with `weighting` (superposition operator) for a sphere of `d`
+/// dx, stepping until the load changes by less than [`TAU_SCAN_STEADY`] relative over each of
+/// two consecutive viscous times a^2 / nu (at least 50 steps), or `max_steps`.
+pub fn tau_case_load(
+    case: TauCase,
+    tau: f64,
+    weighting: crate::psm::Weighting,
+    d: usize,
+    max_steps: usize,
+) -> SteadyLoad {
+    use crate::decomposition::LocalTransport;
+    use crate::fluid::{velocity_field, Collision, LbFluid};
+    use crate::lattice::{Grid, ZBoundary};
+    use crate::psm::SolidOperator;
+    use std::f64::consts::PI;
+    const REYNOLDS: f64 = 0.01;
+    let (a, nu) = (d as f64 / 2.0, (tau - 0.5) / 3.0);
+    let side = 4 * d;
+    let (n, z_boundary, centre_z) = match case {
+        TauCase::SpinAtWall => ([side, side, 3 * d], ZBoundary::Walls { top_velocity: [0.0; 2] }, a),
+        _ => ([side; 3], ZBoundary::Periodic, side as f64 / 2.0),
+    };
+    let omega = REYNOLDS * nu / (a * a);
+    let collision = Collision { tau, body_force: [0.0; 3], solid: SolidOperator::Superposition, weighting };
+    let mut fluid = LbFluid::new(Grid::single(n, z_boundary), collision);
+    let drag = case == TauCase::DragPeriodic;
+    let spin = if drag { 0.0 } else { omega };
+    if drag {
+        let u = [REYNOLDS * nu / d as f64, 0.0, 0.0];
+        for (_, _, _, node) in fluid.grid.clone().interior() {
+            fluid.f.set_equilibrium(node, 1.0, u);
+        }
+    }
+    let nodes = (n[0] * n[1] * n[2]) as f64;
+    let c = side as f64 / 2.0;
+    let sphere = LatticeSphere { centre: [c, c, centre_z], radius: a, velocity: [0.0; 3], omega: [0.0, 0.0, spin] };
+    fluid.map(&[sphere]);
+    fluid.equilibrate_solid_nodes();
+    let window = ((a * a / nu).ceil() as usize).max(50);
+    let mut t = LocalTransport;
+    let (mut last, mut calm, mut steps) = (f64::NAN, 0, 0);
+    let mut value = f64::NAN;
+    while steps < max_steps && calm < 2 {
+        for _ in 0..window {
+            fluid.step(&mut t).expect("a stable fluid");
+            if drag {
+                fluid.collision.body_force[0] = fluid.sphere_momentum()[0].force[0] / nodes;
+            }
+        }
+        steps += window;
+        let m = fluid.sphere_momentum()[0];
+        value = match case {
+            TauCase::SpinAtWall => -m.torque[2] / (PI * nu * (2.0 * a).powi(3) * omega),
+            TauCase::SpinPeriodic => -m.torque[2] / (8.0 * PI * nu * a.powi(3) * omega),
+            TauCase::DragPeriodic => {
+                let field = velocity_field(&fluid.grid, &fluid.f, &fluid.collision);
+                let mean = field.iter().map(|(_, v)| v[0]).sum::<f64>() / field.len() as f64;
+                m.force[0] / (6.0 * PI * nu * a * mean)
+            }
+        };
+        calm = if ((value - last) / value).abs() < TAU_SCAN_STEADY { calm + 1 } else { 0 };
+        last = value;
+    }
+    SteadyLoad { value, error: value / case.reference() - 1.0, steps, window, steady: calm >= 2 }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

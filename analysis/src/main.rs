@@ -178,6 +178,14 @@ enum Command {
         #[arg(long, default_value = report::timelines::DEFAULT_GROUP)]
         group: String,
     },
+    /// The figure of the solver's examples/tau_scan.rs: spinner torque and drag error against tau, both weightings (one CSV per resolution)
+    TauScan {
+        #[arg(required = true)]
+        csvs: Vec<String>,
+        /// The PNG to write
+        #[arg(long, value_name = "FILE")]
+        out: String,
+    },
 }
 
 fn main() {
@@ -432,6 +440,11 @@ fn run(cmd: Command) -> Result<(), String> {
             let dirs: Vec<std::path::PathBuf> = rundirs.iter().map(std::path::PathBuf::from).collect();
             report::timelines::compare_timelines(&dirs, std::path::Path::new(&out), bond_gap, &group)?;
             eprintln!("timelines: {out}/timelines.md");
+            Ok(())
+        }
+        Command::TauScan { csvs, out } => {
+            report::tau_scan::tau_scan_figure(&csvs, std::path::Path::new(&out))?;
+            eprintln!("tau-scan: {out}");
             Ok(())
         }
     }

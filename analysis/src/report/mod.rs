@@ -8,6 +8,7 @@ pub mod force_chains;
 pub mod reproduction;
 mod run;
 mod sweep;
+pub mod tau_scan;
 pub mod timelines;
 
 use std::path::{Path, PathBuf};

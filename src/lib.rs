@@ -35,6 +35,7 @@ pub mod random;
 pub mod setup;
 pub mod solver;
 pub mod spheres;
+pub mod tau_error;
 pub mod timing;
 pub mod units;
 pub mod workload;

@@ -3,7 +3,8 @@
 
 use crate::error::{exact, g, sig, warning, Result};
 use crate::fix_error;
-use crate::params::{FixParams, HeldLoads, Model};
+use crate::params::{FixParams, HeldLoads, Model, SolidOperator, Weighting};
+use crate::tau_error::{accurate_range, measured_error, measured_range, ACCURATE, MEASURED_AT};
 use crate::units::{LatticeUnits, SphereStats};
 use std::f64::consts::PI;
 
@@ -101,6 +102,79 @@ pub fn thread_warning(threads: usize, cores: usize) -> Option<String> {
     })
 }
 
+/// The tau the fix suggests when the loads are off: the paper's, inside the accurate range.
+const SUGGESTED_TAU: f64 = 0.68;
+
+/// The setup table's value for the measured load error at this run's tau (`tau_error`), and
+/// the warning when it is 5% or more: outside the range of tau where the loads are within 5%
+/// of the continuum, with the LB time step that gives the paper's tau. `nodes_per_d` is the
+/// smallest sphere's d / dx (the table is for d = 4 dx).
+pub fn tau_accuracy(
+    solid: SolidOperator,
+    weighting: Weighting,
+    units: &LatticeUnits,
+    nodes_per_d: f64,
+) -> (String, Option<String>) {
+    if solid != SolidOperator::Superposition {
+        return ("not measured for solid nebb (docs/RESULTS.md: +25% torque at tau 0.68)".into(), None);
+    }
+    let tau = units.tau;
+    let name = match weighting {
+        Weighting::SolidFraction => "eps",
+        Weighting::NobleTorczynski => "nt",
+    };
+    let (first, last) = measured_range();
+    let error = measured_error(weighting, tau);
+    let here =
+        |e: &crate::tau_error::LoadError| format!("torque {:+.1}%, drag {:+.1}%", 100.0 * e.torque, 100.0 * e.drag);
+    let mut value = match &error {
+        Some(e) => format!("{} ({MEASURED_AT})", here(e)),
+        None => format!("not measured: tau outside {} to {} ({MEASURED_AT})", g(first), g(last)),
+    };
+    let other_d = (nodes_per_d / 4.0 - 1.0).abs() > 0.05;
+    if other_d {
+        value += &format!("; this run has d = {} dx", sig(nodes_per_d, 3));
+    }
+    if error.is_some_and(|e| e.worst() < ACCURATE) {
+        return (value, None);
+    }
+    let measured = match &error {
+        Some(e) => format!("measured here: {}", here(e)),
+        None => format!("this tau is outside the measured {} to {}", g(first), g(last)),
+    };
+    let resolution = if other_d {
+        format!(
+            " (measured at d = 4 dx; this run's smallest sphere has d = {} dx; at 8 dx the change with tau is about half as large)",
+            sig(nodes_per_d, 3)
+        )
+    } else {
+        String::new()
+    };
+    let dt_lb = units.dt_lb * (SUGGESTED_TAU - 0.5) / (tau - 0.5);
+    let remedy = format!(
+        "at fixed d / dx the loads change with tau; nevery * dt = {} gives tau = {SUGGESTED_TAU} (the paper's)",
+        g(dt_lb)
+    );
+    let text = match accurate_range(weighting, ACCURATE) {
+        Some((lo, hi)) => format!(
+            "tau = {} is outside {lo:.3} to {hi:.3}, where the sphere loads are within 5% of the continuum with \
+             weighting {name} at d = 4 dx{resolution}; {measured} (examples/tau_scan.rs, docs/RESULTS.md); {remedy}",
+            g(tau)
+        ),
+        None => {
+            let eps = accurate_range(Weighting::SolidFraction, ACCURATE)
+                .map_or(String::new(), |(lo, hi)| format!("; weighting eps is within 5% for tau {lo:.3} to {hi:.3}"));
+            format!(
+                "weighting {name}: the sphere loads are 5% or more off the continuum at every tau from {} to {} at d = \
+                 4 dx{resolution}; {measured} (examples/tau_scan.rs, docs/RESULTS.md){eps}",
+                g(first),
+                g(last)
+            )
+        }
+    };
+    (value, Some(warning(text)))
+}
+
 /// The setup report: a printable table and the warnings it raises.
 #[derive(Debug)]
 pub struct SetupReport {
@@ -117,6 +191,8 @@ pub fn setup_report(params: &FixParams, units: &LatticeUnits, stats: &SphereStat
     // the wall factor this lattice gives a spinner between nodes (tests/lb_lammps.rs)
     const ALPHA_WALL: f64 = 1.256;
     let mut warnings = Vec::new();
+    // whether the load error at this tau was warned of (which covers tau > 2)
+    let mut tau_warned = false;
     let eta = params.viscosity;
     let rho = params.density;
     let torque = stats.torque_max;
@@ -169,6 +245,12 @@ pub fn setup_report(params: &FixParams, units: &LatticeUnits, stats: &SphereStat
         row("Stokes number omega m / (3 pi eta d)", sig(stokes, 4));
         row("damping time m / (3 pi eta d)", sig(damping_time, 6));
         row("sound-crossing time d / c_s", sig(sound_crossing, 6));
+        if params.has_fluid() {
+            let (value, warned) = tau_accuracy(params.solid, params.weighting, units, d / units.dx);
+            row("measured load error at this tau", value);
+            tau_warned = warned.is_some();
+            warnings.extend(warned);
+        }
         match params.stiffness {
             Some(k) => {
                 let contact = (m / k).sqrt();
@@ -193,7 +275,7 @@ pub fn setup_report(params: &FixParams, units: &LatticeUnits, stats: &SphereStat
             sig(mach, 3)
         )));
     }
-    if units.tau > 2.0 {
+    if units.tau > 2.0 && !tau_warned {
         warnings.push(warning(format!(
             "tau = {} > 2; half-way bounce-back walls lose accuracy (increase dx or reduce nevery)",
             sig(units.tau, 3)
@@ -219,8 +301,13 @@ mod tests {
     }
 
     fn units() -> LatticeUnits {
+        units_dt(6e-4)
+    }
+
+    /// The test box's units at time step `dt` (tau = 0.5 + 0.288 dt / 6e-4).
+    fn units_dt(dt: f64) -> LatticeUnits {
         let geometry = BoxGeometry { lo: [0.0; 3], hi: [6.0, 6.0, 3.0], periodic: [true, true, false] };
-        LatticeUnits::new(&params(), 6e-4, &geometry).unwrap()
+        LatticeUnits::new(&params(), dt, &geometry).unwrap()
     }
 
     fn stats(d_min: f64, speed: f64) -> SphereStats {
@@ -269,5 +356,63 @@ mod tests {
         let none = SphereStats { count: 0, ..stats(1.0, 0.0) };
         assert!(setup_report(&params(), &units(), &none).warnings.iter().any(|w| w.contains("group has no spheres")));
         assert!(!report.warnings.iter().any(|w| w.contains("group has no spheres")));
+    }
+
+    #[test]
+    fn the_load_error_at_this_tau_and_the_range_warning() {
+        let (sup, eps, nt) = (SolidOperator::Superposition, Weighting::SolidFraction, Weighting::NobleTorczynski);
+        // tau 0.68, the paper's: a row of the table, inside the range, no warning
+        let paper = units_dt(3.75e-4);
+        assert!((paper.tau - 0.68).abs() < 1e-12);
+        let (value, warned) = tau_accuracy(sup, eps, &paper, 4.0);
+        assert_eq!(value, "torque +4.6%, drag -0.6% (d = 4 dx, examples/tau_scan.rs 2026-12-22)");
+        assert!(warned.is_none(), "{warned:?}");
+        // tau 0.788 (dt 6e-4): between the rows 0.75 and 0.8, interpolated in ln(tau - 1/2)
+        let (value, warned) = tau_accuracy(sup, eps, &units(), 4.0);
+        let f = (0.288f64.ln() - 0.25f64.ln()) / (0.3f64.ln() - 0.25f64.ln());
+        let torque = -0.0919 + f * (-0.1658 + 0.0919);
+        assert!(value.starts_with(&format!("torque {:+.1}%, ", 100.0 * torque)), "{value} ({torque})");
+        let w = warned.unwrap();
+        assert!(
+            w.starts_with(
+                "fix lb/spinner: tau = 0.788 is outside 0.678 to 0.726, where the sphere loads are within 5%"
+            ) && w.contains(&format!("measured here: torque {:+.1}%", 100.0 * torque))
+                && w.contains("nevery * dt = 0.00375 gives tau = 0.68"),
+            "{w}"
+        );
+        // another resolution is named in the row and the warning
+        let (value, warned) = tau_accuracy(sup, eps, &units(), 8.0);
+        assert!(value.ends_with("; this run has d = 8.00 dx"), "{value}");
+        assert!(warned.unwrap().contains("this run's smallest sphere has d = 8.00 dx"));
+        // weighting nt: off by 5% or more everywhere, even at tau 0.68
+        let w = tau_accuracy(sup, nt, &paper, 4.0).1.unwrap();
+        assert!(
+            w.contains("weighting nt: the sphere loads are 5% or more off the continuum at every tau from 0.51 to 2.5")
+        );
+        assert!(
+            w.contains("torque -36.1%, drag -20.6%")
+                && w.ends_with("weighting eps is within 5% for tau 0.678 to 0.726")
+        );
+        // outside the measured range; the other solid operator is not measured
+        let (value, warned) = tau_accuracy(sup, eps, &units_dt(0.05), 4.0);
+        assert!(value.starts_with("not measured: tau outside 0.51 to 2.5"), "{value}");
+        assert!(warned.unwrap().contains("this tau is outside the measured 0.51 to 2.5"));
+        let (value, warned) = tau_accuracy(SolidOperator::NonEquilibriumBounceBack, eps, &paper, 4.0);
+        assert!(value.starts_with("not measured for solid nebb") && warned.is_none());
+        // in the report: the row; above tau 2 the load warning replaces the walls' one, which
+        // stays for a fluid without spheres
+        let high = units_dt(4e-3); // tau 2.42
+        let report = setup_report(&params(), &high, &stats(1.0, 0.0));
+        assert!(report.table.contains("measured load error at this tau"), "{}", report.table);
+        assert!(
+            report.warnings.iter().any(|w| w.contains("tau = 2.42 is outside 0.678 to 0.726")),
+            "{:?}",
+            report.warnings
+        );
+        assert!(!report.warnings.iter().any(|w| w.contains("half-way bounce-back")));
+        let none = SphereStats { count: 0, ..stats(1.0, 0.0) };
+        assert!(setup_report(&params(), &high, &none).warnings.iter().any(|w| w.contains("half-way bounce-back")));
+        let report = setup_report(&params(), &paper, &stats(1.0, 0.0));
+        assert!(!report.warnings.iter().any(|w| w.contains("within 5%")), "{:?}", report.warnings);
     }
 }

@@ -11,7 +11,7 @@
 //! - drag: a sphere held in the flow through a periodic cube of side 4 d, against Sangani &
 //!   Acrivos's K = 1.5304.
 
-use crate::psm::Weighting;
+use crate::params::Weighting;
 
 /// Each row: tau, then the torque and drag errors (load / continuum - 1) with `weighting eps`,
 /// then with `weighting nt`; measured by examples/tau_scan.rs, 2026-12-22, d = 4 dx.
@@ -104,7 +104,7 @@ pub fn accurate_range(weighting: Weighting, limit: f64) -> Option<(f64, f64)> {
         }
         good
     };
-    let below = MEASURED.iter().map(|r| r[0]).filter(|&t| t < lo).last();
+    let below = MEASURED.iter().map(|r| r[0]).rfind(|&t| t < lo);
     let above = MEASURED.iter().map(|r| r[0]).find(|&t| t > hi);
     Some((below.map_or(first, |b| edge(lo, b)), above.map_or(last, |a| edge(hi, a))))
 }

@@ -11,7 +11,7 @@ const LAYERS: [&[&str]; 6] = [
     &["solver"],
     &["coupling", "lubrication", "io", "setup", "workload"],
     &["fluid", "psm", "decomposition", "units"],
-    &["lattice", "spheres", "params", "timing"],
+    &["lattice", "spheres", "params", "timing", "tau_error"],
     &["error", "random", "disjoint"],
 ];
 

@@ -9,8 +9,14 @@ use crate::plot::{line_plot, LinePlot, Series};
 use std::collections::BTreeMap;
 use std::path::Path;
 
-/// (case, weighting, label, colour) of the curves drawn, in legend order.
-const CURVES: [(&str, &str, &str, (u8, u8, u8)); 4] = [
+/// One curve: case, weighting, label and colour (r, g, b).
+type Curve = (&'static str, &'static str, &'static str, (u8, u8, u8));
+
+/// The errors in percent against tau, keyed by (case, weighting, d).
+pub type Errors = BTreeMap<(String, String, u32), Vec<(f64, f64)>>;
+
+/// The curves drawn, in legend order.
+const CURVES: [Curve; 4] = [
     ("spin_wall", "eps", "spinner torque, B = eps", (31, 119, 180)),
     ("drag_periodic", "eps", "drag, B = eps", (44, 160, 44)),
     ("spin_wall", "nt", "spinner torque, NT", (255, 127, 14)),
@@ -18,7 +24,7 @@ const CURVES: [(&str, &str, &str, (u8, u8, u8)); 4] = [
 ];
 
 /// The errors in percent of one CSV's rows, keyed by (case, weighting, d), sorted by tau.
-pub fn read_errors(path: &Path) -> Result<BTreeMap<(String, String, u32), Vec<(f64, f64)>>, String> {
+pub fn read_errors(path: &Path) -> Result<Errors, String> {
     let mut reader = csv::Reader::from_path(path).map_err(|e| format!("{}: {e}", path.display()))?;
     let headers = reader.headers().map_err(|e| format!("{}: {e}", path.display()))?.clone();
     let column = |name: &str| {
@@ -26,7 +32,7 @@ pub fn read_errors(path: &Path) -> Result<BTreeMap<(String, String, u32), Vec<(f
     };
     let (d, tau, weighting, case, error) =
         (column("d")?, column("tau")?, column("weighting")?, column("case")?, column("error")?);
-    let mut out: BTreeMap<(String, String, u32), Vec<(f64, f64)>> = BTreeMap::new();
+    let mut out = Errors::new();
     for (line, record) in reader.records().enumerate() {
         let r = record.map_err(|e| format!("{}: {e}", path.display()))?;
         let number = |k: usize| {

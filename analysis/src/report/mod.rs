@@ -8,6 +8,7 @@ pub mod force_chains;
 pub mod reproduction;
 mod run;
 mod sweep;
+pub mod tau_scan;
 pub mod timelines;
 
 use crate::plot::{line_plot_with_legend, LinePlot};

@@ -4,10 +4,12 @@
 //!
 //!   cargo run --release --example map_bench [-- NX NY NZ PHI REPEATS]
 
+#[path = "../tests/workload/mod.rs"]
+mod workload;
 use lbspinner::lattice::{Grid, ZBoundary};
 use lbspinner::psm::{map_spheres, reference_map_spheres, SolidField};
-use lbspinner::workload::random_monolayer;
 use std::time::Instant;
+use workload::random_monolayer;
 
 fn main() {
     let args: Vec<String> = std::env::args().skip(1).collect();

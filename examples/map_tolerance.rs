@@ -2,11 +2,13 @@
 //! d = 4 dx between walls (24 x 24 x 12 nodes, tau = 0.68) translates along x at U and turns
 //! about z at 1e-3 rad per step; the drag F_x and torque T_z are averaged over the last half of
 //! the run (the sphere crosses 4 lattice cells there), for several tolerances, against
-//! tolerance 0 (`lbspinner::workload::moving_sphere_loads`; tests/map_tolerance.rs checks two).
+//! tolerance 0 (`workload::moving_sphere_loads`; tests/map_tolerance.rs checks two).
 //!
 //!   cargo run --release --example map_tolerance [-- STEPS U]
 
-use lbspinner::workload::moving_sphere_loads;
+#[path = "../tests/workload/mod.rs"]
+mod workload;
+use workload::moving_sphere_loads;
 
 fn main() {
     let args: Vec<String> = std::env::args().skip(1).collect();

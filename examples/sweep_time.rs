@@ -4,6 +4,8 @@
 //!   RAYON_NUM_THREADS=1 cargo run --release --example sweep_time
 //!   REPS=10 cargo run --release --example sweep_time -- spheres     (the paper's spheres)
 
+#[path = "../tests/workload/mod.rs"]
+mod workload;
 use lbspinner::fluid::{stream_collide_with, Collision, Isa, LbFluid, RowKernel};
 use lbspinner::lattice::{Grid, Precision, ZBoundary};
 use lbspinner::psm::{SolidOperator, Weighting};
@@ -16,7 +18,7 @@ fn with_spheres(collision: &Collision, reps: usize) {
     use lbspinner::psm::{MomentumExchange, SolidField};
     let size = [480, 480, 12];
     let grid = Grid::single(size, ZBoundary::Walls { top_velocity: [0.0; 2] });
-    let mut spheres = lbspinner::workload::random_monolayer(size[0], size[1], 2.0, 0.4, 12345);
+    let mut spheres = workload::random_monolayer(size[0], size[1], 2.0, 0.4, 12345);
     for s in &mut spheres {
         s.omega = [0.0, 0.0, 1e-3];
     }

@@ -1,7 +1,7 @@
 //! `tau_scan`: how the steady loads on a sphere of d = 4 dx depend on the relaxation time tau at
 //! fixed physics (Stokes flow at Re 0.01 in lattice units, so only tau and d / dx change the
 //! result), for both `weighting` options (B = eps, the default, and Noble-Torczynski), in the
-//! three cases of `lbspinner::workload::TauCase`: the lone spinner on the wall against Jeffery's
+//! three cases of `workload::TauCase`: the lone spinner on the wall against Jeffery's
 //! continuum 1.2021, a sphere turning in a periodic cube against Hofmann et al., and one held in
 //! a periodic cube's flow against Sangani & Acrivos. Each run steps until its load changes by
 //! less than 1e-4 relative over each of two consecutive viscous times a^2 / nu.
@@ -12,9 +12,11 @@
 //!
 //!   cargo run --release --example tau_scan [-- --d D] [--out FILE.csv] [--tau T1,T2,...]
 
+#[path = "../tests/workload/mod.rs"]
+mod workload;
 use lbspinner::psm::Weighting;
-use lbspinner::workload::{tau_case_load, SteadyLoad, TauCase};
 use std::io::Write;
+use workload::{tau_case_load, SteadyLoad, TauCase};
 
 const TAUS: [f64; 17] = [0.51, 0.52, 0.55, 0.6, 0.64, 0.66, 0.68, 0.7, 0.72, 0.75, 0.8, 0.9, 1.0, 1.25, 1.5, 2.0, 2.5];
 const MAX_STEPS: usize = 400_000;

@@ -7,7 +7,7 @@
 //! C library header, for the `lmp_spinner` driver); `solver` (the object behind the fix);
 //! `coupling` (the model trait, the LB and drag models, held loads), `lubrication` (pair and
 //! wall corrections), `io` (slices, VTK, restart records), `setup` (admission checks and the
-//! setup table), `workload` (the benchmark's sphere configurations); `fluid` (the stream-collide
+//! setup table); `fluid` (the stream-collide
 //! sweep, fields), `psm` (solid fraction, mapping, solid operators, momentum exchange),
 //! `decomposition` (ranks and halo exchange), `units` (lattice units and every conversion);
 //! `lattice` (D3Q19 tables, the grid and populations), `spheres` (the spheres' arrays in and
@@ -38,4 +38,3 @@ pub mod spheres;
 pub mod tau_error;
 pub mod timing;
 pub mod units;
-pub mod workload;

@@ -1,6 +1,7 @@
 //! Plain lattice-Boltzmann checks against exact solutions (lattice units): mass conservation,
 //! Poiseuille and Couette flow between the walls, and the decay of a shear wave.
 
+mod workload;
 use lbspinner::decomposition::LocalTransport;
 use lbspinner::fluid::{total_mass, velocity_field, Collision, LbFluid};
 use lbspinner::lattice::{Grid, ZBoundary};
@@ -344,7 +345,7 @@ fn sphere_loads_are_the_momentum_the_fluid_loses() {
     use lbspinner::lattice::C;
     let size = [40, 36, 8];
     let grid = Grid::single(size, ZBoundary::Periodic);
-    let mut spheres = lbspinner::workload::random_monolayer(size[0], size[1], 2.0, 0.45, 11);
+    let mut spheres = workload::random_monolayer(size[0], size[1], 2.0, 0.45, 11);
     for (k, s) in spheres.iter_mut().enumerate() {
         let a = k as f64;
         s.centre[2] = 3.7 + 0.1 * (a % 5.0);

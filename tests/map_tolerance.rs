@@ -4,7 +4,8 @@
 //! and +9.01e-4), and the sphere is mapped again on fewer steps (1.9% and 1.0%). Asserted within
 //! a third of each measured value.
 
-use lbspinner::workload::moving_sphere_loads;
+mod workload;
+use workload::moving_sphere_loads;
 
 #[test]
 fn the_tolerance_moves_drag_and_torque_by_the_documented_amounts() {

@@ -9,7 +9,7 @@ use std::path::Path;
 const LAYERS: [&[&str]; 6] = [
     &["bridge", "lammps_sys"],
     &["solver"],
-    &["coupling", "lubrication", "io", "setup", "workload"],
+    &["coupling", "lubrication", "io", "setup"],
     &["fluid", "psm", "decomposition", "units"],
     &["lattice", "spheres", "params", "timing", "tau_error"],
     &["error", "random", "disjoint"],

@@ -7,9 +7,10 @@
 //! viscous time) leaves the loads within 3e-5 of a 1e-6 criterion's, and the table rounds the
 //! errors to 5e-5.
 
+mod workload;
 use lbspinner::psm::Weighting;
 use lbspinner::tau_error::MEASURED;
-use lbspinner::workload::{tau_case_load, TauCase};
+use workload::{tau_case_load, TauCase};
 
 const TOLERANCE: f64 = 5e-4;
 

@@ -13,13 +13,15 @@
 //! Bytes per update of a two-grid D3Q19 sweep in double precision: 304 (read 19 + write 19
 //! values) or 456 with write-allocate (the written line is read first).
 
+#[path = "../../tests/workload/mod.rs"]
+mod workload;
 use lbspinner::decomposition::LocalTransport;
 use lbspinner::fluid::{Collision, LbFluid};
 use lbspinner::lattice::{Grid, Precision, ZBoundary};
 use lbspinner::psm::LatticeSphere;
 use lbspinner::psm::{SolidOperator, Weighting};
-use lbspinner::workload::random_monolayer;
 use std::time::Instant;
+use workload::random_monolayer;
 
 /// Best copy bandwidth (bytes read + written per second) over `reps` copies of `n` doubles,
 /// with the current rayon pool.
@@ -283,7 +285,7 @@ fn reference_sweep(grid: &Grid, collision: &Collision, steps: usize, bw: f64) {
     let mut exchange = lbspinner::psm::MomentumExchange::default();
     let a = Instant::now();
     for _ in 0..steps {
-        lbspinner::fluid::stream_collide_with(None, &grid, &collision, &fluid.f, &mut other, &solids, &mut exchange);
+        lbspinner::fluid::stream_collide_with(None, grid, &collision, &fluid.f, &mut other, &solids, &mut exchange);
         std::mem::swap(&mut fluid.f, &mut other);
     }
     let mlups = nodes * steps as f64 / a.elapsed().as_secs_f64() / 1e6;

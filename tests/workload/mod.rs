@@ -1,9 +1,11 @@
 //! Reproducible workloads for the benchmark and the examples: a xorshift random stream and the
 //! paper's monolayer of spheres (random sequential addition), so `lb_bench`, `map_bench` and the
-//! tests measure the same configurations.
+//! tests measure the same configurations. Not part of the library: the tests include it as
+//! `mod workload`, the examples and `lb_bench` by path (each uses a part of it).
+#![allow(dead_code)]
 
-use crate::psm::LatticeSphere;
-pub use crate::random::XorShift;
+use lbspinner::psm::LatticeSphere;
+pub use lbspinner::random::XorShift;
 
 /// Random non-overlapping spheres of radius `r` (lattice units) at z = r above the wall,
 /// area fraction `phi` of an `nx` x `ny` periodic plane, by random sequential addition with a
@@ -48,10 +50,10 @@ pub fn random_monolayer(nx: usize, ny: usize, r: f64, phi: f64, seed: u64) -> Ve
 /// drag F_x and torque T_z averaged over the second half of `steps`, and the fraction of those
 /// steps on which it was mapped again (examples/map_tolerance.rs, tests/map_tolerance.rs).
 pub fn moving_sphere_loads(tolerance: f64, steps: usize, speed: f64) -> (f64, f64, f64) {
-    use crate::decomposition::LocalTransport;
-    use crate::fluid::{Collision, LbFluid};
-    use crate::lattice::{Grid, ZBoundary};
-    use crate::psm::{SolidOperator, Weighting};
+    use lbspinner::decomposition::LocalTransport;
+    use lbspinner::fluid::{Collision, LbFluid};
+    use lbspinner::lattice::{Grid, ZBoundary};
+    use lbspinner::psm::{SolidOperator, Weighting};
     let collision = Collision {
         tau: 0.68,
         body_force: [0.0; 3],
@@ -153,14 +155,14 @@ pub const TAU_SCAN_STEADY: f64 = 1e-4;
 pub fn tau_case_load(
     case: TauCase,
     tau: f64,
-    weighting: crate::psm::Weighting,
+    weighting: lbspinner::psm::Weighting,
     d: usize,
     max_steps: usize,
 ) -> SteadyLoad {
-    use crate::decomposition::LocalTransport;
-    use crate::fluid::{velocity_field, Collision, LbFluid};
-    use crate::lattice::{Grid, ZBoundary};
-    use crate::psm::SolidOperator;
+    use lbspinner::decomposition::LocalTransport;
+    use lbspinner::fluid::{velocity_field, Collision, LbFluid};
+    use lbspinner::lattice::{Grid, ZBoundary};
+    use lbspinner::psm::SolidOperator;
     use std::f64::consts::PI;
     const REYNOLDS: f64 = 0.01;
     let (a, nu) = (d as f64 / 2.0, (tau - 0.5) / 3.0);

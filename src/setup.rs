@@ -206,66 +206,37 @@ pub fn setup_report(params: &FixParams, units: &LatticeUnits, stats: &SphereStat
     let stokes = damping_time * omega;
     let sound_crossing = d / units.sound_speed();
 
-    let mut t = String::new();
-    let mut row = |name: &str, value: String| t.push_str(&format!("  {name:<52} {value}\n"));
-    row("lattice nodes (x y z)", format!("{} {} {}", units.nodes[0], units.nodes[1], units.nodes[2]));
-    row("lattice spacing dx", sig(units.dx, 6));
-    row("LB time step dt_LB = nevery dt", sig(units.dt_lb, 6));
-    row("lattice viscosity nu dt_LB / dx^2", sig(units.nu_lattice, 6));
-    row("relaxation time tau", sig(units.tau, 6));
-    row("sound speed c_s", sig(units.sound_speed(), 6));
+    let mut t = Rows::default();
+    t.row("lattice nodes (x y z)", format!("{} {} {}", units.nodes[0], units.nodes[1], units.nodes[2]));
+    t.row("lattice spacing dx", sig(units.dx, 6));
+    t.row("LB time step dt_LB = nevery dt", sig(units.dt_lb, 6));
+    t.row("lattice viscosity nu dt_LB / dx^2", sig(units.nu_lattice, 6));
+    t.row("relaxation time tau", sig(units.tau, 6));
+    t.row("sound speed c_s", sig(units.sound_speed(), 6));
     if params.has_fluid() {
-        let storage = match params.precision {
-            crate::lattice::Precision::Double => "double (f_i as f64)",
-            crate::lattice::Precision::Single => "single (f_i - w_i as f32; keyword precision)",
-        };
-        row("population storage", storage.into());
-        let held = match params.held_loads {
-            HeldLoads::Whole => "whole (keyword held_loads)".to_string(),
-            HeldLoads::Partial(None) => "partial: the ranks' sub-domains (keyword held_loads)".to_string(),
-            HeldLoads::Partial(Some([px, py])) => format!("partial: a virtual {px} x {py} grid (keyword held_loads)"),
-        };
-        row("loads held between LB updates", held);
-        if params.held_loads != HeldLoads::Whole {
-            warnings.push(warning(
-                "held_loads partial: between LB updates spheres cut by a sub-domain or periodic boundary keep only \
-                 part of their load (LAMMPS-LBM-PSM's held loads as released): a control, not physics",
-            ));
-        }
+        warnings.extend(storage_rows(params, &mut t));
     }
     let (threads, cores) = (threads_per_rank(), cores_allowed());
-    row("threads per rank (RAYON_NUM_THREADS), cores allowed", format!("{threads}, {cores}"));
+    t.row("threads per rank (RAYON_NUM_THREADS), cores allowed", format!("{threads}, {cores}"));
     warnings.extend(thread_warning(threads, cores));
     if stats.count > 0 {
-        row("spheres in group", format!("{}", stats.count));
-        row("nodes per diameter d/dx (smallest sphere)", sig(d / units.dx, 4));
-        row("spin rate estimate omega (max of now, T/(1.256 pi eta d^3))", sig(omega, 6));
-        row("Mach number of fastest surface u/c_s", sig(mach, 4));
-        row("Reynolds number omega rho d^2 / eta", sig(reynolds, 4));
-        row("Stokes number omega m / (3 pi eta d)", sig(stokes, 4));
-        row("damping time m / (3 pi eta d)", sig(damping_time, 6));
-        row("sound-crossing time d / c_s", sig(sound_crossing, 6));
+        t.row("spheres in group", format!("{}", stats.count));
+        t.row("nodes per diameter d/dx (smallest sphere)", sig(d / units.dx, 4));
+        t.row("spin rate estimate omega (max of now, T/(1.256 pi eta d^3))", sig(omega, 6));
+        t.row("Mach number of fastest surface u/c_s", sig(mach, 4));
+        t.row("Reynolds number omega rho d^2 / eta", sig(reynolds, 4));
+        t.row("Stokes number omega m / (3 pi eta d)", sig(stokes, 4));
+        t.row("damping time m / (3 pi eta d)", sig(damping_time, 6));
+        t.row("sound-crossing time d / c_s", sig(sound_crossing, 6));
         if params.has_fluid() {
             let (value, warned) = tau_accuracy(params.solid, params.weighting, units, d / units.dx);
-            row("measured load error at this tau", value);
+            t.row("measured load error at this tau", value);
             tau_warned = warned.is_some();
             warnings.extend(warned);
         }
-        match params.stiffness {
-            Some(k) => {
-                let contact = (m / k).sqrt();
-                row("contact time sqrt(m/k) (keyword stiffness)", sig(contact, 6));
-                let yes = |c: bool| if c { "yes" } else { "no (relaxed)" }.to_string();
-                row("  damping time < contact time", yes(damping_time < contact));
-                row("  both >= 10 d/c_s", yes(damping_time.min(contact) >= 10.0 * sound_crossing));
-                if omega > 0.0 {
-                    row("  1/omega longer than both", yes(1.0 / omega > damping_time.max(contact)));
-                }
-            }
-            None => row("contact time sqrt(m/k)", "unknown: give the pair stiffness with keyword stiffness".into()),
-        }
+        contact_rows(params.stiffness, m, (damping_time, sound_crossing, omega), &mut t);
     }
-    let table = format!("fix lb/spinner lattice and dimensionless groups:\n{t}");
+    let table = format!("fix lb/spinner lattice and dimensionless groups:\n{}", t.0);
     if stats.count == 0 {
         warnings.push(warning("the fix's group has no spheres: the fluid runs alone (is the group right?)"));
     }
@@ -285,6 +256,55 @@ pub fn setup_report(params: &FixParams, units: &LatticeUnits, stats: &SphereStat
         warnings.push(warning(format!("tau = {} is close to 1/2; BGK may be unstable", sig(units.tau, 4))));
     }
     SetupReport { table, warnings }
+}
+
+/// The setup table's rows, a name and a value each.
+#[derive(Default)]
+struct Rows(String);
+
+impl Rows {
+    fn row(&mut self, name: &str, value: String) {
+        self.0.push_str(&format!("  {name:<52} {value}\n"));
+    }
+}
+
+/// The rows of a fluid's storage and held loads; the warning of `held_loads partial`.
+fn storage_rows(params: &FixParams, t: &mut Rows) -> Option<String> {
+    let storage = match params.precision {
+        crate::lattice::Precision::Double => "double (f_i as f64)",
+        crate::lattice::Precision::Single => "single (f_i - w_i as f32; keyword precision)",
+    };
+    t.row("population storage", storage.into());
+    let held = match params.held_loads {
+        HeldLoads::Whole => "whole (keyword held_loads)".to_string(),
+        HeldLoads::Partial(None) => "partial: the ranks' sub-domains (keyword held_loads)".to_string(),
+        HeldLoads::Partial(Some([px, py])) => format!("partial: a virtual {px} x {py} grid (keyword held_loads)"),
+    };
+    t.row("loads held between LB updates", held);
+    (params.held_loads != HeldLoads::Whole).then(|| {
+        warning(
+            "held_loads partial: between LB updates spheres cut by a sub-domain or periodic boundary keep only \
+             part of their load (LAMMPS-LBM-PSM's held loads as released): a control, not physics",
+        )
+    })
+}
+
+/// The rows of the contact time against the damping time, the sound crossing and the spin
+/// (keyword stiffness).
+fn contact_rows(stiffness: Option<f64>, m: f64, (damping_time, sound_crossing, omega): (f64, f64, f64), t: &mut Rows) {
+    match stiffness {
+        Some(k) => {
+            let contact = (m / k).sqrt();
+            t.row("contact time sqrt(m/k) (keyword stiffness)", sig(contact, 6));
+            let yes = |c: bool| if c { "yes" } else { "no (relaxed)" }.to_string();
+            t.row("  damping time < contact time", yes(damping_time < contact));
+            t.row("  both >= 10 d/c_s", yes(damping_time.min(contact) >= 10.0 * sound_crossing));
+            if omega > 0.0 {
+                t.row("  1/omega longer than both", yes(1.0 / omega > damping_time.max(contact)));
+            }
+        }
+        None => t.row("contact time sqrt(m/k)", "unknown: give the pair stiffness with keyword stiffness".into()),
+    }
 }
 
 #[cfg(test)]

@@ -10,6 +10,7 @@
 #   bash lammps-inputs/paper_timing.sh [OUT]        LB=20 (LB updates timed) N=$(nproc) L=120
 #                                                   MAPTOL=0 (the fix's map_tolerance, dx)
 #                                                   BEST=both (single precision layouts)
+#                                                   DOUBLE=1 (0: the single-precision cases only)
 #
 # Not a test: run it on a quiet machine. docs/RESULTS.md ("Speed") records its numbers.
 set -euo pipefail
@@ -63,9 +64,11 @@ if loop and out and updates:
               f"the paper's 8.4e5 updates in {per * 8.4e5 / 3.6e6:.1f} h")
 PY
 }
-run_case serial 1 1 double
-run_case "1x$N" 1 "$N" double
-run_case "${N}x1" "$N" 1 double
+if [ "${DOUBLE:-1}" != 0 ]; then
+  run_case serial 1 1 double
+  run_case "1x$N" 1 "$N" double
+  run_case "${N}x1" "$N" 1 double
+fi
 # single precision in both layouts, or in the one given as BEST
 best=${BEST:-both}
 case $best in

@@ -60,34 +60,47 @@ fn percolation_cell(g: &Group) -> String {
 type Cell = fn(&Group, Option<&Group>) -> String;
 
 fn rows() -> Vec<(&'static str, &'static str, Cell)> {
+    [figure_2_rows(), figure_3_4_rows()].concat()
+}
+
+/// The rows of Fig. 2: clusters, chirality, bond angles, paths, MSD, percolation, fluid.
+fn figure_2_rows() -> Vec<(&'static str, &'static str, Cell)> {
     vec![
-        ("Clusters by omega t = 20 (Fig. 2a): mean size of clusters of 2 or more; largest", "about ten spinners", |g, _| {
-            if g.mode == Mode::Colloid {
-                return "(no spin: no omega t)".into();
-            }
-            format!(
-                "{}; largest {}",
-                stat(&each(g, |r| at_or_nan(r, 20.0, |f| f.mean_cluster)), 1),
-                stat(&each(g, |r| at_or_nan(r, 20.0, |f| f.stats.largest_fraction * f.stats.n_atoms as f64)), 0)
-            )
-        }),
+        (
+            "Clusters by omega t = 20 (Fig. 2a): mean size of clusters of 2 or more; largest",
+            "about ten spinners",
+            |g, _| {
+                if g.mode == Mode::Colloid {
+                    return "(no spin: no omega t)".into();
+                }
+                format!(
+                    "{}; largest {}",
+                    stat(&each(g, |r| at_or_nan(r, 20.0, |f| f.mean_cluster)), 1),
+                    stat(&each(g, |r| at_or_nan(r, 20.0, |f| f.stats.largest_fraction * f.stats.n_atoms as f64)), 0)
+                )
+            },
+        ),
         ("Chirality <sin 2a> at omega t = 20 (Fig. 2a)", "S-shaped, chiral clusters", |g, _| {
             if g.mode == Mode::Colloid {
                 return "(no spin: no omega t)".into();
             }
             stat(&each(g, |r| at_or_nan(r, 20.0, |f| f.stats.chirality)), 3)
         }),
-        ("Chirality: its value of largest magnitude, when, and at the end (Fig. 2a)", "rises, vanishes by omega t ~ 40", |g, _| {
-            let peak = |r: &RunData| {
-                r.frames.iter().max_by(|a, b| a.stats.chirality.abs().total_cmp(&b.stats.chirality.abs())).cloned()
-            };
-            format!(
-                "{} at omega t {}; end {}",
-                stat(&each(g, |r| peak(r).map_or(f64::NAN, |f| f.stats.chirality)), 3),
-                stat(&each(g, |r| peak(r).map_or(f64::NAN, |f| f.time)), 1),
-                stat(&each(g, |r| r.last().stats.chirality), 3)
-            )
-        }),
+        (
+            "Chirality: its value of largest magnitude, when, and at the end (Fig. 2a)",
+            "rises, vanishes by omega t ~ 40",
+            |g, _| {
+                let peak = |r: &RunData| {
+                    r.frames.iter().max_by(|a, b| a.stats.chirality.abs().total_cmp(&b.stats.chirality.abs())).cloned()
+                };
+                format!(
+                    "{} at omega t {}; end {}",
+                    stat(&each(g, |r| peak(r).map_or(f64::NAN, |f| f.stats.chirality)), 3),
+                    stat(&each(g, |r| peak(r).map_or(f64::NAN, |f| f.time)), 1),
+                    stat(&each(g, |r| r.last().stats.chirality), 3)
+                )
+            },
+        ),
         ("Bond-angle peak above 90 deg, last frame (Fig. 2c)", "near 140 deg", |g, _| {
             format!("{} deg", stat(&each(g, |r| open_angle_peak(r.last())), 0))
         }),
@@ -98,27 +111,40 @@ fn rows() -> Vec<(&'static str, &'static str, Cell)> {
             let cl = each(g, |r| r.clusters_clockwise.unwrap_or(f64::NAN));
             format!("{} of spheres; {} of clusters", stat(&each(g, |r| r.clockwise), 2), stat(&cl, 2))
         }),
-        ("MSD exponent, early / middle / late thirds of the lags (Fig. 2e)", "2 (ballistic), then 1-2, then arrested (< 1)", |g, _| {
-            let s: Vec<[f64; 3]> = g.runs.iter().map(|r| msd_slopes(r)).collect();
-            (0..3).map(|k| stat(&s.iter().map(|v| v[k]).collect::<Vec<_>>(), 2)).collect::<Vec<_>>().join(" / ")
-        }),
-        ("Percolation omega t (Figs. 2a, 3c)", "about 60 at Re 0.1; earlier at higher Re, no collapse in omega t", |g, _| {
-            percolation_cell(g)
-        }),
+        (
+            "MSD exponent, early / middle / late thirds of the lags (Fig. 2e)",
+            "2 (ballistic), then 1-2, then arrested (< 1)",
+            |g, _| {
+                let s: Vec<[f64; 3]> = g.runs.iter().map(|r| msd_slopes(r)).collect();
+                (0..3).map(|k| stat(&s.iter().map(|v| v[k]).collect::<Vec<_>>(), 2)).collect::<Vec<_>>().join(" / ")
+            },
+        ),
+        (
+            "Percolation omega t (Figs. 2a, 3c)",
+            "about 60 at Re 0.1; earlier at higher Re, no collapse in omega t",
+            |g, _| percolation_cell(g),
+        ),
         ("Monomers (Z = 0) at the end (Figs. 2f, 3d)", "about 5% after percolation at Re 0.1", |g, _| {
             stat(&each(g, |r| r.last().stats.monomer_fraction), 3)
         }),
-        ("Fluid spectrum: k_peak first -> last slice; energy first -> last (Fig. 2g)", "peak moves to lower k, decays at percolation", |g, _| {
-            let first = |r: &RunData, k: usize| r.spectrum.get(1).or(r.spectrum.first()).map_or(f64::NAN, |s| if k == 1 { s.1 } else { s.2 });
-            let last = |r: &RunData, k: usize| r.spectrum.last().map_or(f64::NAN, |s| if k == 1 { s.1 } else { s.2 });
-            format!(
-                "{} -> {} 1/d; {} -> {}",
-                stat(&each(g, |r| first(r, 1)), 2),
-                stat(&each(g, |r| last(r, 1)), 2),
-                stat(&each(g, |r| first(r, 2)), 5),
-                stat(&each(g, |r| last(r, 2)), 5)
-            )
-        }),
+        (
+            "Fluid spectrum: k_peak first -> last slice; energy first -> last (Fig. 2g)",
+            "peak moves to lower k, decays at percolation",
+            |g, _| {
+                let first = |r: &RunData, k: usize| {
+                    r.spectrum.get(1).or(r.spectrum.first()).map_or(f64::NAN, |s| if k == 1 { s.1 } else { s.2 })
+                };
+                let last =
+                    |r: &RunData, k: usize| r.spectrum.last().map_or(f64::NAN, |s| if k == 1 { s.1 } else { s.2 });
+                format!(
+                    "{} -> {} 1/d; {} -> {}",
+                    stat(&each(g, |r| first(r, 1)), 2),
+                    stat(&each(g, |r| last(r, 1)), 2),
+                    stat(&each(g, |r| first(r, 2)), 5),
+                    stat(&each(g, |r| last(r, 2)), 5)
+                )
+            },
+        ),
         ("xi = 2 pi / k_peak of S(k): mean over frames and its relative spread (Fig. 2h)", "time-invariant", |g, _| {
             let cv = |r: &RunData| {
                 let v: Vec<f64> = r.xi.iter().map(|p| p.1).collect();
@@ -131,6 +157,12 @@ fn rows() -> Vec<(&'static str, &'static str, Cell)> {
             let note = if boxed { " (at the box scale in every frame: no structure length)" } else { "" };
             format!("{} d, spread {}{note}", stat(&each(g, |r| cv(r).0), 2), stat(&each(g, |r| cv(r).1), 2))
         }),
+    ]
+}
+
+/// The rows of Figs. 3 and 4: order, structure, coordination, moduli, cycle rank, run length.
+fn figure_3_4_rows() -> Vec<(&'static str, &'static str, Cell)> {
+    vec![
         ("Bond order, the modulus of <exp 2i theta> over the last frame's bonds (isotropic: about 1/sqrt(bonds)) (Fig. 3a)", "isotropic g(r), S(k)", |g, _| {
             format!("{} (1/sqrt(bonds) {})", stat(&each(g, |r| r.bond_order.0), 3), stat(&each(g, |r| r.bond_order.1), 3))
         }),

@@ -186,40 +186,13 @@ pub fn read(dir: &Path, bond_gap: f64) -> Result<RunData, String> {
         Ok(m) => m.into_iter().map(|(l, v)| (l as f64 * per_step, v)).collect(),
         Err(_) => vec![],
     };
-    // S(k) and xi at up to 12 frames, read again (the frames are not kept)
-    let chosen: Vec<usize> = super::super::run::pick(frames.len(), 12);
-    let mut xi = Vec::new();
-    let mut k = 0;
     let d = last.mean_diameter();
-    for_each_frame(&dump, 1, |f| {
-        if chosen.contains(&k) {
-            let r = sk::radial(&sk::sk_grid(&f, 10.0 / d));
-            if let Some((_, x)) = sk::peak_length(&r, std::f64::consts::PI / d) {
-                xi.push((f.step as f64 * per_step, x));
-            }
-        }
-        k += 1;
-        Ok(())
-    })?;
+    let xi = xi_points(&dump, frames.len(), d, per_step)?;
     let sk_last = sk::radial(&sk::sk_grid(&last, 10.0 / d));
     let clusters_clockwise =
         if rot.is_empty() { None } else { Some(rot.iter().filter(|r| r.1 < 0.0).count() as f64 / rot.len() as f64) };
-    let mut spectrum = Vec::new();
-    for (step, p) in super::super::find_slices(dir) {
-        let sl = crate::io::slice::read_slice(&p.to_string_lossy())?;
-        let e = crate::fluid::spectrum::energy_spectrum(&sl);
-        let total: f64 = e.windows(2).map(|w| 0.5 * (w[0].1 + w[1].1) * (w[1].0 - w[0].0)).sum();
-        if let Some(peak) = e.iter().filter(|p| p.1 > 0.0).max_by(|a, b| a.1.total_cmp(&b.1)) {
-            spectrum.push((step as f64 * per_step, peak.0, total));
-        }
-    }
-    let stress = super::super::run::rheology_dir(dir).join("stress.csv");
-    let moduli = if stress.is_file() {
-        let pts = crate::io::stress::read_stress(&stress.to_string_lossy())?;
-        crate::rheology::moduli(&pts, 0.01)?.into_iter().map(|(d, g, _)| (d, g)).collect()
-    } else {
-        vec![]
-    };
+    let spectrum = spectrum_points(dir, per_step)?;
+    let moduli = moduli_of(dir)?;
     Ok(RunData {
         name,
         mode,
@@ -237,5 +210,50 @@ pub fn read(dir: &Path, bond_gap: f64) -> Result<RunData, String> {
         spectrum,
         moduli,
         wall_s: wall_seconds(dir),
+    })
+}
+
+/// xi = 2 pi / k_peak of S(k) at up to 12 of the dump's `frames` frames, read again (the frames
+/// are not kept), with their times.
+fn xi_points(dump: &str, frames: usize, d: f64, per_step: f64) -> Result<Vec<(f64, f64)>, String> {
+    let chosen: Vec<usize> = super::super::run::pick(frames, 12);
+    let mut xi = Vec::new();
+    let mut k = 0;
+    for_each_frame(dump, 1, |f| {
+        if chosen.contains(&k) {
+            let r = sk::radial(&sk::sk_grid(&f, 10.0 / d));
+            if let Some((_, x)) = sk::peak_length(&r, std::f64::consts::PI / d) {
+                xi.push((f.step as f64 * per_step, x));
+            }
+        }
+        k += 1;
+        Ok(())
+    })?;
+    Ok(xi)
+}
+
+/// The fluid spectrum's peak wavevector and total energy at each slice of the run, with their
+/// times.
+fn spectrum_points(dir: &Path, per_step: f64) -> Result<Vec<(f64, f64, f64)>, String> {
+    let mut spectrum = Vec::new();
+    for (step, p) in super::super::find_slices(dir) {
+        let sl = crate::io::slice::read_slice(&p.to_string_lossy())?;
+        let e = crate::fluid::spectrum::energy_spectrum(&sl);
+        let total: f64 = e.windows(2).map(|w| 0.5 * (w[0].1 + w[1].1) * (w[1].0 - w[0].0)).sum();
+        if let Some(peak) = e.iter().filter(|p| p.1 > 0.0).max_by(|a, b| a.1.total_cmp(&b.1)) {
+            spectrum.push((step as f64 * per_step, peak.0, total));
+        }
+    }
+    Ok(spectrum)
+}
+
+/// The moduli of the run's rheology (direction, G), if it was sheared.
+fn moduli_of(dir: &Path) -> Result<Vec<(String, f64)>, String> {
+    let stress = super::super::run::rheology_dir(dir).join("stress.csv");
+    Ok(if stress.is_file() {
+        let pts = crate::io::stress::read_stress(&stress.to_string_lossy())?;
+        crate::rheology::moduli(&pts, 0.01)?.into_iter().map(|(d, g, _)| (d, g)).collect()
+    } else {
+        vec![]
     })
 }

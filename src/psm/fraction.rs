@@ -58,30 +58,8 @@ impl Default for ColumnChords {
 
 /// `column_chords` with `SAMPLES` by rows, bitwise: the squares of the line offsets are taken
 /// once per axis, and along a row the lines that hit are one run (py^2 falls, then rises), so
-/// only their roots are taken: `(r2 - px^2) - py^2`, the same operations in the same order
-/// (four roots at a time with AVX, two without: IEEE roots are the same at any width).
+/// only their roots are taken: `(r2 - px^2) - py^2`, the same operations in the same order.
 pub fn sampled_column_chords(ox: f64, oy: f64, radius: f64, chords: &mut ColumnChords) {
-    #[cfg(target_arch = "x86_64")]
-    if std::arch::is_x86_feature_detected!("avx") {
-        // SAFETY: the CPU has AVX
-        return unsafe { sampled_column_chords_avx(ox, oy, radius, chords) };
-    }
-    chords_by_rows::<false>(ox, oy, radius, chords)
-}
-
-/// `chords_by_rows` with AVX's four-wide roots.
-///
-/// # Safety
-/// The CPU must have AVX.
-#[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "avx")]
-unsafe fn sampled_column_chords_avx(ox: f64, oy: f64, radius: f64, chords: &mut ColumnChords) {
-    chords_by_rows::<true>(ox, oy, radius, chords)
-}
-
-/// `sampled_column_chords`; `WIDE`: the roots four at a time (only where AVX is enabled).
-#[inline(always)]
-fn chords_by_rows<const WIDE: bool>(ox: f64, oy: f64, radius: f64, chords: &mut ColumnChords) {
     let r2 = radius * radius;
     let step = 1.0 / SAMPLES as f64;
     // py2 is padded for row_roots, which reads a whole row from any first line
@@ -101,32 +79,19 @@ fn chords_by_rows<const WIDE: bool>(ox: f64, oy: f64, radius: f64, chords: &mut 
         let (first, end) =
             if row == 0 { (0, 0) } else { (row.trailing_zeros() as usize, 32 - row.leading_zeros() as usize) };
         debug_assert!(row >> first == (1 << (end - first)) - 1, "the hits of a row are one run");
-        row_roots::<WIDE>(reach, &py2, first, end, &mut chords.root[hits..]);
+        row_roots(reach, &py2, first, end, &mut chords.root[hits..]);
         hits += end - first;
     }
     chords.hits = hits;
 }
 
-/// `out[b - first] = sqrt(reach - py2[b])` for b in first..end (more of `out` may be written);
-/// `WIDE` four at a time (AVX, where the caller enabled it), else two.
+/// `out[b - first] = sqrt(reach - py2[b])` for b in first..end (more of `out` may be written).
 #[inline(always)]
-fn row_roots<const WIDE: bool>(reach: f64, py2: &[f64; 2 * SAMPLES], first: usize, end: usize, out: &mut [f64]) {
+fn row_roots(reach: f64, py2: &[f64; 2 * SAMPLES], first: usize, end: usize, out: &mut [f64]) {
     #[cfg(target_arch = "x86_64")]
     {
         use std::arch::x86_64::*;
         assert!(first <= SAMPLES && out.len() >= SAMPLES);
-        if WIDE {
-            // SAFETY: the caller runs with AVX enabled (`sampled_column_chords_avx`);
-            // py2[first..first + SAMPLES] and out[..SAMPLES] hold every block (asserted)
-            unsafe {
-                let reach = _mm256_set1_pd(reach);
-                for p in 0..(end - first).div_ceil(4) {
-                    let py2 = _mm256_loadu_pd(py2.as_ptr().add(first + 4 * p));
-                    _mm256_storeu_pd(out.as_mut_ptr().add(4 * p), _mm256_sqrt_pd(_mm256_sub_pd(reach, py2)));
-                }
-            }
-            return;
-        }
         // SAFETY: SSE2 is part of x86_64; py2[first..first + SAMPLES] and out[..SAMPLES] are in
         // bounds (asserted)
         unsafe {

@@ -10,64 +10,6 @@ use common::*;
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
-const ROOT: &str = env!("CARGO_MANIFEST_DIR");
-
-struct Out {
-    ok: bool,
-    code: Option<i32>,
-    text: String,
-}
-
-/// The command that runs `lammps-inputs/<input>` from the repository root on `np` ranks (0: no
-/// mpirun) with `-var name value` pairs, LAMMPS's screen output off unless `screen`; the
-/// inputs write their own log into their outdir.
-fn input_command(input: &str, np: usize, vars: &[(&str, String)], screen: bool) -> Command {
-    let mut cmd = if np == 0 {
-        Command::new(lmp())
-    } else {
-        let mut c = Command::new("mpirun");
-        c.args(["-np", &np.to_string(), "--oversubscribe", lmp()]);
-        c
-    };
-    cmd.current_dir(ROOT)
-        .env("OMPI_ALLOW_RUN_AS_ROOT", "1")
-        .env("OMPI_ALLOW_RUN_AS_ROOT_CONFIRM", "1")
-        .env("OMPI_MCA_rmaps_base_oversubscribe", "1")
-        .env("RAYON_NUM_THREADS", "1")
-        .args(["-in", &format!("lammps-inputs/{input}"), "-log", "none"]);
-    if !screen {
-        cmd.args(["-screen", "none"]);
-    }
-    for (k, v) in vars {
-        cmd.args(["-var", k, v]);
-    }
-    cmd
-}
-
-fn finished(mut cmd: Command) -> Out {
-    let out = cmd.output().expect("failed to start lmp_spinner");
-    let text = format!("{}\n{}", String::from_utf8_lossy(&out.stdout), String::from_utf8_lossy(&out.stderr));
-    Out { ok: out.status.success(), code: out.status.code(), text }
-}
-
-/// Run `input` (see `input_command`) and collect its status and output.
-fn run_input(input: &str, np: usize, vars: &[(&str, String)]) -> Out {
-    finished(input_command(input, np, vars, false))
-}
-
-/// As `run_input` on one rank, with LAMMPS's screen output in `text`.
-fn run_input_on_screen(input: &str, vars: &[(&str, String)]) -> Out {
-    finished(input_command(input, 0, vars, true))
-}
-
-fn v(name: &str, value: impl ToString) -> (&str, String) {
-    (name, value.to_string())
-}
-
-fn path(p: &Path) -> String {
-    p.to_string_lossy().into_owned()
-}
-
 fn read(p: &Path) -> String {
     std::fs::read_to_string(p).unwrap_or_else(|e| panic!("cannot read {}: {e}", p.display()))
 }
@@ -476,7 +418,7 @@ type BadCase<'a> = (&'a str, Vec<(&'a str, String)>, &'a str);
 fn bad_protocol_variables_stop_the_run_with_a_message_naming_them() {
     let base = scratch_dir("bad");
     let need = "ERROR: spinner_gel.in: need L >= 4, 0 < phi < 0.9 with at least 2 spheres";
-    let cases: [BadCase; 27] = [
+    let cases: [BadCase; 28] = [
         ("spinner_gel.in", vec![v("L", 1)], "(L = 1, phi = 0.4"),
         ("spinner_gel.in", vec![v("L", 2)], "(L = 2, phi = 0.4"),
         ("spinner_gel.in", vec![v("phi", 0.95)], "phi = 0.95, Re"),
@@ -507,6 +449,7 @@ fn bad_protocol_variables_stop_the_run_with_a_message_naming_them() {
         ("lubrication_check.in", vec![v("mode", "spin")], "mode must be normal, sliding or rotation, not spin"),
         ("lubrication_check.in", vec![v("lub", 3)], "(lub = 3, gap"),
         ("lubrication_check.in", vec![v("gap", 0)], "gap = 0, steps"),
+        ("lubrication_check.in", vec![v("L", 3)], "L >= 4, 0 < gap < L/2 - 1, steps and every whole numbers >= 1, single 0 or 1 (lub = 1, gap = 1.0, steps = 20000, every = 200, single = 0, L = 3)"),
         ("dem_cost.in", vec![v("nrun", 0)], "ERROR: dem_cost.in: need nrun a whole number >= 1 (nrun = 0)"),
     ];
     for (i, (input, vars, msg)) in cases.iter().enumerate() {

@@ -2,8 +2,11 @@
 //! thermo table from its log.
 #![allow(dead_code)]
 
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
+
+/// The repository root: the protocol inputs are run from here.
+pub const ROOT: &str = env!("CARGO_MANIFEST_DIR");
 
 pub fn lmp() -> &'static str {
     env!("CARGO_BIN_EXE_lmp_spinner")
@@ -26,11 +29,9 @@ pub struct Run {
     pub log: String,
 }
 
-/// Run `input` with `np` ranks (`np = 0`: without mpirun) in `dir`, with extra command-line
-/// flags `flags`.
-pub fn run_lammps(dir: &PathBuf, np: usize, input: &str, flags: &[&str]) -> Run {
-    let input_path = dir.join("in.test");
-    std::fs::write(&input_path, input).unwrap();
+/// `lmp_spinner` on `np` ranks (`np = 0`: without mpirun) in `dir`, one thread a rank, OpenMPI
+/// allowed to run as root and to oversubscribe.
+pub fn lmp_command(np: usize, dir: &Path) -> Command {
     let mut cmd = if np == 0 {
         Command::new(lmp())
     } else {
@@ -42,9 +43,17 @@ pub fn run_lammps(dir: &PathBuf, np: usize, input: &str, flags: &[&str]) -> Run 
         .env("OMPI_ALLOW_RUN_AS_ROOT", "1")
         .env("OMPI_ALLOW_RUN_AS_ROOT_CONFIRM", "1")
         .env("OMPI_MCA_rmaps_base_oversubscribe", "1")
-        .env("RAYON_NUM_THREADS", "1")
-        .args(["-in", "in.test", "-log", "log.test"])
-        .args(flags);
+        .env("RAYON_NUM_THREADS", "1");
+    cmd
+}
+
+/// Run `input` with `np` ranks (`np = 0`: without mpirun) in `dir`, with extra command-line
+/// flags `flags`.
+pub fn run_lammps(dir: &PathBuf, np: usize, input: &str, flags: &[&str]) -> Run {
+    let input_path = dir.join("in.test");
+    std::fs::write(&input_path, input).unwrap();
+    let mut cmd = lmp_command(np, dir);
+    cmd.args(["-in", "in.test", "-log", "log.test"]).args(flags);
     let out: Output = cmd.output().expect("failed to start lmp_spinner");
     let log = std::fs::read_to_string(dir.join("log.test")).unwrap_or_default();
     let text = format!("{}\n{}\n{}", String::from_utf8_lossy(&out.stdout), String::from_utf8_lossy(&out.stderr), log);
@@ -117,4 +126,50 @@ pub fn assert_same_trajectories(a: &[Vec<f64>], b: &[Vec<f64>], per_sphere: usiz
             assert!((u - v).abs() <= 1e-10 * scale, "column {k} at step {}: {u} vs {v}", p[0]);
         }
     }
+}
+
+/// A run's exit and its screen output and error stream.
+pub struct Out {
+    pub ok: bool,
+    pub code: Option<i32>,
+    pub text: String,
+}
+
+/// The command that runs `lammps-inputs/<input>` from the repository root on `np` ranks (0: no
+/// mpirun) with `-var name value` pairs, LAMMPS's screen output off unless `screen`; the
+/// inputs write their own log into their outdir.
+pub fn input_command(input: &str, np: usize, vars: &[(&str, String)], screen: bool) -> Command {
+    let mut cmd = lmp_command(np, Path::new(ROOT));
+    cmd.args(["-in", &format!("lammps-inputs/{input}"), "-log", "none"]);
+    if !screen {
+        cmd.args(["-screen", "none"]);
+    }
+    for (k, v) in vars {
+        cmd.args(["-var", k, v]);
+    }
+    cmd
+}
+
+pub fn finished(mut cmd: Command) -> Out {
+    let out = cmd.output().expect("failed to start lmp_spinner");
+    let text = format!("{}\n{}", String::from_utf8_lossy(&out.stdout), String::from_utf8_lossy(&out.stderr));
+    Out { ok: out.status.success(), code: out.status.code(), text }
+}
+
+/// Run `input` (see `input_command`) and collect its status and output.
+pub fn run_input(input: &str, np: usize, vars: &[(&str, String)]) -> Out {
+    finished(input_command(input, np, vars, false))
+}
+
+/// As `run_input` on one rank, with LAMMPS's screen output in `text`.
+pub fn run_input_on_screen(input: &str, vars: &[(&str, String)]) -> Out {
+    finished(input_command(input, 0, vars, true))
+}
+
+pub fn v(name: &str, value: impl ToString) -> (&str, String) {
+    (name, value.to_string())
+}
+
+pub fn path(p: &Path) -> String {
+    p.to_string_lossy().into_owned()
 }

@@ -41,10 +41,11 @@ fn sphere_at_rest_in_quiescent_fluid_feels_no_force() {
 }
 
 /// Paper Fig. 1e: a spinner resting on the bottom wall, T_a = alpha pi eta d^3 omega (paper 1.31
-/// at 4 nodes per diameter, continuum 1.20). Measured here 1.2559 between lattice nodes, steady
-/// to 1e-3: every protocol input that turns a spin rate into a torque must carry this alpha, so
-/// a solver change that moves it cannot leave the inputs silently off (tolerance 2.5e-3, the
-/// steadiness of the run and the inputs' four digits).
+/// at 4 nodes per diameter, continuum 1.20). Measured here 1.255866 between lattice nodes, its
+/// spin changing by 3.8e-5 over the last 1000 steps (asserted below 1e-4): every protocol input
+/// that turns a spin rate into a torque must carry this alpha, so a solver change that moves it
+/// cannot leave the inputs silently off. The inputs' 1.256 is 1.3e-4 from it; tolerance 6e-4,
+/// the inputs' four digits (5e-4) and the run's steadiness (1e-4 of alpha).
 #[test]
 fn spinner_at_the_wall_reaches_the_papers_torque_factor() {
     let spec = "variable w equal c_omz[1]\nthermo_style custom step v_w\nthermo 1000";
@@ -53,9 +54,12 @@ fn spinner_at_the_wall_reaches_the_papers_torque_factor() {
     assert!(run.ok, "{}", run.text);
     let rows = thermo(&run.log);
     let (w_end, w_before) = (rows[rows.len() - 1][1], rows[rows.len() - 2][1]);
-    assert!(((w_end - w_before) / w_end).abs() < 1e-3, "not steady: {w_before} -> {w_end}");
+    assert!(((w_end - w_before) / w_end).abs() < 1e-4, "not steady: {w_before} -> {w_end}");
     let alpha = 0.41 / (std::f64::consts::PI * w_end.abs());
-    println!("alpha = {alpha:.4} (paper 1.31, continuum 1.20)");
+    println!(
+        "alpha = {alpha:.6} (paper 1.31, continuum 1.20), last change of omega {:.1e}",
+        (w_end - w_before) / w_end
+    );
     assert!(w_end < 0.0, "the spinner turns with its torque (-z)");
     let root = env!("CARGO_MANIFEST_DIR");
     let inputs = [
@@ -70,7 +74,7 @@ fn spinner_at_the_wall_reaches_the_papers_torque_factor() {
         let line =
             text.lines().find(|l| l.starts_with("variable alpha")).unwrap_or_else(|| panic!("{input}: no alpha"));
         let value: f64 = line.split_whitespace().nth(3).unwrap().parse().unwrap();
-        assert!((alpha - value).abs() < 2.5e-3, "{input} has alpha {value}, the lattice gives {alpha:.4}");
+        assert!((alpha - value).abs() < 6e-4, "{input} has alpha {value}, the lattice gives {alpha:.6}");
     }
 }
 

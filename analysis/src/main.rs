@@ -85,10 +85,10 @@ struct MsdArgs {
     /// Time unit of the lag
     #[arg(long, value_enum)]
     time_unit: Option<TimeUnit>,
-    /// Spin rate omega (default: run_info.txt beside the dump); with no dt known, per step
+    /// Spin rate omega (default: run_info.txt beside the dump); with no omega or no dt known, the lag is in steps
     #[arg(long)]
     omega: Option<f64>,
-    /// Time step dt (default: run_info.txt beside the dump, else 1)
+    /// Time step dt (default: run_info.txt beside the dump); with no omega or no dt known, the lag is in steps
     #[arg(long)]
     dt: Option<f64>,
     /// Time unit t_b for --time-unit tb (in the units of dt)
@@ -136,7 +136,7 @@ enum Command {
     Gr(GrArgs),
     /// Static structure factor, radially averaged, k from 2 pi / L: k,S
     Sk(SkArgs),
-    /// Mean squared displacement from unwrapped positions: lag,msd (lag in omega t when run_info.txt is beside the dump, else steps)
+    /// Mean squared displacement from unwrapped positions: lag,msd (lag in omega t when omega and dt are known, from the options or run_info.txt beside the dump, else steps)
     Msd(MsdArgs),
     /// Cluster angular velocity against cluster size (clusters of 2 or more, over all frames): size,omega_clu,count
     ClusterRotation {
@@ -483,9 +483,9 @@ fn msd(a: MsdArgs) -> Result<(), String> {
             let dt = dt.ok_or("--time-unit tb needs --dt (or dt in run_info.txt beside the dump)")?;
             (dt / tb, "t/t_b")
         }
-        None => match (omega, dt, info.is_some()) {
-            (Some(w), Some(dt), true) => (w * dt, "omega t"),
-            _ => (1.0, "steps"),
+        None => match (omega, dt) {
+            (Some(w), Some(dt)) => (w * dt, "omega t"),
+            _ => (1.0, "steps (no omega and dt: give --omega and --dt, or run_info.txt beside the dump)"),
         },
     };
     eprintln!("msd: lag in {unit}");

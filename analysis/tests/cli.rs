@@ -88,6 +88,31 @@ fn tables_have_the_named_columns() {
     assert_eq!(std::fs::read_to_string(&out).unwrap(), frames);
 }
 
+/// msd's lag: in omega t when omega and dt are known, from the options as from run_info.txt;
+/// without them in steps, and it says so on stderr (no silent dt of 1).
+#[test]
+fn msd_lag_is_in_omega_t_from_the_options_and_says_when_it_is_in_steps() {
+    let dir = tmp("cli_msd_units");
+    synthetic_run(&dir, 16, 3);
+    std::fs::remove_file(dir.join("run_info.txt")).unwrap();
+    let dump = dir.join("particles.dump").to_string_lossy().to_string();
+    let first_lag = |args: &[&str]| -> (f64, String) {
+        let o = bin().args(args).output().unwrap();
+        assert!(o.status.success(), "{args:?}: {}", String::from_utf8_lossy(&o.stderr));
+        let out = String::from_utf8(o.stdout).unwrap();
+        let lag = out.lines().nth(1).unwrap().split(',').next().unwrap().parse().unwrap();
+        (lag, String::from_utf8_lossy(&o.stderr).into_owned())
+    };
+    let (lag, note) = first_lag(&["msd", &dump]);
+    assert_eq!(lag, 1000.0, "one dump interval in steps");
+    assert!(note.contains("msd: lag in steps (no omega and dt: give --omega and --dt"), "{note}");
+    let (lag, note) = first_lag(&["msd", &dump, "--omega", "0.5", "--dt", "0.001"]);
+    assert!((lag - 0.5).abs() < 1e-12, "omega dt x 1000 steps: {lag}");
+    assert!(note.contains("msd: lag in omega t"), "{note}");
+    let (lag, _) = first_lag(&["msd", &dump, "--omega", "0.5"]);
+    assert_eq!(lag, 1000.0, "no dt: steps");
+}
+
 #[test]
 fn bad_input_is_a_clear_error() {
     let dir = tmp("cli_errors");

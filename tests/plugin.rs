@@ -51,8 +51,9 @@ fn cached_plugin_lammps() -> Option<PathBuf> {
 /// (cargo hides a passing test's output).
 fn skipped(what: &str) {
     let line = format!(
-        "SKIPPED {what}: no PLUGIN LAMMPS cached (run `bash scripts/plugin-check.sh` once to build \
-         LAMMPS 29 Sep 2021 with PKG_PLUGIN into ~/.cache/lbspinner/lammps-plugin)"
+        "SKIPPED {what}: no PLUGIN LAMMPS cached (run `bash scripts/plugin-check.sh --lammps` once to \
+         build LAMMPS 29 Sep 2021 with PKG_PLUGIN into ~/.cache/lbspinner/lammps-plugin; measured \
+         20 min on 2 shared cores, 8 min of CPU)"
     );
     println!("{line}");
     let list = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("skipped-checks.txt");

@@ -190,6 +190,16 @@ fn report_draws_every_figure_of_a_run_directory() {
     synthetic_run(&bad, 64, 2);
     let text = std::fs::read_to_string(bad.join("particles.dump")).unwrap();
     std::fs::write(bad.join("particles.dump"), &text[..text.len() - 40]).unwrap();
+    // A run without Re in its run_info.txt: reported, off the Re axes, said in the index; a run
+    // whose stress.csv has no strain below the fit's 0.01: left out, with the reason.
+    for name in ["no_re", "no_modulus"] {
+        let d = sweep.join(name);
+        std::fs::create_dir_all(&d).unwrap();
+        synthetic_run(&d, 64, 2);
+    }
+    let info = std::fs::read_to_string(sweep.join("no_re/run_info.txt")).unwrap().replace("Re 0.1\n", "");
+    std::fs::write(sweep.join("no_re/run_info.txt"), info).unwrap();
+    std::fs::write(sweep.join("no_modulus/stress.csv"), "direction,strain,sigma_xy\n+x,0.02,1\n+x,0.03,2\n").unwrap();
     let o = bin().args(["report", sweep.to_str().unwrap(), "--snapshots", "2"]).output().unwrap();
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let warn = String::from_utf8_lossy(&o.stderr);
@@ -203,6 +213,15 @@ fn report_draws_every_figure_of_a_run_directory() {
     }
     assert!(sweep.join("report/re1/index.md").is_file());
     assert!(!idx.contains("re5_truncated left out"), "{idx}");
+    assert!(idx.contains("run no_re: run_info.txt gives no Re or phi, so it is not on the Re and phi axes"), "{idx}");
+    assert!(
+        idx.contains("run no_modulus left out: ")
+            && idx.contains("no_modulus/stress.csv: direction +x: fewer than 2 distinct strains with |strain| < 0.01"),
+        "{idx}"
+    );
+    let table = std::fs::read_to_string(sweep.join("report/sweep.csv")).unwrap();
+    assert!(table.lines().any(|l| l.starts_with("no_re,NaN,0.3,")), "{table}");
+    assert!(!table.lines().any(|l| l.starts_with("no_modulus,")), "{table}");
     let frames = std::fs::read_to_string(sweep.join("report/re5_truncated/frames.csv")).unwrap();
     assert_eq!(frames.lines().count(), 2, "the one complete frame of two: {frames}");
 }

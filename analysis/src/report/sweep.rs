@@ -137,25 +137,27 @@ fn summary_table(sums: &[RunSummary]) -> Table {
     t
 }
 
-/// The sweep's numbers against Re, one series per phi, each figure with sweep.csv beside it.
-fn against_re_figures(sums: &[RunSummary], t: &Table, out: &Path, index: &mut Index) -> Result<(), String> {
-    let mut phis: Vec<f64> = sums.iter().map(|s| s.phi).collect();
+/// `f` of each run against its Re, one series per phi; the runs without a finite Re and phi (noted
+/// when read) are on no axis.
+fn by_phi(sums: &[RunSummary], f: &dyn Fn(&RunSummary) -> Option<f64>) -> Vec<Series> {
+    let on_axes: Vec<&RunSummary> = sums.iter().filter(|s| s.re.is_finite() && s.phi.is_finite()).collect();
+    let mut phis: Vec<f64> = on_axes.iter().map(|s| s.phi).collect();
     phis.sort_by(f64::total_cmp);
     phis.dedup();
-    let by_phi = |f: &dyn Fn(&RunSummary) -> Option<f64>| -> Vec<Series> {
-        phis.iter()
-            .map(|&phi| {
-                let mut pts: Vec<(f64, f64)> = sums
-                    .iter()
-                    .filter(|s| s.phi == phi || (s.phi.is_nan() && phi.is_nan()))
-                    .filter_map(|s| Some((s.re, f(s)?)))
-                    .collect();
-                pts.sort_by(|a, b| a.0.total_cmp(&b.0));
-                Series::markers(format!("phi = {phi}"), pts)
-            })
-            .filter(|s| !s.points.is_empty())
-            .collect()
-    };
+    phis.iter()
+        .map(|&phi| {
+            let mut pts: Vec<(f64, f64)> =
+                on_axes.iter().filter(|s| s.phi == phi).filter_map(|s| Some((s.re, f(s)?))).collect();
+            pts.sort_by(|a, b| a.0.total_cmp(&b.0));
+            Series::markers(format!("phi = {phi}"), pts)
+        })
+        .filter(|s| !s.points.is_empty())
+        .collect()
+}
+
+/// The sweep's numbers against Re, one series per phi, each figure with sweep.csv beside it.
+fn against_re_figures(sums: &[RunSummary], t: &Table, out: &Path, index: &mut Index) -> Result<(), String> {
+    let by_phi = |f: &dyn Fn(&RunSummary) -> Option<f64>| by_phi(sums, f);
     let last = |v: fn(&stats::FrameStats) -> f64| move |s: &RunSummary| s.last.as_ref().map(v);
     let plots: Vec<(&str, &str, &str, &str, Vec<Series>)> = vec![
         ("3d inset", "Mean coordination number against Re", "sweep_mean_z", "<Z>", by_phi(&last(|l| l.mean_z))),
@@ -213,4 +215,27 @@ fn largest_fraction_figure(sums: &[RunSummary], out: &Path, index: &mut Index) -
     let plot = LinePlot::new("Largest cluster fraction", "time (omega t)", "N_lc / N", curves);
     let f = Figure { fig: "3c", stem: "sweep_largest_fraction", title: "Largest cluster fraction for each run" };
     f.line_plot(out, &t, &plot, Legend::UpperRight, index)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn run(name: &str, re: f64, phi: f64) -> RunSummary {
+        RunSummary { name: name.into(), re, phi, last: None, t_perc: Some(re), largest: vec![], moduli: vec![] }
+    }
+
+    #[test]
+    fn runs_without_re_or_phi_are_on_no_axis() {
+        let sums = [
+            run("a", 0.1, 0.3),
+            run("b", 1.0, 0.3),
+            run("c", f64::NAN, 0.3),
+            run("d", 0.5, f64::NAN),
+            run("e", 2.0, 0.4),
+        ];
+        let series = by_phi(&sums, &|s| s.t_perc);
+        let got: Vec<(&str, &[(f64, f64)])> = series.iter().map(|s| (s.label.as_str(), s.points.as_slice())).collect();
+        assert_eq!(got, [("phi = 0.3", &[(0.1, 0.1), (1.0, 1.0)][..]), ("phi = 0.4", &[(2.0, 2.0)][..])]);
+    }
 }

@@ -2,7 +2,7 @@
 # Runs the lubrication check (paper Fig. 1f) and its analysis: the single sphere alone in the
 # same box and motion (the reference's box excess), then the pair without corrections, with the
 # paper's corrections (one outer cutoff dx: runs *_lub1) and with per-mode cutoffs
-# (lubrication/tangential 0.075 0.05: runs *_tangential). About 25 min on one core; runs
+# (lubrication/tangential 0.075 0.05: runs *_tangential). About 3 min on one core; runs
 # already done (a RESULT line in their log) are skipped.
 # Results in out/lubrication_check/ (logs, fig1f.csv, fig1f.png, summary.txt).
 #   VARIANTS: the corrected variants, words "name" (lub1: the paper's model) or

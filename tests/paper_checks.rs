@@ -70,7 +70,7 @@ fn speed_profile(slice: &str, c: f64, omega: f64, at: &[f64]) -> Vec<f64> {
 ///   (four decimals) at r = 1, 1.5, 2, 3, 4 d: measured within 7.6e-5 of it (the table's
 ///   rounding and the smaller box: 5.3e-5 at most from the L = 16 d run's own values);
 ///   tolerance 1.5e-4 absolute. And the decay is faster than the unbounded rotlet's r^-2: the
-///   local slope between 1 and 3 d is -3.433 here and -3.408 at L = 16 d (docs: about -3.5);
+///   local slope between 1 and 3 d is -3.433 here and -3.408 at L = 16 d (docs/RESULTS.md: -3.4);
 ///   asserted between -3.5 and -3.35.
 #[test]
 fn single_spinner_gives_the_documented_alpha_and_speed_profile() {

@@ -88,6 +88,31 @@ fn tables_have_the_named_columns() {
     assert_eq!(std::fs::read_to_string(&out).unwrap(), frames);
 }
 
+/// msd's lag: in omega t when omega and dt are known, from the options as from run_info.txt;
+/// without them in steps, and it says so on stderr (no silent dt of 1).
+#[test]
+fn msd_lag_is_in_omega_t_from_the_options_and_says_when_it_is_in_steps() {
+    let dir = tmp("cli_msd_units");
+    synthetic_run(&dir, 16, 3);
+    std::fs::remove_file(dir.join("run_info.txt")).unwrap();
+    let dump = dir.join("particles.dump").to_string_lossy().to_string();
+    let first_lag = |args: &[&str]| -> (f64, String) {
+        let o = bin().args(args).output().unwrap();
+        assert!(o.status.success(), "{args:?}: {}", String::from_utf8_lossy(&o.stderr));
+        let out = String::from_utf8(o.stdout).unwrap();
+        let lag = out.lines().nth(1).unwrap().split(',').next().unwrap().parse().unwrap();
+        (lag, String::from_utf8_lossy(&o.stderr).into_owned())
+    };
+    let (lag, note) = first_lag(&["msd", &dump]);
+    assert_eq!(lag, 1000.0, "one dump interval in steps");
+    assert!(note.contains("msd: lag in steps (no omega and dt: give --omega and --dt"), "{note}");
+    let (lag, note) = first_lag(&["msd", &dump, "--omega", "0.5", "--dt", "0.001"]);
+    assert!((lag - 0.5).abs() < 1e-12, "omega dt x 1000 steps: {lag}");
+    assert!(note.contains("msd: lag in omega t"), "{note}");
+    let (lag, _) = first_lag(&["msd", &dump, "--omega", "0.5"]);
+    assert_eq!(lag, 1000.0, "no dt: steps");
+}
+
 #[test]
 fn bad_input_is_a_clear_error() {
     let dir = tmp("cli_errors");
@@ -165,6 +190,16 @@ fn report_draws_every_figure_of_a_run_directory() {
     synthetic_run(&bad, 64, 2);
     let text = std::fs::read_to_string(bad.join("particles.dump")).unwrap();
     std::fs::write(bad.join("particles.dump"), &text[..text.len() - 40]).unwrap();
+    // A run without Re in its run_info.txt: reported, off the Re axes, said in the index; a run
+    // whose stress.csv has no strain below the fit's 0.01: left out, with the reason.
+    for name in ["no_re", "no_modulus"] {
+        let d = sweep.join(name);
+        std::fs::create_dir_all(&d).unwrap();
+        synthetic_run(&d, 64, 2);
+    }
+    let info = std::fs::read_to_string(sweep.join("no_re/run_info.txt")).unwrap().replace("Re 0.1\n", "");
+    std::fs::write(sweep.join("no_re/run_info.txt"), info).unwrap();
+    std::fs::write(sweep.join("no_modulus/stress.csv"), "direction,strain,sigma_xy\n+x,0.02,1\n+x,0.03,2\n").unwrap();
     let o = bin().args(["report", sweep.to_str().unwrap(), "--snapshots", "2"]).output().unwrap();
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let warn = String::from_utf8_lossy(&o.stderr);
@@ -178,6 +213,15 @@ fn report_draws_every_figure_of_a_run_directory() {
     }
     assert!(sweep.join("report/re1/index.md").is_file());
     assert!(!idx.contains("re5_truncated left out"), "{idx}");
+    assert!(idx.contains("run no_re: run_info.txt gives no Re or phi, so it is not on the Re and phi axes"), "{idx}");
+    assert!(
+        idx.contains("run no_modulus left out: ")
+            && idx.contains("no_modulus/stress.csv: direction +x: fewer than 2 distinct strains with |strain| < 0.01"),
+        "{idx}"
+    );
+    let table = std::fs::read_to_string(sweep.join("report/sweep.csv")).unwrap();
+    assert!(table.lines().any(|l| l.starts_with("no_re,NaN,0.3,")), "{table}");
+    assert!(!table.lines().any(|l| l.starts_with("no_modulus,")), "{table}");
     let frames = std::fs::read_to_string(sweep.join("report/re5_truncated/frames.csv")).unwrap();
     assert_eq!(frames.lines().count(), 2, "the one complete frame of two: {frames}");
 }

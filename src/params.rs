@@ -283,6 +283,31 @@ fn file_prefix(keyword: &str, prefix: &str) -> Result<()> {
     Ok(())
 }
 
+/// `model lb` or `model drag gamma gamma_r`.
+fn model_of(v: &[&str]) -> Result<Model> {
+    match v[0] {
+        "lb" => Ok(Model::LatticeBoltzmann),
+        "drag" => Ok(Model::Drag {
+            gamma: non_negative("model drag gamma", v[1])?,
+            gamma_r: non_negative("model drag gamma_r", v[2])?,
+        }),
+        other => Err(fix_error!("model must be lb or drag, got {other}")),
+    }
+}
+
+/// `held_loads whole`, `partial` or `partial Px Py`.
+fn held_loads_of(v: &[&str]) -> Result<HeldLoads> {
+    match v {
+        ["whole"] => Ok(HeldLoads::Whole),
+        ["partial"] => Ok(HeldLoads::Partial(None)),
+        ["partial", px, py] => {
+            Ok(HeldLoads::Partial(Some([count("held_loads partial Px", px)?, count("held_loads partial Py", py)?])))
+        }
+        [other, ..] => Err(fix_error!("held_loads must be whole or partial [Px Py], got {other}")),
+        [] => unreachable!("held_loads has a value"),
+    }
+}
+
 impl FixParams {
     /// Parse the fix's arguments after `fix ID group-ID lb/spinner`.
     pub fn parse<S: AsRef<str>>(args: &[S]) -> Result<FixParams> {
@@ -403,31 +428,11 @@ impl FixParams {
                     return Err(fix_error!("map_tolerance must be at most 0.5 (lattice spacings), got {}", v[0]));
                 }
             }
-            "model" => {
-                p.model = match v[0] {
-                    "lb" => Model::LatticeBoltzmann,
-                    "drag" => Model::Drag {
-                        gamma: non_negative("model drag gamma", v[1])?,
-                        gamma_r: non_negative("model drag gamma_r", v[2])?,
-                    },
-                    other => return Err(fix_error!("model must be lb or drag, got {other}")),
-                }
-            }
+            "model" => p.model = model_of(v)?,
             "precision" => {
                 p.precision = choice(key, v[0], [("double", Precision::Double), ("single", Precision::Single)])?
             }
-            "held_loads" => {
-                p.held_loads = match v {
-                    ["whole"] => HeldLoads::Whole,
-                    ["partial"] => HeldLoads::Partial(None),
-                    ["partial", px, py] => HeldLoads::Partial(Some([
-                        count("held_loads partial Px", px)?,
-                        count("held_loads partial Py", py)?,
-                    ])),
-                    [other, ..] => return Err(fix_error!("held_loads must be whole or partial [Px Py], got {other}")),
-                    [] => unreachable!("held_loads has a value"),
-                }
-            }
+            "held_loads" => p.held_loads = held_loads_of(v)?,
             _ => unreachable!("keyword {key} is in KEYWORDS"),
         }
         Ok(())

@@ -280,10 +280,22 @@ pub fn map_clipped_spheres(grid: &Grid, spheres: &[LatticeSphere], clips: &[Opti
             .map(|(j, entry)| remap(j, entry, &mut scratch))
             .collect()
     };
+    apply_remaps(field, mapped, &outcome, fresh);
+    field.mapped_at = mapped_at;
+    field.from_mapped = true;
+    field.spheres.clear();
+    field.spheres.extend_from_slice(spheres);
+}
+
+/// Put the new node lists `mapped` into `field` as each entry's outcome says: kept entries as
+/// they are, fractions in place, and the entries with new nodes patched in (a few, serially) or
+/// the whole field assembled again (many, a fresh start, or a patch that cannot be made).
+fn apply_remaps(field: &mut SolidField, mapped: Vec<Vec<(usize, f64)>>, outcome: &[Remap], fresh: bool) {
+    let n = outcome.len();
     field.remapped = outcome.iter().filter(|&&o| o != Remap::Kept).count();
     let mut in_place = Vec::new();
     let mut changed = Vec::new();
-    for (j, o) in outcome.into_iter().enumerate() {
+    for (j, &o) in outcome.iter().enumerate() {
         match o {
             Remap::Kept => {}
             Remap::InPlace => in_place.push(j),
@@ -307,10 +319,6 @@ pub fn map_clipped_spheres(grid: &Grid, spheres: &[LatticeSphere], clips: &[Opti
             }
         }
     }
-    field.mapped_at = mapped_at;
-    field.from_mapped = true;
-    field.spheres.clear();
-    field.spheres.extend_from_slice(spheres);
 }
 
 #[cfg(test)]

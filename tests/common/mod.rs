@@ -49,7 +49,7 @@ pub fn lmp_command(np: usize, dir: &Path) -> Command {
 
 /// Run `input` with `np` ranks (`np = 0`: without mpirun) in `dir`, with extra command-line
 /// flags `flags`.
-pub fn run_lammps(dir: &PathBuf, np: usize, input: &str, flags: &[&str]) -> Run {
+pub fn run_lammps(dir: &Path, np: usize, input: &str, flags: &[&str]) -> Run {
     let input_path = dir.join("in.test");
     std::fs::write(&input_path, input).unwrap();
     let mut cmd = lmp_command(np, dir);

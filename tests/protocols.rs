@@ -418,7 +418,7 @@ type BadCase<'a> = (&'a str, Vec<(&'a str, String)>, &'a str);
 fn bad_protocol_variables_stop_the_run_with_a_message_naming_them() {
     let base = scratch_dir("bad");
     let need = "ERROR: spinner_gel.in: need L >= 4, 0 < phi < 0.9 with at least 2 spheres";
-    let cases: [BadCase; 28] = [
+    let cases: [BadCase; 29] = [
         ("spinner_gel.in", vec![v("L", 1)], "(L = 1, phi = 0.4"),
         ("spinner_gel.in", vec![v("L", 2)], "(L = 2, phi = 0.4"),
         ("spinner_gel.in", vec![v("phi", 0.95)], "phi = 0.95, Re"),
@@ -446,6 +446,7 @@ fn bad_protocol_variables_stop_the_run_with_a_message_naming_them() {
         ("spinner_pair.in", vec![v("nevery", 2.5)], "nevery = 2.5"),
         ("single_spinner.in", vec![v("steps", 0)], "ERROR: single_spinner.in: need L >= 2"),
         ("single_spinner.in", vec![v("h", 1)], "h = 1, steps"),
+        ("single_spinner.in", vec![v("L", 4), v("dx0", 1.6)], "dx0 = 1.6, dy0 = 0)"),
         ("lubrication_check.in", vec![v("mode", "spin")], "mode must be normal, sliding or rotation, not spin"),
         ("lubrication_check.in", vec![v("lub", 3)], "(lub = 3, gap"),
         ("lubrication_check.in", vec![v("gap", 0)], "gap = 0, steps"),

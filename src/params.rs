@@ -369,27 +369,26 @@ impl FixParams {
 
     /// Set keyword `key` from its values `v` (checked against `nevery` where it matters).
     fn set(&mut self, key: &str, v: &[&str]) -> Result<()> {
-        let p = self;
         match key {
-            "dx" => p.dx = positive("dx", v[0])?,
-            "density" => p.density = positive("density", v[0])?,
-            "viscosity" => p.viscosity = positive("viscosity", v[0])?,
+            "dx" => self.dx = positive("dx", v[0])?,
+            "density" => self.density = positive("density", v[0])?,
+            "viscosity" => self.viscosity = positive("viscosity", v[0])?,
             "nevery" => {}
             "torque" => {
                 for k in 0..3 {
                     match v[k].strip_prefix("v_") {
                         Some("") => return Err(fix_error!("torque: variable name missing after v_")),
-                        Some(name) => p.torque_variables[k] = Some(name.to_string()),
-                        None => p.active_torque[k] = number("torque", v[k])?,
+                        Some(name) => self.torque_variables[k] = Some(name.to_string()),
+                        None => self.active_torque[k] = number("torque", v[k])?,
                     }
                 }
             }
             "solid" => {
                 use SolidOperator::*;
-                p.solid = choice(key, v[0], [("superposition", Superposition), ("nebb", NonEquilibriumBounceBack)])?
+                self.solid = choice(key, v[0], [("superposition", Superposition), ("nebb", NonEquilibriumBounceBack)])?
             }
             "weighting" => {
-                p.weighting =
+                self.weighting =
                     choice(key, v[0], [("nt", Weighting::NobleTorczynski), ("eps", Weighting::SolidFraction)])?
             }
             "lubrication" => {
@@ -402,37 +401,37 @@ impl FixParams {
                         v[1]
                     ));
                 }
-                p.lubrication = Some([inner, outer]);
+                self.lubrication = Some([inner, outer]);
             }
             "lubrication/tangential" => {
                 let sliding = positive("lubrication/tangential sliding cutoff", v[0])?;
                 let rotation = positive("lubrication/tangential rotation cutoff", v[1])?;
-                p.lubrication_tangential = Some([sliding, rotation]);
+                self.lubrication_tangential = Some([sliding, rotation]);
             }
-            "lubrication/wall" => p.lubrication_wall = choice(key, v[0], [("yes", true), ("no", false)])?,
+            "lubrication/wall" => self.lubrication_wall = choice(key, v[0], [("yes", true), ("no", false)])?,
             "output" => {
-                let every = output_interval("output", v[0], p.nevery)?;
+                let every = output_interval("output", v[0], self.nevery)?;
                 file_prefix("output", v[1])?;
                 let z = number("output height Z", v[2])?;
-                p.output = Some(SliceOutput { every, prefix: v[1].to_string(), z });
+                self.output = Some(SliceOutput { every, prefix: v[1].to_string(), z });
             }
             "vtk" => {
-                let every = output_interval("vtk", v[0], p.nevery)?;
+                let every = output_interval("vtk", v[0], self.nevery)?;
                 file_prefix("vtk", v[1])?;
-                p.vtk = Some(VtkOutput { every, prefix: v[1].to_string() });
+                self.vtk = Some(VtkOutput { every, prefix: v[1].to_string() });
             }
-            "stiffness" => p.stiffness = Some(positive("stiffness", v[0])?),
+            "stiffness" => self.stiffness = Some(positive("stiffness", v[0])?),
             "map_tolerance" => {
-                p.map_tolerance = non_negative("map_tolerance", v[0])?;
-                if p.map_tolerance > 0.5 {
+                self.map_tolerance = non_negative("map_tolerance", v[0])?;
+                if self.map_tolerance > 0.5 {
                     return Err(fix_error!("map_tolerance must be at most 0.5 (lattice spacings), got {}", v[0]));
                 }
             }
-            "model" => p.model = model_of(v)?,
+            "model" => self.model = model_of(v)?,
             "precision" => {
-                p.precision = choice(key, v[0], [("double", Precision::Double), ("single", Precision::Single)])?
+                self.precision = choice(key, v[0], [("double", Precision::Double), ("single", Precision::Single)])?
             }
-            "held_loads" => p.held_loads = held_loads_of(v)?,
+            "held_loads" => self.held_loads = held_loads_of(v)?,
             _ => unreachable!("keyword {key} is in KEYWORDS"),
         }
         Ok(())

@@ -301,8 +301,10 @@ impl Solver {
             Ok(self.restart_sum.encode().to_vec())
         } else {
             let constants = model.restart_constants();
-            let constants = constants.ok_or_else(|| Error::Internal("restart chunk of a fix without fluid".into()))?;
-            Ok(constants.encode().to_vec())
+            Ok(constants
+                .ok_or_else(|| Error::Internal("restart chunk of a fix without fluid".into()))?
+                .encode()
+                .to_vec())
         }
     }
 

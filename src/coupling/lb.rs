@@ -64,12 +64,8 @@ impl LbCoupling {
         })
     }
 
-    pub fn units(&self) -> &LatticeUnits {
-        &self.units
-    }
-
     /// Totals over the whole fluid (all ranks), lattice units.
-    pub fn summary(&self) -> FluidSummary {
+    fn summary(&self) -> FluidSummary {
         let local = summarize(&self.fluid.grid, &self.fluid.f, &self.fluid.collision);
         let mut sums = [local.mass, local.kinetic_energy];
         self.transport.sum(&mut sums);

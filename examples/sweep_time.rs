@@ -7,7 +7,7 @@
 #[path = "../tests/workload/mod.rs"]
 mod workload;
 use lbspinner::fluid::{stream_collide_with, Collision, Isa, LbFluid, RowKernel};
-use lbspinner::lattice::{Grid, Precision, ZBoundary};
+use lbspinner::lattice::{Grid, Populations, Precision, ZBoundary};
 use lbspinner::psm::{SolidOperator, Weighting};
 use std::time::Instant;
 
@@ -41,7 +41,7 @@ fn with_spheres(collision: &Collision, reps: usize) {
             println!("covers in node order: {seq} of {total} follow the previous one; {shared} shared by spheres");
         }
         let empty = SolidField::empty(grid.n_nodes());
-        let (mut a, mut b) = (fluid.f.clone(), fluid.f.clone());
+        let (mut a, mut b) = (Populations::at_rest(&grid, 1.0, precision), Populations::at_rest(&grid, 1.0, precision));
         let kernel = RowKernel::for_populations(a.bytes());
         let mut best = [f64::INFINITY; 2];
         let mut exchanges = [MomentumExchange::default(), MomentumExchange::default()];
@@ -101,10 +101,10 @@ fn main() {
         let reps = std::env::var("REPS").ok().and_then(|r| r.parse().ok()).unwrap_or((2e8 / nodes) as usize);
         let solids = lbspinner::psm::SolidField::empty(grid.n_nodes());
         for precision in [Precision::Double, Precision::Single] {
-            let fluid = LbFluid::with_precision(grid.clone(), collision, precision);
-            let (mut a, mut b) = (fluid.f.clone(), fluid.f.clone());
-            for streaming in [false, true] {
-                let kernel = RowKernel { isa: Isa::detect(), streaming };
+            // two fresh grids (a clone would not get huge pages)
+            let (mut a, mut b) = (Populations::at_rest(&grid, 1.0, precision), Populations::at_rest(&grid, 1.0, precision));
+            for (streaming, prefetch) in [(false, false), (true, false), (true, true)] {
+                let kernel = RowKernel { isa: Isa::detect(), streaming, prefetch };
                 let mut best = f64::INFINITY;
                 for _ in 0..reps.max(3) {
                     let t = Instant::now();
@@ -113,7 +113,7 @@ fn main() {
                     std::mem::swap(&mut a, &mut b);
                 }
                 println!(
-                    "{size:?} {precision:?} streaming {streaming}: {:.1} ns per node, {:.1} MLUPS",
+                    "{size:?} {precision:?} streaming {streaming} prefetch {prefetch}: {:.1} ns per node, {:.1} MLUPS",
                     best / nodes * 1e9,
                     nodes / best / 1e6
                 );

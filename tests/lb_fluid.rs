@@ -244,8 +244,8 @@ fn the_row_kernel_equals_the_node_by_node_sweep_bitwise() {
                 let mut ex_nodes = MomentumExchange::default();
                 assert!(stream_collide_with(None, &grid, &c, &fluid.f, &mut nodes, solids, &mut ex_nodes).is_none());
                 for isa in Isa::available() {
-                    for streaming in [false, true] {
-                        let kernel = RowKernel { isa, streaming };
+                    for (streaming, prefetch) in [(false, false), (true, false), (true, true)] {
+                        let kernel = RowKernel { isa, streaming, prefetch };
                         let mut rows = fluid.f.clone();
                         let mut ex_rows = MomentumExchange::default();
                         let sweep =

@@ -23,30 +23,70 @@ use lbspinner::psm::{SolidOperator, Weighting};
 use std::time::Instant;
 use workload::random_monolayer;
 
-/// Best copy bandwidth (bytes read + written per second) over `reps` copies of `n` doubles,
-/// with the current rayon pool.
-fn copy_bandwidth(n: usize, reps: usize, threads: usize) -> f64 {
-    use rayon::prelude::*;
-    let src = vec![1.0f64; n];
-    let mut dst = vec![0.0f64; n];
-    let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build().unwrap();
-    let chunk = n.div_ceil(threads * 8);
-    let mut best = f64::INFINITY;
-    for _ in 0..reps {
-        let t = Instant::now();
-        pool.install(|| {
-            dst.par_chunks_mut(chunk).zip(src.par_chunks(chunk)).for_each(|(d, s)| d.copy_from_slice(s));
-        });
-        best = best.min(t.elapsed().as_secs_f64());
+/// Copies one array into another to measure the copy bandwidth (bytes read + written per
+/// second): whole output lines with streaming stores where the CPU has AVX-512 (`copy_run`), as
+/// the sweep writes, so that no written line is read first. Both arrays are touched first.
+struct CopyMeter {
+    src: Vec<f64>,
+    dst: Vec<f64>,
+    pool: rayon::ThreadPool,
+}
+
+impl CopyMeter {
+    fn new(n: usize, threads: usize) -> CopyMeter {
+        let (src, mut dst) = (vec![1.0f64; n], vec![0.0f64; n]);
+        dst.fill(0.5);
+        CopyMeter { src, dst, pool: rayon::ThreadPoolBuilder::new().num_threads(threads).build().unwrap() }
     }
-    assert!(dst[n / 2] == 1.0);
-    2.0 * (n * 8) as f64 / best
+
+    /// The best of `reps` copies.
+    fn best(&mut self, reps: usize) -> f64 {
+        use rayon::prelude::*;
+        let (n, threads) = (self.src.len(), self.pool.current_num_threads());
+        let chunk = n.div_ceil(threads * 8);
+        let mut best = f64::INFINITY;
+        for _ in 0..reps {
+            let (src, dst) = (&self.src, &mut self.dst);
+            let t = Instant::now();
+            self.pool.install(|| {
+                dst.par_chunks_mut(chunk).zip(src.par_chunks(chunk)).for_each(|(d, s)| copy_run(s, d, 8));
+            });
+            fence();
+            best = best.min(t.elapsed().as_secs_f64());
+        }
+        assert!(self.dst[n / 2] == 1.0);
+        2.0 * (n * 8) as f64 / best
+    }
+
+    /// The bandwidth of the moment (best of 3 copies of 256 MiB): each measurement's fraction is
+    /// of the limit measured just before it, since this host's bandwidth drifts within minutes.
+    fn now(&mut self) -> f64 {
+        self.best(3)
+    }
+}
+
+/// Ask for the cache line holding `p` (never faults).
+fn prefetch<T>(p: *const T) {
+    #[cfg(target_arch = "x86_64")]
+    // SAFETY: a prefetch has no preconditions.
+    unsafe {
+        std::arch::x86_64::_mm_prefetch(p as *const i8, std::arch::x86_64::_MM_HINT_T0)
+    };
+}
+
+/// Order streaming stores before what follows.
+fn fence() {
+    #[cfg(target_arch = "x86_64")]
+    // SAFETY: sfence has no preconditions.
+    unsafe {
+        std::arch::x86_64::_mm_sfence()
+    };
 }
 
 /// The sweep's memory traffic without its arithmetic: each interior row's 19 source runs (the
 /// row shifted by c_i, in the populations' layout) copied to the row's 19 output runs, a chunk
-/// of 64 nodes at a time across the directions as the row kernel goes, whole output cache
-/// lines with streaming stores (AVX-512; plain copies without it). Best of `reps`, in node
+/// of 64 nodes at a time across the directions as the row kernel goes, the next chunk's lines
+/// prefetched, whole output cache lines with streaming stores (AVX-512; plain copies without it). Best of `reps`, in node
 /// updates per second: the ceiling of this layout's sweep, with its 38 streams per thread.
 fn sweep_traffic<T: Copy + Default + Send + Sync>(grid: &Grid, reps: usize) -> f64 {
     use lbspinner::lattice::{C, Q};
@@ -73,6 +113,10 @@ fn sweep_traffic<T: Copy + Default + Send + Sync>(grid: &Grid, reps: usize) -> f
             while x0 < nx {
                 let len = 64.min(nx - x0);
                 for i in 0..Q {
+                    // the next chunk's lines asked for ahead, as the row kernel does
+                    for k in (0..len).step_by(64 / size) {
+                        prefetch(src.as_ptr().wrapping_add(sources[i] + x0 + 64 + k));
+                    }
                     let from = &src[sources[i] + x0..][..len];
                     // SAFETY: each row's output runs are written by that row only.
                     let to =
@@ -82,11 +126,7 @@ fn sweep_traffic<T: Copy + Default + Send + Sync>(grid: &Grid, reps: usize) -> f
                 x0 += len;
             }
         });
-        #[cfg(target_arch = "x86_64")]
-        // SAFETY: sfence has no preconditions.
-        unsafe {
-            std::arch::x86_64::_mm_sfence()
-        };
+        fence();
         best = best.min(t.elapsed().as_secs_f64());
     }
     std::hint::black_box(&dst);
@@ -123,17 +163,19 @@ unsafe fn stream_lines(from: *const u8, to: *mut u8, lines: usize) {
 /// The plain sweep (no spheres, no halo exchange) in each storage precision, with each
 /// instruction set this CPU has, with and without streaming stores: MLUPS and the fraction of
 /// the bandwidth limit at the precision's bytes per update (304 B double, 152 B single).
-fn kernel_variants(grid: &Grid, collision: &Collision, steps: usize, bw: f64, traffic: [f64; 2]) {
+fn kernel_variants(grid: &Grid, collision: &Collision, steps: usize, meter: &mut CopyMeter, traffic: [f64; 2]) {
     use lbspinner::fluid::{stream_collide_with, Isa, RowKernel};
+    use lbspinner::lattice::Populations;
     let nodes = grid.n_interior() as f64;
     let solids = lbspinner::psm::SolidField::empty(grid.n_nodes());
     for (precision, bytes, traffic) in [(Precision::Double, 304.0, traffic[0]), (Precision::Single, 152.0, traffic[1])]
     {
-        let fluid = LbFluid::with_precision(grid.clone(), *collision, precision);
-        let (mut a, mut b) = (fluid.f.clone(), fluid.f.clone());
+        // two fresh grids, as the solver's (a clone would not get huge pages)
+        let (mut a, mut b) = (Populations::at_rest(grid, 1.0, precision), Populations::at_rest(grid, 1.0, precision));
         for isa in Isa::available() {
-            for streaming in [false, true] {
-                let kernel = RowKernel { isa, streaming };
+            for (streaming, prefetch) in [(false, false), (true, false), (true, true)] {
+                let kernel = RowKernel { isa, streaming, prefetch };
+                let bw = meter.now();
                 let mut best = f64::INFINITY;
                 for _ in 0..steps {
                     let t = Instant::now();
@@ -143,9 +185,11 @@ fn kernel_variants(grid: &Grid, collision: &Collision, steps: usize, bw: f64, tr
                 }
                 let mlups = nodes / best / 1e6;
                 println!(
-                    "  sweep {precision:?} {isa:?}{}: {mlups:6.2} MLUPS, {:.1}% of the {bytes} B limit, {:.1}% of the traffic alone (best of {steps})",
+                    "  sweep {precision:?} {isa:?}{}{}: {mlups:6.2} MLUPS, {:.1}% of the {bytes} B limit at {:.1} GB/s, {:.1}% of the traffic alone (best of {steps})",
                     if streaming { " streaming" } else { "" },
+                    if prefetch { " prefetch" } else { "" },
                     100.0 * mlups / (bw / bytes / 1e6),
+                    bw / 1e9,
                     100.0 * mlups / (traffic / 1e6)
                 );
             }
@@ -246,11 +290,12 @@ fn main() {
     let threads = rayon::current_num_threads();
     println!("lb_bench: {} x {} x {} nodes, {steps} steps, {threads} threads", size[0], size[1], size[2]);
 
-    let n = 64 << 20; // 512 MiB per array
-    let bw1 = copy_bandwidth(n, 5, 1);
-    let bw = copy_bandwidth(n, 5, threads);
-    println!("memory copy bandwidth: {:.1} GB/s on 1 thread, {:.1} GB/s on {threads}", bw1 / 1e9, bw / 1e9);
-    println!("  bandwidth limit at 304 B/update: {:.1} MLUPS; at 456 B/update: {:.1} MLUPS", bw / 304e6, bw / 456e6);
+    let bw1 = CopyMeter::new(32 << 20, 1).best(5);
+    let mut meter = CopyMeter::new(32 << 20, threads);
+    let bw = meter.best(5);
+    println!("memory copy bandwidth (streaming stores): {:.1} GB/s on 1 thread, {:.1} GB/s on {threads}", bw1 / 1e9, bw / 1e9);
+    println!("  bandwidth limit at 304 B/update: {:.1} MLUPS; at 152 B/update: {:.1} MLUPS", bw / 304e6, bw / 152e6);
+    println!("  (every fraction below is of the copy bandwidth measured just before it)");
 
     let collision = Collision {
         tau: 0.68,
@@ -269,8 +314,8 @@ fn main() {
         traffic[1] / 1e6,
         traffic[1] * 152e-9
     );
-    kernel_variants(&grid, &collision, steps, bw, traffic);
-    let lb_step_with_spheres = lb_steps(&grid, &collision, &spheres, steps, bw);
+    kernel_variants(&grid, &collision, steps, &mut meter, traffic);
+    let lb_step_with_spheres = lb_steps(&grid, &collision, &spheres, steps, &mut meter);
     let map_with_tolerance = map_cases(&grid, &spheres, steps) * spheres.len() as f64;
     let lubrication = lubrication_passes(&spheres);
     projection(&lb_step_with_spheres, map_with_tolerance, lubrication, threads);
@@ -304,13 +349,12 @@ fn lb_steps(
     collision: &Collision,
     spheres: &[LatticeSphere],
     steps: usize,
-    bw: f64,
+    meter: &mut CopyMeter,
 ) -> Vec<(Precision, f64, f64)> {
     let nodes = grid.n_interior() as f64;
     let collision = *collision;
     let mut lb_step_with_spheres = Vec::new();
     for (precision, bytes) in [(Precision::Double, 304.0), (Precision::Single, 152.0)] {
-        let limit = bw / bytes / 1e6;
         // the fluid-only sweep, seconds (for the covered nodes' cost over it)
         let mut plain = 0.0;
         for (label, with_spheres) in [("fluid only", false), ("with spheres", true)] {
@@ -322,6 +366,8 @@ fn lb_steps(
                 fluid.map(&list);
                 fluid.step(&mut t).unwrap();
             }
+            let bw = meter.now();
+            let limit = bw / bytes / 1e6;
             let (halo0, sweep0, steps0) = (fluid.halo_seconds, fluid.sweep_seconds, fluid.steps);
             let (mut t_map, mut t_step, mut t_sum) = (0.0, 0.0, 0.0);
             for _ in 0..steps {
@@ -344,7 +390,7 @@ fn lb_steps(
             let sweep_mlups = nodes / sweep / 1e6;
             let per_sphere = if list.is_empty() { 0.0 } else { 1e6 * t_map / steps as f64 / list.len() as f64 };
             println!(
-                "{precision:?} {label}: {mlups:.2} MLUPS per LB step ({} spheres, {} covered nodes = {:.1}%): map {:.1} ms ({per_sphere:.2} us per sphere), halo {:.1} ms, sweep {:.1} ms = {sweep_mlups:.2} MLUPS = {:.1}% of the {bytes} B limit, forces {:.1} ms",
+                "{precision:?} {label}: {mlups:.2} MLUPS per LB step ({} spheres, {} covered nodes = {:.1}%): map {:.1} ms ({per_sphere:.2} us per sphere), halo {:.1} ms, sweep {:.1} ms = {sweep_mlups:.2} MLUPS = {:.1}% of the {bytes} B limit at {:.1} GB/s, forces {:.1} ms",
                 list.len(),
                 fluid.solids.covered_nodes(),
                 100.0 * fluid.solids.covered_nodes() as f64 / nodes,
@@ -352,6 +398,7 @@ fn lb_steps(
                 1e3 * halo,
                 1e3 * sweep,
                 100.0 * sweep_mlups / limit,
+                bw / 1e9,
                 1e3 * t_sum / steps as f64
             );
             if with_spheres {

@@ -13,8 +13,9 @@ use crate::psm::{psm_collide, Cover, CoverRows, RowLoads, SolidField, SolidOpera
 pub const CHUNK: usize = 64;
 const _: () = assert!(CHUNK <= 64, "a chunk's covered nodes are the bits of a u64");
 
-/// Populations (both grids) above this size take streaming stores: they cannot stay in cache
-/// from one step to the next, so reading the written lines first (write-allocate) is waste.
+/// Populations (both grids) above this size take streaming stores and prefetches: they cannot
+/// stay in cache from one step to the next, so reading the written lines first
+/// (write-allocate) is waste, and every source line comes from memory.
 pub const STREAMING_BYTES: usize = 64 << 20;
 
 /// Per-thread scratch of the row kernel (about 25 KB: stays in L1).
@@ -95,18 +96,28 @@ impl Isa {
     }
 }
 
+/// How far ahead of the block it computes a row kernel with `RowKernel::prefetch` asks for
+/// each of its 19 source runs, in nodes (the best of 16 to 256 on this project's machine type,
+/// `examples/sweep_time.rs`; docs/RESULTS.md, "Prefetching the source runs").
+pub const PREFETCH_NODES: usize = 64;
+
 /// How the rows of one sweep run.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct RowKernel {
     pub isa: Isa,
     /// Streaming stores for the whole cache lines of a row.
     pub streaming: bool,
+    /// Software prefetches of the source runs `PREFETCH_NODES` ahead: while the core computes a
+    /// block, the hardware prefetchers alone do not keep the 19 streams' next lines in flight.
+    pub prefetch: bool,
 }
 
 impl RowKernel {
-    /// The best kernel for populations of `bytes` (one grid) on this CPU.
+    /// The best kernel for populations of `bytes` (one grid) on this CPU: streaming stores and
+    /// prefetches where the two grids are far larger than the caches.
     pub fn for_populations(bytes: usize) -> RowKernel {
-        RowKernel { isa: Isa::detect(), streaming: 2 * bytes > STREAMING_BYTES }
+        let large = 2 * bytes > STREAMING_BYTES;
+        RowKernel { isa: Isa::detect(), streaming: large, prefetch: large }
     }
 }
 

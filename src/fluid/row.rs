@@ -17,7 +17,7 @@
 //! once over `Lane` for every width), and the PSM term is `psm_collide`'s; the IEEE results are
 //! the same, so the nodes come out bitwise as node by node.
 
-use super::kernel::{Isa, RowKernel, RowScratch, Sweep, CHUNK};
+use super::kernel::{Isa, RowKernel, RowScratch, Sweep, CHUNK, PREFETCH_NODES};
 use super::row_psm::{covered_nodes, first_spheres, CoveredBits};
 use crate::lattice::bgk::{bgk, lane_moments};
 use crate::lattice::lanes::Lane;
@@ -32,29 +32,29 @@ impl RowKernel {
         match self.isa {
             // SAFETY: x86_64 has SSE2.
             #[cfg(target_arch = "x86_64")]
-            Isa::Baseline => unsafe { row::<T, V2>(sweep, y, z, s, self.streaming) },
+            Isa::Baseline => unsafe { row::<T, V2>(sweep, y, z, s, self) },
             // SAFETY: `Isa::detect` found the instruction set on this CPU.
             #[cfg(target_arch = "x86_64")]
-            Isa::Avx2 => unsafe { row_avx2(sweep, y, z, s, self.streaming) },
+            Isa::Avx2 => unsafe { row_avx2(sweep, y, z, s, self) },
             #[cfg(target_arch = "x86_64")]
-            Isa::Avx512 => unsafe { row_avx512(sweep, y, z, s, self.streaming) },
+            Isa::Avx512 => unsafe { row_avx512(sweep, y, z, s, self) },
             #[cfg(not(target_arch = "x86_64"))]
             // SAFETY: f64 needs no instruction set.
-            _ => unsafe { row::<T, f64>(sweep, y, z, s, self.streaming) },
+            _ => unsafe { row::<T, f64>(sweep, y, z, s, self) },
         }
     }
 }
 
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2,fma")]
-unsafe fn row_avx2<T: Stored>(sweep: &Sweep<T>, y: usize, z: usize, s: &mut RowScratch, streaming: bool) -> bool {
-    row::<T, V4>(sweep, y, z, s, streaming)
+unsafe fn row_avx2<T: Stored>(sweep: &Sweep<T>, y: usize, z: usize, s: &mut RowScratch, kernel: RowKernel) -> bool {
+    row::<T, V4>(sweep, y, z, s, kernel)
 }
 
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx512f,avx512dq,avx512vl,avx2,fma")]
-unsafe fn row_avx512<T: Stored>(sweep: &Sweep<T>, y: usize, z: usize, s: &mut RowScratch, streaming: bool) -> bool {
-    row::<T, V8>(sweep, y, z, s, streaming)
+unsafe fn row_avx512<T: Stored>(sweep: &Sweep<T>, y: usize, z: usize, s: &mut RowScratch, kernel: RowKernel) -> bool {
+    row::<T, V8>(sweep, y, z, s, kernel)
 }
 
 /// Where direction i of a row streams in from.
@@ -71,7 +71,7 @@ struct Source {
 /// # Safety
 /// The CPU has `V`'s instruction set.
 #[inline(always)]
-unsafe fn row<T: Stored, V: Lane>(sweep: &Sweep<T>, y: usize, z: usize, s: &mut RowScratch, streaming: bool) -> bool {
+unsafe fn row<T: Stored, V: Lane>(sweep: &Sweep<T>, y: usize, z: usize, s: &mut RowScratch, kernel: RowKernel) -> bool {
     let grid = sweep.grid;
     let nx = grid.n[0];
     let nz = grid.n[2] as isize;
@@ -105,7 +105,7 @@ unsafe fn row<T: Stored, V: Lane>(sweep: &Sweep<T>, y: usize, z: usize, s: &mut 
     }
     // chunks: up to the first cache line of the output rows, whole chunks, the rest; streaming
     // stores need every plane's rows at the same offset in a line (`Populations::stride`)
-    let streaming = streaming && (stride * std::mem::size_of::<T>()).is_multiple_of(64);
+    let streaming = kernel.streaming && (stride * std::mem::size_of::<T>()).is_multiple_of(64);
     let line = 64 / std::mem::size_of::<T>();
     let misaligned = (sweep.out.address(start) % 64) / std::mem::size_of::<T>();
     let head = if misaligned == 0 { 0 } else { (line - misaligned).min(nx) };
@@ -126,9 +126,9 @@ unsafe fn row<T: Stored, V: Lane>(sweep: &Sweep<T>, y: usize, z: usize, s: &mut 
         let (place, whole_lines) = ((y, z, &chunk_covers), streaming && len == CHUNK);
         sound &= unsafe {
             if walls {
-                chunk::<T, V, true>(sweep, &sources, place, start, x0, len, s, whole_lines)
+                chunk::<T, V, true>(sweep, &sources, place, start, x0, len, s, (whole_lines, kernel.prefetch))
             } else {
-                chunk::<T, V, false>(sweep, &sources, place, start, x0, len, s, whole_lines)
+                chunk::<T, V, false>(sweep, &sources, place, start, x0, len, s, (whole_lines, kernel.prefetch))
             }
         };
         if x0 == 0 {
@@ -164,7 +164,7 @@ unsafe fn chunk<T: Stored, V: Lane, const WALLS: bool>(
     x0: usize,
     len: usize,
     s: &mut RowScratch,
-    whole_lines: bool,
+    (whole_lines, prefetch): (bool, bool),
 ) -> bool {
     // blocks of V::N nodes; the last may reach past the chunk into the row's next nodes (it
     // computes them from their own sources, and the store below writes `len` nodes only), or
@@ -189,6 +189,7 @@ unsafe fn chunk<T: Stored, V: Lane, const WALLS: bool>(
     }
     let (data, nx) = (sweep.src, sweep.grid.n[0]);
     let constants = (sweep.omega, sweep.max_u2);
+    let ahead = if prefetch { PREFETCH_NODES } else { 0 };
     let mut sound = true;
     let mut x = 0;
     while x < len {
@@ -200,13 +201,13 @@ unsafe fn chunk<T: Stored, V: Lane, const WALLS: bool>(
             break;
         };
         // SAFETY: the caller's promises; nodes at..at + V::N are in the row.
-        sound &= unsafe { block::<T, V, WALLS>(data, sources, (x0 + at, at), s, constants, block_pass!(at, V::N)) };
+        sound &= unsafe { block::<T, V, WALLS>(data, sources, (x0 + at, at, ahead), s, constants, block_pass!(at, V::N)) };
         x = at + V::N;
     }
     // rows shorter than a block: node by node
     for x in x..len {
         // SAFETY: f64 needs no instruction set; node x is in the row.
-        sound &= unsafe { block::<T, f64, WALLS>(data, sources, (x0 + x, x), s, constants, block_pass!(x, 1)) };
+        sound &= unsafe { block::<T, f64, WALLS>(data, sources, (x0 + x, x, 0), s, constants, block_pass!(x, 1)) };
     }
     let covered_sound = !(pass.first_sphere || pass.f) || covered_nodes(sweep, s, (y, z), covers, bits, (first, x0));
 
@@ -240,8 +241,8 @@ struct Covered {
     f: bool,
 }
 
-/// One block of `V::N` nodes at chunk offset `x` (row offset `xr`): the streamed-in f_i
-/// straight from the source into registers, density and velocity, the BGK relaxation and (for
+/// One block of `V::N` nodes at chunk offset `x` (row offset `xr`): a prefetch of each source
+/// run `ahead` nodes on (none for 0), the streamed-in f_i straight from the source into registers, density and velocity, the BGK relaxation and (for
 /// covered chunks) the first sphere's superposition term, into the scratch's post-collision
 /// runs. Returns whether every node is sound.
 ///
@@ -252,11 +253,16 @@ struct Covered {
 unsafe fn block<T: Stored, V: Lane, const WALLS: bool>(
     data: &[T],
     sources: &[Source; Q],
-    (xr, x): (usize, usize),
+    (xr, x, ahead): (usize, usize, usize),
     s: &mut RowScratch,
     (omega, max_u2): (f64, f64),
     pass: Covered,
 ) -> bool {
+    if ahead > 0 {
+        for source in sources {
+            prefetch(data.as_ptr().wrapping_add(source.start + xr + ahead));
+        }
+    }
     let load = |i: usize| {
         let Source { start, wall } = sources[i];
         // SAFETY: the caller's promises.
@@ -322,6 +328,18 @@ unsafe fn block<T: Stored, V: Lane, const WALLS: bool>(
         post[i].store(&mut s.post[i][x..]);
     }
     sound
+}
+
+/// Ask for the cache line holding `p` (a hint: never faults, whatever the address).
+#[inline(always)]
+fn prefetch<T>(p: *const T) {
+    #[cfg(target_arch = "x86_64")]
+    // SAFETY: a prefetch has no preconditions and reads nothing into the program.
+    unsafe {
+        std::arch::x86_64::_mm_prefetch(p as *const i8, std::arch::x86_64::_MM_HINT_T0)
+    };
+    #[cfg(not(target_arch = "x86_64"))]
+    let _ = p;
 }
 
 /// Order the row's streaming stores before anything the thread does next.

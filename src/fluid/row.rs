@@ -17,8 +17,8 @@
 //! once over `Lane` for every width), and the PSM term is `psm_collide`'s; the IEEE results are
 //! the same, so the nodes come out bitwise as node by node.
 
-use super::kernel::{Isa, RowKernel, RowScratch, Sweep, CHUNK, PREFETCH_NODES};
-use super::row_psm::{covered_nodes, first_spheres, CoveredBits};
+use super::kernel::{prefetch, Isa, RowKernel, RowScratch, Sweep, CHUNK, PREFETCH_NODES};
+use super::row_psm::{covered_nodes, first_spheres, prefetch_solids, CoveredBits};
 use crate::lattice::bgk::{bgk, lane_moments};
 use crate::lattice::lanes::Lane;
 #[cfg(target_arch = "x86_64")]
@@ -110,7 +110,11 @@ unsafe fn row<T: Stored, V: Lane>(sweep: &Sweep<T>, y: usize, z: usize, s: &mut 
     let misaligned = (sweep.out.address(start) % 64) / std::mem::size_of::<T>();
     let head = if misaligned == 0 { 0 } else { (line - misaligned).min(nx) };
     let cover_rows = sweep.cover_rows();
-    let mut covers = cover_rows.row(z * grid.n[1] + y - 1);
+    let row_index = z * grid.n[1] + y - 1;
+    let mut covers = cover_rows.row(row_index);
+    if kernel.prefetch {
+        prefetch_solids(sweep, row_index);
+    }
     // the blocks read each source's run of the row unchecked
     assert!(sources.iter().all(|s| s.start + nx <= sweep.src.len()), "a source run leaves the populations");
     // only rows next to a moving wall add its momentum (a variant of the kernel without it)
@@ -328,18 +332,6 @@ unsafe fn block<T: Stored, V: Lane, const WALLS: bool>(
         post[i].store(&mut s.post[i][x..]);
     }
     sound
-}
-
-/// Ask for the cache line holding `p` (a hint: never faults, whatever the address).
-#[inline(always)]
-fn prefetch<T>(p: *const T) {
-    #[cfg(target_arch = "x86_64")]
-    // SAFETY: a prefetch has no preconditions and reads nothing into the program.
-    unsafe {
-        std::arch::x86_64::_mm_prefetch(p as *const i8, std::arch::x86_64::_MM_HINT_T0)
-    };
-    #[cfg(not(target_arch = "x86_64"))]
-    let _ = p;
 }
 
 /// Order the row's streaming stores before anything the thread does next.

@@ -6,10 +6,10 @@
 //! operators take `collide_node` node by node. Both passes visit only the chunk's covers
 //! (`CoverRows`).
 
-use super::kernel::{RowScratch, Sweep, CHUNK};
+use super::kernel::{prefetch, RowScratch, Sweep, CHUNK};
 use crate::lattice::bgk::squared;
 use crate::lattice::{Stored, Q};
-use crate::psm::{add_superposition, weighting, RowCovers, RowVelocity, SolidOperator};
+use crate::psm::{add_superposition, weighting, LatticeSphere, RowCovers, RowVelocity, SolidOperator};
 
 /// A chunk's covered nodes as bits (bit x: node x of the chunk), and those of them that more
 /// than one sphere covers.
@@ -17,6 +17,37 @@ use crate::psm::{add_superposition, weighting, RowCovers, RowVelocity, SolidOper
 pub(super) struct CoveredBits {
     pub nodes: u64,
     pub shared: u64,
+}
+
+/// Ask for what the PSM passes of the rows after row `row` will read, a row ahead of them: the
+/// covers of row `row + 2` and the spheres of row `row + 1` (whose covers the row before asked
+/// for). Between mappings the covers come from memory in node order, but too few per row for
+/// the hardware prefetchers, and a sphere's entry is wherever the coupling put it; read cold,
+/// each is a stall in `first_spheres`. A thread's rows run in order, so these are its next.
+#[inline(always)]
+pub(super) fn prefetch_solids<T: Stored>(sweep: &Sweep<T>, row: usize) {
+    let rows = sweep.cover_rows();
+    if let Some(covers) = rows.run_of(row + 2) {
+        let bytes = std::mem::size_of_val(covers);
+        let first = covers.as_ptr() as *const u8;
+        for offset in (0..bytes).step_by(64) {
+            prefetch(first.wrapping_add(offset));
+        }
+    }
+    if let Some(covers) = rows.run_of(row + 1) {
+        let spheres = &sweep.solids.spheres;
+        let mut last = u32::MAX;
+        for cover in covers {
+            if cover.count == 0 || cover.sphere[0] == last {
+                continue;
+            }
+            last = cover.sphere[0];
+            let entry = &spheres[last as usize] as *const LatticeSphere as *const u8;
+            // its first and last byte: an entry may straddle two lines
+            prefetch(entry);
+            prefetch(entry.wrapping_add(std::mem::size_of::<LatticeSphere>() - 1));
+        }
+    }
 }
 
 /// The weight B and solid velocity of each node's first sphere for nodes `0..len` of the

@@ -85,6 +85,13 @@ impl<'a> CoverRows<'a> {
         CoverRows { field, later, rows }
     }
 
+    /// The sorted run's covers of row `z ny + y - 1`, if there is such a row (tombstones
+    /// included; what `prefetch_solids` asks for ahead of the sweep).
+    #[inline(always)]
+    pub fn run_of(&self, row: usize) -> Option<&[super::solid_field::Cover]> {
+        self.rows.get(row).map(|r| &self.field.covers[r.run.clone()])
+    }
+
     /// The covers of row `z ny + y - 1`.
     #[inline(always)]
     pub fn row(&self, row: usize) -> RowCovers {

@@ -249,19 +249,22 @@ fn map_cases(grid: &Grid, spheres: &[LatticeSphere], steps: usize) -> f64 {
     with_tolerance
 }
 
-/// Command-line options: `--steps N`, `--size NX NY NZ`, `--phi PHI`.
+/// Command-line options: `--steps N`, `--size NX NY NZ`, `--phi PHI`, `--bandwidth`.
 struct Options {
     steps: usize,
     size: [usize; 3],
     phi: f64,
+    /// Only the copy bandwidth (for scripts that time something else beside it).
+    bandwidth_only: bool,
 }
 
-const USAGE: &str = "usage: lb_bench [--steps N] [--size NX NY NZ] [--phi PHI]\n\
-                     defaults: 20 steps on the paper's 480 x 480 x 12 lattice, spheres of d = 4 dx at phi = 0.4";
+const USAGE: &str = "usage: lb_bench [--steps N] [--size NX NY NZ] [--phi PHI] | lb_bench --bandwidth\n\
+                     defaults: 20 steps on the paper's 480 x 480 x 12 lattice, spheres of d = 4 dx at phi = 0.4;\n\
+                     --bandwidth: only the copy bandwidth of the moment on the rayon pool's threads";
 
 fn options() -> Result<Options, lexopt::Error> {
     use lexopt::prelude::*;
-    let mut o = Options { steps: 20, size: [480, 480, 12], phi: 0.4 };
+    let mut o = Options { steps: 20, size: [480, 480, 12], phi: 0.4, bandwidth_only: false };
     let mut parser = lexopt::Parser::from_env();
     while let Some(arg) = parser.next()? {
         match arg {
@@ -272,6 +275,7 @@ fn options() -> Result<Options, lexopt::Error> {
                 }
             }
             Long("phi") => o.phi = parser.value()?.parse()?,
+            Long("bandwidth") => o.bandwidth_only = true,
             Long("help") | Short('h') => {
                 println!("{USAGE}");
                 std::process::exit(0);
@@ -283,11 +287,16 @@ fn options() -> Result<Options, lexopt::Error> {
 }
 
 fn main() {
-    let Options { steps, size, phi } = options().unwrap_or_else(|e| {
+    let Options { steps, size, phi, bandwidth_only } = options().unwrap_or_else(|e| {
         eprintln!("lb_bench: {e}\n{USAGE}");
         std::process::exit(2);
     });
     let threads = rayon::current_num_threads();
+    if bandwidth_only {
+        let bw = CopyMeter::new(32 << 20, threads).best(5);
+        println!("lb_bench: copy bandwidth (streaming stores) {:.1} GB/s on {threads} threads", bw / 1e9);
+        return;
+    }
     println!("lb_bench: {} x {} x {} nodes, {steps} steps, {threads} threads", size[0], size[1], size[2]);
 
     let bw1 = CopyMeter::new(32 << 20, 1).best(5);

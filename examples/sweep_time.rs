@@ -102,7 +102,8 @@ fn main() {
         let solids = lbspinner::psm::SolidField::empty(grid.n_nodes());
         for precision in [Precision::Double, Precision::Single] {
             // two fresh grids (a clone would not get huge pages)
-            let (mut a, mut b) = (Populations::at_rest(&grid, 1.0, precision), Populations::at_rest(&grid, 1.0, precision));
+            let (mut a, mut b) =
+                (Populations::at_rest(&grid, 1.0, precision), Populations::at_rest(&grid, 1.0, precision));
             for (streaming, prefetch) in [(false, false), (true, false), (true, true)] {
                 let kernel = RowKernel { isa: Isa::detect(), streaming, prefetch };
                 let mut best = f64::INFINITY;

@@ -12,9 +12,10 @@
 # RE (0.1), LAPS (50), SEED (12345), OUT (out/paper/<mode>), MPIRUN (mpirun), LMP, and any
 # further -var pairs as arguments, which win over the ones here (e.g. -var dump_laps 0.1).
 #
-# Cost (docs/REPRODUCTION.md, "The paper-size run"): 0.184 s per LB step of this input on this
+# Cost (docs/REPRODUCTION.md, "The paper-size run"): 0.108 s per LB step of this input on this
 # machine's 2 cores (1 rank x 2 threads, double, exact mapping, the 100 DEM steps included;
-# 0.121 s with -var precision single -var map_tolerance 0.05), 16,755 LB steps per lap at Re 0.1.
+# 0.058 s on 2 ranks with -var precision single -var map_tolerance 0.05), 16,755 LB steps per
+# lap at Re 0.1.
 # The LB sweep is bound by memory bandwidth and the DEM by the cores, so the projection below
 # scales that by 2 / (NP x THREADS) cores of the same bandwidth each; measure the real figure on
 # the cluster with LAPS=0.0012 first (20 LB steps; its log.lammps prints the fix's timing table).
@@ -36,8 +37,8 @@ done
 
 # the projected cost: LB steps = laps x 2 pi / (omega dt_LB), omega = Re, dt_LB = 0.00375
 awk -v re="$RE" -v laps="$LAPS" -v cores=$((NP * THREADS)) 'BEGIN {
-  per_lap = 2 * 3.141592653589793 / (re * 0.00375); step = 0.184 * 2 / cores
-  printf "paper_run.sh: %d LB steps per lap; measured 0.184 s per LB step on 2 cores here (%.2f h a lap);\n", per_lap, per_lap * 0.184 / 3600
+  per_lap = 2 * 3.141592653589793 / (re * 0.00375); step = 0.108 * 2 / cores
+  printf "paper_run.sh: %d LB steps per lap; measured 0.108 s per LB step on 2 cores here (%.2f h a lap);\n", per_lap, per_lap * 0.108 / 3600
   printf "  on %d cores of the same bandwidth: about %.3g s per LB step, %.2g h a lap, %.3g h for %g laps\n", cores, step, per_lap * step / 3600, laps * per_lap * step / 3600, laps }'
 
 resume=none

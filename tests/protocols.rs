@@ -418,7 +418,7 @@ type BadCase<'a> = (&'a str, Vec<(&'a str, String)>, &'a str);
 fn bad_protocol_variables_stop_the_run_with_a_message_naming_them() {
     let base = scratch_dir("bad");
     let need = "ERROR: spinner_gel.in: need L >= 4, 0 < phi < 0.9 with at least 2 spheres";
-    let cases: [BadCase; 29] = [
+    let cases: [BadCase; 30] = [
         ("spinner_gel.in", vec![v("L", 1)], "(L = 1, phi = 0.4"),
         ("spinner_gel.in", vec![v("L", 2)], "(L = 2, phi = 0.4"),
         ("spinner_gel.in", vec![v("phi", 0.95)], "phi = 0.95, Re"),
@@ -452,18 +452,29 @@ fn bad_protocol_variables_stop_the_run_with_a_message_naming_them() {
         ("lubrication_check.in", vec![v("gap", 0)], "gap = 0, steps"),
         ("lubrication_check.in", vec![v("L", 3)], "L >= 4, 0 < gap < L/2 - 1, steps and every whole numbers >= 1, single 0 or 1 (lub = 1, gap = 1.0, steps = 20000, every = 200, single = 0, L = 3)"),
         ("dem_cost.in", vec![v("nrun", 0)], "ERROR: dem_cost.in: need nrun a whole number >= 1 (nrun = 0)"),
+        ("plain_fluid.in", vec![v("steps", 2.5)], "ERROR: plain_fluid.in: need L >= 1, h >= 1, steps a whole number >= 1 (L = 120, h = 3, steps = 2.5)"),
     ];
     for (i, (input, vars, msg)) in cases.iter().enumerate() {
         let mut vars = vars.clone();
         vars.push(v("outdir", path(&base.join(i.to_string()))));
         // the inputs without a log of their own print their errors to the screen
-        let screen = ["single_spinner.in", "lubrication_check.in", "dem_cost.in"].contains(input);
+        let screen = ["single_spinner.in", "lubrication_check.in", "dem_cost.in", "plain_fluid.in"].contains(input);
         let r = if screen { run_input_on_screen(input, &vars) } else { run_input(input, 0, &vars) };
         let log = std::fs::read_to_string(base.join(i.to_string()).join("log.lammps")).unwrap_or_default();
         let r = Out { text: format!("{}\n{log}", r.text), ..r };
         assert!(!r.ok && r.code == Some(1), "{input} {vars:?}: status {:?}\n{}", r.code, r.text);
         assert!(r.text.contains(msg), "{input}: no '{msg}' in\n{}", r.text);
     }
+}
+
+/// plain_fluid.in (the sweep's speed through LAMMPS, docs/RESULTS.md) runs the fluid without
+/// spheres, says so, and prints the fix's timing table for its LB updates.
+#[test]
+fn the_plain_fluid_input_runs_the_fluid_alone() {
+    let r = run_input_on_screen("plain_fluid.in", &[v("L", 4), v("steps", 20)]);
+    assert!(r.ok, "plain_fluid.in failed:\n{}", r.text);
+    assert!(r.text.contains("the fix's group has no spheres: the fluid runs alone"), "{}", r.text);
+    assert!(r.text.contains("fix lb/spinner timing of this run (20 steps, 21 LB updates at nevery 1"), "{}", r.text);
 }
 
 /// spinner_gel.in writes its start to start.data; a run from that file (`-var start_file`,

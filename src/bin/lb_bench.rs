@@ -302,7 +302,11 @@ fn main() {
     let bw1 = CopyMeter::new(32 << 20, 1).best(5);
     let mut meter = CopyMeter::new(32 << 20, threads);
     let bw = meter.best(5);
-    println!("memory copy bandwidth (streaming stores): {:.1} GB/s on 1 thread, {:.1} GB/s on {threads}", bw1 / 1e9, bw / 1e9);
+    println!(
+        "memory copy bandwidth (streaming stores): {:.1} GB/s on 1 thread, {:.1} GB/s on {threads}",
+        bw1 / 1e9,
+        bw / 1e9
+    );
     println!("  bandwidth limit at 304 B/update: {:.1} MLUPS; at 152 B/update: {:.1} MLUPS", bw / 304e6, bw / 152e6);
     println!("  (every fraction below is of the copy bandwidth measured just before it)");
 

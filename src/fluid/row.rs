@@ -205,7 +205,8 @@ unsafe fn chunk<T: Stored, V: Lane, const WALLS: bool>(
             break;
         };
         // SAFETY: the caller's promises; nodes at..at + V::N are in the row.
-        sound &= unsafe { block::<T, V, WALLS>(data, sources, (x0 + at, at, ahead), s, constants, block_pass!(at, V::N)) };
+        sound &=
+            unsafe { block::<T, V, WALLS>(data, sources, (x0 + at, at, ahead), s, constants, block_pass!(at, V::N)) };
         x = at + V::N;
     }
     // rows shorter than a block: node by node

@@ -298,6 +298,27 @@ mod tests {
         }
     }
 
+    /// The row-wise chords (two roots at a time) are `column_chords`' to the bit, in the same
+    /// order, for columns across a sphere, at its rim and just off it.
+    #[test]
+    fn sampled_column_chords_equal_the_plain_ones() {
+        let mut plain = [0.0; SAMPLES * SAMPLES];
+        let mut sampled = ColumnChords::default();
+        let radius = 2.0;
+        for i in -24..=24 {
+            for j in -24..=24 {
+                // offsets on a 1/8-ish grid plus an irrational shift: rims hit at odd places
+                let (ox, oy) = (i as f64 * 0.1197 + 0.0131, j as f64 * 0.1203 - 0.0077);
+                let hits = column_chords(ox, oy, radius, SAMPLES, &mut plain);
+                sampled_column_chords(ox, oy, radius, &mut sampled);
+                assert_eq!(sampled.hits, hits, "({ox}, {oy})");
+                for k in 0..hits {
+                    assert_eq!(sampled.root[k].to_bits(), plain[k].to_bits(), "({ox}, {oy}), chord {k}");
+                }
+            }
+        }
+    }
+
     #[test]
     fn inside_and_outside_cells() {
         assert_eq!(solid_fraction([0.0; 3], 2.0, 4), 1.0);

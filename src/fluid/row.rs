@@ -11,7 +11,9 @@
 //! and leaves the post-collision block in an L1-resident scratch. The chunk's further spheres
 //! and momentum exchange follow (`row_psm.rs`), then its 19 runs are written out, with streaming
 //! (non-temporal) stores for whole cache lines when the populations are far larger than the
-//! caches. The instruction set is chosen at run time.
+//! caches. On such populations each block also asks for its source runs' lines `PREFETCH_NODES`
+//! ahead, and each row for the covers and spheres of the rows after it (`prefetch_solids`). The
+//! instruction set is chosen at run time.
 //!
 //! The moments and the relaxation are `collide_node`'s own functions (`lattice::bgk`, written
 //! once over `Lane` for every width), and the PSM term is `psm_collide`'s; the IEEE results are
@@ -247,9 +249,10 @@ struct Covered {
 }
 
 /// One block of `V::N` nodes at chunk offset `x` (row offset `xr`): a prefetch of each source
-/// run `ahead` nodes on (none for 0), the streamed-in f_i straight from the source into registers, density and velocity, the BGK relaxation and (for
-/// covered chunks) the first sphere's superposition term, into the scratch's post-collision
-/// runs. Returns whether every node is sound.
+/// run `ahead` nodes on (none for 0), the streamed-in f_i straight from the source into
+/// registers, density and velocity, the BGK relaxation and (for covered chunks) the first
+/// sphere's superposition term, into the scratch's post-collision runs. Returns whether every
+/// node is sound.
 ///
 /// # Safety
 /// The CPU has `V`'s instruction set, and each source holds the `V::N` values from `xr` on

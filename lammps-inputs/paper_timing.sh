@@ -23,7 +23,7 @@ N=${N:-$(nproc)}
 MAPTOL=${MAPTOL:-0}
 NEVERY=${NEVERY:-10}
 mkdir -p "$out"
-# laps such that LB LB updates fill the run: 16755 LB updates per lap at Re = 0.1, whatever nevery
+# laps such that $LB LB updates fill the run: 16755 LB updates per lap at Re = 0.1, whatever nevery
 laps=$(/usr/bin/python3 -c "print(f'{$LB * 10 / 167552:.8f}')")
 run_case() { # name ranks threads precision
   local name=$1 np=$2 threads=$3 precision=$4 dir="$out/$1"

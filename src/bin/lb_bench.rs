@@ -16,7 +16,7 @@
 #[path = "../../tests/workload/mod.rs"]
 mod workload;
 use lbspinner::decomposition::LocalTransport;
-use lbspinner::fluid::{Collision, LbFluid};
+use lbspinner::fluid::{Collision, LbFluid, PREFETCH_NODES};
 use lbspinner::lattice::{Grid, Precision, ZBoundary};
 use lbspinner::psm::LatticeSphere;
 use lbspinner::psm::{SolidOperator, Weighting};
@@ -85,9 +85,10 @@ fn fence() {
 
 /// The sweep's memory traffic without its arithmetic: each interior row's 19 source runs (the
 /// row shifted by c_i, in the populations' layout) copied to the row's 19 output runs, a chunk
-/// of 64 nodes at a time across the directions as the row kernel goes, the next chunk's lines
-/// prefetched, whole output cache lines with streaming stores (AVX-512; plain copies without it). Best of `reps`, in node
-/// updates per second: the ceiling of this layout's sweep, with its 38 streams per thread.
+/// of 64 nodes at a time across the directions as the row kernel goes, the lines
+/// `PREFETCH_NODES` ahead prefetched, whole output cache lines with streaming stores (AVX-512;
+/// plain copies without it). Best of `reps`, in node updates per second: the ceiling of this
+/// layout's sweep, with its 38 streams per thread.
 fn sweep_traffic<T: Copy + Default + Send + Sync>(grid: &Grid, reps: usize) -> f64 {
     use lbspinner::lattice::{C, Q};
     use rayon::prelude::*;
@@ -113,9 +114,9 @@ fn sweep_traffic<T: Copy + Default + Send + Sync>(grid: &Grid, reps: usize) -> f
             while x0 < nx {
                 let len = 64.min(nx - x0);
                 for i in 0..Q {
-                    // the next chunk's lines asked for ahead, as the row kernel does
+                    // the lines PREFETCH_NODES ahead asked for, as the row kernel does
                     for k in (0..len).step_by(64 / size) {
-                        prefetch(src.as_ptr().wrapping_add(sources[i] + x0 + 64 + k));
+                        prefetch(src.as_ptr().wrapping_add(sources[i] + x0 + PREFETCH_NODES + k));
                     }
                     let from = &src[sources[i] + x0..][..len];
                     // SAFETY: each row's output runs are written by that row only.

@@ -10,6 +10,6 @@ mod stepper;
 mod sweep;
 
 pub use fields::{summarize, total_mass, velocity_field, FluidSummary};
-pub use kernel::{Collision, Isa, RowKernel, Unstable, MAX_LATTICE_MACH};
+pub use kernel::{Collision, Isa, RowKernel, Unstable, MAX_LATTICE_MACH, PREFETCH_NODES};
 pub use stepper::LbFluid;
 pub use sweep::{stream_collide, stream_collide_with};

@@ -55,6 +55,30 @@ impl<T> Disjoint<T> {
         &mut *self.ptr.add(i)
     }
 
+    /// Write one field of element `i`, `field(element pointer)` giving the field's address
+    /// (`std::ptr::addr_of_mut!((*element).name)`), bounds checked: threads may write
+    /// different fields of one element at once.
+    ///
+    /// # Safety
+    /// `field` returns a place inside the element, and no other thread may access that field
+    /// during the pass.
+    #[inline(always)]
+    pub unsafe fn write_field<F>(&self, i: usize, field: impl FnOnce(*mut T) -> *mut F, value: F) {
+        assert!(i < self.len);
+        field(self.ptr.add(i)).write(value);
+    }
+
+    /// Read one field of element `i` (as `write_field`), bounds checked.
+    ///
+    /// # Safety
+    /// `field` returns a place inside the element, and no other thread may write that field
+    /// during the pass.
+    #[inline(always)]
+    pub unsafe fn read_field<F: Copy>(&self, i: usize, field: impl FnOnce(*const T) -> *const F) -> F {
+        assert!(i < self.len);
+        field(self.ptr.add(i)).read()
+    }
+
     /// Address of element `i` (for alignment).
     #[inline(always)]
     pub fn address(&self, i: usize) -> usize {

@@ -12,8 +12,9 @@
 //! `decomposition` (ranks and halo exchange), `units` (lattice units and every conversion);
 //! `lattice` (D3Q19 tables, the grid and populations), `spheres` (the spheres' arrays in and
 //! loads out), `params` (the one parameter struct, its parser and the model choices), `timing`;
-//! `error` (the one error type), `random` (a reproducible xorshift stream) and `disjoint` (the
-//! one view of a slice that threads write at disjoint indices).
+//! `error` (the one error type), `random` (a reproducible xorshift stream), `disjoint` (the
+//! one view of a slice that threads write at disjoint indices) and `memory` (prefetch and fence
+//! hints).
 
 // The kernels index several per-direction arrays in lock step; index loops say that best.
 #![allow(clippy::needless_range_loop)]
@@ -29,6 +30,7 @@ pub mod io;
 pub mod lammps_sys;
 pub mod lattice;
 pub mod lubrication;
+pub mod memory;
 pub mod params;
 pub mod psm;
 pub mod random;

@@ -12,7 +12,7 @@ const LAYERS: [&[&str]; 6] = [
     &["coupling", "lubrication", "io", "setup"],
     &["fluid", "psm", "decomposition", "units"],
     &["lattice", "spheres", "params", "timing", "tau_error"],
-    &["error", "random", "disjoint"],
+    &["error", "random", "disjoint", "memory"],
 ];
 
 fn layer_of(m: &str) -> usize {

@@ -18,6 +18,7 @@ mod workload;
 use lbspinner::decomposition::LocalTransport;
 use lbspinner::fluid::{Collision, LbFluid, PREFETCH_NODES};
 use lbspinner::lattice::{Grid, Precision, ZBoundary};
+use lbspinner::memory::{fence, prefetch};
 use lbspinner::psm::LatticeSphere;
 use lbspinner::psm::{SolidOperator, Weighting};
 use std::time::Instant;
@@ -63,24 +64,6 @@ impl CopyMeter {
     fn now(&mut self) -> f64 {
         self.best(3)
     }
-}
-
-/// Ask for the cache line holding `p` (never faults).
-fn prefetch<T>(p: *const T) {
-    #[cfg(target_arch = "x86_64")]
-    // SAFETY: a prefetch has no preconditions.
-    unsafe {
-        std::arch::x86_64::_mm_prefetch(p as *const i8, std::arch::x86_64::_MM_HINT_T0)
-    };
-}
-
-/// Order streaming stores before what follows.
-fn fence() {
-    #[cfg(target_arch = "x86_64")]
-    // SAFETY: sfence has no preconditions.
-    unsafe {
-        std::arch::x86_64::_mm_sfence()
-    };
 }
 
 /// The sweep's memory traffic without its arithmetic: each interior row's 19 source runs (the

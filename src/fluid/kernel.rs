@@ -181,18 +181,6 @@ fn guo_source(tau: f64, force: [f64; 3], u: [f64; 3], s: &mut [f64; Q]) {
     }
 }
 
-/// Ask for the cache line holding `p` (a hint: never faults, whatever the address).
-#[inline(always)]
-pub(super) fn prefetch<T>(p: *const T) {
-    #[cfg(target_arch = "x86_64")]
-    // SAFETY: a prefetch has no preconditions and reads nothing into the program.
-    unsafe {
-        std::arch::x86_64::_mm_prefetch(p as *const i8, std::arch::x86_64::_MM_HINT_T0)
-    };
-    #[cfg(not(target_arch = "x86_64"))]
-    let _ = p;
-}
-
 /// Where the rows leave their loads on the spheres (one entry per row).
 pub(super) struct ExchangeOut {
     pub rows: Disjoint<RowLoads>,

@@ -19,13 +19,14 @@
 //! once over `Lane` for every width), and the PSM term is `psm_collide`'s; the IEEE results are
 //! the same, so the nodes come out bitwise as node by node.
 
-use super::kernel::{prefetch, Isa, RowKernel, RowScratch, Sweep, CHUNK, PREFETCH_NODES};
+use super::kernel::{Isa, RowKernel, RowScratch, Sweep, CHUNK, PREFETCH_NODES};
 use super::row_psm::{covered_nodes, first_spheres, prefetch_solids, CoveredBits};
 use crate::lattice::bgk::{bgk, lane_moments};
 use crate::lattice::lanes::Lane;
 #[cfg(target_arch = "x86_64")]
 use crate::lattice::lanes::{V2, V4, V8};
 use crate::lattice::{Stored, ZBoundary, C, MINUS_X, OPPOSITE, PLUS_X, Q, W};
+use crate::memory::{fence, prefetch};
 use crate::psm::{cross, superposition_terms, RowCovers, SolidOperator};
 
 impl RowKernel {
@@ -336,14 +337,4 @@ unsafe fn block<T: Stored, V: Lane, const WALLS: bool>(
         post[i].store(&mut s.post[i][x..]);
     }
     sound
-}
-
-/// Order the row's streaming stores before anything the thread does next.
-#[inline(always)]
-fn fence() {
-    #[cfg(target_arch = "x86_64")]
-    // SAFETY: sfence has no preconditions.
-    unsafe {
-        std::arch::x86_64::_mm_sfence()
-    };
 }

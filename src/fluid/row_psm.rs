@@ -6,9 +6,10 @@
 //! operators take `collide_node` node by node. Both passes visit only the chunk's covers
 //! (`CoverRows`).
 
-use super::kernel::{prefetch, RowScratch, Sweep, CHUNK};
+use super::kernel::{RowScratch, Sweep, CHUNK};
 use crate::lattice::bgk::squared;
 use crate::lattice::{Stored, Q};
+use crate::memory::{prefetch, prefetch_all};
 use crate::psm::{add_superposition, weighting, LatticeSphere, RowCovers, RowVelocity, SolidOperator};
 
 /// A chunk's covered nodes as bits (bit x: node x of the chunk), and those of them that more
@@ -28,11 +29,7 @@ pub(super) struct CoveredBits {
 pub(super) fn prefetch_solids<T: Stored>(sweep: &Sweep<T>, row: usize) {
     let rows = sweep.cover_rows();
     if let Some(covers) = rows.run_of(row + 2) {
-        let bytes = std::mem::size_of_val(covers);
-        let first = covers.as_ptr() as *const u8;
-        for offset in (0..bytes).step_by(64) {
-            prefetch(first.wrapping_add(offset));
-        }
+        prefetch_all(covers);
     }
     if let Some(covers) = rows.run_of(row + 1) {
         let spheres = &sweep.solids.spheres;

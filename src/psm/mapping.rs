@@ -308,7 +308,9 @@ fn apply_remaps(field: &mut SolidField, mapped: Vec<Vec<(usize, f64)>>, outcome:
         field.assemble(mapped);
     } else {
         field.mapped = mapped;
-        field.update_in_place(&in_place);
+        let mut updated = vec![false; n];
+        in_place.iter().for_each(|&j| updated[j] = true);
+        field.update_in_place(&in_place, &updated);
         if !changed.is_empty() {
             field.patched = field.patch(&changed);
             if !field.patched {
@@ -523,8 +525,11 @@ pub(super) mod tests {
         spheres[0].centre[0] += 1e-9; // same nodes, alone: in place
         spheres[2].centre[2] -= 1e-9;
         check(&spheres, &mut field, 2);
-        spheres[4].centre[1] += 1e-9; // shares nodes with entry 5
+        spheres[4].centre[1] += 1e-9; // shares nodes with entry 5, which keeps its fractions
         check(&spheres, &mut field, 1);
+        spheres[4].centre[0] -= 1e-9; // both sharing entries in place: their covers capped
+        spheres[5].centre[1] -= 1e-9;
+        check(&spheres, &mut field, 2);
         assert_eq!(field.assemblies, 1);
         spheres[1].centre[0] += 0.4; // new nodes
         check(&spheres, &mut field, 1);

@@ -3,6 +3,7 @@
 
 use super::LatticeSphere;
 use crate::disjoint::Disjoint;
+use crate::memory::prefetch;
 use std::sync::atomic::{AtomicU32, Ordering::Relaxed};
 
 /// At most this many spheres share one node; more (a rare triple junction) keep the largest.
@@ -255,31 +256,54 @@ impl SolidField {
     }
 
     /// Put the fractions of `entries` (each on the same nodes as before, see
-    /// `on_the_same_nodes`) from the node lists into their covers, capped as `assemble` caps
-    /// them: the nodes each entry covers alone in parallel, then every shared cover of these
-    /// entries rebuilt from the node lists of all its entries (but one that a changed entry
-    /// left, which `patch` rebuilds after).
-    pub(super) fn update_in_place(&mut self, entries: &[usize]) {
+    /// `on_the_same_nodes`; `updated[j]` for each of them) from the node lists into their
+    /// covers, capped as `assemble` caps them. Each entry writes its fraction into its slot of
+    /// every cover it holds, in parallel (a slot is one entry's; its cover's spheres do not
+    /// change), and caps the covers it holds alone; then every shared cover of these entries is
+    /// capped, or where one of its spheres is not among them, rebuilt from the node lists of all
+    /// its entries (but one that a changed entry left, which `patch` rebuilds after). Each
+    /// entry asks for the covers of the next before it writes its own.
+    pub(super) fn update_in_place(&mut self, entries: &[usize], updated: &[bool]) {
         let covers = Disjoint::new(&mut self.covers);
         let (mapped, slots, nodes) = (&self.mapped, &self.sphere_slots, &self.nodes);
-        // the covers an entry holds alone take its new fractions; its shared ones are listed
-        let alone = |mut shared: Vec<u32>, &j: &usize| {
-            for (&(c, _), &(_, eps)) in slots[j].iter().zip(&mapped[j]) {
-                // SAFETY: this pass writes only the covers of one entry, each from that entry
-                if unsafe { covers.get(c as usize) }.count > 1 {
-                    shared.push(c);
-                    continue;
-                }
-                // SAFETY: a cover of one entry is that entry's alone
-                let cover = unsafe { covers.get_mut(c as usize) };
-                cover.eps[0] = eps;
-                cap_fractions(cover);
+        let ask_for = |j: usize| {
+            for &(c, _) in &slots[j] {
+                prefetch(covers.address(c as usize) as *const Cover);
             }
-            shared
+        };
+        // entry j's fractions into its slots; its shared covers are listed
+        let write = |shared: &mut Vec<u32>, j: usize| {
+            for (&(c, k), &(_, eps)) in slots[j].iter().zip(&mapped[j]) {
+                // SAFETY: slot k of cover c is entry j's alone, and no thread writes a count in
+                // this pass
+                let count = unsafe {
+                    covers.write_field(c as usize, |cover| std::ptr::addr_of_mut!((*cover).eps[k as usize]), eps);
+                    covers.read_field(c as usize, |cover| std::ptr::addr_of!((*cover).count))
+                };
+                if count > 1 {
+                    shared.push(c);
+                } else {
+                    // SAFETY: a cover of one entry is that entry's alone
+                    cap_fractions(unsafe { covers.get_mut(c as usize) });
+                }
+            }
+        };
+        let chunk = |shared: &mut Vec<u32>, chunk: &[usize]| {
+            for (k, &j) in chunk.iter().enumerate() {
+                if let Some(&next) = chunk.get(k + 1) {
+                    ask_for(next);
+                }
+                write(shared, j);
+            }
         };
         let rebuild = |&c: &u32| {
             // SAFETY: each shared cover comes once
             let cover = unsafe { covers.get_mut(c as usize) };
+            if cover.sphere[..cover.count].iter().all(|&j| updated[j as usize]) {
+                // every slot holds its entry's new fraction
+                cap_fractions(cover);
+                return;
+            }
             let n = nodes[c as usize];
             for k in 0..cover.count {
                 let list = &mapped[cover.sphere[k] as usize];
@@ -294,13 +318,23 @@ impl SolidField {
         #[cfg(feature = "parallel")]
         let mut shared: Vec<u32> = {
             use rayon::prelude::*;
-            entries.par_iter().fold(Vec::new, alone).reduce(Vec::new, |mut a, b| {
-                a.extend(b);
-                a
-            })
+            entries
+                .par_chunks(64)
+                .fold(Vec::new, |mut shared, part| {
+                    chunk(&mut shared, part);
+                    shared
+                })
+                .reduce(Vec::new, |mut a, b| {
+                    a.extend(b);
+                    a
+                })
         };
         #[cfg(not(feature = "parallel"))]
-        let mut shared: Vec<u32> = entries.iter().fold(Vec::new(), alone);
+        let mut shared: Vec<u32> = {
+            let mut shared = Vec::new();
+            chunk(&mut shared, entries);
+            shared
+        };
         shared.sort_unstable();
         shared.dedup();
         #[cfg(feature = "parallel")]

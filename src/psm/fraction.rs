@@ -56,10 +56,21 @@ impl Default for ColumnChords {
     }
 }
 
-/// `column_chords` with `SAMPLES` by rows, bitwise: the squares of the line offsets are taken
+/// `column_chords` with `SAMPLES` by rows, bitwise (with AVX-512 where the CPU has it): the squares of the line offsets are taken
 /// once per axis, and along a row the lines that hit are one run (py^2 falls, then rises), so
 /// only their roots are taken: `(r2 - px^2) - py^2`, the same operations in the same order.
 pub fn sampled_column_chords(ox: f64, oy: f64, radius: f64, chords: &mut ColumnChords) {
+    #[cfg(target_arch = "x86_64")]
+    if std::arch::is_x86_feature_detected!("avx512f") {
+        // SAFETY: the CPU has AVX-512F
+        unsafe { sampled_column_chords_avx512(ox, oy, radius, chords) };
+        return;
+    }
+    row_by_row_chords(ox, oy, radius, chords)
+}
+
+/// `sampled_column_chords` without AVX-512: two roots at a time.
+fn row_by_row_chords(ox: f64, oy: f64, radius: f64, chords: &mut ColumnChords) {
     let r2 = radius * radius;
     let step = 1.0 / SAMPLES as f64;
     // py2 is padded for row_roots, which reads a whole row from any first line
@@ -81,6 +92,51 @@ pub fn sampled_column_chords(ox: f64, oy: f64, radius: f64, chords: &mut ColumnC
         debug_assert!(row >> first == (1 << (end - first)) - 1, "the hits of a row are one run");
         row_roots(reach, &py2, first, end, &mut chords.root[hits..]);
         hits += end - first;
+    }
+    chords.hits = hits;
+}
+
+/// `sampled_column_chords` with AVX-512, bitwise: a row's 8 lines at once (`(r2 - px^2) -
+/// py^2`, its hits one run of lanes), the hits written after the last row's with a masked store,
+/// then the roots of all hits, 8 at a time.
+///
+/// # Safety
+/// The CPU must have AVX-512F.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx512f")]
+unsafe fn sampled_column_chords_avx512(ox: f64, oy: f64, radius: f64, chords: &mut ColumnChords) {
+    use std::arch::x86_64::*;
+    const { assert!(SAMPLES == 8) };
+    let r2 = radius * radius;
+    let step = 1.0 / SAMPLES as f64;
+    let (mut px2, mut py2) = ([0.0; SAMPLES], [0.0; SAMPLES]);
+    for a in 0..SAMPLES {
+        let px = ox - 0.5 + (a as f64 + 0.5) * step;
+        let py = oy - 0.5 + (a as f64 + 0.5) * step;
+        px2[a] = px * px;
+        py2[a] = py * py;
+    }
+    let py2 = _mm512_loadu_pd(py2.as_ptr());
+    let root = chords.root.as_mut_ptr();
+    let mut hits = 0usize;
+    for a in 0..SAMPLES {
+        let reach = _mm512_set1_pd(r2 - px2[a]);
+        // a line hits where py^2 < r2 - px^2: lanes first..end
+        let row = _mm512_cmp_pd_mask::<_CMP_LT_OQ>(py2, reach);
+        if row == 0 {
+            continue;
+        }
+        let first = row.trailing_zeros() as usize;
+        debug_assert!(row >> first == (1 << row.count_ones()) - 1, "the hits of a row are one run");
+        // lane b to root[hits + b - first]; the lanes outside the run are not written (nor
+        // touched: a masked store suppresses them)
+        _mm512_mask_storeu_pd(root.wrapping_add(hits).wrapping_sub(first), row, _mm512_sub_pd(reach, py2));
+        hits += row.count_ones() as usize;
+    }
+    // root has SAMPLES values of padding past the last possible hit
+    for p in 0..hits.div_ceil(SAMPLES) {
+        let at = root.add(SAMPLES * p);
+        _mm512_storeu_pd(at, _mm512_sqrt_pd(_mm512_loadu_pd(at)));
     }
     chords.hits = hits;
 }
@@ -298,22 +354,33 @@ mod tests {
         }
     }
 
-    /// The row-wise chords (two roots at a time) are `column_chords`' to the bit, in the same
-    /// order, for columns across a sphere, at its rim and just off it.
+    /// The row-wise chords (two roots at a time, and eight with AVX-512) are `column_chords`'
+    /// to the bit, in the same order, for columns across a sphere, at its rim and just off it.
     #[test]
     fn sampled_column_chords_equal_the_plain_ones() {
         let mut plain = [0.0; SAMPLES * SAMPLES];
         let mut sampled = ColumnChords::default();
         let radius = 2.0;
+        type Chords = fn(f64, f64, f64, &mut ColumnChords);
+        let mut paths: Vec<(&str, Chords)> = vec![("row by row", row_by_row_chords)];
+        #[cfg(target_arch = "x86_64")]
+        if std::arch::is_x86_feature_detected!("avx512f") {
+            // SAFETY: the CPU has AVX-512F
+            paths.push(("AVX-512", |ox, oy, r, c| unsafe { sampled_column_chords_avx512(ox, oy, r, c) }));
+        } else {
+            eprintln!("sampled_column_chords_equal_the_plain_ones: no AVX-512 on this CPU, its path is not checked");
+        }
         for i in -24..=24 {
             for j in -24..=24 {
                 // offsets on a 1/8-ish grid plus an irrational shift: rims hit at odd places
                 let (ox, oy) = (i as f64 * 0.1197 + 0.0131, j as f64 * 0.1203 - 0.0077);
                 let hits = column_chords(ox, oy, radius, SAMPLES, &mut plain);
-                sampled_column_chords(ox, oy, radius, &mut sampled);
-                assert_eq!(sampled.hits, hits, "({ox}, {oy})");
-                for k in 0..hits {
-                    assert_eq!(sampled.root[k].to_bits(), plain[k].to_bits(), "({ox}, {oy}), chord {k}");
+                for &(path, chords) in &paths {
+                    chords(ox, oy, radius, &mut sampled);
+                    assert_eq!(sampled.hits, hits, "{path}: ({ox}, {oy})");
+                    for k in 0..hits {
+                        assert_eq!(sampled.root[k].to_bits(), plain[k].to_bits(), "{path}: ({ox}, {oy}), chord {k}");
+                    }
                 }
             }
         }

@@ -4,7 +4,10 @@
 
 use super::fraction::{column_cut_fractions, sampled_column_chords, whole_cell, ColumnChords, HALF_DIAGONAL};
 use super::momentum::cross;
+use super::solid_field::{ask_for_covers, write_in_place};
 use super::SolidField;
+use crate::disjoint::Disjoint;
+use crate::memory::{prefetch, prefetch_all};
 use crate::lattice::Grid;
 use std::cmp::Ordering::{Equal, Less};
 
@@ -119,6 +122,8 @@ fn sphere_nodes(grid: &Grid, s: &LatticeSphere, scratch: &mut BoxScratch, out: &
     // between them, so every decision is whole_cell's own
     let inner2 = if inner > 0.0 { inner * inner * (1.0 - 1e-12) } else { -1.0 };
     let outer2 = outer * outer * (1.0 + 1e-12);
+    // and safely between them: cut, whole_cell's None (no root needed)
+    let (cut_from, cut_to) = (if inner > 0.0 { inner * inner * (1.0 + 1e-12) } else { 0.0 }, outer * outer * (1.0 - 1e-12));
     for y in y0..=y1 {
         for x in x0..=x1 {
             let p = grid.position(x, y, z0);
@@ -136,6 +141,8 @@ fn sphere_nodes(grid: &Grid, s: &LatticeSphere, scratch: &mut BoxScratch, out: &
                     Some(1.0)
                 } else if d2 > outer2 {
                     Some(0.0)
+                } else if d2 > cut_from && d2 < cut_to {
+                    None
                 } else {
                     whole_cell(d2.sqrt(), s.radius)
                 };
@@ -235,10 +242,26 @@ pub fn map_clipped_spheres(grid: &Grid, spheres: &[LatticeSphere], clips: &[Opti
     let mut mapped_at = std::mem::take(&mut field.mapped_at);
     mapped.resize_with(n, Vec::new);
     mapped_at.resize(n, ([f64::NAN; 3], f64::NAN, None));
+    // an entry on the same nodes writes its fractions into its slots as it goes (a slot is one
+    // entry's, and no count changes in this pass)
+    let mut cover_store = std::mem::take(&mut field.covers);
+    let covers = Disjoint::new(&mut cover_store);
     let old = &*field;
-    let remap = |j: usize,
-                 (list, at): (&mut Vec<(usize, f64)>, &mut MappedAt),
-                 (scratch, new): &mut (BoxScratch, Vec<(usize, f64)>)| {
+    // the next entries' old lists (where they are now: the pass swaps each entry's as it goes)
+    // and covers are asked for while this one is computed
+    let lists: Vec<(usize, usize)> = if fresh { Vec::new() } else { mapped.iter().map(list_lines).collect() };
+    let ask_ahead = |j: usize| {
+        if let Some(slots) = old.sphere_slots.get(j + 2) {
+            prefetch_all(slots);
+        }
+        if let (Some(slots), Some(&(first, bytes))) = (old.sphere_slots.get(j + 1), lists.get(j + 1)) {
+            for offset in (0..bytes).step_by(64) {
+                prefetch((first + offset) as *const u8);
+            }
+            ask_for_covers(&covers, slots);
+        }
+    };
+    let remap = |j: usize, (list, at): (&mut Vec<(usize, f64)>, &mut MappedAt), pass: &mut RemapPass| {
         let s = &spheres[j];
         let clip = clips.get(j).copied().flatten();
         // NaN (a fresh entry) counts as moved
@@ -247,8 +270,12 @@ pub fn map_clipped_spheres(grid: &Grid, spheres: &[LatticeSphere], clips: &[Opti
         if !fresh && !moved {
             return Remap::Kept;
         }
+        if !fresh {
+            ask_ahead(j);
+        }
         *at = (s.centre, s.radius, clip);
-        sphere_nodes(grid, s, scratch, new);
+        let new = &mut pass.new;
+        sphere_nodes(grid, s, &mut pass.scratch, new);
         if let Some(clip) = clip {
             new.retain(|&(node, _)| {
                 let (x, y, _) = grid.coords(node);
@@ -256,61 +283,84 @@ pub fn map_clipped_spheres(grid: &Grid, spheres: &[LatticeSphere], clips: &[Opti
                 clip.keeps(gx, gy)
             });
         }
-        let outcome = if !fresh && old.on_the_same_nodes(j, list, new) { Remap::InPlace } else { Remap::Changed };
+        let outcome = if !fresh && old.on_the_same_nodes(j, list, new) {
+            // SAFETY: entry j's slots are its own, and this pass writes no count
+            unsafe { write_in_place(&covers, &old.sphere_slots[j], new, &mut pass.shared) };
+            Remap::InPlace
+        } else {
+            Remap::Changed
+        };
         std::mem::swap(list, new);
         outcome
     };
     #[cfg(feature = "parallel")]
-    let outcome: Vec<Remap> = {
+    let passes: Vec<RemapPass> = {
         use rayon::prelude::*;
         mapped
             .par_iter_mut()
             .zip(mapped_at.par_iter_mut())
             .enumerate()
-            .map_init(|| (BoxScratch::default(), Vec::new()), |scratch, (j, entry)| remap(j, entry, scratch))
+            .fold(RemapPass::default, |mut pass, (j, entry)| {
+                let outcome = remap(j, entry, &mut pass);
+                pass.outcomes.push((j as u32, outcome));
+                pass
+            })
             .collect()
     };
     #[cfg(not(feature = "parallel"))]
-    let outcome: Vec<Remap> = {
-        let mut scratch = (BoxScratch::default(), Vec::new());
-        mapped
-            .iter_mut()
-            .zip(mapped_at.iter_mut())
-            .enumerate()
-            .map(|(j, entry)| remap(j, entry, &mut scratch))
-            .collect()
+    let passes: Vec<RemapPass> = {
+        let mut pass = RemapPass::default();
+        for (j, entry) in mapped.iter_mut().zip(mapped_at.iter_mut()).enumerate() {
+            let outcome = remap(j, entry, &mut pass);
+            pass.outcomes.push((j as u32, outcome));
+        }
+        vec![pass]
     };
-    apply_remaps(field, mapped, &outcome, fresh);
+    field.covers = cover_store;
+    let mut outcome = vec![Remap::Kept; n];
+    let mut shared = Vec::new();
+    for pass in passes {
+        pass.outcomes.iter().for_each(|&(j, o)| outcome[j as usize] = o);
+        shared.extend(pass.shared);
+    }
+    apply_remaps(field, mapped, &outcome, shared, fresh);
     field.mapped_at = mapped_at;
     field.from_mapped = true;
     field.spheres.clear();
     field.spheres.extend_from_slice(spheres);
 }
 
+/// The address and size in bytes of a node list (for prefetches only: never read through).
+fn list_lines(list: &Vec<(usize, f64)>) -> (usize, usize) {
+    (list.as_ptr() as usize, std::mem::size_of_val(list.as_slice()))
+}
+
+/// One thread's part of a mapping pass: its scratch, the new node list of the entry at hand,
+/// the outcome of each entry it took, and the shared covers of its entries put in place.
+#[derive(Default)]
+struct RemapPass {
+    scratch: BoxScratch,
+    new: Vec<(usize, f64)>,
+    outcomes: Vec<(u32, Remap)>,
+    shared: Vec<u32>,
+}
+
 /// Put the new node lists `mapped` into `field` as each entry's outcome says: kept entries as
-/// they are, fractions in place, and the entries with new nodes patched in (a few, serially) or
+/// they are, fractions in place (written in the pass; `shared`: their covers that other entries
+/// hold too, to be capped), and the entries with new nodes patched in (a few, serially) or
 /// the whole field assembled again (many, a fresh start, or a patch that cannot be made).
-fn apply_remaps(field: &mut SolidField, mapped: Vec<Vec<(usize, f64)>>, outcome: &[Remap], fresh: bool) {
+fn apply_remaps(field: &mut SolidField, mapped: Vec<Vec<(usize, f64)>>, outcome: &[Remap], shared: Vec<u32>, fresh: bool) {
     let n = outcome.len();
     field.remapped = outcome.iter().filter(|&&o| o != Remap::Kept).count();
-    let mut in_place = Vec::new();
-    let mut changed = Vec::new();
-    for (j, &o) in outcome.iter().enumerate() {
-        match o {
-            Remap::Kept => {}
-            Remap::InPlace => in_place.push(j),
-            Remap::Changed => changed.push(j),
-        }
-    }
+    let changed: Vec<usize> = (0..n).filter(|&j| outcome[j] == Remap::Changed).collect();
     // a few changed entries are patched in, serially; many, or a fresh start, assembled again
     field.patched = false;
     if fresh || changed.len() > n / 32 {
         field.assemble(mapped);
     } else {
         field.mapped = mapped;
-        let mut updated = vec![false; n];
-        in_place.iter().for_each(|&j| updated[j] = true);
-        field.update_in_place(&in_place, &updated);
+        let updated: Vec<bool> = outcome.iter().map(|&o| o == Remap::InPlace).collect();
+        field.cap_shared_covers(shared, &updated);
         if !changed.is_empty() {
             field.patched = field.patch(&changed);
             if !field.patched {

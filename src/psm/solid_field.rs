@@ -255,47 +255,14 @@ impl SolidField {
             && !self.in_full_cover.get(j).copied().unwrap_or(true)
     }
 
-    /// Put the fractions of `entries` (each on the same nodes as before, see
-    /// `on_the_same_nodes`; `updated[j]` for each of them) from the node lists into their
-    /// covers, capped as `assemble` caps them. Each entry writes its fraction into its slot of
-    /// every cover it holds, in parallel (a slot is one entry's; its cover's spheres do not
-    /// change), and caps the covers it holds alone; then every shared cover of these entries is
-    /// capped, or where one of its spheres is not among them, rebuilt from the node lists of all
-    /// its entries (but one that a changed entry left, which `patch` rebuilds after). Each
-    /// entry asks for the covers of the next before it writes its own.
-    pub(super) fn update_in_place(&mut self, entries: &[usize], updated: &[bool]) {
+    /// Cap the `shared` covers (any order, repeats allowed) of the entries whose new fractions
+    /// `write_in_place` put in place (`updated[j]`), as `assemble` caps them: a cover whose
+    /// spheres all moved in place is capped as it is, and one with another sphere rebuilt from
+    /// the node lists of all its entries (but one that a changed entry left, which `patch`
+    /// rebuilds after).
+    pub(super) fn cap_shared_covers(&mut self, mut shared: Vec<u32>, updated: &[bool]) {
         let covers = Disjoint::new(&mut self.covers);
-        let (mapped, slots, nodes) = (&self.mapped, &self.sphere_slots, &self.nodes);
-        let ask_for = |j: usize| {
-            for &(c, _) in &slots[j] {
-                prefetch(covers.address(c as usize) as *const Cover);
-            }
-        };
-        // entry j's fractions into its slots; its shared covers are listed
-        let write = |shared: &mut Vec<u32>, j: usize| {
-            for (&(c, k), &(_, eps)) in slots[j].iter().zip(&mapped[j]) {
-                // SAFETY: slot k of cover c is entry j's alone, and no thread writes a count in
-                // this pass
-                let count = unsafe {
-                    covers.write_field(c as usize, |cover| std::ptr::addr_of_mut!((*cover).eps[k as usize]), eps);
-                    covers.read_field(c as usize, |cover| std::ptr::addr_of!((*cover).count))
-                };
-                if count > 1 {
-                    shared.push(c);
-                } else {
-                    // SAFETY: a cover of one entry is that entry's alone
-                    cap_fractions(unsafe { covers.get_mut(c as usize) });
-                }
-            }
-        };
-        let chunk = |shared: &mut Vec<u32>, chunk: &[usize]| {
-            for (k, &j) in chunk.iter().enumerate() {
-                if let Some(&next) = chunk.get(k + 1) {
-                    ask_for(next);
-                }
-                write(shared, j);
-            }
-        };
+        let (mapped, nodes) = (&self.mapped, &self.nodes);
         let rebuild = |&c: &u32| {
             // SAFETY: each shared cover comes once
             let cover = unsafe { covers.get_mut(c as usize) };
@@ -314,26 +281,6 @@ impl SolidField {
                 }
             }
             cap_fractions(cover);
-        };
-        #[cfg(feature = "parallel")]
-        let mut shared: Vec<u32> = {
-            use rayon::prelude::*;
-            entries
-                .par_chunks(64)
-                .fold(Vec::new, |mut shared, part| {
-                    chunk(&mut shared, part);
-                    shared
-                })
-                .reduce(Vec::new, |mut a, b| {
-                    a.extend(b);
-                    a
-                })
-        };
-        #[cfg(not(feature = "parallel"))]
-        let mut shared: Vec<u32> = {
-            let mut shared = Vec::new();
-            chunk(&mut shared, entries);
-            shared
         };
         shared.sort_unstable();
         shared.dedup();
@@ -649,6 +596,41 @@ impl SolidField {
                 }
             });
         }
+    }
+}
+
+/// Put one entry's new fractions `new`, on the nodes of its `slots` (as `on_the_same_nodes`
+/// found), into its slots of `covers`, and cap the covers it holds alone; push its shared covers
+/// to `shared` (for `SolidField::cap_shared_covers`).
+///
+/// # Safety
+/// No other thread accesses these slots, or writes a cover's count, while this runs (a slot
+/// is one entry's; each thread writes its own entries').
+pub(super) unsafe fn write_in_place(
+    covers: &Disjoint<Cover>,
+    slots: &[(u32, u8)],
+    new: &[(usize, f64)],
+    shared: &mut Vec<u32>,
+) {
+    for (&(c, k), &(_, eps)) in slots.iter().zip(new) {
+        // SAFETY: the caller's promise
+        let count = unsafe {
+            covers.write_field(c as usize, |cover| std::ptr::addr_of_mut!((*cover).eps[k as usize]), eps);
+            covers.read_field(c as usize, |cover| std::ptr::addr_of!((*cover).count))
+        };
+        if count > 1 {
+            shared.push(c);
+        } else {
+            // SAFETY: a cover of one entry is that entry's alone
+            cap_fractions(unsafe { covers.get_mut(c as usize) });
+        }
+    }
+}
+
+/// Ask for the covers of `slots` (an entry's, before `write_in_place`).
+pub(super) fn ask_for_covers(covers: &Disjoint<Cover>, slots: &[(u32, u8)]) {
+    for &(c, _) in slots {
+        prefetch(covers.address(c as usize) as *const Cover);
     }
 }
 

@@ -97,8 +97,8 @@ fn row_by_row_chords(ox: f64, oy: f64, radius: f64, chords: &mut ColumnChords) {
 }
 
 /// `sampled_column_chords` with AVX-512, bitwise: a row's 8 lines at once (`(r2 - px^2) -
-/// py^2`, its hits one run of lanes), the hits written after the last row's with a masked store,
-/// then the roots of all hits, 8 at a time.
+/// py^2` and its root, the hits one run of lanes), the hits written after the last row's with a
+/// masked store.
 ///
 /// # Safety
 /// The CPU must have AVX-512F.
@@ -130,13 +130,9 @@ unsafe fn sampled_column_chords_avx512(ox: f64, oy: f64, radius: f64, chords: &m
         debug_assert!(row >> first == (1 << row.count_ones()) - 1, "the hits of a row are one run");
         // lane b to root[hits + b - first]; the lanes outside the run are not written (nor
         // touched: a masked store suppresses them)
-        _mm512_mask_storeu_pd(root.wrapping_add(hits).wrapping_sub(first), row, _mm512_sub_pd(reach, py2));
+        let h = _mm512_maskz_sqrt_pd(row, _mm512_sub_pd(reach, py2));
+        _mm512_mask_storeu_pd(root.wrapping_add(hits).wrapping_sub(first), row, h);
         hits += row.count_ones() as usize;
-    }
-    // root has SAMPLES values of padding past the last possible hit
-    for p in 0..hits.div_ceil(SAMPLES) {
-        let at = root.add(SAMPLES * p);
-        _mm512_storeu_pd(at, _mm512_sqrt_pd(_mm512_loadu_pd(at)));
     }
     chords.hits = hits;
 }

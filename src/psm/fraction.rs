@@ -274,6 +274,42 @@ unsafe fn clip_chords_avx(chords: &ColumnChords, z_lo: [f64; 4], z_hi: [f64; 4])
     out
 }
 
+/// The clip of `clip_chords_avx` for up to eight cells of two columns in one AVX-512 register:
+/// lanes in `b_lanes` take the half-chords of column `b`, the others those of `a`, the first
+/// `n` of each (a column's chords past its hits must be -inf, which adds +0 to every cell). Lane
+/// by lane the same operations in the same order as `clip_chords`.
+///
+/// # Safety
+/// The CPU must have AVX-512F, and `n` is at most `SAMPLES * SAMPLES`.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx512f")]
+pub(super) unsafe fn clip_two_columns(
+    (a, b): (&ColumnChords, &ColumnChords),
+    b_lanes: u8,
+    n: usize,
+    z_lo: &[f64; 8],
+    z_hi: &[f64; 8],
+) -> [f64; 8] {
+    use std::arch::x86_64::*;
+    assert!(n <= SAMPLES * SAMPLES);
+    let zero = _mm512_setzero_pd();
+    let lo = _mm512_loadu_pd(z_lo.as_ptr());
+    let hi = _mm512_loadu_pd(z_hi.as_ptr());
+    let mut covered = zero;
+    for t in 0..n {
+        let h = _mm512_mask_blend_pd(b_lanes, _mm512_set1_pd(a.root[t]), _mm512_set1_pd(b.root[t]));
+        let top = _mm512_min_pd(h, hi);
+        let bottom = _mm512_max_pd(
+            _mm512_castsi512_pd(_mm512_xor_si512(_mm512_castpd_si512(h), _mm512_castpd_si512(_mm512_set1_pd(-0.0)))),
+            lo,
+        );
+        covered = _mm512_add_pd(covered, _mm512_max_pd(_mm512_sub_pd(top, bottom), zero));
+    }
+    let mut out = [0.0; 8];
+    _mm512_storeu_pd(out.as_mut_ptr(), covered);
+    out
+}
+
 #[cfg(not(target_arch = "x86_64"))]
 #[inline(always)]
 fn clip_chords<const PAIRS: usize>(chords: &ColumnChords, z_lo: [f64; 4], z_hi: [f64; 4]) -> [f64; 4] {

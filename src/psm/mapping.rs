@@ -2,16 +2,18 @@
 //! covers, with its solid fraction. A pass of its own, before the sweep; the solid velocity of
 //! a node is computed from the sphere where the sweep needs it.
 
-use super::fraction::{column_cut_fractions, sampled_column_chords, whole_cell, ColumnChords, HALF_DIAGONAL};
+use super::cut_cells::{CutCell, CutColumns};
+use super::fraction::{sampled_column_chords, whole_cell, HALF_DIAGONAL};
 use super::momentum::cross;
 use super::solid_field::{ask_for_covers, write_in_place};
 use super::SolidField;
 use crate::disjoint::Disjoint;
-use crate::memory::{prefetch, prefetch_all};
 use crate::lattice::Grid;
+use crate::memory::{prefetch, prefetch_all};
 use std::cmp::Ordering::{Equal, Less};
 
-pub use super::fraction::SAMPLES;
+#[cfg(test)]
+use super::fraction::SAMPLES;
 
 /// A sphere in lattice units: position from the global lattice origin (box lo), velocity in
 /// dx per LB step, angular velocity in radians per LB step.
@@ -99,19 +101,17 @@ pub(super) fn node_box(grid: &Grid, s: &LatticeSphere) -> Option<[(usize, usize)
 struct BoxScratch {
     heights: Vec<f64>,
     layers: Vec<Vec<(usize, f64)>>,
-    chords: ColumnChords,
-    cut_layer: Vec<usize>,
-    cut_height: Vec<f64>,
-    cut_eps: Vec<f64>,
+    columns: CutColumns,
 }
 
 /// Nodes of one sphere, (node index, eps) in lattice order, into `out`: bitwise those of
 /// `reference_sphere_nodes`. Column by column (in lattice order within each layer) the cut cells
-/// share their chords and are clipped together; the layers are then joined (no sort).
+/// share their chords and are clipped together (`CutColumns`); the layers are then joined (no
+/// sort).
 fn sphere_nodes(grid: &Grid, s: &LatticeSphere, scratch: &mut BoxScratch, out: &mut Vec<(usize, f64)>) {
     out.clear();
     let Some([(x0, x1), (y0, y1), (z0, z1)]) = node_box(grid, s) else { return };
-    let BoxScratch { heights, layers, chords, cut_layer, cut_height, cut_eps } = scratch;
+    let BoxScratch { heights, layers, columns } = scratch;
     let c = s.centre;
     heights.clear();
     heights.extend((z0..=z1).map(|z| grid.position(x0, y0, z)[2] - c[2]));
@@ -123,7 +123,8 @@ fn sphere_nodes(grid: &Grid, s: &LatticeSphere, scratch: &mut BoxScratch, out: &
     let inner2 = if inner > 0.0 { inner * inner * (1.0 - 1e-12) } else { -1.0 };
     let outer2 = outer * outer * (1.0 + 1e-12);
     // and safely between them: cut, whole_cell's None (no root needed)
-    let (cut_from, cut_to) = (if inner > 0.0 { inner * inner * (1.0 + 1e-12) } else { 0.0 }, outer * outer * (1.0 - 1e-12));
+    let (cut_from, cut_to) =
+        (if inner > 0.0 { inner * inner * (1.0 + 1e-12) } else { 0.0 }, outer * outer * (1.0 - 1e-12));
     for y in y0..=y1 {
         for x in x0..=x1 {
             let p = grid.position(x, y, z0);
@@ -133,8 +134,7 @@ fn sphere_nodes(grid: &Grid, s: &LatticeSphere, scratch: &mut BoxScratch, out: &
                 continue; // every cell of the column is outside
             }
             let node = |layer: usize| grid.index(x, y, z0 + layer);
-            cut_layer.clear();
-            cut_height.clear();
+            let (chords, cut) = columns.start();
             for (layer, &oz) in heights.iter().enumerate() {
                 let d2 = rho2 + oz * oz;
                 let whole = if d2 < inner2 {
@@ -153,30 +153,23 @@ fn sphere_nodes(grid: &Grid, s: &LatticeSphere, scratch: &mut BoxScratch, out: &
                     // the radius on is missed by every chord, and its fraction is +0
                     None if oz - 0.5 >= s.radius || oz + 0.5 <= -s.radius => {}
                     None => {
-                        // a placeholder, filled in below
-                        cut_layer.push(layer);
-                        cut_height.push(oz);
+                        // a placeholder, filled in by `columns`
+                        let index = layers[layer].len() as u32;
+                        cut.push(CutCell { layer: layer as u32, index, oz });
                         layers[layer].push((node(layer), 0.0));
                     }
                 }
             }
-            if !cut_layer.is_empty() {
+            if !cut.is_empty() {
                 sampled_column_chords(ox, oy, s.radius, chords);
-                cut_eps.resize(cut_layer.len(), 0.0);
-                column_cut_fractions(chords, SAMPLES * SAMPLES, cut_height, cut_eps);
-                for (&layer, &e) in cut_layer.iter().zip(cut_eps.iter()) {
-                    let list = &mut layers[layer];
-                    if e > 0.0 {
-                        list.last_mut().expect("the placeholder").1 = e;
-                    } else {
-                        list.pop();
-                    }
-                }
             }
+            columns.finish(layers);
         }
     }
+    columns.flush(layers);
+    // a cut cell that no chord covers has fraction +0 and is left out
     for layer in &layers[..heights.len()] {
-        out.extend_from_slice(layer);
+        out.extend(layer.iter().filter(|&&(_, e)| e > 0.0));
     }
 }
 
@@ -349,7 +342,13 @@ struct RemapPass {
 /// they are, fractions in place (written in the pass; `shared`: their covers that other entries
 /// hold too, to be capped), and the entries with new nodes patched in (a few, serially) or
 /// the whole field assembled again (many, a fresh start, or a patch that cannot be made).
-fn apply_remaps(field: &mut SolidField, mapped: Vec<Vec<(usize, f64)>>, outcome: &[Remap], shared: Vec<u32>, fresh: bool) {
+fn apply_remaps(
+    field: &mut SolidField,
+    mapped: Vec<Vec<(usize, f64)>>,
+    outcome: &[Remap],
+    shared: Vec<u32>,
+    fresh: bool,
+) {
     let n = outcome.len();
     field.remapped = outcome.iter().filter(|&&o| o != Remap::Kept).count();
     let changed: Vec<usize> = (0..n).filter(|&j| outcome[j] == Remap::Changed).collect();
@@ -427,9 +426,20 @@ pub(super) mod tests {
     fn shared_chords_give_the_cell_fractions_exactly() {
         use crate::psm::{reference_sphere_nodes, solid_fraction};
         let grid = Grid::single([16, 16, 12], ZBoundary::Walls { top_velocity: [0.0; 2] });
-        let mut scratch = BoxScratch::default();
-        for centre in [[7.3, 8.1, 2.0], [0.2, 15.9, 5.55], [8.0, 8.0, 6.0], [3.1, 4.7, 1.0]] {
-            for radius in [2.0, 2.65, 0.9] {
+        // columns clipped one at a time, and in pairs where this CPU can
+        let mut ways = vec![false];
+        #[cfg(target_arch = "x86_64")]
+        if std::arch::is_x86_feature_detected!("avx512f") {
+            ways.push(true);
+        } else {
+            eprintln!("shared_chords_give_the_cell_fractions_exactly: no AVX-512, columns in pairs not checked");
+        }
+        for pairs in ways {
+            let mut scratch = BoxScratch { columns: CutColumns::with_pairs(pairs), ..Default::default() };
+            for (centre, radius) in [[7.3, 8.1, 2.0], [0.2, 15.9, 5.55], [8.0, 8.0, 6.0], [3.1, 4.7, 1.0]]
+                .into_iter()
+                .flat_map(|c| [2.0, 2.65, 0.9].map(|r| (c, r)))
+            {
                 let s = LatticeSphere { centre, radius, velocity: [0.0; 3], omega: [0.0; 3] };
                 let mut mapped = Vec::new();
                 sphere_nodes(&grid, &s, &mut scratch, &mut mapped);
@@ -443,11 +453,12 @@ pub(super) mod tests {
                 }
                 // the lattice is not periodic here: nodes near the edges are those of this rank only
                 let reference = reference_sphere_nodes(&grid, &s);
-                assert_eq!(mapped.len(), direct.len(), "centre {centre:?}, radius {radius}");
-                assert_eq!(reference.len(), direct.len(), "centre {centre:?}, radius {radius}");
+                let case = format!("centre {centre:?}, radius {radius}, columns in pairs {pairs}");
+                assert_eq!(mapped.len(), direct.len(), "{case}");
+                assert_eq!(reference.len(), direct.len(), "{case}");
                 for ((a, b), c) in mapped.iter().zip(&direct).zip(&reference) {
-                    assert_eq!((a.0, a.1.to_bits()), (b.0, b.1.to_bits()));
-                    assert_eq!((a.0, a.1.to_bits()), (c.0, c.1.to_bits()));
+                    assert_eq!((a.0, a.1.to_bits()), (b.0, b.1.to_bits()), "{case}");
+                    assert_eq!((a.0, a.1.to_bits()), (c.0, c.1.to_bits()), "{case}");
                 }
             }
         }

@@ -3,6 +3,7 @@
 //! collision operators with their weighting, and the momentum exchange onto the spheres.
 
 mod cover_rows;
+mod cut_cells;
 mod fraction;
 mod mapping;
 mod momentum;

@@ -627,10 +627,13 @@ pub(super) unsafe fn write_in_place(
     }
 }
 
-/// Ask for the covers of `slots` (an entry's, before `write_in_place`).
+/// Ask for the covers of `slots` (an entry's, before `write_in_place`): the lines of each
+/// cover's first and last byte (a cover may straddle two).
 pub(super) fn ask_for_covers(covers: &Disjoint<Cover>, slots: &[(u32, u8)]) {
     for &(c, _) in slots {
-        prefetch(covers.address(c as usize) as *const Cover);
+        let first = covers.address(c as usize);
+        prefetch(first as *const u8);
+        prefetch((first + std::mem::size_of::<Cover>() - 1) as *const u8);
     }
 }
 

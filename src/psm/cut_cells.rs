@@ -6,12 +6,11 @@
 
 use super::fraction::{column_cut_fractions, ColumnChords, SAMPLES};
 
-/// A cut cell waiting for its fraction: its layer, its place in that layer's node list, its
+/// A cut cell waiting for its fraction: its place in the sphere's table of fractions, its
 /// height from the sphere's centre.
 #[derive(Clone, Copy, Debug)]
 pub(super) struct CutCell {
-    pub layer: u32,
-    pub index: u32,
+    pub slot: u32,
     pub oz: f64,
 }
 
@@ -70,9 +69,9 @@ impl CutColumns {
         (&mut column.chords, &mut column.cells)
     }
 
-    /// The column at hand is complete: its cells' fractions into `layers` (into each cell's
-    /// placeholder; +0 where no chord covers any of it), now or with the next column's.
-    pub fn finish(&mut self, layers: &mut [Vec<(usize, f64)>]) {
+    /// The column at hand is complete: its cells' fractions into their slots of `fractions`
+    /// (+0 where no chord covers any of it), now or with the next column's.
+    pub fn finish(&mut self, fractions: &mut [f64]) {
         let cur = self.current;
         let cells = self.columns[cur].cells.len();
         if cells == 0 {
@@ -89,38 +88,38 @@ impl CutColumns {
                 }
                 Some(_) if waiting.cells.len() + cells <= LANES => {
                     // SAFETY: the CPU has AVX-512F (`pairs`)
-                    unsafe { clip_pair(waiting, current, layers) };
+                    unsafe { clip_pair(waiting, current, fractions) };
                     self.waiting = None;
                 }
                 Some(w) => {
                     // SAFETY: the CPU has AVX-512F (`pairs`)
-                    unsafe { clip_pair(waiting, &mut self.no_cells, layers) };
+                    unsafe { clip_pair(waiting, &mut self.no_cells, fractions) };
                     (self.waiting, self.current) = (Some(cur), w);
                 }
             }
             return;
         }
-        clip_one(&self.columns[cur], &mut self.heights, &mut self.eps, layers);
+        clip_one(&self.columns[cur], &mut self.heights, &mut self.eps, fractions);
     }
 
     /// The column that waits for a partner, clipped alone (after a sphere's last column).
-    pub fn flush(&mut self, layers: &mut [Vec<(usize, f64)>]) {
+    pub fn flush(&mut self, fractions: &mut [f64]) {
         #[cfg(target_arch = "x86_64")]
         if let Some(w) = self.waiting.take() {
             // SAFETY: a column waits only in pairs, where the CPU has AVX-512F
-            unsafe { clip_pair(&mut self.columns[w], &mut self.no_cells, layers) };
+            unsafe { clip_pair(&mut self.columns[w], &mut self.no_cells, fractions) };
         }
     }
 }
 
 /// One column's cells clipped by `column_cut_fractions`.
-fn clip_one(column: &Column, heights: &mut Vec<f64>, eps: &mut Vec<f64>, layers: &mut [Vec<(usize, f64)>]) {
+fn clip_one(column: &Column, heights: &mut Vec<f64>, eps: &mut Vec<f64>, fractions: &mut [f64]) {
     heights.clear();
     heights.extend(column.cells.iter().map(|c| c.oz));
     eps.resize(heights.len(), 0.0);
     column_cut_fractions(&column.chords, SAMPLES * SAMPLES, heights, eps);
     for (cell, &e) in column.cells.iter().zip(eps.iter()) {
-        layers[cell.layer as usize][cell.index as usize].1 = e;
+        fractions[cell.slot as usize] = e;
     }
 }
 
@@ -131,7 +130,7 @@ fn clip_one(column: &Column, heights: &mut Vec<f64>, eps: &mut Vec<f64>, layers:
 /// The CPU must have AVX-512F.
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx512f")]
-unsafe fn clip_pair(a: &mut Column, b: &mut Column, layers: &mut [Vec<(usize, f64)>]) {
+unsafe fn clip_pair(a: &mut Column, b: &mut Column, fractions: &mut [f64]) {
     let (na, nb) = (a.cells.len(), b.cells.len());
     debug_assert!(na + nb <= LANES);
     // lanes past the last cell clip every chord to [0, 0]: nothing
@@ -151,6 +150,6 @@ unsafe fn clip_pair(a: &mut Column, b: &mut Column, layers: &mut [Vec<(usize, f6
     let b_lanes = (((1u32 << nb) - 1) << na) as u8;
     let covered = super::fraction::clip_two_columns((&a.chords, &b.chords), b_lanes, n, &z_lo, &z_hi);
     for (cell, &c) in a.cells.iter().chain(&b.cells).zip(&covered) {
-        layers[cell.layer as usize][cell.index as usize].1 = c / (SAMPLES * SAMPLES) as f64;
+        fractions[cell.slot as usize] = c / (SAMPLES * SAMPLES) as f64;
     }
 }

@@ -96,27 +96,30 @@ pub(super) fn node_box(grid: &Grid, s: &LatticeSphere) -> Option<[(usize, usize)
 }
 
 /// One thread's scratch for `sphere_nodes`: the heights of a sphere's layers of nodes from its
-/// centre, its nodes layer by layer, and the chords and cut cells of one column.
+/// centre, the node at the bottom layer of each column it covers, the fractions of those
+/// columns' cells (column by column), and the chords and cut cells of the columns at hand.
 #[derive(Default)]
 struct BoxScratch {
     heights: Vec<f64>,
-    layers: Vec<Vec<(usize, f64)>>,
+    bottoms: Vec<usize>,
+    fractions: Vec<f64>,
     columns: CutColumns,
 }
 
 /// Nodes of one sphere, (node index, eps) in lattice order, into `out`: bitwise those of
-/// `reference_sphere_nodes`. Column by column (in lattice order within each layer) the cut cells
-/// share their chords and are clipped together (`CutColumns`); the layers are then joined (no
-/// sort).
+/// `reference_sphere_nodes`. Column by column the cells are decided whole, outside or cut by
+/// their distance, and the cut cells share their column's chords and are clipped together
+/// (`CutColumns`); the fractions are then read out layer by layer, in lattice order.
 fn sphere_nodes(grid: &Grid, s: &LatticeSphere, scratch: &mut BoxScratch, out: &mut Vec<(usize, f64)>) {
     out.clear();
     let Some([(x0, x1), (y0, y1), (z0, z1)]) = node_box(grid, s) else { return };
-    let BoxScratch { heights, layers, columns } = scratch;
+    let BoxScratch { heights, bottoms, fractions, columns } = scratch;
     let c = s.centre;
     heights.clear();
     heights.extend((z0..=z1).map(|z| grid.position(x0, y0, z)[2] - c[2]));
-    layers.resize_with(heights.len().max(layers.len()), Vec::new);
-    layers.iter_mut().for_each(Vec::clear);
+    bottoms.clear();
+    fractions.clear();
+    let layers = heights.len();
     let (inner, outer) = (s.radius - HALF_DIAGONAL, s.radius + HALF_DIAGONAL);
     // squared distances safely inside whole_cell's bounds on the distance: a root is taken only
     // between them, so every decision is whole_cell's own
@@ -133,7 +136,10 @@ fn sphere_nodes(grid: &Grid, s: &LatticeSphere, scratch: &mut BoxScratch, out: &
             if rho2 > outer2 {
                 continue; // every cell of the column is outside
             }
-            let node = |layer: usize| grid.index(x, y, z0 + layer);
+            // this column's cells are fractions[first..first + layers]: +0 unless set below
+            let first = fractions.len();
+            bottoms.push(grid.index(x, y, z0));
+            fractions.resize(first + layers, 0.0);
             let (chords, cut) = columns.start();
             for (layer, &oz) in heights.iter().enumerate() {
                 let d2 = rho2 + oz * oz;
@@ -147,29 +153,31 @@ fn sphere_nodes(grid: &Grid, s: &LatticeSphere, scratch: &mut BoxScratch, out: &
                     whole_cell(d2.sqrt(), s.radius)
                 };
                 match whole {
-                    Some(e) if e > 0.0 => layers[layer].push((node(layer), e)),
-                    Some(_) => {}
+                    Some(e) => fractions[first + layer] = e,
                     // no half-chord is longer than the radius (sqrt(fl(r^2)) = r): a cell from
                     // the radius on is missed by every chord, and its fraction is +0
                     None if oz - 0.5 >= s.radius || oz + 0.5 <= -s.radius => {}
-                    None => {
-                        // a placeholder, filled in by `columns`
-                        let index = layers[layer].len() as u32;
-                        cut.push(CutCell { layer: layer as u32, index, oz });
-                        layers[layer].push((node(layer), 0.0));
-                    }
+                    // filled in by `columns`
+                    None => cut.push(CutCell { slot: (first + layer) as u32, oz }),
                 }
             }
             if !cut.is_empty() {
                 sampled_column_chords(ox, oy, s.radius, chords);
             }
-            columns.finish(layers);
+            columns.finish(fractions);
         }
     }
-    columns.flush(layers);
-    // a cut cell that no chord covers has fraction +0 and is left out
-    for layer in &layers[..heights.len()] {
-        out.extend(layer.iter().filter(|&&(_, e)| e > 0.0));
+    columns.flush(fractions);
+    // in lattice order: layer by layer, and in a layer the columns as they came (y, then x); a
+    // cell of fraction +0 is left out
+    let plane = grid.index(0, 0, 1);
+    for layer in 0..layers {
+        for (k, &bottom) in bottoms.iter().enumerate() {
+            let e = fractions[k * layers + layer];
+            if e > 0.0 {
+                out.push((bottom + layer * plane, e));
+            }
+        }
     }
 }
 

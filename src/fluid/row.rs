@@ -197,6 +197,14 @@ unsafe fn chunk<T: Stored, V: Lane, const WALLS: bool>(
     let (data, nx) = (sweep.src, sweep.grid.n[0]);
     let constants = (sweep.omega, sweep.max_u2);
     let ahead = if prefetch { PREFETCH_NODES } else { 0 };
+    let stride = sweep.stride;
+    // a whole chunk of fluid nodes inside the row (its post-collision values are not needed for
+    // the x halo) goes from the blocks' registers straight to the output where a block's values
+    // are whole cache lines (streamed half lines of 19 directions would part-fill more
+    // write-combining buffers than the core has)
+    let line_blocks = V::N * std::mem::size_of::<T>() == 64;
+    let direct = whole_lines && line_blocks && !covered && x0 > 0 && x0 + len < nx;
+    let out = direct.then(|| (sweep.out.address(start + x0) as *mut T, stride));
     let mut sound = true;
     let mut x = 0;
     while x < len {
@@ -207,20 +215,24 @@ unsafe fn chunk<T: Stored, V: Lane, const WALLS: bool>(
         } else {
             break;
         };
-        // SAFETY: the caller's promises; nodes at..at + V::N are in the row.
-        sound &=
-            unsafe { block::<T, V, WALLS>(data, sources, (x0 + at, at, ahead), s, constants, block_pass!(at, V::N)) };
+        let place = (x0 + at, at, ahead);
+        // SAFETY: the caller's promises; nodes at..at + V::N are in the row, and a direct chunk
+        // is whole lines of this row's output (blocks at multiples of V::N from its start).
+        sound &= unsafe { block::<T, V, WALLS>(data, sources, place, (s, out), constants, block_pass!(at, V::N)) };
         x = at + V::N;
+    }
+    if direct {
+        return sound;
     }
     // rows shorter than a block: node by node
     for x in x..len {
         // SAFETY: f64 needs no instruction set; node x is in the row.
-        sound &= unsafe { block::<T, f64, WALLS>(data, sources, (x0 + x, x, 0), s, constants, block_pass!(x, 1)) };
+        sound &=
+            unsafe { block::<T, f64, WALLS>(data, sources, (x0 + x, x, 0), (s, None), constants, block_pass!(x, 1)) };
     }
     let covered_sound = !(pass.first_sphere || pass.f) || covered_nodes(sweep, s, (y, z), covers, bits, (first, x0));
 
     // store
-    let stride = sweep.stride;
     for i in 0..Q {
         // SAFETY: this row's nodes are written by this row only.
         let out = unsafe { sweep.out.slice_mut(i * stride + start + x0, len) };
@@ -252,18 +264,20 @@ struct Covered {
 /// One block of `V::N` nodes at chunk offset `x` (row offset `xr`): a prefetch of each source
 /// run `ahead` nodes on (none for 0), the streamed-in f_i straight from the source into
 /// registers, density and velocity, the BGK relaxation and (for covered chunks) the first
-/// sphere's superposition term, into the scratch's post-collision runs. Returns whether every
-/// node is sound.
+/// sphere's superposition term, into the scratch's post-collision runs, or with `out` (the
+/// output at the chunk's first node of direction 0, and the planes' stride) streamed straight
+/// to the output. Returns whether every node is sound.
 ///
 /// # Safety
 /// The CPU has `V`'s instruction set, and each source holds the `V::N` values from `xr` on
-/// (`row` checks that each holds the row).
+/// (`row` checks that each holds the row); with `out`, the `V::N` values from `x` of each
+/// direction's output run are this thread's to write and aligned to their size together.
 #[inline(always)]
 unsafe fn block<T: Stored, V: Lane, const WALLS: bool>(
     data: &[T],
     sources: &[Source; Q],
     (xr, x, ahead): (usize, usize, usize),
-    s: &mut RowScratch,
+    (s, out): (&mut RowScratch, Option<(*mut T, usize)>),
     (omega, max_u2): (f64, f64),
     pass: Covered,
 ) -> bool {
@@ -333,8 +347,16 @@ unsafe fn block<T: Stored, V: Lane, const WALLS: bool>(
             torque[d].store(&mut s.t[d][x..]);
         }
     }
-    for i in 0..Q {
-        post[i].store(&mut s.post[i][x..]);
+    // loops, not closures: closures are not inlined into the instruction set's kernels
+    if let Some((out, stride)) = out {
+        for i in 0..Q {
+            // SAFETY: the caller's promise
+            unsafe { post[i].stream(out.add(i * stride + x)) };
+        }
+    } else {
+        for i in 0..Q {
+            post[i].store(&mut s.post[i][x..]);
+        }
     }
     sound
 }

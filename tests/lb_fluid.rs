@@ -209,6 +209,8 @@ fn the_row_kernel_equals_the_node_by_node_sweep_bitwise() {
         },
         LatticeSphere { centre: [150.5, 12.9, 9.0], radius: 2.0, velocity: [0.0; 3], omega: [0.0, 0.002, 0.0] },
         LatticeSphere { centre: [70.0, 3.0, 6.0], radius: 2.0, velocity: [0.003; 3], omega: [0.0, 0.0, 0.002] },
+        // sharing nodes with the one before, inside a chunk whose other blocks go straight out
+        LatticeSphere { centre: [73.9, 3.3, 6.2], radius: 2.0, velocity: [-0.002, 0.0, 0.0], omega: [0.0, 0.001, 0.0] },
     ];
     let mut checked = 0;
     for (boundary, precision) in [

@@ -198,13 +198,16 @@ unsafe fn chunk<T: Stored, V: Lane, const WALLS: bool>(
     let constants = (sweep.omega, sweep.max_u2);
     let ahead = if prefetch { PREFETCH_NODES } else { 0 };
     let stride = sweep.stride;
-    // a whole chunk of fluid nodes inside the row (its post-collision values are not needed for
-    // the x halo) goes from the blocks' registers straight to the output where a block's values
-    // are whole cache lines (streamed half lines of 19 directions would part-fill more
-    // write-combining buffers than the core has)
+    // the blocks of a whole chunk inside the row (whose values the x halo does not take) go
+    // from registers straight to the output where a block's values are whole cache lines
+    // (streamed half lines of 19 directions would part-fill more write-combining buffers than
+    // the core has) and nothing after the blocks changes them: no covers, or with the
+    // superposition operator no node of the block shared (further spheres come after)
     let line_blocks = V::N * std::mem::size_of::<T>() == 64;
-    let direct = whole_lines && line_blocks && !covered && x0 > 0 && x0 + len < nx;
-    let out = direct.then(|| (sweep.out.address(start + x0) as *mut T, stride));
+    let direct_chunk = whole_lines && line_blocks && x0 > 0 && x0 + len < nx && (!covered || superposition);
+    let out_row = sweep.out.address(start + x0) as *mut T;
+    // bit k: the block at k V::N went straight out
+    let mut direct_blocks = 0u64;
     let mut sound = true;
     let mut x = 0;
     while x < len {
@@ -215,14 +218,14 @@ unsafe fn chunk<T: Stored, V: Lane, const WALLS: bool>(
         } else {
             break;
         };
+        let direct = direct_chunk && (bits.shared >> at) & ((1 << V::N) - 1) == 0;
+        let out = direct.then_some((out_row, stride));
+        direct_blocks |= (direct as u64) << (at / V::N);
         let place = (x0 + at, at, ahead);
-        // SAFETY: the caller's promises; nodes at..at + V::N are in the row, and a direct chunk
-        // is whole lines of this row's output (blocks at multiples of V::N from its start).
+        // SAFETY: the caller's promises; nodes at..at + V::N are in the row, and in a direct
+        // chunk (whole lines of this row's output) the blocks start at multiples of V::N.
         sound &= unsafe { block::<T, V, WALLS>(data, sources, place, (s, out), constants, block_pass!(at, V::N)) };
         x = at + V::N;
-    }
-    if direct {
-        return sound;
     }
     // rows shorter than a block: node by node
     for x in x..len {
@@ -232,7 +235,10 @@ unsafe fn chunk<T: Stored, V: Lane, const WALLS: bool>(
     }
     let covered_sound = !(pass.first_sphere || pass.f) || covered_nodes(sweep, s, (y, z), covers, bits, (first, x0));
 
-    // store
+    // store, but for the blocks that went straight out
+    if direct_chunk && direct_blocks == (1 << (CHUNK / V::N)) - 1 {
+        return sound && covered_sound;
+    }
     for i in 0..Q {
         // SAFETY: this row's nodes are written by this row only.
         let out = unsafe { sweep.out.slice_mut(i * stride + start + x0, len) };
@@ -240,6 +246,9 @@ unsafe fn chunk<T: Stored, V: Lane, const WALLS: bool>(
         if whole_lines {
             debug_assert!(len == CHUNK && (out.as_ptr() as usize).is_multiple_of(64));
             for k in (0..CHUNK).step_by(V::N) {
+                if (direct_blocks >> (k / V::N)) & 1 != 0 {
+                    continue;
+                }
                 // SAFETY: `row` aligned whole chunks to cache lines of the output, so each
                 // block of `V::N` values is aligned to its size; the CPU has V's instruction set.
                 unsafe { V::load(post.as_ptr().add(k)).stream(out.as_mut_ptr().add(k)) };

@@ -2,8 +2,9 @@
 //! covers, with its solid fraction. A pass of its own, before the sweep; the solid velocity of
 //! a node is computed from the sphere where the sweep needs it.
 
-use super::cut_cells::{CutCell, CutColumns};
-use super::fraction::{sampled_column_chords, whole_cell, HALF_DIAGONAL};
+use super::cells::ColumnCells;
+use super::cut_cells::CutColumns;
+use super::fraction::sampled_column_chords;
 use super::momentum::cross;
 use super::solid_field::{ask_for_covers, write_in_place};
 use super::SolidField;
@@ -98,12 +99,37 @@ pub(super) fn node_box(grid: &Grid, s: &LatticeSphere) -> Option<[(usize, usize)
 /// One thread's scratch for `sphere_nodes`: the heights of a sphere's layers of nodes from its
 /// centre, the node at the bottom layer of each column it covers, the fractions of those
 /// columns' cells (column by column), and the chords and cut cells of the columns at hand.
-#[derive(Default)]
 struct BoxScratch {
     heights: Vec<f64>,
     bottoms: Vec<usize>,
     fractions: Vec<f64>,
     columns: CutColumns,
+    /// AVX-512 for the cells' decisions and the cut cells' clipping (where the CPU has it)
+    wide: bool,
+}
+
+impl Default for BoxScratch {
+    fn default() -> BoxScratch {
+        #[cfg(target_arch = "x86_64")]
+        let wide = std::arch::is_x86_feature_detected!("avx512f");
+        #[cfg(not(target_arch = "x86_64"))]
+        let wide = false;
+        BoxScratch::with_avx512(wide)
+    }
+}
+
+impl BoxScratch {
+    /// A scratch using AVX-512 or not (`wide` only where the CPU has it; tests take the other
+    /// path with false).
+    fn with_avx512(wide: bool) -> BoxScratch {
+        BoxScratch {
+            heights: Vec::new(),
+            bottoms: Vec::new(),
+            fractions: Vec::new(),
+            columns: CutColumns::with_pairs(wide),
+            wide,
+        }
+    }
 }
 
 /// Nodes of one sphere, (node index, eps) in lattice order, into `out`: bitwise those of
@@ -113,27 +139,20 @@ struct BoxScratch {
 fn sphere_nodes(grid: &Grid, s: &LatticeSphere, scratch: &mut BoxScratch, out: &mut Vec<(usize, f64)>) {
     out.clear();
     let Some([(x0, x1), (y0, y1), (z0, z1)]) = node_box(grid, s) else { return };
-    let BoxScratch { heights, bottoms, fractions, columns } = scratch;
+    let BoxScratch { heights, bottoms, fractions, columns, wide } = scratch;
     let c = s.centre;
     heights.clear();
     heights.extend((z0..=z1).map(|z| grid.position(x0, y0, z)[2] - c[2]));
     bottoms.clear();
     fractions.clear();
     let layers = heights.len();
-    let (inner, outer) = (s.radius - HALF_DIAGONAL, s.radius + HALF_DIAGONAL);
-    // squared distances safely inside whole_cell's bounds on the distance: a root is taken only
-    // between them, so every decision is whole_cell's own
-    let inner2 = if inner > 0.0 { inner * inner * (1.0 - 1e-12) } else { -1.0 };
-    let outer2 = outer * outer * (1.0 + 1e-12);
-    // and safely between them: cut, whole_cell's None (no root needed)
-    let (cut_from, cut_to) =
-        (if inner > 0.0 { inner * inner * (1.0 + 1e-12) } else { 0.0 }, outer * outer * (1.0 - 1e-12));
+    let cells = ColumnCells::new(s.radius, heights, *wide);
     for y in y0..=y1 {
         for x in x0..=x1 {
             let p = grid.position(x, y, z0);
             let (ox, oy) = (p[0] - c[0], p[1] - c[1]);
             let rho2 = ox * ox + oy * oy;
-            if rho2 > outer2 {
+            if cells.outside(rho2) {
                 continue; // every cell of the column is outside
             }
             // this column's cells are fractions[first..first + layers]: +0 unless set below
@@ -141,26 +160,8 @@ fn sphere_nodes(grid: &Grid, s: &LatticeSphere, scratch: &mut BoxScratch, out: &
             bottoms.push(grid.index(x, y, z0));
             fractions.resize(first + layers, 0.0);
             let (chords, cut) = columns.start();
-            for (layer, &oz) in heights.iter().enumerate() {
-                let d2 = rho2 + oz * oz;
-                let whole = if d2 < inner2 {
-                    Some(1.0)
-                } else if d2 > outer2 {
-                    Some(0.0)
-                } else if d2 > cut_from && d2 < cut_to {
-                    None
-                } else {
-                    whole_cell(d2.sqrt(), s.radius)
-                };
-                match whole {
-                    Some(e) => fractions[first + layer] = e,
-                    // no half-chord is longer than the radius (sqrt(fl(r^2)) = r): a cell from
-                    // the radius on is missed by every chord, and its fraction is +0
-                    None if oz - 0.5 >= s.radius || oz + 0.5 <= -s.radius => {}
-                    // filled in by `columns`
-                    None => cut.push(CutCell { slot: (first + layer) as u32, oz }),
-                }
-            }
+            // the whole cells set, the cut ones (filled in by `columns`) listed
+            cells.decide(rho2, fractions, first, cut);
             if !cut.is_empty() {
                 sampled_column_chords(ox, oy, s.radius, chords);
             }
@@ -434,16 +435,16 @@ pub(super) mod tests {
     fn shared_chords_give_the_cell_fractions_exactly() {
         use crate::psm::{reference_sphere_nodes, solid_fraction};
         let grid = Grid::single([16, 16, 12], ZBoundary::Walls { top_velocity: [0.0; 2] });
-        // columns clipped one at a time, and in pairs where this CPU can
+        // without AVX-512 (columns clipped one at a time), and with it where this CPU has it
         let mut ways = vec![false];
         #[cfg(target_arch = "x86_64")]
         if std::arch::is_x86_feature_detected!("avx512f") {
             ways.push(true);
         } else {
-            eprintln!("shared_chords_give_the_cell_fractions_exactly: no AVX-512, columns in pairs not checked");
+            eprintln!("shared_chords_give_the_cell_fractions_exactly: no AVX-512, its path is not checked");
         }
-        for pairs in ways {
-            let mut scratch = BoxScratch { columns: CutColumns::with_pairs(pairs), ..Default::default() };
+        for wide in ways {
+            let mut scratch = BoxScratch::with_avx512(wide);
             for (centre, radius) in [[7.3, 8.1, 2.0], [0.2, 15.9, 5.55], [8.0, 8.0, 6.0], [3.1, 4.7, 1.0]]
                 .into_iter()
                 .flat_map(|c| [2.0, 2.65, 0.9].map(|r| (c, r)))
@@ -461,7 +462,7 @@ pub(super) mod tests {
                 }
                 // the lattice is not periodic here: nodes near the edges are those of this rank only
                 let reference = reference_sphere_nodes(&grid, &s);
-                let case = format!("centre {centre:?}, radius {radius}, columns in pairs {pairs}");
+                let case = format!("centre {centre:?}, radius {radius}, AVX-512 {wide}");
                 assert_eq!(mapped.len(), direct.len(), "{case}");
                 assert_eq!(reference.len(), direct.len(), "{case}");
                 for ((a, b), c) in mapped.iter().zip(&direct).zip(&reference) {

@@ -2,6 +2,7 @@
 //! overlap, the mapping of spheres onto the lattice (separate from the sweep), the solid
 //! collision operators with their weighting, and the momentum exchange onto the spheres.
 
+mod cells;
 mod cover_rows;
 mod cut_cells;
 mod fraction;

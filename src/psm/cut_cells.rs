@@ -37,19 +37,9 @@ pub(super) struct CutColumns {
 /// Cells two columns may have together to be clipped in one register.
 const LANES: usize = 8;
 
-impl Default for CutColumns {
-    fn default() -> CutColumns {
-        #[cfg(target_arch = "x86_64")]
-        let pairs = std::arch::is_x86_feature_detected!("avx512f");
-        #[cfg(not(target_arch = "x86_64"))]
-        let pairs = false;
-        CutColumns::with_pairs(pairs)
-    }
-}
-
 impl CutColumns {
-    /// Columns clipped in pairs or not (`pairs` only where the CPU has AVX-512F: tests take
-    /// the other path with false).
+    /// Columns clipped in pairs or not (`pairs` only where the CPU has AVX-512F; the mapping's
+    /// scratch chooses, and tests take the other path with false).
     pub fn with_pairs(pairs: bool) -> CutColumns {
         CutColumns {
             pairs,

@@ -300,6 +300,17 @@ impl SolidField {
     /// touched cover holds or would hold MAX_COVER entries (where `assemble` may leave some out):
     /// the field is then half patched and must be assembled again.
     pub(super) fn patch(&mut self, changed: &[usize]) -> bool {
+        // the passes below read each changed entry's old covers and its new nodes' covers in
+        // turn, one miss after another: ask for them all first
+        {
+            let covers = Disjoint::new(&mut self.covers);
+            for &j in changed {
+                ask_for_covers(&covers, &self.sphere_slots[j]);
+                for &(n, _) in &self.mapped[j] {
+                    prefetch(&self.node_cover[n]);
+                }
+            }
+        }
         let Some(touched) = self.move_entries(changed) else { return false };
         let Some(holes) = self.refresh_covers(&touched, changed) else { return false };
         for &j in changed {

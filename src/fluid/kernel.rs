@@ -41,7 +41,15 @@ pub struct RowScratch {
     pub(super) sphere: [u32; CHUNK],
     /// The loads of the row's covered nodes on their spheres.
     pub(super) loads: RowLoads,
+    /// A block's stored values of each direction that wait for the next block's to make a whole
+    /// cache line (`Lane::put`, `Lane::stream_pair`).
+    pub(super) halves: [HalfLine; Q],
 }
+
+/// Stored values of one cache line, aligned to it.
+#[derive(Clone, Copy)]
+#[repr(C, align(64))]
+pub(super) struct HalfLine(pub [f64; 8]);
 
 impl RowScratch {
     pub fn new() -> Box<RowScratch> {
@@ -58,6 +66,7 @@ impl RowScratch {
             cover: [0; CHUNK],
             sphere: [0; CHUNK],
             loads: RowLoads::default(),
+            halves: [HalfLine([0.0; 8]); Q],
         })
     }
 }

@@ -199,12 +199,21 @@ unsafe fn chunk<T: Stored, V: Lane, const WALLS: bool>(
     let ahead = if prefetch { PREFETCH_NODES } else { 0 };
     let stride = sweep.stride;
     // the blocks of a whole chunk inside the row (whose values the x halo does not take) go
-    // from registers straight to the output where a block's values are whole cache lines
-    // (streamed half lines of 19 directions would part-fill more write-combining buffers than
-    // the core has) and nothing after the blocks changes them: no covers, or with the
-    // superposition operator no node of the block shared (further spheres come after)
-    let line_blocks = V::N * std::mem::size_of::<T>() == 64;
-    let direct_chunk = whole_lines && line_blocks && x0 > 0 && x0 + len < nx && (!covered || superposition);
+    // from registers straight to the output, a whole cache line at a time: one block where a
+    // block's values are a line (double with AVX-512), else two blocks where they are half of
+    // one (single with AVX-512; streamed one by one, the 19 directions' half-filled lines would
+    // occupy more write-combining buffers than the core has), so long as nothing after the
+    // blocks changes them: no covers, or with the superposition operator no node of the line
+    // shared (further spheres come after)
+    let block_bytes = V::N * std::mem::size_of::<T>();
+    let lines = if block_bytes == 64 {
+        1
+    } else if 2 * block_bytes == 64 {
+        2
+    } else {
+        0
+    };
+    let direct_chunk = whole_lines && lines > 0 && x0 > 0 && x0 + len < nx && (!covered || superposition);
     let out_row = sweep.out.address(start + x0) as *mut T;
     // bit k: the block at k V::N went straight out
     let mut direct_blocks = 0u64;
@@ -218,9 +227,19 @@ unsafe fn chunk<T: Stored, V: Lane, const WALLS: bool>(
         } else {
             break;
         };
-        let direct = direct_chunk && (bits.shared >> at) & ((1 << V::N) - 1) == 0;
-        let out = direct.then_some((out_row, stride));
-        direct_blocks |= (direct as u64) << (at / V::N);
+        // the line's first block (in a direct chunk the blocks start at multiples of V::N)
+        let line_start = at - at % (lines.max(1) * V::N);
+        let line_nodes = (1u64 << (lines * V::N)) - 1;
+        let out = if direct_chunk && (bits.shared >> line_start) & line_nodes == 0 {
+            direct_blocks |= 1 << (at / V::N);
+            match (lines, at == line_start) {
+                (1, _) => BlockOut::Line(out_row, stride),
+                (_, true) => BlockOut::FirstHalf,
+                (_, false) => BlockOut::SecondHalf(out_row, stride),
+            }
+        } else {
+            BlockOut::Scratch
+        };
         let place = (x0 + at, at, ahead);
         // SAFETY: the caller's promises; nodes at..at + V::N are in the row, and in a direct
         // chunk (whole lines of this row's output) the blocks start at multiples of V::N.
@@ -230,8 +249,10 @@ unsafe fn chunk<T: Stored, V: Lane, const WALLS: bool>(
     // rows shorter than a block: node by node
     for x in x..len {
         // SAFETY: f64 needs no instruction set; node x is in the row.
-        sound &=
-            unsafe { block::<T, f64, WALLS>(data, sources, (x0 + x, x, 0), (s, None), constants, block_pass!(x, 1)) };
+        let place = (x0 + x, x, 0);
+        sound &= unsafe {
+            block::<T, f64, WALLS>(data, sources, place, (s, BlockOut::Scratch), constants, block_pass!(x, 1))
+        };
     }
     let covered_sound = !(pass.first_sphere || pass.f) || covered_nodes(sweep, s, (y, z), covers, bits, (first, x0));
 
@@ -260,6 +281,20 @@ unsafe fn chunk<T: Stored, V: Lane, const WALLS: bool>(
     sound && covered_sound
 }
 
+/// Where a block's post-collision values go.
+#[derive(Clone, Copy)]
+enum BlockOut<T> {
+    /// The chunk's scratch (the store after the chunk streams them out).
+    Scratch,
+    /// Straight to the output, a whole cache line per direction (the output at the chunk's first
+    /// node of direction 0, and the planes' stride).
+    Line(*mut T, usize),
+    /// The scratch's halves, as stored values: the first half of each direction's line.
+    FirstHalf,
+    /// With the halves, the whole line straight to the output (as `Line`).
+    SecondHalf(*mut T, usize),
+}
+
 /// What a chunk's blocks keep or add for its covered nodes.
 #[derive(Clone, Copy)]
 struct Covered {
@@ -273,20 +308,20 @@ struct Covered {
 /// One block of `V::N` nodes at chunk offset `x` (row offset `xr`): a prefetch of each source
 /// run `ahead` nodes on (none for 0), the streamed-in f_i straight from the source into
 /// registers, density and velocity, the BGK relaxation and (for covered chunks) the first
-/// sphere's superposition term, into the scratch's post-collision runs, or with `out` (the
-/// output at the chunk's first node of direction 0, and the planes' stride) streamed straight
-/// to the output. Returns whether every node is sound.
+/// sphere's superposition term, into the scratch's post-collision runs, or as `out` says
+/// straight to the output. Returns whether every node is sound.
 ///
 /// # Safety
 /// The CPU has `V`'s instruction set, and each source holds the `V::N` values from `xr` on
-/// (`row` checks that each holds the row); with `out`, the `V::N` values from `x` of each
-/// direction's output run are this thread's to write and aligned to their size together.
+/// (`row` checks that each holds the row); with `BlockOut::Line`, the `V::N` values from `x` of
+/// each direction's output run, and with `SecondHalf` the `2 V::N` from `x - V::N` (whose first
+/// half the block before left in the halves), are this thread's to write and one cache line.
 #[inline(always)]
 unsafe fn block<T: Stored, V: Lane, const WALLS: bool>(
     data: &[T],
     sources: &[Source; Q],
     (xr, x, ahead): (usize, usize, usize),
-    (s, out): (&mut RowScratch, Option<(*mut T, usize)>),
+    (s, out): (&mut RowScratch, BlockOut<T>),
     (omega, max_u2): (f64, f64),
     pass: Covered,
 ) -> bool {
@@ -357,14 +392,30 @@ unsafe fn block<T: Stored, V: Lane, const WALLS: bool>(
         }
     }
     // loops, not closures: closures are not inlined into the instruction set's kernels
-    if let Some((out, stride)) = out {
-        for i in 0..Q {
-            // SAFETY: the caller's promise
-            unsafe { post[i].stream(out.add(i * stride + x)) };
+    match out {
+        BlockOut::Scratch => {
+            for i in 0..Q {
+                post[i].store(&mut s.post[i][x..]);
+            }
         }
-    } else {
-        for i in 0..Q {
-            post[i].store(&mut s.post[i][x..]);
+        BlockOut::Line(out, stride) => {
+            for i in 0..Q {
+                // SAFETY: the caller's promise
+                unsafe { post[i].stream(out.add(i * stride + x)) };
+            }
+        }
+        BlockOut::FirstHalf => {
+            for i in 0..Q {
+                // SAFETY: a half line holds V::N stored values and is aligned to a line
+                unsafe { post[i].put(s.halves[i].0.as_mut_ptr() as *mut T) };
+            }
+        }
+        BlockOut::SecondHalf(out, stride) => {
+            for i in 0..Q {
+                let first = s.halves[i].0.as_ptr() as *const T;
+                // SAFETY: the caller's promise; the block before put this direction's half
+                unsafe { post[i].stream_pair(first, out.add(i * stride + x - V::N)) };
+            }
         }
     }
     sound

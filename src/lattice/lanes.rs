@@ -41,6 +41,32 @@ pub(crate) trait Lane:
     /// The CPU has the type's instruction set, and `dst` points to `N` writable values
     /// aligned to their size together.
     unsafe fn stream<T: Stored>(self, dst: *mut T);
+    /// Write the lanes as stored values (rounded as `Stored::from_raw` rounds) to the `N`
+    /// values at `dst` with an ordinary store (the first half of a line `stream_pair` writes).
+    ///
+    /// # Safety
+    /// The CPU has the type's instruction set, and `dst` points to `N` writable values
+    /// aligned to their size together.
+    #[inline(always)]
+    unsafe fn put<T: Stored>(self, dst: *mut T) {
+        let mut lanes = [0.0; 8];
+        self.store(&mut lanes[..Self::N]);
+        for (k, &v) in lanes[..Self::N].iter().enumerate() {
+            *dst.add(k) = T::from_raw(v);
+        }
+    }
+    /// Stream the `N` stored values at `first` (as `put` wrote them) and then these lanes as
+    /// stored values to the `2 N` values at `dst`: where that is one cache line, it is written
+    /// whole at once.
+    ///
+    /// # Safety
+    /// The CPU has the type's instruction set, `first` points to `N` values aligned to their
+    /// size together, and `dst` to `2 N` writable values so aligned.
+    #[inline(always)]
+    unsafe fn stream_pair<T: Stored>(self, first: *const T, dst: *mut T) {
+        Self::load(first).stream(dst);
+        self.stream(dst.add(Self::N));
+    }
     /// Whether every lane has a positive density and a squared speed within `max_u2`
     /// (false for NaN in either): the sweep's test of a sound node, for one node or a vector.
     fn sound(rho: Self, u2: Self, max_u2: f64) -> bool;
@@ -281,6 +307,29 @@ mod x86 {
             match T::PRECISION {
                 Precision::Double => _mm512_stream_pd(dst as *mut f64, self.0),
                 Precision::Single => _mm256_stream_ps(dst as *mut f32, _mm512_cvtpd_ps(self.0)),
+            }
+        }
+        #[inline(always)]
+        unsafe fn put<T: Stored>(self, dst: *mut T) {
+            match T::PRECISION {
+                Precision::Double => _mm512_store_pd(dst as *mut f64, self.0),
+                Precision::Single => _mm256_store_ps(dst as *mut f32, _mm512_cvtpd_ps(self.0)),
+            }
+        }
+        #[inline(always)]
+        unsafe fn stream_pair<T: Stored>(self, first: *const T, dst: *mut T) {
+            match T::PRECISION {
+                Precision::Double => {
+                    _mm512_stream_pd(dst as *mut f64, _mm512_load_pd(first as *const f64));
+                    _mm512_stream_pd(dst.add(8) as *mut f64, self.0);
+                }
+                Precision::Single => {
+                    // the first block's 8 values in the low half, these in the high: one line
+                    let low = _mm256_castps_pd(_mm256_load_ps(first as *const f32));
+                    let high = _mm256_castps_pd(_mm512_cvtpd_ps(self.0));
+                    let line = _mm512_insertf64x4::<1>(_mm512_castpd256_pd512(low), high);
+                    _mm512_stream_pd(dst as *mut f64, line);
+                }
             }
         }
         #[inline(always)]

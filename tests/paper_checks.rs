@@ -81,8 +81,8 @@ fn single_spinner_gives_the_documented_alpha_and_speed_profile() {
     let mut profile = Vec::new();
     let radii = [1.0, 1.5, 2.0, 3.0, 4.0];
     for ta in [0.1, 0.41, 0.8] {
-        let dir = base.join(format!("Ta{ta}"));
-        std::fs::create_dir_all(&dir).unwrap();
+        // two levels the input makes itself (mkdir -p)
+        let dir = base.join(format!("Ta{ta}")).join("run");
         let vars = [v("Ta", ta), v("h", 3), v("L", l), v("steps", steps), v("outdir", path(&dir))];
         let r = result(&run_ok("single_spinner.in", &vars));
         let omega = r["omega"];

@@ -201,23 +201,14 @@ unsafe fn chunk<T: Stored, V: Lane, const WALLS: bool>(
     let constants = (sweep.omega, sweep.max_u2);
     let ahead = if prefetch { PREFETCH_NODES } else { 0 };
     let stride = sweep.stride;
-    // the blocks of a whole chunk inside the row (whose values the x halo does not take) go
-    // from registers straight to the output, a whole cache line at a time: one block where a
-    // block's values are a line (double with AVX-512), else two blocks where they are half of
-    // one (single with AVX-512; streamed one by one, the 19 directions' half-filled lines would
-    // occupy more write-combining buffers than the core has), so long as nothing after the
-    // blocks changes them: no covers, or with the superposition operator no node of the line
-    // shared (further spheres come after)
-    let block_bytes = V::N * std::mem::size_of::<T>();
-    let lines = if block_bytes == 64 {
-        1
-    } else if 2 * block_bytes == 64 {
-        2
-    } else {
-        0
-    };
-    let direct_chunk = whole_lines && lines > 0 && x0 > 0 && x0 + len < nx && (!covered || superposition);
-    let out_row = sweep.out.address(start + x0) as *mut T;
+    // a whole chunk inside the row (whose values the x halo does not take), in whole lines, that
+    // nothing after its blocks changes (no covers, or the superposition operator: its further
+    // spheres come after, at shared nodes only) streams its blocks straight out
+    let direct = DirectLines::<T, V>::new(
+        whole_lines && x0 > 0 && x0 + len < nx && (!covered || superposition),
+        sweep.out.address(start + x0) as *mut T,
+        stride,
+    );
     // bit k: the block at k V::N went straight out
     let mut direct_blocks = 0u64;
     let mut sound = true;
@@ -230,19 +221,8 @@ unsafe fn chunk<T: Stored, V: Lane, const WALLS: bool>(
         } else {
             break;
         };
-        // the line's first block (in a direct chunk the blocks start at multiples of V::N)
-        let line_start = at - at % (lines.max(1) * V::N);
-        let line_nodes = (1u64 << (lines * V::N)) - 1;
-        let out = if direct_chunk && (bits.shared >> line_start) & line_nodes == 0 {
-            direct_blocks |= 1 << (at / V::N);
-            match (lines, at == line_start) {
-                (1, _) => BlockOut::Line(out_row, stride),
-                (_, true) => BlockOut::FirstHalf,
-                (_, false) => BlockOut::SecondHalf(out_row, stride),
-            }
-        } else {
-            BlockOut::Scratch
-        };
+        let out = direct.block(at, bits.shared);
+        direct_blocks |= (!matches!(out, BlockOut::Scratch) as u64) << (at / V::N);
         let place = (x0 + at, at, ahead);
         // SAFETY: the caller's promises; nodes at..at + V::N are in the row, and in a direct
         // chunk (whole lines of this row's output) the blocks start at multiples of V::N.
@@ -260,7 +240,7 @@ unsafe fn chunk<T: Stored, V: Lane, const WALLS: bool>(
     let covered_sound = !(pass.first_sphere || pass.f) || covered_nodes(sweep, s, (y, z), covers, bits, (first, x0));
 
     // store, but for the blocks that went straight out
-    if direct_chunk && direct_blocks == (1 << (CHUNK / V::N)) - 1 {
+    if direct_blocks == (1 << (CHUNK / V::N)) - 1 {
         return sound && covered_sound;
     }
     for i in 0..Q {
@@ -296,6 +276,53 @@ enum BlockOut<T> {
     FirstHalf,
     /// With the halves, the whole line straight to the output (as `Line`).
     SecondHalf(*mut T, usize),
+}
+
+/// Which blocks of a chunk stream straight from their registers to the output, a whole cache
+/// line per direction at a time: one block where its values are a line (double with AVX-512),
+/// or two where they are half of one (single with AVX-512, double with AVX2; streamed one by
+/// one, the 19 directions' half-filled lines would occupy more write-combining buffers than the
+/// core has), and none where a line holds a shared node.
+struct DirectLines<T, V> {
+    /// Blocks per line, 0 where the chunk cannot go straight out.
+    blocks: usize,
+    /// The output at the chunk's first node of direction 0, and the planes' stride.
+    out: (*mut T, usize),
+    lanes: std::marker::PhantomData<V>,
+}
+
+impl<T: Stored, V: Lane> DirectLines<T, V> {
+    /// For a chunk that may go straight out (`eligible`: whole lines, inside the row, nothing
+    /// after its blocks changes them but at shared nodes).
+    #[inline(always)]
+    fn new(eligible: bool, out: *mut T, stride: usize) -> DirectLines<T, V> {
+        let block_bytes = V::N * std::mem::size_of::<T>();
+        let per_line = match 64 / block_bytes {
+            1 | 2 if 64 % block_bytes == 0 => 64 / block_bytes,
+            _ => 0,
+        };
+        DirectLines { blocks: if eligible { per_line } else { 0 }, out: (out, stride), lanes: std::marker::PhantomData }
+    }
+
+    /// Where the block at chunk offset `at` (a multiple of V::N) goes, the chunk's shared nodes
+    /// being the bits of `shared`.
+    #[inline(always)]
+    fn block(&self, at: usize, shared: u64) -> BlockOut<T> {
+        if self.blocks == 0 {
+            return BlockOut::Scratch;
+        }
+        let line_start = at - at % (self.blocks * V::N);
+        let line_nodes = (1u64 << (self.blocks * V::N)) - 1;
+        if (shared >> line_start) & line_nodes != 0 {
+            return BlockOut::Scratch;
+        }
+        let (out, stride) = self.out;
+        match (self.blocks, at == line_start) {
+            (1, _) => BlockOut::Line(out, stride),
+            (_, true) => BlockOut::FirstHalf,
+            (_, false) => BlockOut::SecondHalf(out, stride),
+        }
+    }
 }
 
 /// What a chunk's blocks keep or add for its covered nodes.

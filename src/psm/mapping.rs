@@ -249,20 +249,9 @@ pub fn map_clipped_spheres(grid: &Grid, spheres: &[LatticeSphere], clips: &[Opti
     let mut cover_store = std::mem::take(&mut field.covers);
     let covers = Disjoint::new(&mut cover_store);
     let old = &*field;
-    // the next entries' old lists (where they are now: the pass swaps each entry's as it goes)
-    // and covers are asked for while this one is computed
-    let lists: Vec<(usize, usize)> = if fresh { Vec::new() } else { mapped.iter().map(list_lines).collect() };
-    let ask_ahead = |j: usize| {
-        if let Some(slots) = old.sphere_slots.get(j + 2) {
-            prefetch_all(slots);
-        }
-        if let (Some(slots), Some(&(first, bytes))) = (old.sphere_slots.get(j + 1), lists.get(j + 1)) {
-            for offset in (0..bytes).step_by(64) {
-                prefetch((first + offset) as *const u8);
-            }
-            ask_for_covers(&covers, slots);
-        }
-    };
+    // a fresh mapping has nothing to ask for
+    let ahead =
+        if fresh { AskAhead::new(&[], &[], &covers) } else { AskAhead::new(&mapped, &old.sphere_slots, &covers) };
     let remap = |j: usize, (list, at): (&mut Vec<(usize, f64)>, &mut MappedAt), pass: &mut RemapPass| {
         let s = &spheres[j];
         let clip = clips.get(j).copied().flatten();
@@ -272,9 +261,7 @@ pub fn map_clipped_spheres(grid: &Grid, spheres: &[LatticeSphere], clips: &[Opti
         if !fresh && !moved {
             return Remap::Kept;
         }
-        if !fresh {
-            ask_ahead(j);
-        }
+        ahead.ask_before(j);
         *at = (s.centre, s.radius, clip);
         let new = &mut pass.new;
         sphere_nodes(grid, s, &mut pass.scratch, new);
@@ -319,12 +306,7 @@ pub fn map_clipped_spheres(grid: &Grid, spheres: &[LatticeSphere], clips: &[Opti
         vec![pass]
     };
     field.covers = cover_store;
-    let mut outcome = vec![Remap::Kept; n];
-    let mut shared = Vec::new();
-    for pass in passes {
-        pass.outcomes.iter().for_each(|&(j, o)| outcome[j as usize] = o);
-        shared.extend(pass.shared);
-    }
+    let (outcome, shared) = RemapPass::merge(passes, n);
     apply_remaps(field, mapped, &outcome, shared, fresh);
     field.mapped_at = mapped_at;
     field.from_mapped = true;
@@ -332,9 +314,34 @@ pub fn map_clipped_spheres(grid: &Grid, spheres: &[LatticeSphere], clips: &[Opti
     field.spheres.extend_from_slice(spheres);
 }
 
-/// The address and size in bytes of a node list (for prefetches only: never read through).
-fn list_lines(list: &Vec<(usize, f64)>) -> (usize, usize) {
-    (list.as_ptr() as usize, std::mem::size_of_val(list.as_slice()))
+/// What the mapping pass asks for ahead of the entry it computes: the old node lists (where
+/// they are at the start: the pass swaps each entry's as it goes, so they are kept as addresses
+/// and never read through) and covers of the next entry, and the slots of the one after.
+struct AskAhead<'a> {
+    lists: Vec<(usize, usize)>,
+    slots: &'a [Vec<(u32, u8)>],
+    covers: &'a Disjoint<super::Cover>,
+}
+
+impl<'a> AskAhead<'a> {
+    /// For the entries' node lists `mapped` and their `slots`.
+    fn new(mapped: &[Vec<(usize, f64)>], slots: &'a [Vec<(u32, u8)>], covers: &'a Disjoint<super::Cover>) -> Self {
+        let lines = |list: &Vec<(usize, f64)>| (list.as_ptr() as usize, std::mem::size_of_val(list.as_slice()));
+        AskAhead { lists: mapped.iter().map(lines).collect(), slots, covers }
+    }
+
+    /// Before entry `j` is computed.
+    fn ask_before(&self, j: usize) {
+        if let Some(slots) = self.slots.get(j + 2) {
+            prefetch_all(slots);
+        }
+        if let (Some(slots), Some(&(first, bytes))) = (self.slots.get(j + 1), self.lists.get(j + 1)) {
+            for offset in (0..bytes).step_by(64) {
+                prefetch((first + offset) as *const u8);
+            }
+            ask_for_covers(self.covers, slots);
+        }
+    }
 }
 
 /// One thread's part of a mapping pass: its scratch, the new node list of the entry at hand,
@@ -345,6 +352,19 @@ struct RemapPass {
     new: Vec<(usize, f64)>,
     outcomes: Vec<(u32, Remap)>,
     shared: Vec<u32>,
+}
+
+impl RemapPass {
+    /// The outcome of each of the `n` entries, and the shared covers, from all threads' parts.
+    fn merge(passes: Vec<RemapPass>, n: usize) -> (Vec<Remap>, Vec<u32>) {
+        let mut outcome = vec![Remap::Kept; n];
+        let mut shared = Vec::new();
+        for pass in passes {
+            pass.outcomes.iter().for_each(|&(j, o)| outcome[j as usize] = o);
+            shared.extend(pass.shared);
+        }
+        (outcome, shared)
+    }
 }
 
 /// Put the new node lists `mapped` into `field` as each entry's outcome says: kept entries as

@@ -18,7 +18,7 @@ const _: () = assert!(CHUNK <= 64, "a chunk's covered nodes are the bits of a u6
 /// (write-allocate) is waste, and every source line comes from memory.
 pub const STREAMING_BYTES: usize = 64 << 20;
 
-/// Per-thread scratch of the row kernel (about 25 KB: stays in L1).
+/// Per-thread scratch of the row kernel (about 30 KB: stays in L1).
 pub struct RowScratch {
     /// Streamed-in populations of the chunk, direction-major (kept for covered nodes under the
     /// solid operators other than superposition).

@@ -16,11 +16,17 @@ pub fn prefetch<T>(p: *const T) {
 /// Ask for every cache line of `items`.
 #[inline(always)]
 pub fn prefetch_all<T>(items: &[T]) {
-    let (first, bytes) = (items.as_ptr() as *const u8, std::mem::size_of_val(items));
+    prefetch_bytes(items.as_ptr() as *const u8, std::mem::size_of_val(items));
+}
+
+/// Ask for every cache line of the `bytes` bytes from `first` (an address only: nothing is read
+/// through it, so it may be one a slice had).
+#[inline(always)]
+pub fn prefetch_bytes(first: *const u8, bytes: usize) {
     if bytes == 0 {
         return;
     }
-    // the line of every 64th byte, and of the last (the slice need not start a line)
+    // the line of every 64th byte, and of the last (the bytes need not start a line)
     for offset in (0..bytes).step_by(64) {
         prefetch(first.wrapping_add(offset));
     }

@@ -9,6 +9,14 @@ use super::fraction::{whole_cell, HALF_DIAGONAL};
 /// The layers a register of layers holds.
 const LANES: usize = 8;
 
+/// Whether a layer at height `oz` from the centre is at or past the radius in z: no half-chord
+/// (at most the radius long: sqrt(fl(r^2)) = r) reaches into it, and a cut cell there has
+/// fraction +0.
+#[inline(always)]
+fn beyond_radius(oz: f64, radius: f64) -> bool {
+    oz - 0.5 >= radius || oz + 0.5 <= -radius
+}
+
 /// One sphere's bounds on the squared distance of a cell's centre, and its layers' heights.
 pub(super) struct ColumnCells<'a> {
     radius: f64,
@@ -20,9 +28,7 @@ pub(super) struct ColumnCells<'a> {
     /// strictly between these two: cut (safely between the bounds: no root needed)
     cut_from: f64,
     cut_to: f64,
-    /// Bit k (of the first eight): layer k is at or past the radius in z, so that no
-    /// half-chord (at most the radius long: sqrt(fl(r^2)) = r) reaches into it and a cut cell
-    /// there has fraction +0.
+    /// Bit k (of the first eight): layer k is `beyond_radius`.
     beyond: u32,
     /// Decide the layers in one AVX-512 register (the CPU has it, and there are at most eight).
     wide: bool,
@@ -38,7 +44,7 @@ impl<'a> ColumnCells<'a> {
             .iter()
             .take(LANES)
             .enumerate()
-            .filter(|&(_, &oz)| oz - 0.5 >= radius || oz + 0.5 <= -radius)
+            .filter(|&(_, &oz)| beyond_radius(oz, radius))
             .fold(0u32, |m, (k, _)| m | 1 << k);
         ColumnCells {
             radius,
@@ -73,7 +79,7 @@ impl<'a> ColumnCells<'a> {
         for (k, &oz) in self.heights.iter().enumerate() {
             match self.decide_cell(rho2 + oz * oz) {
                 Some(e) => fractions[first + k] = e,
-                None if oz - 0.5 >= self.radius || oz + 0.5 <= -self.radius => {}
+                None if beyond_radius(oz, self.radius) => {}
                 None => cut.push(CutCell { slot: (first + k) as u32, oz }),
             }
         }

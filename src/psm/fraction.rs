@@ -56,9 +56,10 @@ impl Default for ColumnChords {
     }
 }
 
-/// `column_chords` with `SAMPLES` by rows, bitwise (with AVX-512 where the CPU has it): the squares of the line offsets are taken
-/// once per axis, and along a row the lines that hit are one run (py^2 falls, then rises), so
-/// only their roots are taken: `(r2 - px^2) - py^2`, the same operations in the same order.
+/// `column_chords` with `SAMPLES` by rows, bitwise (with AVX-512 where the CPU has it): the
+/// squares of the line offsets are taken once per axis, and along a row the lines that hit are
+/// one run (py^2 falls, then rises), so only their roots are taken: `(r2 - px^2) - py^2`, the
+/// same operations in the same order.
 pub fn sampled_column_chords(ox: f64, oy: f64, radius: f64, chords: &mut ColumnChords) {
     #[cfg(target_arch = "x86_64")]
     if std::arch::is_x86_feature_detected!("avx512f") {
@@ -69,18 +70,28 @@ pub fn sampled_column_chords(ox: f64, oy: f64, radius: f64, chords: &mut ColumnC
     row_by_row_chords(ox, oy, radius, chords)
 }
 
-/// `sampled_column_chords` without AVX-512: two roots at a time.
-fn row_by_row_chords(ox: f64, oy: f64, radius: f64, chords: &mut ColumnChords) {
-    let r2 = radius * radius;
+/// The squares px^2 and py^2 of the sample lines' offsets from the sphere's centre in a column
+/// whose centre is at (`ox`, `oy`), as `column_chords` forms them.
+#[inline(always)]
+fn sample_squares(ox: f64, oy: f64) -> ([f64; SAMPLES], [f64; SAMPLES]) {
     let step = 1.0 / SAMPLES as f64;
-    // py2 is padded for row_roots, which reads a whole row from any first line
-    let (mut px2, mut py2) = ([0.0; SAMPLES], [0.0; 2 * SAMPLES]);
+    let (mut px2, mut py2) = ([0.0; SAMPLES], [0.0; SAMPLES]);
     for a in 0..SAMPLES {
         let px = ox - 0.5 + (a as f64 + 0.5) * step;
         let py = oy - 0.5 + (a as f64 + 0.5) * step;
         px2[a] = px * px;
         py2[a] = py * py;
     }
+    (px2, py2)
+}
+
+/// `sampled_column_chords` without AVX-512: two roots at a time.
+fn row_by_row_chords(ox: f64, oy: f64, radius: f64, chords: &mut ColumnChords) {
+    let r2 = radius * radius;
+    let (px2, squares) = sample_squares(ox, oy);
+    // py2 is padded for row_roots, which reads a whole row from any first line
+    let mut py2 = [0.0; 2 * SAMPLES];
+    py2[..SAMPLES].copy_from_slice(&squares);
     let mut hits = 0usize;
     for a in 0..SAMPLES {
         // a line hits where r2 - px^2 - py^2 > 0, that is where py^2 < r2 - px^2 (the sign of a
@@ -108,14 +119,7 @@ unsafe fn sampled_column_chords_avx512(ox: f64, oy: f64, radius: f64, chords: &m
     use std::arch::x86_64::*;
     const { assert!(SAMPLES == 8) };
     let r2 = radius * radius;
-    let step = 1.0 / SAMPLES as f64;
-    let (mut px2, mut py2) = ([0.0; SAMPLES], [0.0; SAMPLES]);
-    for a in 0..SAMPLES {
-        let px = ox - 0.5 + (a as f64 + 0.5) * step;
-        let py = oy - 0.5 + (a as f64 + 0.5) * step;
-        px2[a] = px * px;
-        py2[a] = py * py;
-    }
+    let (px2, py2) = sample_squares(ox, oy);
     let py2 = _mm512_loadu_pd(py2.as_ptr());
     let root = chords.root.as_mut_ptr();
     let mut hits = 0usize;

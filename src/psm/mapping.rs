@@ -10,7 +10,7 @@ use super::solid_field::{ask_for_covers, write_in_place};
 use super::SolidField;
 use crate::disjoint::Disjoint;
 use crate::lattice::Grid;
-use crate::memory::{prefetch, prefetch_all};
+use crate::memory::{prefetch_all, prefetch_bytes};
 use std::cmp::Ordering::{Equal, Less};
 
 #[cfg(test)]
@@ -336,9 +336,7 @@ impl<'a> AskAhead<'a> {
             prefetch_all(slots);
         }
         if let (Some(slots), Some(&(first, bytes))) = (self.slots.get(j + 1), self.lists.get(j + 1)) {
-            for offset in (0..bytes).step_by(64) {
-                prefetch((first + offset) as *const u8);
-            }
+            prefetch_bytes(first as *const u8, bytes);
             ask_for_covers(self.covers, slots);
         }
     }

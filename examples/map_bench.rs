@@ -3,6 +3,9 @@
 //! every sphere is mapped again), for timing and callgrind.
 //!
 //!   cargo run --release --example map_bench [-- NX NY NZ PHI REPEATS]
+//!
+//! `SORTED=1`: spheres in LAMMPS's spatial order; `COLD=1`: caches flushed before each mapping;
+//! `REFERENCE=0` or `1`: only the fast or only the reference path.
 
 #[path = "../tests/workload/mod.rs"]
 mod workload;
@@ -27,12 +30,18 @@ fn main() {
     let only_fast = std::env::var("REFERENCE").is_ok_and(|v| v == "0");
     let mut field = SolidField::empty(grid.n_nodes());
     let mut best = [f64::INFINITY; 2];
+    // COLD=1: stream 512 MB through the caches before each mapping, as the sweep does between
+    // the mappings of a run (else the field stays in the last-level cache)
+    let mut evict = if std::env::var("COLD").is_ok_and(|v| v == "1") { vec![0u64; 1 << 26] } else { Vec::new() };
     for _ in 0..=repeats {
         // every sphere moves, so every sphere is mapped again
         spheres.iter_mut().for_each(|s| s.centre[0] += 1e-3);
         for (k, reference) in [(0, false), (1, true)] {
             if (reference && only_fast) || (!reference && only_reference) {
                 continue;
+            }
+            for (i, v) in evict.iter_mut().enumerate() {
+                *v = v.wrapping_add(i as u64);
             }
             let a = Instant::now();
             if reference {
@@ -43,6 +52,7 @@ fn main() {
             best[k] = best[k].min(a.elapsed().as_secs_f64());
         }
     }
+    std::hint::black_box(&evict);
     for (k, label) in [(0, "map_spheres"), (1, "reference")] {
         println!(
             "{label:>12}: {} spheres, {} covered nodes, {} threads: best {:.3} ms = {:.3} us per sphere",

@@ -32,14 +32,13 @@ pub(super) fn prefetch_solids<T: Stored>(sweep: &Sweep<T>, row: usize) {
         prefetch_all(covers);
     }
     if let Some(covers) = rows.run_of(row + 1) {
-        let spheres = &sweep.solids.spheres;
-        let mut last = u32::MAX;
+        // every cover's first sphere, also where it is the cover before's (a prefetch of a line
+        // in cache costs less than the branch that would skip it, which the CPU mispredicts at
+        // each change of sphere); a tombstone's (count 0) names no sphere, and its prefetch of
+        // whatever address it makes does not fault
+        let spheres = sweep.solids.spheres.as_ptr() as *const u8;
         for cover in covers {
-            if cover.count == 0 || cover.sphere[0] == last {
-                continue;
-            }
-            last = cover.sphere[0];
-            let entry = &spheres[last as usize] as *const LatticeSphere as *const u8;
+            let entry = spheres.wrapping_add(cover.sphere[0] as usize * std::mem::size_of::<LatticeSphere>());
             // its first and last byte: an entry may straddle two lines
             prefetch(entry);
             prefetch(entry.wrapping_add(std::mem::size_of::<LatticeSphere>() - 1));
@@ -138,8 +137,7 @@ pub(super) fn covered_nodes<T: Stored>(
     while nodes != 0 {
         let mut x = nodes.trailing_zeros() as usize;
         let sphere = s.sphere[x];
-        let k = s.loads.entry(sphere);
-        let mut load = s.loads.0[k].load;
+        let (k, mut load) = s.loads.latest(sphere);
         loop {
             nodes &= nodes - 1;
             load.add([s.p[0][x], s.p[1][x], s.p[2][x]], [s.t[0][x], s.t[1][x], s.t[2][x]]);
@@ -149,7 +147,7 @@ pub(super) fn covered_nodes<T: Stored>(
             }
             x = next;
         }
-        s.loads.0[k].load = load;
+        s.loads.put(k, sphere, load);
         if (bits.shared >> x) & 1 == 0 {
             continue;
         }

@@ -64,21 +64,33 @@ impl RowLoads {
     /// node's position less the sphere's centre, `LatticeSphere::lever`).
     #[inline(always)]
     pub fn add(&mut self, sphere: u32, lever: [f64; 3], force: [f64; 3]) {
-        let k = self.entry(sphere);
-        self.0[k].load.add_node(lever, force);
+        let (k, mut load) = self.latest(sphere);
+        load.add_node(lever, force);
+        self.put(k, sphere, load);
     }
 
-    /// The index of the entry the next node of sphere `sphere` adds to: the latest of the sphere
-    /// among the last `RECENT` entries, or a new one.
+    /// Where the next node of sphere `sphere` adds, and the sum there so far: the latest entry
+    /// of the sphere among the last `RECENT` entries, or None for a new one (starting at zero).
+    /// A new entry is not written until `put`: the row's list was last touched a sweep ago,
+    /// and reading back a fresh entry would wait for its line to come from memory.
     #[inline(always)]
-    pub fn entry(&mut self, sphere: u32) -> usize {
-        let recent = self.0.len().saturating_sub(RECENT);
-        match self.0[recent..].iter().rposition(|e| e.sphere == sphere) {
-            Some(k) => recent + k,
-            None => {
-                self.0.push(RowLoad { sphere, load: SphereMomentum::default() });
-                self.0.len() - 1
-            }
+    pub fn latest(&self, sphere: u32) -> (Option<usize>, SphereMomentum) {
+        // every recent entry compared, without stopping at a match: a loop that stops where it
+        // finds one is a branch the CPU mispredicts at every other run of nodes
+        let n = self.0.len();
+        let mut latest = None;
+        for k in n.saturating_sub(RECENT)..n {
+            latest = if self.0[k].sphere == sphere { Some(k) } else { latest };
+        }
+        (latest, latest.map_or(SphereMomentum::default(), |k| self.0[k].load))
+    }
+
+    /// Write the sum `load` of sphere `sphere` where `latest` said (None: a new entry).
+    #[inline(always)]
+    pub fn put(&mut self, at: Option<usize>, sphere: u32, load: SphereMomentum) {
+        match at {
+            Some(k) => self.0[k].load = load,
+            None => self.0.push(RowLoad { sphere, load }),
         }
     }
 }

@@ -56,17 +56,21 @@ impl Default for ColumnChords {
     }
 }
 
-/// `column_chords` with `SAMPLES` by rows, bitwise (with AVX-512 where the CPU has it): the
-/// squares of the line offsets are taken once per axis, and along a row the lines that hit are
-/// one run (py^2 falls, then rises), so only their roots are taken: `(r2 - px^2) - py^2`, the
-/// same operations in the same order.
-pub fn sampled_column_chords(ox: f64, oy: f64, radius: f64, chords: &mut ColumnChords) {
+/// `column_chords` with `SAMPLES` by rows, bitwise (with AVX-512 where `wide`): the squares of
+/// the line offsets are taken once per axis, and along a row the lines that hit are one run
+/// (py^2 falls, then rises), so only their roots are taken: `(r2 - px^2) - py^2`, the same
+/// operations in the same order.
+///
+/// # Safety
+/// `wide` only where the CPU has AVX-512F.
+pub(super) unsafe fn sampled_column_chords(ox: f64, oy: f64, radius: f64, wide: bool, chords: &mut ColumnChords) {
     #[cfg(target_arch = "x86_64")]
-    if std::arch::is_x86_feature_detected!("avx512f") {
-        // SAFETY: the CPU has AVX-512F
+    if wide {
+        // SAFETY: the caller's promise
         unsafe { sampled_column_chords_avx512(ox, oy, radius, chords) };
         return;
     }
+    let _ = wide;
     row_by_row_chords(ox, oy, radius, chords)
 }
 

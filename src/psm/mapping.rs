@@ -104,7 +104,8 @@ struct BoxScratch {
     bottoms: Vec<usize>,
     fractions: Vec<f64>,
     columns: CutColumns,
-    /// AVX-512 for the cells' decisions and the cut cells' clipping (where the CPU has it)
+    /// AVX-512 for the cells' decisions, the cut columns' chords and the cut cells' clipping
+    /// (where the CPU has it)
     wide: bool,
 }
 
@@ -163,7 +164,8 @@ fn sphere_nodes(grid: &Grid, s: &LatticeSphere, scratch: &mut BoxScratch, out: &
             // the whole cells set, the cut ones (filled in by `columns`) listed
             cells.decide(rho2, fractions, first, cut);
             if !cut.is_empty() {
-                sampled_column_chords(ox, oy, s.radius, chords);
+                // SAFETY: `wide` only where the CPU has AVX-512F (`BoxScratch::with_avx512`)
+                unsafe { sampled_column_chords(ox, oy, s.radius, *wide, chords) };
             }
             columns.finish(fractions);
         }
@@ -453,7 +455,8 @@ pub(super) mod tests {
     fn shared_chords_give_the_cell_fractions_exactly() {
         use crate::psm::{reference_sphere_nodes, solid_fraction};
         let grid = Grid::single([16, 16, 12], ZBoundary::Walls { top_velocity: [0.0; 2] });
-        // without AVX-512 (columns clipped one at a time), and with it where this CPU has it
+        // without AVX-512 (chords row by row, columns clipped one at a time), and with it where
+        // this CPU has it
         let mut ways = vec![false];
         #[cfg(target_arch = "x86_64")]
         if std::arch::is_x86_feature_detected!("avx512f") {

@@ -112,6 +112,22 @@ enum Command {
         #[arg(long, default_value_t = 1)]
         every: usize,
     },
+    /// Surface gaps per frame: step,min_gap,median_nearest_gap,pairs_closer (the smallest gap of any pair, the median of each sphere's gap to its nearest neighbour, the pairs closer than --close)
+    Gaps {
+        dump: String,
+        /// Count the pairs whose surface gap is below this (length units)
+        #[arg(long, default_value_t = 0.05)]
+        close: f64,
+        /// Look for neighbours this far from a sphere's surface (a sphere with none has no nearest gap)
+        #[arg(long, default_value_t = 1.0)]
+        reach: f64,
+        /// Use every N-th frame
+        #[arg(long, default_value_t = 1)]
+        every: usize,
+        /// Write the table to FILE instead of standard output
+        #[arg(long, value_name = "FILE")]
+        out: Option<String>,
+    },
     /// Cluster size distribution per frame: step,size,count
     ClusterSizes {
         dump: String,
@@ -277,6 +293,18 @@ fn run(cmd: Command) -> Result<(), String> {
                 Ok(())
             })?;
             t.write_to(common.out.as_deref())
+        }
+        Command::Gaps { dump, close, reach, every, out } => {
+            check_positive("--close", close)?;
+            check_positive("--reach", reach)?;
+            check_at_least_one("--every", every)?;
+            let mut t = Table::new(structure::gaps::GAPS_HEADER);
+            for_each_frame(&dump, every, |f| {
+                t.text += &structure::gaps::frame_gaps(&f, close, reach).csv_row();
+                t.text.push('\n');
+                Ok(())
+            })?;
+            t.write_to(out.as_deref())
         }
         Command::ClusterSizes { dump, common, every } => {
             check_nonneg_gap(common.bond_gap)?;

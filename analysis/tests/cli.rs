@@ -14,9 +14,10 @@ fn run_ok(args: &[&str]) -> String {
     String::from_utf8(o.stdout).unwrap()
 }
 
-const SUBCOMMANDS: [&str; 11] = [
+const SUBCOMMANDS: [&str; 14] = [
     "frames",
     "cluster-sizes",
+    "gaps",
     "bond-angles",
     "gr",
     "sk",
@@ -24,8 +25,10 @@ const SUBCOMMANDS: [&str; 11] = [
     "cluster-rotation",
     "spectrum",
     "modulus",
+    "shear-log",
     "report",
     "timelines",
+    "tau-scan",
 ];
 
 #[test]
@@ -51,6 +54,7 @@ fn tables_have_the_named_columns() {
     let cases: Vec<(Vec<&str>, &str)> = vec![
         (vec!["frames", &dump], "step,n_atoms,n_bonds,n_clusters,largest_fraction,percolates,mean_z,monomer_fraction,branching_fraction,loops,cycle_rank,chirality"),
         (vec!["cluster-sizes", &dump], "step,size,count"),
+        (vec!["gaps", &dump], "step,min_gap,median_nearest_gap,pairs_closer"),
         (vec!["bond-angles", &dump, "--step", "2000"], "theta_deg,density"),
         (vec!["gr", &dump], "r,g"),
         (vec!["sk", &dump, "--kmax", "4"], "k,S"),
@@ -73,6 +77,11 @@ fn tables_have_the_named_columns() {
         let w: Vec<&str> = l.split(',').collect();
         assert_eq!((w[2], w[3], w[9]), ("80", "16", "32"), "two triangles per group: {l}");
     }
+    // Touching spheres: gap 0 within each group, its 5 bonds the pairs closer than 0.05.
+    let gaps = run_ok(&["gaps", &dump]);
+    let w: Vec<&str> = gaps.lines().nth(1).unwrap().split(',').collect();
+    let (min, median): (f64, f64) = (w[1].parse().unwrap(), w[2].parse().unwrap());
+    assert!(min.abs() < 1e-9 && median.abs() < 1e-9 && w[3] == "80", "{gaps}");
     // The groups rotate rigidly at their own rates: every size-4 cluster gives its omega; msd in
     // omega t from run_info.txt (omega 0.5, dt 0.001, dump every 1000: lag 0.5 per frame).
     let m = run_ok(&["msd", &dump]);
@@ -130,11 +139,16 @@ fn bad_input_is_a_clear_error() {
     assert_eq!(o.status.code(), Some(2), "clap usage error");
 }
 
-#[test]
-fn report_draws_every_figure_of_a_run_directory() {
+/// The figures need a font; without one the report tests fail and say what to install.
+fn need_font() {
     if spinner_analysis::plot::init_font().is_err() {
         panic!("no font for the figures: install fonts-dejavu-core (scripts/setup.sh)");
     }
+}
+
+#[test]
+fn report_draws_every_figure_of_a_run_directory() {
+    need_font();
     let dir = tmp("cli_report");
     synthetic_run(&dir, 200, 6);
     let out = dir.join("rep");
@@ -174,7 +188,14 @@ fn report_draws_every_figure_of_a_run_directory() {
         assert!(index.contains(&format!("({stem}.png)")), "index lacks {stem}");
     }
     assert!(pngs >= 18, "{pngs} figures");
-    // A sweep: a directory of two run directories.
+}
+
+/// A sweep: a directory of run directories, each reported and the sweep's figures drawn over
+/// them; a run with a truncated dump, without Re or without a modulus reported as far as it can
+/// be, and said so.
+#[test]
+fn report_of_a_sweep_keeps_every_run_it_can() {
+    need_font();
     let sweep = tmp("cli_sweep");
     for (name, re) in [("re0.1", "0.1"), ("re1", "1")] {
         let d = sweep.join(name);
@@ -369,6 +390,8 @@ fn nonsense_options_are_refused_with_the_option_named() {
         (vec!["sk", &dump, "--kmax", "1e5"], "--kmax 100000 in a "),
         (vec!["frames", &dump, "--bond-gap=-1"], "--bond-gap -1 must be at least 0 and below 1"),
         (vec!["frames", &dump, "--every", "0"], "--every 0 must be at least 1"),
+        (vec!["gaps", &dump, "--close", "0"], "--close 0 must be positive"),
+        (vec!["gaps", &dump, "--reach=-1"], "--reach -1 must be positive"),
         (vec!["msd", &dump, "--omega", "0"], "--omega 0 must be positive"),
         (vec!["msd", &dump, "--omega=-1"], "--omega -1 must be positive"),
         (vec!["msd", &dump, "--origins", "0"], "--origins 0 must be at least 1"),

@@ -1,4 +1,5 @@
-//! Pair distribution function and static structure factor in the plane.
+//! Pair distribution function, static structure factor and surface gaps in the plane.
 
+pub mod gaps;
 pub mod gr;
 pub mod sk;

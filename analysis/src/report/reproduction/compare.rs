@@ -56,6 +56,48 @@ fn percolation_cell(g: &Group) -> String {
     }
 }
 
+/// The chirality of largest magnitude of each run, when, and its last value.
+fn chirality_peak_cell(g: &Group) -> String {
+    let peak = |r: &RunData| {
+        r.frames.iter().max_by(|a, b| a.stats.chirality.abs().total_cmp(&b.stats.chirality.abs())).cloned()
+    };
+    format!(
+        "{} at omega t {}; end {}",
+        stat(&each(g, |r| peak(r).map_or(f64::NAN, |f| f.stats.chirality)), 3),
+        stat(&each(g, |r| peak(r).map_or(f64::NAN, |f| f.time)), 1),
+        stat(&each(g, |r| r.last().stats.chirality), 3)
+    )
+}
+
+/// The fluid spectrum's peak wavevector and energy, first (after the start) and last slice.
+fn spectrum_cell(g: &Group) -> String {
+    let first = |r: &RunData, k: usize| {
+        r.spectrum.get(1).or(r.spectrum.first()).map_or(f64::NAN, |s| if k == 1 { s.1 } else { s.2 })
+    };
+    let last = |r: &RunData, k: usize| r.spectrum.last().map_or(f64::NAN, |s| if k == 1 { s.1 } else { s.2 });
+    format!(
+        "{} -> {} 1/d; {} -> {}",
+        stat(&each(g, |r| first(r, 1)), 2),
+        stat(&each(g, |r| last(r, 1)), 2),
+        stat(&each(g, |r| first(r, 2)), 5),
+        stat(&each(g, |r| last(r, 2)), 5)
+    )
+}
+
+/// The structure length xi over a run's frames: its mean and relative spread.
+fn xi_cell(g: &Group) -> String {
+    let cv = |r: &RunData| {
+        let v: Vec<f64> = r.xi.iter().map(|p| p.1).collect();
+        let m = v.iter().sum::<f64>() / v.len().max(1) as f64;
+        let sd = (v.iter().map(|x| (x - m).powi(2)).sum::<f64>() / v.len().max(1) as f64).sqrt();
+        (m, sd / m)
+    };
+    // a peak at the smallest wavevectors is the box, not a structure
+    let boxed = g.runs.iter().all(|r| r.xi.iter().all(|p| p.1 >= 0.45 * r.box_side));
+    let note = if boxed { " (at the box scale in every frame: no structure length)" } else { "" };
+    format!("{} d, spread {}{note}", stat(&each(g, |r| cv(r).0), 2), stat(&each(g, |r| cv(r).1), 2))
+}
+
 /// The groups' cells of one row.
 type Cell = fn(&Group, Option<&Group>) -> String;
 
@@ -89,17 +131,7 @@ fn figure_2_rows() -> Vec<(&'static str, &'static str, Cell)> {
         (
             "Chirality: its value of largest magnitude, when, and at the end (Fig. 2a)",
             "rises, vanishes by omega t ~ 40",
-            |g, _| {
-                let peak = |r: &RunData| {
-                    r.frames.iter().max_by(|a, b| a.stats.chirality.abs().total_cmp(&b.stats.chirality.abs())).cloned()
-                };
-                format!(
-                    "{} at omega t {}; end {}",
-                    stat(&each(g, |r| peak(r).map_or(f64::NAN, |f| f.stats.chirality)), 3),
-                    stat(&each(g, |r| peak(r).map_or(f64::NAN, |f| f.time)), 1),
-                    stat(&each(g, |r| r.last().stats.chirality), 3)
-                )
-            },
+            |g, _| chirality_peak_cell(g),
         ),
         ("Bond-angle peak above 90 deg, last frame (Fig. 2c)", "near 140 deg", |g, _| {
             format!("{} deg", stat(&each(g, |r| open_angle_peak(r.last())), 0))
@@ -130,32 +162,10 @@ fn figure_2_rows() -> Vec<(&'static str, &'static str, Cell)> {
         (
             "Fluid spectrum: k_peak first -> last slice; energy first -> last (Fig. 2g)",
             "peak moves to lower k, decays at percolation",
-            |g, _| {
-                let first = |r: &RunData, k: usize| {
-                    r.spectrum.get(1).or(r.spectrum.first()).map_or(f64::NAN, |s| if k == 1 { s.1 } else { s.2 })
-                };
-                let last =
-                    |r: &RunData, k: usize| r.spectrum.last().map_or(f64::NAN, |s| if k == 1 { s.1 } else { s.2 });
-                format!(
-                    "{} -> {} 1/d; {} -> {}",
-                    stat(&each(g, |r| first(r, 1)), 2),
-                    stat(&each(g, |r| last(r, 1)), 2),
-                    stat(&each(g, |r| first(r, 2)), 5),
-                    stat(&each(g, |r| last(r, 2)), 5)
-                )
-            },
+            |g, _| spectrum_cell(g),
         ),
         ("xi = 2 pi / k_peak of S(k): mean over frames and its relative spread (Fig. 2h)", "time-invariant", |g, _| {
-            let cv = |r: &RunData| {
-                let v: Vec<f64> = r.xi.iter().map(|p| p.1).collect();
-                let m = v.iter().sum::<f64>() / v.len().max(1) as f64;
-                let sd = (v.iter().map(|x| (x - m).powi(2)).sum::<f64>() / v.len().max(1) as f64).sqrt();
-                (m, sd / m)
-            };
-            // a peak at the smallest wavevectors is the box, not a structure
-            let boxed = g.runs.iter().all(|r| r.xi.iter().all(|p| p.1 >= 0.45 * r.box_side));
-            let note = if boxed { " (at the box scale in every frame: no structure length)" } else { "" };
-            format!("{} d, spread {}{note}", stat(&each(g, |r| cv(r).0), 2), stat(&each(g, |r| cv(r).1), 2))
+            xi_cell(g)
         }),
     ]
 }

@@ -345,10 +345,12 @@ impl<'a> AskAhead<'a> {
 }
 
 /// One thread's part of a mapping pass: its scratch, the new node list of the entry at hand,
-/// the outcome of each entry it took, and the shared covers of its entries put in place.
+/// the outcome of each entry it took, and the shared covers of its entries put in place. The
+/// scratch (two columns' chords and cells, about 2 kB) is boxed: rayon's fold moves the pass
+/// at every entry, and a move of the scratch itself was a copy of it per sphere.
 #[derive(Default)]
 struct RemapPass {
-    scratch: BoxScratch,
+    scratch: Box<BoxScratch>,
     new: Vec<(usize, f64)>,
     outcomes: Vec<(u32, Remap)>,
     shared: Vec<u32>,

@@ -5,7 +5,8 @@
 #      kept between runs ($LBSPINNER_LAMMPS_CACHE, default ~/.cache/lbspinner/lammps-plugin);
 #   2. builds lbspinnerplugin.so against it with cmake/ (LAMMPS_SOURCE_DIR = that source tree);
 #   3. runs a short single-spinner input through `plugin load` on 1 and 2 ranks and requires
-#      its thermo output and RESULT line to equal lmp_spinner's character for character.
+#      its thermo rows and BITS line (omega, alpha, torque_z to 17 digits) to equal
+#      lmp_spinner's character for character.
 # The first run takes 10-40 minutes (the LAMMPS build); later runs reuse it.
 #
 #   bash scripts/plugin-check.sh              # everything

@@ -10,7 +10,7 @@
 #      (modulus by spinner-analysis shear-log)
 # Environment: LMP (lmp_spinner), LIGGGHTS (/usr/bin/liggghts), PY (/usr/bin/python3: start files
 # and part 1), SA (target/release/spinner-analysis), AGG_N (spheres, 1600), AGG_STEPS (steps,
-# 10000), SHEAR_STEPS (80000), SKIP_AGG=1 to run part 1 only, SKIP_SHEAR=1 to skip part 3.
+# 10000), SHEAR_STEPS (80000), SKIP_AGG=1 to skip part 2, SKIP_SHEAR=1 to skip part 3.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 LMP=${LMP:-target/release/lmp_spinner}

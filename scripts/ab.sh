@@ -4,6 +4,12 @@
 # Prints every run's figure and, per build, the best and the median.
 #
 #   bash scripts/ab.sh BASE BENCH [ROUNDS]        THREADS=1 (RAYON_NUM_THREADS of every run)
+#                                                 PAIRED=1 (A and B at once, one core each)
+#
+# PAIRED=1 (one thread): each round runs A and B at the same time, each on a core of its own
+# (taskset), the cores swapped every round, so both share the host's hour to the second; prints
+# each round's B / A and their median. On this project's host the figures of runs taken in turn
+# move by 20-50% within minutes; a pair's B / A resolves about 5% (docs/RESULTS.md, "Speed").
 #
 # BASE: a commit (built once in target/ab/<commit>, a git worktree with its own target dir).
 # BENCH, and the figure it compares (lower is faster):
@@ -42,11 +48,33 @@ run() { # BIN: one line per figure, "label value"
 }
 results=$(mktemp)
 trap 'rm -f "$results"' EXIT
+bin_of() { if [ "$1" = A ]; then echo "$tree-target/release/examples/$example"; else echo "target/release/examples/$example"; fi; }
+if [ "${PAIRED:-0}" = 1 ]; then
+  [ "${THREADS:-1}" = 1 ] || { echo "ab.sh: PAIRED=1 runs one thread per build (THREADS=${THREADS})" >&2; exit 2; }
+  [ "$(nproc)" -ge 2 ] || { echo "ab.sh: PAIRED=1 needs two cores, this machine has $(nproc)" >&2; exit 2; }
+  a_out=$(mktemp) b_out=$(mktemp)
+  trap 'rm -f "$results" "$a_out" "$b_out"' EXIT
+  for r in $(seq "$rounds"); do
+    core_a=$((r % 2)) core_b=$(((r + 1) % 2))
+    (taskset -p -c "$core_a" $BASHPID >/dev/null && RAYON_NUM_THREADS=1 run "$(bin_of A)" >"$a_out") &
+    (taskset -p -c "$core_b" $BASHPID >/dev/null && RAYON_NUM_THREADS=1 run "$(bin_of B)" >"$b_out")
+    wait
+    join <(sort "$a_out") <(sort "$b_out") | while read -r label a b; do
+      ratio=$(awk -v a="$a" -v b="$b" 'BEGIN { printf "%.3f", b / a }')
+      echo "round $r (A on core $core_a, B on $core_b) $label A $a B $b B/A $ratio"
+      echo "$label $ratio" >>"$results"
+    done
+  done
+  echo "== B / A over $rounds paired rounds (A = $commit, B = the working tree; below 1: B is faster)"
+  sort -k1,1 -k2,2g "$results" | awk '
+    { v[$1, ++n[$1]] = $2; if (!($1 in seen)) { seen[$1] = 1; name[++k] = $1 } }
+    END { for (i = 1; i <= k; i++) { l = name[i]; m = n[l]; mid = (m % 2) ? v[l, (m + 1) / 2] : (v[l, m / 2] + v[l, m / 2 + 1]) / 2;
+          printf "%-32s median %.3f  range %.3f-%.3f\n", l, mid, v[l, 1], v[l, m] } }'
+  exit 0
+fi
 for r in $(seq "$rounds"); do
   for build in A B; do
-    bin=target/release/examples/$example
-    [ "$build" = A ] && bin=$tree-target/release/examples/$example
-    RAYON_NUM_THREADS=${THREADS:-1} run "$bin" | while read -r label value; do
+    RAYON_NUM_THREADS=${THREADS:-1} run "$(bin_of "$build")" | while read -r label value; do
       echo "round $r $build $label $value"
       echo "$build $label $value" >>"$results"
     done

@@ -8,7 +8,8 @@
 #
 # PAIRED=1 (one thread): each round runs A and B at the same time, each on a core of its own
 # (taskset), the cores swapped every round, so both share the host's hour to the second; prints
-# each round's B / A and their median. On this project's host the figures of runs taken in turn
+# each round's B / A, their median, and the median over each two rounds (one with the cores
+# swapped) of their geometric mean. On this project's host the figures of runs taken in turn
 # move by 20-50% within minutes; a pair's B / A resolves about 5% (docs/RESULTS.md, "Speed").
 #
 # BASE: a commit (built once in target/ab/<commit>, a git worktree with its own target dir).
@@ -65,11 +66,20 @@ if [ "${PAIRED:-0}" = 1 ]; then
       echo "$label $ratio" >>"$results"
     done
   done
+  # each two rounds swap the cores: the geometric mean of their ratios cancels a core that is
+  # slower than the other through both rounds
   echo "== B / A over $rounds paired rounds (A = $commit, B = the working tree; below 1: B is faster)"
-  sort -k1,1 -k2,2g "$results" | awk '
-    { v[$1, ++n[$1]] = $2; if (!($1 in seen)) { seen[$1] = 1; name[++k] = $1 } }
-    END { for (i = 1; i <= k; i++) { l = name[i]; m = n[l]; mid = (m % 2) ? v[l, (m + 1) / 2] : (v[l, m / 2] + v[l, m / 2 + 1]) / 2;
-          printf "%-32s median %.3f  range %.3f-%.3f\n", l, mid, v[l, 1], v[l, m] } }'
+  awk '
+    { if (!($1 in seen)) { seen[$1] = 1; name[++k] = $1 }
+      r[$1, ++n[$1]] = $2; if (n[$1] % 2 == 0) g[$1, n[$1] / 2] = sqrt(r[$1, n[$1] - 1] * $2) }
+    function median(a, l, m,   i, j, t, v) {
+      for (i = 1; i <= m; i++) v[i] = a[l, i]
+      for (i = 1; i <= m; i++) for (j = i + 1; j <= m; j++) if (v[j] < v[i]) { t = v[i]; v[i] = v[j]; v[j] = t }
+      return (m % 2) ? v[(m + 1) / 2] : (v[m / 2] + v[m / 2 + 1]) / 2 }
+    END { for (i = 1; i <= k; i++) { l = name[i]; m = n[l]
+          printf "%-32s median of the rounds %.3f", l, median(r, l, m)
+          if (m >= 2) printf ", of the %d core-swapped pairs (geometric mean of each) %.3f", int(m / 2), median(g, l, int(m / 2))
+          printf "\n" } }' "$results"
   exit 0
 fi
 for r in $(seq "$rounds"); do

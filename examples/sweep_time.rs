@@ -3,6 +3,7 @@
 //!
 //!   RAYON_NUM_THREADS=1 cargo run --release --example sweep_time
 //!   REPS=10 cargo run --release --example sweep_time -- spheres     (the paper's spheres)
+//!   FAST=1: only the kernel of paper-size lattices (streaming stores and prefetching)
 
 #[path = "../tests/workload/mod.rs"]
 mod workload;
@@ -104,7 +105,13 @@ fn main() {
             // two fresh grids (a clone would not get huge pages)
             let (mut a, mut b) =
                 (Populations::at_rest(&grid, 1.0, precision), Populations::at_rest(&grid, 1.0, precision));
-            for (streaming, prefetch) in [(false, false), (true, false), (true, true)] {
+            // FAST=1: only the paper-size kernel (streaming stores and prefetching)
+            let kernels: &[(bool, bool)] = if std::env::var("FAST").is_ok_and(|v| v == "1") {
+                &[(true, true)]
+            } else {
+                &[(false, false), (true, false), (true, true)]
+            };
+            for &(streaming, prefetch) in kernels {
                 let kernel = RowKernel { isa: Isa::detect(), streaming, prefetch };
                 let mut best = f64::INFINITY;
                 for _ in 0..reps.max(3) {

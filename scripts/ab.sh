@@ -44,7 +44,7 @@ run() { # BIN: one line per figure, "label value"
       SORTED=$([ "$bench" = sorted ] && echo 1 || echo 0) REFERENCE=0 "$1" 480 480 12 0.4 15 |
         sed -n 's/^ *map_spheres:.*= \([0-9.]*\) us per sphere/us_per_sphere \1/p' ;;
     spheres) REPS=8 "$1" spheres | sed -n 's/.*\] \([A-Za-z]*\) spheres:.*: \([0-9.]*\) ns per covered node.*/\1_ns_per_covered_node \2/p' ;;
-    sweep) REPS=8 "$1" 2 | sed -n 's/.*\] \([A-Za-z]*\) streaming true prefetch true: \([0-9.]*\) ns per node.*/\1_ns_per_node \2/p' ;;
+    sweep) FAST=1 REPS=8 "$1" 2 | sed -n 's/.*\] \([A-Za-z]*\) streaming true prefetch true: \([0-9.]*\) ns per node.*/\1_ns_per_node \2/p' ;;
   esac
 }
 results=$(mktemp)

@@ -134,11 +134,19 @@ unsafe fn row<T: Stored, V: Lane>(sweep: &Sweep<T>, y: usize, z: usize, s: &mut 
         // SAFETY: the caller's promise.
         let chunk_covers = cover_rows.take(&mut covers, start + x0 + len);
         let (place, whole_lines) = ((y, z, &chunk_covers), streaming && len == CHUNK);
+        // a macro, not a closure: closures are not inlined into the instruction set's kernels
+        macro_rules! chunk_with {
+            ($walls:literal, $prefetch:literal) => {
+                chunk::<T, V, $walls, $prefetch>(sweep, &sources, place, start, x0, len, s, whole_lines)
+            };
+        }
+        // SAFETY: the caller's promise.
         sound &= unsafe {
-            if walls {
-                chunk::<T, V, true>(sweep, &sources, place, start, x0, len, s, (whole_lines, kernel.prefetch))
-            } else {
-                chunk::<T, V, false>(sweep, &sources, place, start, x0, len, s, (whole_lines, kernel.prefetch))
+            match (walls, kernel.prefetch) {
+                (true, true) => chunk_with!(true, true),
+                (true, false) => chunk_with!(true, false),
+                (false, true) => chunk_with!(false, true),
+                (false, false) => chunk_with!(false, false),
             }
         };
         if x0 == 0 {
@@ -160,13 +168,14 @@ unsafe fn row<T: Stored, V: Lane>(sweep: &Sweep<T>, y: usize, z: usize, s: &mut 
 
 /// Stream and collide nodes `x0 .. x0 + len` (0-based) of the row starting at `start`
 /// (`covers`: the covers of these nodes). `WALLS`: some source runs through a moving wall and
-/// takes its momentum (`Source::wall`); without, the blocks skip the test.
+/// takes its momentum (`Source::wall`); without, the blocks skip the test. `PREFETCH`: each
+/// block asks for its source runs `PREFETCH_NODES` ahead.
 ///
 /// # Safety
 /// The CPU has `V`'s instruction set, and each source holds the row's run (`row` checks).
 #[inline(always)]
 #[allow(clippy::too_many_arguments)]
-unsafe fn chunk<T: Stored, V: Lane, const WALLS: bool>(
+unsafe fn chunk<T: Stored, V: Lane, const WALLS: bool, const PREFETCH: bool>(
     sweep: &Sweep<T>,
     sources: &[Source; Q],
     (y, z, covers): (usize, usize, &RowCovers),
@@ -174,7 +183,7 @@ unsafe fn chunk<T: Stored, V: Lane, const WALLS: bool>(
     x0: usize,
     len: usize,
     s: &mut RowScratch,
-    (whole_lines, prefetch): (bool, bool),
+    whole_lines: bool,
 ) -> bool {
     // blocks of V::N nodes; the last may reach past the chunk into the row's next nodes (it
     // computes them from their own sources, and the store below writes `len` nodes only), or
@@ -199,7 +208,6 @@ unsafe fn chunk<T: Stored, V: Lane, const WALLS: bool>(
     }
     let (data, nx) = (sweep.src, sweep.grid.n[0]);
     let constants = (sweep.omega, sweep.max_u2);
-    let ahead = if prefetch { PREFETCH_NODES } else { 0 };
     let stride = sweep.stride;
     // a whole chunk inside the row (whose values the x halo does not take), in whole lines, that
     // nothing after its blocks changes (no covers, or the superposition operator: its further
@@ -223,18 +231,19 @@ unsafe fn chunk<T: Stored, V: Lane, const WALLS: bool>(
         };
         let out = direct.block(at, bits.shared);
         direct_blocks |= (!matches!(out, BlockOut::Scratch) as u64) << (at / V::N);
-        let place = (x0 + at, at, ahead);
+        let place = (x0 + at, at);
         // SAFETY: the caller's promises; nodes at..at + V::N are in the row, and in a direct
         // chunk (whole lines of this row's output) the blocks start at multiples of V::N.
-        sound &= unsafe { block::<T, V, WALLS>(data, sources, place, (s, out), constants, block_pass!(at, V::N)) };
+        sound &=
+            unsafe { block::<T, V, WALLS, PREFETCH>(data, sources, place, (s, out), constants, block_pass!(at, V::N)) };
         x = at + V::N;
     }
     // rows shorter than a block: node by node
     for x in x..len {
         // SAFETY: f64 needs no instruction set; node x is in the row.
-        let place = (x0 + x, x, 0);
+        let place = (x0 + x, x);
         sound &= unsafe {
-            block::<T, f64, WALLS>(data, sources, place, (s, BlockOut::Scratch), constants, block_pass!(x, 1))
+            block::<T, f64, WALLS, false>(data, sources, place, (s, BlockOut::Scratch), constants, block_pass!(x, 1))
         };
     }
     let covered_sound = !(pass.first_sphere || pass.f) || covered_nodes(sweep, s, (y, z), covers, bits, (first, x0));
@@ -335,11 +344,12 @@ struct Covered {
     f: bool,
 }
 
-/// One block of `V::N` nodes at chunk offset `x` (row offset `xr`): a prefetch of each source
-/// run `ahead` nodes on (none for 0), the streamed-in f_i straight from the source into
-/// registers, density and velocity, the BGK relaxation and (for covered chunks) the first
-/// sphere's superposition term, into the scratch's post-collision runs, or as `out` says
-/// straight to the output. Returns whether every node is sound.
+/// One block of `V::N` nodes at chunk offset `x` (row offset `xr`): the streamed-in f_i
+/// straight from the source into registers (with `PREFETCH`, each source run's line
+/// `PREFETCH_NODES` on asked for from the same address), density and velocity, the BGK
+/// relaxation and (for covered chunks) the first sphere's superposition term, into the
+/// scratch's post-collision runs, or as `out` says straight to the output. Returns whether
+/// every node is sound.
 ///
 /// # Safety
 /// The CPU has `V`'s instruction set, and each source holds the `V::N` values from `xr` on
@@ -347,23 +357,24 @@ struct Covered {
 /// each direction's output run, and with `SecondHalf` the `2 V::N` from `x - V::N` (whose first
 /// half the block before left in the halves), are this thread's to write and one cache line.
 #[inline(always)]
-unsafe fn block<T: Stored, V: Lane, const WALLS: bool>(
+unsafe fn block<T: Stored, V: Lane, const WALLS: bool, const PREFETCH: bool>(
     data: &[T],
     sources: &[Source; Q],
-    (xr, x, ahead): (usize, usize, usize),
+    (xr, x): (usize, usize),
     (s, out): (&mut RowScratch, BlockOut<T>),
     (omega, max_u2): (f64, f64),
     pass: Covered,
 ) -> bool {
-    if ahead > 0 {
-        for source in sources {
-            prefetch(data.as_ptr().wrapping_add(source.start + xr + ahead));
-        }
-    }
     let load = |i: usize| {
         let Source { start, wall } = sources[i];
         // SAFETY: the caller's promises.
-        let v = unsafe { V::load(data.as_ptr().add(start + xr)) };
+        let run = unsafe { data.as_ptr().add(start + xr) };
+        if PREFETCH {
+            // one address for both: a constant displacement from the load's
+            prefetch(run.wrapping_add(PREFETCH_NODES));
+        }
+        // SAFETY: the caller's promises.
+        let v = unsafe { V::load(run) };
         match wall {
             Some(wall) if WALLS => v + unsafe { V::splat(wall) },
             _ => v,

@@ -133,11 +133,14 @@ unsafe fn row<T: Stored, V: Lane>(sweep: &Sweep<T>, y: usize, z: usize, s: &mut 
         len = if x0 == 0 && head > 0 { head } else { CHUNK.min(nx - x0) };
         // SAFETY: the caller's promise.
         let chunk_covers = cover_rows.take(&mut covers, start + x0 + len);
-        let (place, whole_lines) = ((y, z, &chunk_covers), streaming && len == CHUNK);
+        // the chunk's values in whole lines of the output, streamed out: all but the head chunk
+        // start a line; the row's last chunk may end inside one (that part is stored)
+        let in_lines = if streaming && !(x0 == 0 && head > 0) { len - len % line } else { 0 };
+        let place = (y, z, &chunk_covers);
         // a macro, not a closure: closures are not inlined into the instruction set's kernels
         macro_rules! chunk_with {
             ($walls:literal, $prefetch:literal) => {
-                chunk::<T, V, $walls, $prefetch>(sweep, &sources, place, start, x0, len, s, whole_lines)
+                chunk::<T, V, $walls, $prefetch>(sweep, &sources, place, start, x0, len, s, in_lines)
             };
         }
         // SAFETY: the caller's promise.
@@ -169,7 +172,8 @@ unsafe fn row<T: Stored, V: Lane>(sweep: &Sweep<T>, y: usize, z: usize, s: &mut 
 /// Stream and collide nodes `x0 .. x0 + len` (0-based) of the row starting at `start`
 /// (`covers`: the covers of these nodes). `WALLS`: some source runs through a moving wall and
 /// takes its momentum (`Source::wall`); without, the blocks skip the test. `PREFETCH`: each
-/// block asks for its source runs `PREFETCH_NODES` ahead.
+/// block asks for its source runs `PREFETCH_NODES` ahead. The first `in_lines` values of each
+/// direction (whole cache lines of the output, from the chunk's first node) are streamed out.
 ///
 /// # Safety
 /// The CPU has `V`'s instruction set, and each source holds the row's run (`row` checks).
@@ -183,8 +187,9 @@ unsafe fn chunk<T: Stored, V: Lane, const WALLS: bool, const PREFETCH: bool>(
     x0: usize,
     len: usize,
     s: &mut RowScratch,
-    whole_lines: bool,
+    in_lines: usize,
 ) -> bool {
+    let whole_lines = in_lines == CHUNK;
     // blocks of V::N nodes; the last may reach past the chunk into the row's next nodes (it
     // computes them from their own sources, and the store below writes `len` nodes only), or
     // start earlier and overlap the one before (it writes the same values again)
@@ -256,19 +261,17 @@ unsafe fn chunk<T: Stored, V: Lane, const WALLS: bool, const PREFETCH: bool>(
         // SAFETY: this row's nodes are written by this row only.
         let out = unsafe { sweep.out.slice_mut(i * stride + start + x0, len) };
         let post = &s.post[i][..len];
-        if whole_lines {
-            debug_assert!(len == CHUNK && (out.as_ptr() as usize).is_multiple_of(64));
-            for k in (0..CHUNK).step_by(V::N) {
-                if (direct_blocks >> (k / V::N)) & 1 != 0 {
-                    continue;
-                }
-                // SAFETY: `row` aligned whole chunks to cache lines of the output, so each
-                // block of `V::N` values is aligned to its size; the CPU has V's instruction set.
-                unsafe { V::load(post.as_ptr().add(k)).stream(out.as_mut_ptr().add(k)) };
+        debug_assert!(in_lines == 0 || (out.as_ptr() as usize).is_multiple_of(64));
+        for k in (0..in_lines).step_by(V::N) {
+            if (direct_blocks >> (k / V::N)) & 1 != 0 {
+                continue;
             }
-        } else {
-            out.iter_mut().zip(post).for_each(|(o, v)| *o = T::from_raw(*v));
+            // SAFETY: `row` aligned these lines to cache lines of the output (`in_lines` whole
+            // lines from the chunk's first node), so each block of `V::N` values is aligned to
+            // its size; the CPU has V's instruction set.
+            unsafe { V::load(post.as_ptr().add(k)).stream(out.as_mut_ptr().add(k)) };
         }
+        out[in_lines..].iter_mut().zip(&post[in_lines..]).for_each(|(o, v)| *o = T::from_raw(*v));
     }
     sound && covered_sound
 }

@@ -275,18 +275,21 @@ fn the_row_kernel_equals_the_node_by_node_sweep_bitwise() {
 
 /// On a grid periodic along x on one rank each row of the sweep writes its own x halo, and the
 /// next halo exchange skips x: the sweep's halo columns are the full exchange's, and the halo
-/// the skipping exchange leaves is the full one's, to the bit; after the row kernel and the
-/// node-by-node sweep, in both precisions, with spinning spheres and a moving wall.
+/// the skipping exchange leaves is the full one's, to the bit; after the row kernel (with and
+/// without streaming stores) and the node-by-node sweep, in both precisions, with spinning
+/// spheres and a moving wall.
 #[test]
 fn the_sweeps_own_x_halo_is_the_exchanges() {
     use lbspinner::decomposition::exchange_halo;
     use lbspinner::fluid::{stream_collide_with, RowKernel};
     use lbspinner::lattice::{Precision, MINUS_X, PLUS_X, Q};
     use lbspinner::psm::MomentumExchange;
-    let grid = Grid::single([70, 9, 7], walls([0.01, -0.004]));
+    // rows of 87 values (odd): their first nodes take every offset in a cache line, so that some
+    // rows start a line and some end their last chunk at a line's end
+    let grid = Grid::single([85, 9, 7], walls([0.01, -0.004]));
     let spheres = [
         LatticeSphere { centre: [1.2, 4.1, 3.0], radius: 2.0, velocity: [0.01, 0.0, 0.0], omega: [0.0, 0.0, -0.004] },
-        LatticeSphere { centre: [68.5, 6.0, 3.5], radius: 2.0, velocity: [0.0, 0.004, 0.0], omega: [0.002, 0.0, 0.0] },
+        LatticeSphere { centre: [83.5, 6.0, 3.5], radius: 2.0, velocity: [0.0, 0.004, 0.0], omega: [0.002, 0.0, 0.0] },
     ];
     for precision in [Precision::Double, Precision::Single] {
         let mut fluid = LbFluid::with_precision(grid.clone(), collision(0.68, [0.0; 3]), precision);
@@ -296,8 +299,11 @@ fn the_sweeps_own_x_halo_is_the_exchanges() {
             fluid.step(&mut t).unwrap();
         }
         exchange_halo(&grid, &mut fluid.f, &mut t).unwrap();
+        // the kernel for these populations, and the paper-size one, whose chunks at a row's ends
+        // stream their whole lines straight out and keep the halo's values apart
         let kernel = RowKernel::for_populations(fluid.f.bytes());
-        for kernel in [None, Some(kernel)] {
+        let streaming = RowKernel { streaming: true, prefetch: true, ..kernel };
+        for kernel in [None, Some(kernel), Some(streaming)] {
             let mut out = fluid.f.clone();
             let c = fluid.collision;
             stream_collide_with(kernel, &grid, &c, &fluid.f, &mut out, &fluid.solids, &mut MomentumExchange::default());

@@ -189,7 +189,6 @@ unsafe fn chunk<T: Stored, V: Lane, const WALLS: bool, const PREFETCH: bool>(
     s: &mut RowScratch,
     in_lines: usize,
 ) -> bool {
-    let whole_lines = in_lines == CHUNK;
     // blocks of V::N nodes; the last may reach past the chunk into the row's next nodes (it
     // computes them from their own sources, and the store below writes `len` nodes only), or
     // start earlier and overlap the one before (it writes the same values again)
@@ -214,14 +213,16 @@ unsafe fn chunk<T: Stored, V: Lane, const WALLS: bool, const PREFETCH: bool>(
     let (data, nx) = (sweep.src, sweep.grid.n[0]);
     let constants = (sweep.omega, sweep.max_u2);
     let stride = sweep.stride;
-    // a whole chunk inside the row (whose values the x halo does not take), in whole lines, that
-    // nothing after its blocks changes (no covers, or the superposition operator: its further
-    // spheres come after, at shared nodes only) streams its blocks straight out
+    // the chunk's whole lines, where nothing after its blocks changes them (no covers, or the
+    // superposition operator: its further spheres come after, at shared nodes only), stream
+    // their blocks straight out; the row's first and last node's values that the x halo takes
+    // are kept in the scratch as well
     let direct = DirectLines::<T, V>::new(
-        whole_lines && x0 > 0 && x0 + len < nx && (!covered || superposition),
+        (!covered || superposition).then_some(in_lines),
         sweep.out.address(start + x0) as *mut T,
         stride,
     );
+    let (row_first, row_last) = (x0 == 0, x0 + len == nx);
     // bit k: the block at k V::N went straight out
     let mut direct_blocks = 0u64;
     let mut sound = true;
@@ -236,7 +237,8 @@ unsafe fn chunk<T: Stored, V: Lane, const WALLS: bool, const PREFETCH: bool>(
         };
         let out = direct.block(at, bits.shared);
         direct_blocks |= (!matches!(out, BlockOut::Scratch) as u64) << (at / V::N);
-        let place = (x0 + at, at);
+        let keep = (row_first && at == 0, row_last && (at..at + V::N).contains(&(len - 1)));
+        let place = (x0 + at, at, keep);
         // SAFETY: the caller's promises; nodes at..at + V::N are in the row, and in a direct
         // chunk (whole lines of this row's output) the blocks start at multiples of V::N.
         sound &=
@@ -246,7 +248,7 @@ unsafe fn chunk<T: Stored, V: Lane, const WALLS: bool, const PREFETCH: bool>(
     // rows shorter than a block: node by node
     for x in x..len {
         // SAFETY: f64 needs no instruction set; node x is in the row.
-        let place = (x0 + x, x);
+        let place = (x0 + x, x, (false, false));
         sound &= unsafe {
             block::<T, f64, WALLS, false>(data, sources, place, (s, BlockOut::Scratch), constants, block_pass!(x, 1))
         };
@@ -298,32 +300,40 @@ enum BlockOut<T> {
 struct DirectLines<T, V> {
     /// Blocks per line, 0 where the chunk cannot go straight out.
     blocks: usize,
+    /// The chunk's values in whole lines, from its first node.
+    in_lines: usize,
     /// The output at the chunk's first node of direction 0, and the planes' stride.
     out: (*mut T, usize),
     lanes: std::marker::PhantomData<V>,
 }
 
 impl<T: Stored, V: Lane> DirectLines<T, V> {
-    /// For a chunk that may go straight out (`eligible`: whole lines, inside the row, nothing
-    /// after its blocks changes them but at shared nodes).
+    /// For a chunk whose first `in_lines` values are whole lines of the output and may go
+    /// straight out (None: none may, as where something after its blocks changes them at other
+    /// than shared nodes).
     #[inline(always)]
-    fn new(eligible: bool, out: *mut T, stride: usize) -> DirectLines<T, V> {
+    fn new(in_lines: Option<usize>, out: *mut T, stride: usize) -> DirectLines<T, V> {
         let block_bytes = V::N * std::mem::size_of::<T>();
         let per_line = match 64 / block_bytes {
             1 | 2 if 64 % block_bytes == 0 => 64 / block_bytes,
             _ => 0,
         };
-        DirectLines { blocks: if eligible { per_line } else { 0 }, out: (out, stride), lanes: std::marker::PhantomData }
+        let in_lines = in_lines.unwrap_or(0);
+        let blocks = if in_lines > 0 { per_line } else { 0 };
+        DirectLines { blocks, in_lines, out: (out, stride), lanes: std::marker::PhantomData }
     }
 
-    /// Where the block at chunk offset `at` (a multiple of V::N) goes, the chunk's shared nodes
-    /// being the bits of `shared`.
+    /// Where the block at chunk offset `at` goes, the chunk's shared nodes being the bits of
+    /// `shared`: straight out only from a multiple of V::N, and inside the whole lines.
     #[inline(always)]
     fn block(&self, at: usize, shared: u64) -> BlockOut<T> {
-        if self.blocks == 0 {
+        if self.blocks == 0 || !at.is_multiple_of(V::N) {
             return BlockOut::Scratch;
         }
         let line_start = at - at % (self.blocks * V::N);
+        if line_start + self.blocks * V::N > self.in_lines {
+            return BlockOut::Scratch;
+        }
         let line_nodes = (1u64 << (self.blocks * V::N)) - 1;
         if (shared >> line_start) & line_nodes != 0 {
             return BlockOut::Scratch;
@@ -363,7 +373,7 @@ struct Covered {
 unsafe fn block<T: Stored, V: Lane, const WALLS: bool, const PREFETCH: bool>(
     data: &[T],
     sources: &[Source; Q],
-    (xr, x): (usize, usize),
+    (xr, x, (keep_first, keep_last)): (usize, usize, (bool, bool)),
     (s, out): (&mut RowScratch, BlockOut<T>),
     (omega, max_u2): (f64, f64),
     pass: Covered,
@@ -433,6 +443,18 @@ unsafe fn block<T: Stored, V: Lane, const WALLS: bool, const PREFETCH: bool>(
         for d in 0..3 {
             momentum[d].store(&mut s.p[d][x..]);
             torque[d].store(&mut s.t[d][x..]);
+        }
+    }
+    // the values of the row's first and last node that the x halo takes (`Sweep::fill_x_halo`),
+    // from a block that goes straight out
+    if keep_first && !matches!(out, BlockOut::Scratch) {
+        for i in MINUS_X {
+            post[i].store(&mut s.post[i][x..]);
+        }
+    }
+    if keep_last && !matches!(out, BlockOut::Scratch) {
+        for i in PLUS_X {
+            post[i].store(&mut s.post[i][x..]);
         }
     }
     // loops, not closures: closures are not inlined into the instruction set's kernels

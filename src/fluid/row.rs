@@ -11,9 +11,10 @@
 //! and leaves the post-collision block in an L1-resident scratch. The chunk's further spheres
 //! and momentum exchange follow (`row_psm.rs`), then its 19 runs are written out, with streaming
 //! (non-temporal) stores for whole cache lines when the populations are far larger than the
-//! caches. There, the blocks of a whole chunk inside the row that nothing after them changes
-//! stream straight from their registers instead, a whole line per direction at a time (one
-//! block, or two whose first waits in the scratch's halves: `BlockOut`). On such populations
+//! caches. There, a chunk's blocks in whole lines that nothing after them changes stream
+//! straight from their registers instead, a whole line per direction at a time (one block, or
+//! two whose first waits in the scratch's halves: `BlockOut`; the values of the row's end nodes
+//! that the x halo takes are kept in the scratch too). On such populations
 //! each block also asks for its source runs' lines `PREFETCH_NODES` ahead, and each row for the
 //! covers and spheres of the rows after it (`prefetch_solids`). The instruction set is chosen at
 //! run time.

@@ -219,7 +219,7 @@ unsafe fn chunk<T: Stored, V: Lane, const WALLS: bool, const PREFETCH: bool>(
     // their blocks straight out; the row's first and last node's values that the x halo takes
     // are kept in the scratch as well
     let direct = DirectLines::<T, V>::new(
-        (!covered || superposition).then_some(in_lines),
+        if !covered || superposition { in_lines } else { 0 },
         sweep.out.address(start + x0) as *mut T,
         stride,
     );
@@ -310,16 +310,15 @@ struct DirectLines<T, V> {
 
 impl<T: Stored, V: Lane> DirectLines<T, V> {
     /// For a chunk whose first `in_lines` values are whole lines of the output and may go
-    /// straight out (None: none may, as where something after its blocks changes them at other
+    /// straight out (0: none may, as where something after its blocks changes them at other
     /// than shared nodes).
     #[inline(always)]
-    fn new(in_lines: Option<usize>, out: *mut T, stride: usize) -> DirectLines<T, V> {
+    fn new(in_lines: usize, out: *mut T, stride: usize) -> DirectLines<T, V> {
         let block_bytes = V::N * std::mem::size_of::<T>();
         let per_line = match 64 / block_bytes {
             1 | 2 if 64 % block_bytes == 0 => 64 / block_bytes,
             _ => 0,
         };
-        let in_lines = in_lines.unwrap_or(0);
         let blocks = if in_lines > 0 { per_line } else { 0 };
         DirectLines { blocks, in_lines, out: (out, stride), lanes: std::marker::PhantomData }
     }

@@ -30,6 +30,8 @@ fn main() {
     let only_fast = std::env::var("REFERENCE").is_ok_and(|v| v == "0");
     let mut field = SolidField::empty(grid.n_nodes());
     let mut best = [f64::INFINITY; 2];
+    // the fast path's stages (`SolidField::times`), best of each
+    let (mut pass, mut apply) = (f64::INFINITY, f64::INFINITY);
     // COLD=1: stream 512 MB through the caches before each mapping, as the sweep does between
     // the mappings of a run (else the field stays in the last-level cache)
     let mut evict = if std::env::var("COLD").is_ok_and(|v| v == "1") { vec![0u64; 1 << 26] } else { Vec::new() };
@@ -50,6 +52,9 @@ fn main() {
                 map_spheres(&grid, &spheres, &mut field);
             }
             best[k] = best[k].min(a.elapsed().as_secs_f64());
+            if !reference {
+                (pass, apply) = (pass.min(field.times.pass), apply.min(field.times.apply));
+            }
         }
     }
     std::hint::black_box(&evict);
@@ -61,6 +66,13 @@ fn main() {
             rayon::current_num_threads(),
             1e3 * best[k],
             1e6 * best[k] / spheres.len() as f64
+        );
+    }
+    if pass.is_finite() {
+        println!(
+            "      stages: best pass {:.3} ms, best apply {:.3} ms (shared covers capped, new nodes patched in)",
+            1e3 * pass,
+            1e3 * apply
         );
     }
 }

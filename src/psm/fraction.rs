@@ -135,7 +135,7 @@ unsafe fn sampled_column_chords_avx512(ox: f64, oy: f64, radius: f64, chords: &m
             continue;
         }
         let first = row.trailing_zeros() as usize;
-        debug_assert!(row >> first == (1 << row.count_ones()) - 1, "the hits of a row are one run");
+        debug_assert!((row as u32) >> first == (1u32 << row.count_ones()) - 1, "the hits of a row are one run");
         // lane b to root[hits + b - first]; the lanes outside the run are not written (nor
         // touched: a masked store suppresses them)
         let h = _mm512_maskz_sqrt_pd(row, _mm512_sub_pd(reach, py2));

@@ -7,7 +7,7 @@ use super::cut_cells::CutColumns;
 use super::fraction::sampled_column_chords;
 use super::momentum::cross;
 use super::solid_field::{ask_for_covers, write_in_place};
-use super::SolidField;
+use super::{MappingTimes, SolidField};
 use crate::disjoint::Disjoint;
 use crate::lattice::Grid;
 use crate::memory::{prefetch_all, prefetch_bytes};
@@ -284,6 +284,7 @@ pub fn map_clipped_spheres(grid: &Grid, spheres: &[LatticeSphere], clips: &[Opti
         std::mem::swap(list, new);
         outcome
     };
+    let start = std::time::Instant::now();
     #[cfg(feature = "parallel")]
     let passes: Vec<RemapPass> = {
         use rayon::prelude::*;
@@ -307,9 +308,11 @@ pub fn map_clipped_spheres(grid: &Grid, spheres: &[LatticeSphere], clips: &[Opti
         }
         vec![pass]
     };
+    let passed = std::time::Instant::now();
     field.covers = cover_store;
     let (outcome, shared) = RemapPass::merge(passes, n);
     apply_remaps(field, mapped, &outcome, shared, fresh);
+    field.times = MappingTimes { pass: (passed - start).as_secs_f64(), apply: passed.elapsed().as_secs_f64() };
     field.mapped_at = mapped_at;
     field.from_mapped = true;
     field.spheres.clear();

@@ -20,4 +20,4 @@ pub use momentum::{cross, momentum_exchange, MomentumExchange, RowLoad, RowLoads
 pub(crate) use operator::superposition_terms;
 pub use operator::{add_superposition, psm_collide, weighting};
 pub use reference_mapping::{reference_map_spheres, reference_sphere_nodes};
-pub use solid_field::{Cover, SolidField, MAX_COVER};
+pub use solid_field::{Cover, MappingTimes, SolidField, MAX_COVER};

@@ -3,7 +3,7 @@
 
 use super::LatticeSphere;
 use crate::disjoint::Disjoint;
-use crate::memory::prefetch;
+use crate::memory::{prefetch, prefetch_all};
 use std::sync::atomic::{AtomicU32, Ordering::Relaxed};
 
 /// At most this many spheres share one node; more (a rare triple junction) keep the largest.
@@ -20,6 +20,15 @@ pub struct Cover {
 }
 
 const NONE: u32 = u32::MAX;
+
+/// How long one mapping's stages took, in seconds: the pass over the entries (parallel), and
+/// putting its outcome into the field (the shared covers capped, the entries with new nodes
+/// patched in or the field assembled again; in part serial).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct MappingTimes {
+    pub pass: f64,
+    pub apply: f64,
+}
 
 #[derive(Clone, Debug, Default)]
 pub struct SolidField {
@@ -51,6 +60,8 @@ pub struct SolidField {
     /// Assemblies of the whole field from every entry's nodes (`assemble`) so far: the full
     /// mappings, as against the kept, updated and patched entries of the others.
     pub assemblies: u64,
+    /// How long the last `map_spheres` took, stage by stage.
+    pub times: MappingTimes,
     /// Each entry's nodes that other entries cover too (the assembly's scratch).
     shared: Vec<Vec<SharedNode>>,
     /// Entries with a slot in a full cover (MAX_COVER spheres, where `assemble` may have left
@@ -83,6 +94,7 @@ impl SolidField {
             remapped: 0,
             patched: false,
             assemblies: 0,
+            times: MappingTimes::default(),
             shared: Vec::new(),
             in_full_cover: Vec::new(),
             sorted: 0,
@@ -260,10 +272,11 @@ impl SolidField {
     /// spheres all moved in place is capped as it is, and one with another sphere rebuilt from
     /// the node lists of all its entries (but one that a changed entry left, which `patch`
     /// rebuilds after).
-    pub(super) fn cap_shared_covers(&mut self, mut shared: Vec<u32>, updated: &[bool]) {
+    pub(super) fn cap_shared_covers(&mut self, shared: Vec<u32>, updated: &[bool]) {
+        let shared = once_each(&shared, self.covers.len());
         let covers = Disjoint::new(&mut self.covers);
         let (mapped, nodes) = (&self.mapped, &self.nodes);
-        let rebuild = |&c: &u32| {
+        let rebuild = |c: u32| {
             // SAFETY: each shared cover comes once
             let cover = unsafe { covers.get_mut(c as usize) };
             if cover.sphere[..cover.count].iter().all(|&j| updated[j as usize]) {
@@ -282,15 +295,25 @@ impl SolidField {
             }
             cap_fractions(cover);
         };
-        shared.sort_unstable();
-        shared.dedup();
+        // the shared covers are a few percent of all, scattered: each one read is a miss, asked
+        // for `CAP_AHEAD` covers before it is needed
+        let run = |run: &[u32]| {
+            for (i, &c) in run.iter().enumerate() {
+                if let Some(&next) = run.get(i + CAP_AHEAD) {
+                    let first = covers.address(next as usize);
+                    prefetch(first as *const u8);
+                    prefetch((first + std::mem::size_of::<Cover>() - 1) as *const u8);
+                }
+                rebuild(c);
+            }
+        };
         #[cfg(feature = "parallel")]
         {
             use rayon::prelude::*;
-            shared.par_iter().for_each(rebuild);
+            shared.par_chunks(CAP_RUN).for_each(run);
         }
         #[cfg(not(feature = "parallel"))]
-        shared.iter().for_each(rebuild);
+        run(&shared);
     }
 
     /// Patch in `changed` entries (ascending) whose node lists in `mapped` are new (their old
@@ -300,20 +323,14 @@ impl SolidField {
     /// touched cover holds or would hold MAX_COVER entries (where `assemble` may leave some out):
     /// the field is then half patched and must be assembled again.
     pub(super) fn patch(&mut self, changed: &[usize]) -> bool {
-        // the passes below read each changed entry's old covers and its new nodes' covers in
-        // turn, one miss after another: ask for them all first
-        {
-            let covers = Disjoint::new(&mut self.covers);
-            for &j in changed {
-                ask_for_covers(&covers, &self.sphere_slots[j]);
-                for &(n, _) in &self.mapped[j] {
-                    prefetch(&self.node_cover[n]);
-                }
-            }
-        }
         let Some(touched) = self.move_entries(changed) else { return false };
         let Some(holes) = self.refresh_covers(&touched, changed) else { return false };
-        for &j in changed {
+        for (i, &j) in changed.iter().enumerate() {
+            // the next entry's nodes' covers (its own, and its covers, are in cache from the
+            // first pass)
+            for &(n, _) in changed.get(i + 1).map_or(&[][..], |&next| &self.mapped[next][..]) {
+                prefetch(&self.node_cover[n]);
+            }
             let slots = &mut self.sphere_slots[j];
             slots.clear();
             for &(n, _) in &self.mapped[j] {
@@ -331,26 +348,37 @@ impl SolidField {
     }
 
     /// `patch`'s first pass: each changed entry leaves the covers of the nodes it left and
-    /// joins those of the nodes it joined (spheres in entry order). The covers it touched
-    /// (sorted, once each), or None where one holds or would hold MAX_COVER entries.
+    /// joins those of the nodes it joined (spheres in entry order). A node it kept whose cover
+    /// is its alone takes its new fraction here (capped, as `refresh_covers` would); the other
+    /// covers it touched are returned (sorted, once each), or None where one holds or would
+    /// hold MAX_COVER entries.
     fn move_entries(&mut self, changed: &[usize]) -> Option<Vec<usize>> {
         let mut touched: Vec<usize> = Vec::new();
-        for &j in changed {
-            let old: Vec<usize> = self.sphere_slots[j].iter().map(|&(c, _)| self.nodes[c as usize]).collect();
+        for (i, &j) in changed.iter().enumerate() {
+            self.ask_ahead(changed, i);
+            // the old nodes' covers are the entry's slots' (a covered node keeps its cover here)
+            let old: Vec<(usize, usize)> =
+                self.sphere_slots[j].iter().map(|&(c, _)| (self.nodes[c as usize], c as usize)).collect();
             let (mut a, mut b) = (0, 0);
             while a < old.len() || b < self.mapped[j].len() {
                 let (o, m) = (old.get(a).copied(), self.mapped[j].get(b).map(|e| e.0));
                 let j = j as u32;
-                if let Some(o) = o.filter(|&o| Some(o) == m) {
-                    let c = self.node_cover[o] as usize;
-                    if self.covers[c].count == MAX_COVER {
+                if let Some((o, c)) = o.filter(|&(o, _)| Some(o) == m) {
+                    debug_assert_eq!(self.node_cover[o] as usize, c);
+                    let cover = &mut self.covers[c];
+                    if cover.count == MAX_COVER {
                         return None;
                     }
-                    touched.push(c);
+                    if cover.count == 1 {
+                        cover.eps[0] = self.mapped[j as usize][b].1;
+                        cap_fractions(cover);
+                    } else {
+                        touched.push(c);
+                    }
                     (a, b) = (a + 1, b + 1);
-                } else if let Some(o) = o.filter(|&o| m.is_none_or(|m| o < m)) {
+                } else if let Some((o, c)) = o.filter(|&(o, _)| m.is_none_or(|m| o < m)) {
                     // left node o
-                    let c = self.node_cover[o] as usize;
+                    debug_assert_eq!(self.node_cover[o] as usize, c);
                     let cover = &mut self.covers[c];
                     let k = cover.sphere[..cover.count].iter().position(|&s| s == j)?;
                     if cover.count == MAX_COVER {
@@ -379,6 +407,27 @@ impl SolidField {
         touched.sort_unstable();
         touched.dedup();
         Some(touched)
+    }
+
+    /// Ask for what `move_entries` reads of the changed entries after the `i`th, one miss after
+    /// another if read cold: the slots and new node list of the one after next, and the old
+    /// covers (and their nodes) and the new nodes' covers of the next.
+    fn ask_ahead(&self, changed: &[usize], i: usize) {
+        if let Some(&j) = changed.get(i + 2) {
+            prefetch_all(&self.sphere_slots[j]);
+            prefetch_all(&self.mapped[j]);
+        }
+        if let Some(&j) = changed.get(i + 1) {
+            for &(c, _) in &self.sphere_slots[j] {
+                let cover: *const Cover = &self.covers[c as usize];
+                prefetch(cover as *const u8);
+                prefetch((cover as *const u8).wrapping_add(std::mem::size_of::<Cover>() - 1));
+                prefetch(&self.nodes[c as usize]);
+            }
+            for &(n, _) in &self.mapped[j] {
+                prefetch(&self.node_cover[n]);
+            }
+        }
     }
 
     /// The cover of node `m`: its own, its tombstone in the sorted run, else a new one after
@@ -417,19 +466,29 @@ impl SolidField {
                 continue;
             }
             for k in 0..cover.count {
-                let list = &self.mapped[cover.sphere[k] as usize];
-                let i = list.binary_search_by_key(&n, |e| e.0).ok()?;
+                let e = cover.sphere[k] as usize;
+                let list = &self.mapped[e];
+                let i = if is_changed(e as u32) {
+                    list.binary_search_by_key(&n, |e| e.0).ok()?
+                } else {
+                    // an unchanged entry's slot of this cover (its slots are as they were, the
+                    // covers not yet moved), found by a scan (a binary search by node reads a
+                    // node per step, each a miss), and its place in the list is the slot's where
+                    // the entry has a slot for every node of its list (not so where an assembly
+                    // left it out of a full cover)
+                    let slots = &mut self.sphere_slots[e];
+                    let i = slots.iter().position(|&(s, _)| s as usize == c)?;
+                    slots[i] = (c as u32, k as u8);
+                    if slots.len() == list.len() {
+                        i
+                    } else {
+                        list.binary_search_by_key(&n, |e| e.0).ok()?
+                    }
+                };
+                debug_assert_eq!(list[i].0, n);
                 cover.eps[k] = list[i].1;
             }
             cap_fractions(cover);
-            let cover = *cover;
-            for k in 0..cover.count {
-                if !is_changed(cover.sphere[k]) {
-                    let slots = &mut self.sphere_slots[cover.sphere[k] as usize];
-                    let i = slots.binary_search_by_key(&n, |&(c, _)| self.nodes[c as usize]).ok()?;
-                    slots[i] = (c as u32, k as u8);
-                }
-            }
         }
         Some(holes)
     }
@@ -710,5 +769,36 @@ fn cap_fractions(cover: &mut Cover) {
         for e in &mut cover.eps[..cover.count] {
             *e /= total;
         }
+    }
+}
+
+/// How many shared covers ahead `cap_shared_covers` asks for, and how many one task takes.
+const CAP_AHEAD: usize = 16;
+const CAP_RUN: usize = 1024;
+
+/// The covers of `covers` (indices below `n`, repeats allowed) once each, ascending.
+fn once_each(covers: &[u32], n: usize) -> Vec<u32> {
+    let mut seen = vec![0u64; n.div_ceil(64)];
+    for &c in covers {
+        seen[c as usize / 64] |= 1 << (c % 64);
+    }
+    let mut out = Vec::with_capacity(covers.len());
+    for (w, &word) in seen.iter().enumerate() {
+        let mut bits = word;
+        while bits != 0 {
+            out.push((w * 64) as u32 + bits.trailing_zeros());
+            bits &= bits - 1;
+        }
+    }
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    /// Covers named several times, in any order, across words of the bitmap: each once, ascending.
+    #[test]
+    fn once_each_gives_each_cover_once_in_order() {
+        assert_eq!(super::once_each(&[70, 5, 3, 5, 64, 3, 0, 63, 70], 71), vec![0, 3, 5, 63, 64, 70]);
+        assert!(super::once_each(&[], 10).is_empty());
     }
 }

@@ -17,10 +17,23 @@ fn beyond_radius(oz: f64, radius: f64) -> bool {
     oz - 0.5 >= radius || oz + 0.5 <= -radius
 }
 
+/// The squared distance from the centre's plane (or axis) of a cell's nearest face, for a cell
+/// centre at offset `o` along one axis: 0 for a cell across it.
+#[inline(always)]
+pub(super) fn nearest_face2(o: f64) -> f64 {
+    let gap = (o.abs() - 0.5).max(0.0);
+    gap * gap
+}
+
 /// One sphere's bounds on the squared distance of a cell's centre, and its layers' heights.
 pub(super) struct ColumnCells<'a> {
     radius: f64,
     heights: &'a [f64],
+    /// `nearest_face2` of each of the first eight layers' heights
+    near_z2: [f64; LANES],
+    /// above this, a cell's nearest point (`apart`): no sample line's chord reaches into it,
+    /// and its fraction is +0 (a margin far above the chords' rounding)
+    apart2: f64,
     /// below: whole (safely inside `whole_cell`'s bound: it would say 1 too)
     inner2: f64,
     /// above: outside
@@ -46,9 +59,15 @@ impl<'a> ColumnCells<'a> {
             .enumerate()
             .filter(|&(_, &oz)| beyond_radius(oz, radius))
             .fold(0u32, |m, (k, _)| m | 1 << k);
+        let mut near_z2 = [0.0; LANES];
+        for (n, &oz) in near_z2.iter_mut().zip(heights) {
+            *n = nearest_face2(oz);
+        }
         ColumnCells {
             radius,
             heights,
+            near_z2,
+            apart2: radius * radius * (1.0 + 1e-12),
             inner2: if inner > 0.0 { inner * inner * (1.0 - 1e-12) } else { -1.0 },
             outer2: outer * outer * (1.0 + 1e-12),
             cut_from: if inner > 0.0 { inner * inner * (1.0 + 1e-12) } else { 0.0 },
@@ -65,21 +84,23 @@ impl<'a> ColumnCells<'a> {
         rho2 > self.outer2
     }
 
-    /// Decide the cells of the column at squared distance `rho2`: 1 into `fractions[k]` for a
-    /// whole cell of layer k (the others are left as they are, +0), and each cut cell that a
-    /// chord may reach to `cut`, its slot `first + k`.
+    /// Decide the cells of the column at squared distance `rho2` (its cells' nearest faces at
+    /// `near_xy2` in x and y): 1 into `fractions[k]` for a whole cell of layer k (the others
+    /// are left as they are, +0), and each cut cell that a chord may reach to `cut`, its slot
+    /// `first + k`. A cell between `whole_cell`'s bounds whose nearest point lies outside the
+    /// sphere (with a margin) is left at +0, the sum its chords would give.
     #[inline(always)]
-    pub fn decide(&self, rho2: f64, fractions: &mut [f64], first: usize, cut: &mut Vec<CutCell>) {
+    pub fn decide(&self, (rho2, near_xy2): (f64, f64), fractions: &mut [f64], first: usize, cut: &mut Vec<CutCell>) {
         #[cfg(target_arch = "x86_64")]
         if self.wide {
             // SAFETY: `wide` only where the CPU has AVX-512F, and there are at most LANES layers
-            unsafe { self.decide_avx512(rho2, fractions, first, cut) };
+            unsafe { self.decide_avx512((rho2, near_xy2), fractions, first, cut) };
             return;
         }
         for (k, &oz) in self.heights.iter().enumerate() {
             match self.decide_cell(rho2 + oz * oz) {
                 Some(e) => fractions[first + k] = e,
-                None if beyond_radius(oz, self.radius) => {}
+                None if beyond_radius(oz, self.radius) || near_xy2 + nearest_face2(oz) > self.apart2 => {}
                 None => cut.push(CutCell { slot: (first + k) as u32, oz }),
             }
         }
@@ -107,7 +128,13 @@ impl<'a> ColumnCells<'a> {
     /// The CPU must have AVX-512F, and there are at most `LANES` layers.
     #[cfg(target_arch = "x86_64")]
     #[target_feature(enable = "avx512f")]
-    unsafe fn decide_avx512(&self, rho2: f64, fractions: &mut [f64], first: usize, cut: &mut Vec<CutCell>) {
+    unsafe fn decide_avx512(
+        &self,
+        (rho2, near_xy2): (f64, f64),
+        fractions: &mut [f64],
+        first: usize,
+        cut: &mut Vec<CutCell>,
+    ) {
         use std::arch::x86_64::*;
         let layers = self.heights.len();
         assert!(layers <= LANES && first + layers <= fractions.len());
@@ -131,7 +158,9 @@ impl<'a> ColumnCells<'a> {
                 None => cut_lanes |= 1 << k,
             }
         }
-        let mut reached = cut_lanes as u32 & !self.beyond;
+        let near2 = _mm512_add_pd(_mm512_set1_pd(near_xy2), _mm512_loadu_pd(self.near_z2.as_ptr()));
+        let apart = _mm512_cmp_pd_mask::<_CMP_GT_OQ>(near2, _mm512_set1_pd(self.apart2));
+        let mut reached = cut_lanes as u32 & !self.beyond & !(apart as u32);
         while reached != 0 {
             let k = reached.trailing_zeros() as usize;
             reached &= reached - 1;

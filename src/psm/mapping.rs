@@ -2,7 +2,7 @@
 //! covers, with its solid fraction. A pass of its own, before the sweep; the solid velocity of
 //! a node is computed from the sphere where the sweep needs it.
 
-use super::cells::ColumnCells;
+use super::cells::{nearest_face2, ColumnCells};
 use super::cut_cells::CutColumns;
 use super::fraction::sampled_column_chords;
 use super::momentum::cross;
@@ -162,7 +162,7 @@ fn sphere_nodes(grid: &Grid, s: &LatticeSphere, scratch: &mut BoxScratch, out: &
             fractions.resize(first + layers, 0.0);
             let (chords, cut) = columns.start();
             // the whole cells set, the cut ones (filled in by `columns`) listed
-            cells.decide(rho2, fractions, first, cut);
+            cells.decide((rho2, nearest_face2(ox) + nearest_face2(oy)), fractions, first, cut);
             if !cut.is_empty() {
                 // SAFETY: `wide` only where the CPU has AVX-512F (`BoxScratch::with_avx512`)
                 unsafe { sampled_column_chords(ox, oy, s.radius, *wide, chords) };

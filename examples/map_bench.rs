@@ -1,6 +1,8 @@
 //! `map_bench`: the mapping of lb_bench's monolayer (spheres of d = 4 dx at area fraction phi on
 //! an NX x NY x NZ lattice) alone, repeated with every sphere moved by 1e-3 dx each time (so
-//! every sphere is mapped again), for timing and callgrind.
+//! every sphere is mapped again), for timing and callgrind: the best of each path, and of the fast
+//! path's two stages (`SolidField::times`: the pass over the entries, and putting its outcome into
+//! the field).
 //!
 //!   cargo run --release --example map_bench [-- NX NY NZ PHI REPEATS]
 //!

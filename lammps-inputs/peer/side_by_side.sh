@@ -8,7 +8,10 @@
 # loop time less its output, over the STEPS steps; every step is an LB step) and lbspinner's
 # speed-up over the peer. Keeps the logs in OUT/<case>/log.lammps.
 #
-#   bash lammps-inputs/peer/side_by_side.sh [OUT]       STEPS=40 NP=2 L=120
+#   bash lammps-inputs/peer/side_by_side.sh [OUT]       STEPS=40 NP=2 L=120 LB_THREADS=1
+#
+# LB_THREADS: lbspinner's threads per rank on the same NP cores (NP / LB_THREADS ranks; the
+# peer, MPI only, runs NP ranks either way): LB_THREADS=2 runs lbspinner as 1 rank x 2 threads.
 #
 # Not a test: run it on a quiet machine. docs/RESULTS.md ("Against the peer") records its numbers.
 set -euo pipefail
@@ -17,6 +20,12 @@ out=${1:-out/side_by_side}
 STEPS=${STEPS:-40}
 NP=${NP:-2}
 L=${L:-120}
+LB_THREADS=${LB_THREADS:-1}
+if ! [[ "$LB_THREADS" =~ ^[1-9][0-9]*$ ]] || (( NP % LB_THREADS != 0 )); then
+  echo "side_by_side.sh: LB_THREADS=$LB_THREADS must be a whole number >= 1 that divides NP=$NP" >&2
+  exit 2
+fi
+lb_ranks=$((NP / LB_THREADS))
 PEER=${PEER_CACHE:-${XDG_CACHE_HOME:-$HOME/.cache}/lbspinner/peer}/released/lmp
 [ -x "$PEER" ] || { echo "side_by_side.sh: no peer build at $PEER: PEER_SRC=<LAMMPS-LBM-PSM checkout> bash scripts/peer-check.sh first" >&2; exit 1; }
 export RAYON_NUM_THREADS=1
@@ -39,9 +48,9 @@ print(f"{1e3 * (loop - out) / steps:.1f}")
 PY
 }
 lbspinner() { # NAME PRECISION MAP_TOLERANCE
-  echo "== lbspinner, $NP rank(s), precision $2, map_tolerance $3, $STEPS LB steps"
+  echo "== lbspinner, $lb_ranks rank(s) x $LB_THREADS thread(s), precision $2, map_tolerance $3, $STEPS LB steps"
   RAYON_NUM_THREADS=$NP target/release/lb_bench --bandwidth
-  mpirun -np "$NP" --bind-to none target/release/lmp_spinner -in lammps-inputs/spinner_gel.in "${common[@]}" \
+  RAYON_NUM_THREADS=$LB_THREADS mpirun -np "$lb_ranks" --bind-to none target/release/lmp_spinner -in lammps-inputs/spinner_gel.in "${common[@]}" \
     -var laps "$laps" -var nevery 1 -var lubrication off -var restart_laps 0 -var precision "$2" \
     -var map_tolerance "$3" -var start_file "$out/start/start.data" -var outdir "$out/$1"
   grep -A8 "^fix lb/spinner timing" "$out/$1/log.lammps" | tail -n +2 | head -n 4

@@ -300,9 +300,7 @@ impl SolidField {
         let run = |run: &[u32]| {
             for (i, &c) in run.iter().enumerate() {
                 if let Some(&next) = run.get(i + CAP_AHEAD) {
-                    let first = covers.address(next as usize);
-                    prefetch(first as *const u8);
-                    prefetch((first + std::mem::size_of::<Cover>() - 1) as *const u8);
+                    ask_for_cover(covers.address(next as usize));
                 }
                 rebuild(c);
             }
@@ -328,8 +326,8 @@ impl SolidField {
         for (i, &j) in changed.iter().enumerate() {
             // the next entry's nodes' covers (its own, and its covers, are in cache from the
             // first pass)
-            for &(n, _) in changed.get(i + 1).map_or(&[][..], |&next| &self.mapped[next][..]) {
-                prefetch(&self.node_cover[n]);
+            if let Some(&next) = changed.get(i + 1) {
+                self.ask_for_node_covers(next);
             }
             let slots = &mut self.sphere_slots[j];
             slots.clear();
@@ -419,14 +417,17 @@ impl SolidField {
         }
         if let Some(&j) = changed.get(i + 1) {
             for &(c, _) in &self.sphere_slots[j] {
-                let cover: *const Cover = &self.covers[c as usize];
-                prefetch(cover as *const u8);
-                prefetch((cover as *const u8).wrapping_add(std::mem::size_of::<Cover>() - 1));
+                ask_for_cover(&self.covers[c as usize] as *const Cover as usize);
                 prefetch(&self.nodes[c as usize]);
             }
-            for &(n, _) in &self.mapped[j] {
-                prefetch(&self.node_cover[n]);
-            }
+            self.ask_for_node_covers(j);
+        }
+    }
+
+    /// Ask for the `node_cover` entries of entry `j`'s (new) nodes.
+    fn ask_for_node_covers(&self, j: usize) {
+        for &(n, _) in &self.mapped[j] {
+            prefetch(&self.node_cover[n]);
         }
     }
 
@@ -701,10 +702,16 @@ pub(super) unsafe fn write_in_place(
 /// cover's first and last byte (a cover may straddle two).
 pub(super) fn ask_for_covers(covers: &Disjoint<Cover>, slots: &[(u32, u8)]) {
     for &(c, _) in slots {
-        let first = covers.address(c as usize);
-        prefetch(first as *const u8);
-        prefetch((first + std::mem::size_of::<Cover>() - 1) as *const u8);
+        ask_for_cover(covers.address(c as usize));
     }
+}
+
+/// Ask for the cover at address `first`: the lines of its first and last byte (a cover may
+/// straddle two).
+#[inline(always)]
+fn ask_for_cover(first: usize) {
+    prefetch(first as *const u8);
+    prefetch((first + std::mem::size_of::<Cover>() - 1) as *const u8);
 }
 
 /// `assemble`'s second pass: the covers of the nodes several entries cover (node, cover), in

@@ -4,6 +4,9 @@
 //!   RAYON_NUM_THREADS=1 cargo run --release --example sweep_time
 //!   REPS=10 cargo run --release --example sweep_time -- spheres     (the paper's spheres)
 //!   FAST=1: only the kernel of paper-size lattices (streaming stores and prefetching)
+//!   LEAVE_OUT=0,1,3 (with `--features leave-out`, `spheres` only): beside each rep's sweeps, one
+//!     that leaves out each set of parts (bits of `lbspinner::fluid::leave_out::part`), in turn;
+//!     prints each set's best, as ns per covered node over the plain sweep (its results wrong)
 
 #[path = "../tests/workload/mod.rs"]
 mod workload;
@@ -14,8 +17,9 @@ use std::time::Instant;
 
 /// The sweep of the paper's lattice with its 7334 spheres (d = 4 dx, phi = 0.4), spinning:
 /// ns per node, per covered node the cost over the plain sweep, and the momentum sums of one
-/// sweep (best of `SUM_REPS`, default `REPS`).
-fn with_spheres(collision: &Collision, reps: usize) {
+/// sweep (best of `SUM_REPS`, default `REPS`); beside each rep, a sweep leaving out each of
+/// `sets` (`LEAVE_OUT`).
+fn with_spheres(collision: &Collision, reps: usize, sets: &[u32]) {
     use lbspinner::psm::{MomentumExchange, SolidField};
     let size = [480, 480, 12];
     let grid = Grid::single(size, ZBoundary::Walls { top_velocity: [0.0; 2] });
@@ -46,6 +50,8 @@ fn with_spheres(collision: &Collision, reps: usize) {
         let kernel = RowKernel::for_populations(a.bytes());
         let mut best = [f64::INFINITY; 2];
         let mut exchanges = [MomentumExchange::default(), MomentumExchange::default()];
+        let mut set_best = vec![f64::INFINITY; sets.len()];
+        let mut set_exchanges: Vec<MomentumExchange> = sets.iter().map(|_| MomentumExchange::default()).collect();
         for _ in 0..reps {
             for (k, solids) in [&empty, &fluid.solids].into_iter().enumerate() {
                 let t = Instant::now();
@@ -53,6 +59,21 @@ fn with_spheres(collision: &Collision, reps: usize) {
                 best[k] = best[k].min(t.elapsed().as_secs_f64());
                 std::mem::swap(&mut a, &mut b);
             }
+            for (k, &set) in sets.iter().enumerate() {
+                leave_out(set);
+                let t = Instant::now();
+                stream_collide_with(Some(kernel), &grid, collision, &a, &mut b, &fluid.solids, &mut set_exchanges[k]);
+                set_best[k] = set_best[k].min(t.elapsed().as_secs_f64());
+                leave_out(0);
+                std::mem::swap(&mut a, &mut b);
+            }
+        }
+        for (&set, t) in sets.iter().zip(&set_best) {
+            println!(
+                "{size:?} {precision:?} leaving out {set:2}: {:.1} ms, {:.1} ns per covered node over the plain sweep",
+                t * 1e3,
+                (t - best[0]) / covered * 1e9
+            );
         }
         // the momentum sums of the last sweep (the sweep sums each row's nodes)
         let exchange = &exchanges[1];
@@ -79,6 +100,30 @@ fn with_spheres(collision: &Collision, reps: usize) {
     }
 }
 
+/// The sets of parts `LEAVE_OUT` names (none without it).
+fn leave_out_sets() -> Vec<u32> {
+    let Ok(sets) = std::env::var("LEAVE_OUT") else { return Vec::new() };
+    if cfg!(not(feature = "leave-out")) {
+        eprintln!("sweep_time: LEAVE_OUT needs a build with --features leave-out");
+        std::process::exit(2);
+    }
+    sets.split(',')
+        .map(|v| {
+            v.trim().parse().unwrap_or_else(|_| {
+                eprintln!("sweep_time: LEAVE_OUT takes sets of parts as numbers (bits of leave_out::part), not '{v}'");
+                std::process::exit(2)
+            })
+        })
+        .collect()
+}
+
+/// Leave out the parts `set` from the next sweeps (`leave_out_sets` stops a build without them).
+fn leave_out(set: u32) {
+    #[cfg(feature = "leave-out")]
+    lbspinner::fluid::leave_out::leave_out(set);
+    let _ = set;
+}
+
 fn main() {
     let collision = Collision {
         tau: 0.68,
@@ -90,7 +135,7 @@ fn main() {
     let all = [[128, 2, 4], [480, 48, 12], [480, 480, 12], [480, 8, 8]];
     if std::env::args().any(|a| a == "spheres") {
         let reps = std::env::var("REPS").ok().and_then(|r| r.parse().ok()).unwrap_or(10);
-        return with_spheres(&collision, reps);
+        return with_spheres(&collision, reps, &leave_out_sets());
     }
     let which: Vec<usize> = std::env::args().skip(1).filter_map(|a| a.parse().ok()).collect();
     for (k, &size) in all.iter().enumerate() {

@@ -4,6 +4,8 @@
 
 mod fields;
 mod kernel;
+#[cfg_attr(not(feature = "leave-out"), allow(dead_code))]
+pub mod leave_out;
 mod row;
 mod row_psm;
 mod stepper;

@@ -24,6 +24,7 @@
 //! the same, so the nodes come out bitwise as node by node.
 
 use super::kernel::{Isa, RowKernel, RowScratch, Sweep, CHUNK, PREFETCH_NODES};
+use super::leave_out::{left_out, part};
 use super::row_psm::{covered_nodes, first_spheres, prefetch_solids, CoveredBits};
 use crate::lattice::bgk::{bgk, lane_moments};
 use crate::lattice::lanes::Lane;
@@ -119,7 +120,7 @@ unsafe fn row<T: Stored, V: Lane>(sweep: &Sweep<T>, y: usize, z: usize, s: &mut 
     let cover_rows = sweep.cover_rows();
     let row_index = z * grid.n[1] + y - 1;
     let mut covers = cover_rows.row(row_index);
-    if kernel.prefetch {
+    if kernel.prefetch && !left_out(part::PREFETCH) {
         prefetch_solids(sweep, row_index);
     }
     // the blocks read each source's run of the row unchecked
@@ -195,7 +196,7 @@ unsafe fn chunk<T: Stored, V: Lane, const WALLS: bool, const PREFETCH: bool>(
     // start earlier and overlap the one before (it writes the same values again)
     let superposition = sweep.collision.solid == SolidOperator::Superposition;
     let first = start + x0;
-    let covered = !covers.is_empty();
+    let covered = !covers.is_empty() && !left_out(part::CHUNKS);
     // the nodes with a first sphere (their blocks add the superposition term)
     let bits = if covered && superposition {
         first_spheres(sweep, s, (y, z), covers, (first, x0), len, V::N)
@@ -204,11 +205,12 @@ unsafe fn chunk<T: Stored, V: Lane, const WALLS: bool, const PREFETCH: bool>(
     };
     let spheres = bits.nodes;
     let pass = Covered { first_sphere: spheres != 0, f: covered && !superposition };
+    let term = !left_out(part::TERM);
     // a block whose nodes are all fluid skips the term (it would add zeros); a macro, not a
     // closure: closures are not inlined into the instruction set's kernels
     macro_rules! block_pass {
         ($at:expr, $n:expr) => {
-            Covered { first_sphere: (spheres >> $at) & ((1 << $n) - 1) != 0, f: pass.f }
+            Covered { first_sphere: term && (spheres >> $at) & ((1 << $n) - 1) != 0, f: pass.f }
         };
     }
     let (data, nx) = (sweep.src, sweep.grid.n[0]);
@@ -254,7 +256,9 @@ unsafe fn chunk<T: Stored, V: Lane, const WALLS: bool, const PREFETCH: bool>(
             block::<T, f64, WALLS, false>(data, sources, place, (s, BlockOut::Scratch), constants, block_pass!(x, 1))
         };
     }
-    let covered_sound = !(pass.first_sphere || pass.f) || covered_nodes(sweep, s, (y, z), covers, bits, (first, x0));
+    let covered_sound = !(pass.first_sphere || pass.f)
+        || left_out(part::LOAD_SUMS)
+        || covered_nodes(sweep, s, (y, z), covers, bits, (first, x0));
 
     // store, but for the blocks that went straight out
     if direct_blocks == (1 << (CHUNK / V::N)) - 1 {

@@ -7,6 +7,7 @@
 //! (`CoverRows`).
 
 use super::kernel::{RowScratch, Sweep, CHUNK};
+use super::leave_out::{left_out, part};
 use crate::lattice::bgk::squared;
 use crate::lattice::{Stored, Q};
 use crate::memory::{prefetch, prefetch_all};
@@ -79,6 +80,9 @@ pub(super) fn first_spheres<T: Stored>(
         bits.shared |= ((cover.count > 1) as u64) << x;
         s.cover[x] = c as u32;
         s.sphere[x] = cover.sphere[0];
+        if left_out(part::SET_UP) {
+            continue;
+        }
         if cover.sphere[0] != current {
             current = cover.sphere[0];
             let sphere = &solids.spheres[current as usize];

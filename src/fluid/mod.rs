@@ -4,7 +4,6 @@
 
 mod fields;
 mod kernel;
-#[cfg_attr(not(feature = "leave-out"), allow(dead_code))]
 pub mod leave_out;
 mod row;
 mod row_psm;

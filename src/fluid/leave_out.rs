@@ -7,7 +7,8 @@
 
 /// The parts, as bits of the set `leave_out` takes.
 pub mod part {
-    /// The loads on the spheres and the shared nodes' further spheres (`covered_nodes`).
+    /// The loads on the spheres and the shared nodes' further spheres (`covered_nodes`; with a
+    /// solid operator other than superposition, the covered nodes' whole collision).
     pub const LOAD_SUMS: u32 = 1;
     /// Each node's first-sphere weight, solid velocity and lever arm (`first_spheres`; the
     /// covered nodes' bits, covers and spheres are still found).

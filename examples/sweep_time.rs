@@ -42,7 +42,7 @@ fn with_spheres(collision: &Collision, reps: usize, sets: &[u32]) {
                     prev = c;
                 }
             }
-            let shared = fluid.solids.covers.iter().filter(|c| c.count > 1).count();
+            let shared = fluid.solids.covers().iter().filter(|c| c.count > 1).count();
             println!("covers in node order: {seq} of {total} follow the previous one; {shared} shared by spheres");
         }
         let empty = SolidField::empty(grid.n_nodes());

@@ -236,11 +236,11 @@ fn the_row_kernel_equals_the_node_by_node_sweep_bitwise() {
             // the same covers added node by node from the last: stored against node order
             let mut added = SolidField::empty(grid.n_nodes());
             for n in (0..grid.n_nodes()).rev() {
-                if let Some(cover) = mapped.cover_of(n).map(|c| mapped.covers[c]) {
+                if let Some(cover) = mapped.cover_of(n).map(|c| mapped.covers()[c]) {
                     (0..cover.count).for_each(|k| added.add(n, cover.sphere[k], cover.eps[k]));
                 }
             }
-            added.spheres = mapped.spheres.clone();
+            added.set_spheres(mapped.spheres());
             for solids in [&mapped, &added] {
                 let mut nodes = fluid.f.clone();
                 let mut ex_nodes = MomentumExchange::default();
@@ -266,7 +266,7 @@ fn the_row_kernel_equals_the_node_by_node_sweep_bitwise() {
                         checked += 1;
                     }
                 }
-                assert!(!solids.covers.is_empty());
+                assert!(!solids.covers().is_empty());
             }
         }
     }
@@ -369,7 +369,7 @@ fn sphere_loads_are_the_momentum_the_fluid_loses() {
         fluid.step(&mut t).unwrap();
     }
     fluid.map(&spheres);
-    assert!(fluid.solids.covers.iter().any(|c| c.count > 1), "no shared node");
+    assert!(fluid.solids.covers().iter().any(|c| c.count > 1), "no shared node");
     let mut src = fluid.f.clone();
     exchange_halo(&grid, &mut src, &mut t).unwrap();
     fluid.step(&mut t).unwrap();

@@ -218,7 +218,7 @@ pub(super) fn add_node_loads(
 ) {
     for k in 0..cover.count {
         let j = cover.sphere[k];
-        loads.add(j, solids.spheres[j as usize].lever(position), momentum[k]);
+        loads.add(j, solids.spheres()[j as usize].lever(position), momentum[k]);
     }
 }
 
@@ -304,7 +304,7 @@ impl<'a, T: Stored> Sweep<'a, T> {
             }
             Some(c) => {
                 let mut momentum = [[0.0; 3]; MAX_COVER];
-                let cover = &self.solids.covers[c];
+                let cover = &self.solids.covers()[c];
                 let position = self.grid.position(x, y, z);
                 let solid_velocity = self.solids.solid_velocities(cover, position);
                 let b_n = psm_collide(

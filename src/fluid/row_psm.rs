@@ -37,7 +37,7 @@ pub(super) fn prefetch_solids<T: Stored>(sweep: &Sweep<T>, row: usize) {
         // in cache costs less than the branch that would skip it, which the CPU mispredicts at
         // each change of sphere); a tombstone's (count 0) names no sphere, and its prefetch of
         // whatever address it makes does not fault
-        let spheres = sweep.solids.spheres.as_ptr() as *const u8;
+        let spheres = sweep.solids.spheres().as_ptr() as *const u8;
         for cover in covers {
             let entry = spheres.wrapping_add(cover.sphere[0] as usize * std::mem::size_of::<LatticeSphere>());
             // its first and last byte: an entry may straddle two lines
@@ -74,7 +74,7 @@ pub(super) fn first_spheres<T: Stored>(
     let [px, py, pz] = sweep.grid.position(x0 + 1, y, z);
     let (mut current, mut cx, mut lyz, mut row) = (u32::MAX, 0.0, [0.0; 2], RowVelocity::default());
     for (n, c) in sweep.cover_rows().in_node_order(covers) {
-        let cover = &solids.covers[c];
+        let cover = &solids.covers()[c];
         let x = n - first;
         bits.nodes |= 1 << x;
         bits.shared |= ((cover.count > 1) as u64) << x;
@@ -85,7 +85,7 @@ pub(super) fn first_spheres<T: Stored>(
         }
         if cover.sphere[0] != current {
             current = cover.sphere[0];
-            let sphere = &solids.spheres[current as usize];
+            let sphere = &solids.spheres()[current as usize];
             let [_, ly, lz] = sphere.lever([0.0, py, pz]);
             (cx, lyz, row) = (sphere.centre[0], [ly, lz], sphere.along_row(ly, lz));
         }
@@ -156,7 +156,7 @@ pub(super) fn covered_nodes<T: Stored>(
             continue;
         }
         // a shared node: its further spheres, in slot order as `psm_collide` adds them
-        let cover = &solids.covers[s.cover[x] as usize];
+        let cover = &solids.covers()[s.cover[x] as usize];
         let position = sweep.grid.position(x0 + x + 1, y, z);
         let velocity = solids.solid_velocities(cover, position);
         let u = [s.u[0][x], s.u[1][x], s.u[2][x]];
@@ -166,7 +166,7 @@ pub(super) fn covered_nodes<T: Stored>(
             let b = weighting(collision.weighting, cover.eps[k], collision.tau);
             let further = add_superposition(b, s.rho[x], (u, u2), velocity[k], &mut post);
             let j = cover.sphere[k];
-            s.loads.add(j, solids.spheres[j as usize].lever(position), further);
+            s.loads.add(j, solids.spheres()[j as usize].lever(position), further);
         }
         for i in 0..Q {
             s.post[i][x] = post[i];

@@ -66,7 +66,7 @@ impl LbFluid {
     /// Put every covered node at equilibrium with the fraction-weighted solid velocity
     /// (start-up: the fluid inside a sphere moves with it).
     pub fn equilibrate_solid_nodes(&mut self) {
-        for (cover, &n) in self.solids.covers.iter().zip(&self.solids.nodes) {
+        for (cover, &n) in self.solids.covers().iter().zip(self.solids.nodes()) {
             if cover.count == 0 {
                 continue; // a tombstone: its node is not covered
             }
@@ -97,7 +97,7 @@ impl LbFluid {
     /// Bytes held on this rank: two population grids, the solid field and the exchange.
     pub fn memory_bytes(&self) -> usize {
         let populations = self.f.bytes() + self.scratch.bytes();
-        let covers = self.solids.covers.capacity() * std::mem::size_of::<crate::psm::Cover>();
+        let covers = self.solids.cover_bytes();
         let nodes = self.grid.n_nodes() * std::mem::size_of::<u32>();
         populations + covers + nodes + self.exchange.bytes()
     }
@@ -105,7 +105,7 @@ impl LbFluid {
     /// Force and torque (lattice units) of the last step on each mapped sphere entry (torque
     /// about the centre it was mapped at).
     pub fn sphere_momentum(&self) -> Vec<SphereMomentum> {
-        let mut out = vec![SphereMomentum::default(); self.solids.spheres.len()];
+        let mut out = vec![SphereMomentum::default(); self.solids.spheres().len()];
         momentum_exchange(&self.exchange, &mut out);
         out
     }

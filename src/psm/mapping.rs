@@ -315,8 +315,7 @@ pub fn map_clipped_spheres(grid: &Grid, spheres: &[LatticeSphere], clips: &[Opti
     field.times = MappingTimes { pass: (passed - start).as_secs_f64(), apply: passed.elapsed().as_secs_f64() };
     field.mapped_at = mapped_at;
     field.from_mapped = true;
-    field.spheres.clear();
-    field.spheres.extend_from_slice(spheres);
+    field.set_spheres(spheres);
 }
 
 /// What the mapping pass asks for ahead of the entry it computes: the old node lists (where
@@ -684,7 +683,7 @@ pub(super) mod tests {
         map_spheres(&grid, &spheres, &mut field);
         let mut stream = crate::random::XorShift::new(99);
         let mut rand = move || stream.next_f64();
-        let (mut patched, mut reordered, mut most_tombstones, mut most_unsorted) = (0, 0, 0, 0);
+        let (mut patched, mut reordered, mut most_tombstones, mut most_unsorted, mut kept) = (0, 0, 0, 0, 0);
         for step in 0..200 {
             // one sphere far enough to change nodes, and every other step a few by 1e-6 (new
             // fractions in place, in covers alone and shared)
@@ -699,6 +698,9 @@ pub(super) mod tests {
             let out_of_order = field.out_of_order();
             map_spheres(&grid, &spheres, &mut field);
             patched += field.patched as usize;
+            // the rows' index of the last step's sweep is kept, also through a patch (and
+            // checked against a fresh one below)
+            kept += (field.patched && field.row_index.get().is_some()) as usize;
             reordered += (field.patched && field.out_of_order() < out_of_order) as usize;
             reference_map_spheres(&grid, &spheres, &mut fresh);
             assert_same_field(&grid, &field, &fresh, spheres.len());
@@ -729,6 +731,7 @@ pub(super) mod tests {
             }
         }
         assert!(patched > 60, "patched {patched} of 200");
+        assert!(kept > 50, "the rows' index kept over {kept} of {patched} patches");
         assert!(reordered > 2, "put in node order {reordered} times after a patch");
         assert!(most_tombstones > 0 && most_unsorted > 0, "tombstones {most_tombstones}, unsorted {most_unsorted}");
     }

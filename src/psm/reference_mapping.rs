@@ -44,6 +44,5 @@ pub fn reference_map_spheres(grid: &Grid, spheres: &[LatticeSphere], field: &mut
         }
     }
     field.cap_fractions();
-    field.spheres.clear();
-    field.spheres.extend_from_slice(spheres);
+    field.set_spheres(spheres);
 }

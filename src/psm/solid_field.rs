@@ -1,6 +1,7 @@
 //! The solid field of one LB step: for every node covered by spheres, which spheres, their
 //! solid fractions and solid velocities. Uncovered nodes take the plain BGK path.
 
+use super::cover_rows::RowIndex;
 use super::LatticeSphere;
 use crate::disjoint::Disjoint;
 use crate::memory::{prefetch, prefetch_all};
@@ -36,14 +37,18 @@ pub struct SolidField {
     /// The covers, one per covered node: the first `sorted` in node order, the rest (patched in
     /// since) in any order. A cover of the sorted run whose node lost its last sphere stays as
     /// a tombstone (count 0, no node points to it), so the run stays in node order.
-    pub covers: Vec<Cover>,
+    pub(super) covers: Vec<Cover>,
     /// Node index of each cover.
-    pub nodes: Vec<usize>,
+    pub(super) nodes: Vec<usize>,
     /// For each sphere entry, the (cover, slot) pairs it occupies, in node order (the order in
     /// which the momentum sums add its nodes' loads).
-    pub sphere_slots: Vec<Vec<(u32, u8)>>,
+    pub(super) sphere_slots: Vec<Vec<(u32, u8)>>,
     /// The mapped spheres; the solid velocity of a node is computed from them where needed.
-    pub spheres: Vec<LatticeSphere>,
+    pub(super) spheres: Vec<LatticeSphere>,
+    /// Where each row's covers are (`CoverRows`): built by the first sweep after the field was
+    /// assembled, ordered or added to, which drop it (`covers_moved`); kept while fractions
+    /// change in place, and brought up to date by `patch` (the later covers' ranges only).
+    pub(super) row_index: std::sync::OnceLock<RowIndex>,
     /// Each sphere entry's (node, eps) in lattice order, as last computed (kept buffers).
     pub(super) mapped: Vec<Vec<(usize, f64)>>,
     /// Each entry's sphere (centre, radius) where its nodes were last computed.
@@ -87,6 +92,7 @@ impl SolidField {
             nodes: Vec::new(),
             sphere_slots: Vec::new(),
             spheres: Vec::new(),
+            row_index: std::sync::OnceLock::new(),
             mapped: Vec::new(),
             mapped_at: Vec::new(),
             from_mapped: false,
@@ -105,6 +111,7 @@ impl SolidField {
     }
 
     pub fn clear(&mut self) {
+        self.covers_moved();
         for &n in &self.nodes {
             self.node_cover[n] = NONE;
         }
@@ -161,8 +168,46 @@ impl SolidField {
         u
     }
 
+    /// The covers, one per covered node (tombstones, count 0, among them: `nodes`).
+    #[inline(always)]
+    pub fn covers(&self) -> &[Cover] {
+        &self.covers
+    }
+
+    /// The node of each cover.
+    #[inline(always)]
+    pub fn nodes(&self) -> &[usize] {
+        &self.nodes
+    }
+
+    /// The mapped sphere entries (owned + ghost order of the coupling call).
+    #[inline(always)]
+    pub fn spheres(&self) -> &[LatticeSphere] {
+        &self.spheres
+    }
+
+    /// Set the sphere entries whose solid velocities the covers' nodes take (a mapping sets
+    /// its spheres; a field built with `add` needs them set).
+    pub fn set_spheres(&mut self, spheres: &[LatticeSphere]) {
+        self.spheres.clear();
+        self.spheres.extend_from_slice(spheres);
+    }
+
+    /// Bytes the covers take.
+    pub fn cover_bytes(&self) -> usize {
+        self.covers.capacity() * std::mem::size_of::<Cover>()
+    }
+
+    /// Drop the rows' index of the covers (`row_index`): a cover is about to be added, removed
+    /// or moved.
+    #[inline]
+    fn covers_moved(&mut self) {
+        self.row_index.take();
+    }
+
     /// Add sphere `sphere` with fraction `eps` to node `node`.
     pub fn add(&mut self, node: usize, sphere: u32, eps: f64) {
+        self.covers_moved();
         self.from_mapped = false;
         let c = match self.cover_of(node) {
             Some(c) => c,
@@ -321,6 +366,9 @@ impl SolidField {
     /// touched cover holds or would hold MAX_COVER entries (where `assemble` may leave some out):
     /// the field is then half patched and must be assembled again.
     pub(super) fn patch(&mut self, changed: &[usize]) -> bool {
+        // the sorted run's nodes stay (tombstones keep theirs): its ranges in the rows' index
+        // hold, the later covers' are found again below
+        let index = self.row_index.take();
         let Some(touched) = self.move_entries(changed) else { return false };
         let Some(holes) = self.refresh_covers(&touched, changed) else { return false };
         for (i, &j) in changed.iter().enumerate() {
@@ -342,6 +390,10 @@ impl SolidField {
         self.unsorted.extend(self.sorted as u32..self.covers.len() as u32);
         let nodes = &self.nodes;
         self.unsorted.sort_unstable_by_key(|&c| nodes[c as usize]);
+        if let Some(mut index) = index {
+            index.later_moved(self);
+            let _ = self.row_index.set(index);
+        }
         true
     }
 
@@ -525,6 +577,7 @@ impl SolidField {
     /// them as one stream: each cover moves to its node's rank among the covered nodes, and the
     /// slots follow. Nothing else changes.
     pub(super) fn order_by_node(&mut self) {
+        self.covers_moved();
         let total = number_in_node_order(&mut self.node_cover);
         assert_eq!(total, self.covered_nodes(), "every cover but the tombstones has its own node");
         let (mut covers, mut nodes) = std::mem::take(&mut self.spare);
@@ -571,6 +624,7 @@ impl SolidField {
     /// nodes reports the pair, and those nodes are assembled serially, entry by entry in order.
     /// The covers come in node order.
     pub(super) fn assemble(&mut self, mapped: Vec<Vec<(usize, f64)>>) {
+        self.covers_moved();
         self.assemblies += 1;
         let n_entries = mapped.len();
         self.shared.resize_with(n_entries.max(self.shared.len()), Vec::new);

@@ -2,6 +2,7 @@
 //! units; `units.rs` converts them). The sweep sums each row's covered nodes onto the spheres
 //! they cover as it goes (`RowLoads`); the totals then add the rows, in row order.
 
+use crate::memory::prefetch_all;
 use std::ops::{Mul, Sub};
 
 /// Force and torque on one sphere entry in lattice units (torque about its centre).
@@ -126,7 +127,12 @@ pub fn momentum_exchange(exchange: &MomentumExchange, out: &mut [SphereMomentum]
     let mut later = vec![SphereMomentum::default(); out.len()];
     let sum = |rows: &[RowLoads], out: &mut [SphereMomentum]| {
         out.fill(SphereMomentum::default());
-        for row in rows {
+        for (i, row) in rows.iter().enumerate() {
+            // each row's list is its own allocation, last written during the sweep (most of
+            // them out of the caches by its end): ask for the lists a few rows ahead
+            if let Some(next) = rows.get(i + SUM_AHEAD) {
+                prefetch_all(&next.0);
+            }
             for e in &row.0 {
                 out[e.sphere as usize].add(e.load.force, e.load.torque);
             }
@@ -143,6 +149,12 @@ pub fn momentum_exchange(exchange: &MomentumExchange, out: &mut [SphereMomentum]
         o.add(l.force, l.torque);
     }
 }
+
+/// How many rows ahead `momentum_exchange` asks for a row's loads: after a paper-size sweep
+/// (480 x 480 x 12, 7334 spheres) the sums took 0.47-1.31 ms asking 2, 4 or 8 rows ahead
+/// against 0.71-2.17 ms without (`sweep_time spheres`, a temporary build alternating the
+/// four, 1 and 2 threads, 2026-12-25); 4 is in the middle.
+const SUM_AHEAD: usize = 4;
 
 /// The first row of the second part: where the loads of the rows before reach half of all.
 fn halfway(rows: &[RowLoads]) -> usize {

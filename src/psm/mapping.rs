@@ -698,8 +698,8 @@ pub(super) mod tests {
             let out_of_order = field.out_of_order();
             map_spheres(&grid, &spheres, &mut field);
             patched += field.patched as usize;
-            // the rows' index of the last step's sweep is kept, also through a patch (and
-            // checked against a fresh one below)
+            // the rows' index that the last step's check built (as a sweep would) is kept
+            // through a patch, and checked against a fresh one below
             kept += (field.patched && field.row_index.get().is_some()) as usize;
             reordered += (field.patched && field.out_of_order() < out_of_order) as usize;
             reference_map_spheres(&grid, &spheres, &mut fresh);

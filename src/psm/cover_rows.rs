@@ -42,8 +42,7 @@ impl RowIndex {
     pub(super) fn new(grid: &Grid, field: &SolidField) -> RowIndex {
         let rows = vec![RowCovers::default(); grid.n[1] * grid.n[2]];
         let mut index = RowIndex { grid: grid.clone(), later: None, rows };
-        let nodes = &field.nodes;
-        row_ranges(grid, field.sorted, |k| nodes[k], &mut index.rows, |r| &mut r.run);
+        row_ranges(grid, &field.nodes[..field.sorted], |&n| n, &mut index.rows, |r| &mut r.run);
         index.later_moved(field);
         index
     }
@@ -59,42 +58,32 @@ impl RowIndex {
             list
         });
         let later = self.later.as_deref().unwrap_or(&field.unsorted);
-        row_ranges(&self.grid, later.len(), |k| field.nodes[later[k] as usize], &mut self.rows, |r| &mut r.later);
+        row_ranges(&self.grid, later, |&c| field.nodes[c as usize], &mut self.rows, |r| &mut r.later);
     }
 }
 
-/// For every interior row, the range of a list of covers in node order (`node(k)`: the node
-/// of its k-th, `len` of them) on the row's interior nodes, as `range(row)`; plane by plane, in
-/// parallel where built so. The halo nodes between rows are never covered by a mapping, but
-/// may be by `SolidField::add`: they are skipped.
-fn row_ranges(
+/// For every interior row, the range of `list` (covers in node order, `node` of each) on the
+/// row's interior nodes, as `range(row)`; plane by plane, in parallel where built so. The halo
+/// nodes between rows are never covered by a mapping, but may be by `SolidField::add`: they are
+/// skipped.
+fn row_ranges<T: Sync>(
     grid: &Grid,
-    len: usize,
-    node: impl Fn(usize) -> usize + Sync,
+    list: &[T],
+    node: impl Fn(&T) -> usize + Sync,
     rows: &mut [RowCovers],
     range: fn(&mut RowCovers) -> &mut Range<usize>,
 ) {
-    let (nx, ny) = (grid.n[0], grid.n[1]);
+    let (nx, ny, len) = (grid.n[0], grid.n[1], list.len());
     let plane = |z: usize, rows: &mut [RowCovers]| {
         let first = grid.index(1, 1, z);
-        // the first of the plane's: binary search
-        let (mut lo, mut hi) = (0, len);
-        while lo < hi {
-            let mid = lo + (hi - lo) / 2;
-            if node(mid) < first {
-                lo = mid + 1;
-            } else {
-                hi = mid;
-            }
-        }
-        let mut p = lo;
+        let mut p = list.partition_point(|t| node(t) < first);
         for (y, row) in (1..=ny).zip(rows) {
             let (start, end) = (grid.index(1, y, z), grid.index(1, y, z) + nx);
-            while p < len && node(p) < start {
+            while p < len && node(&list[p]) < start {
                 p += 1;
             }
             let from = p;
-            while p < len && node(p) < end {
+            while p < len && node(&list[p]) < end {
                 p += 1;
             }
             *range(row) = from..p;

@@ -3,6 +3,8 @@
 //!
 //!   RAYON_NUM_THREADS=1 cargo run --release --example sweep_time
 //!   REPS=10 cargo run --release --example sweep_time -- spheres     (the paper's spheres)
+//!   CHAINS=1 (`spheres` only): chains of touching spheres instead (`workload::touching_chains`,
+//!     a gel's contacts: many nodes shared by two spheres)
 //!   FAST=1: only the kernel of paper-size lattices (streaming stores and prefetching)
 //!   LEAVE_OUT=0,1,3 (with `--features leave-out`, `spheres` only): beside each rep's sweeps, one
 //!     that leaves out each set of parts (bits of `lbspinner::fluid::leave_out::part`), in turn;
@@ -10,8 +12,8 @@
 
 #[path = "../tests/workload/mod.rs"]
 mod workload;
-use lbspinner::fluid::{stream_collide_with, Collision, Isa, LbFluid, RowKernel};
-use lbspinner::lattice::{Grid, Populations, Precision, ZBoundary};
+use lbspinner::fluid::{stream_collide_with, Collision, LbFluid, RowKernel};
+use lbspinner::lattice::{Arithmetic, Grid, Populations, Precision, ZBoundary};
 use lbspinner::psm::{SolidOperator, Weighting};
 use std::time::Instant;
 
@@ -23,7 +25,11 @@ fn with_spheres(collision: &Collision, reps: usize, sets: &[u32]) {
     use lbspinner::psm::{MomentumExchange, SolidField};
     let size = [480, 480, 12];
     let grid = Grid::single(size, ZBoundary::Walls { top_velocity: [0.0; 2] });
-    let mut spheres = workload::random_monolayer(size[0], size[1], 2.0, 0.4, 12345);
+    let mut spheres = if std::env::var("CHAINS").is_ok_and(|v| v == "1") {
+        workload::touching_chains(size[0], size[1], 2.0, 12345)
+    } else {
+        workload::random_monolayer(size[0], size[1], 2.0, 0.4, 12345)
+    };
     for s in &mut spheres {
         s.omega = [0.0, 0.0, 1e-3];
     }
@@ -48,7 +54,10 @@ fn with_spheres(collision: &Collision, reps: usize, sets: &[u32]) {
         let empty = SolidField::empty(grid.n_nodes());
         let (mut a, mut b) = (Populations::at_rest(&grid, 1.0, precision), Populations::at_rest(&grid, 1.0, precision));
         let kernel = RowKernel::for_populations(a.bytes());
+        // single precision in f32 arithmetic too, in turn with f64's
+        let f32_kernel = RowKernel { arithmetic: Arithmetic::Single, ..kernel };
         let mut best = [f64::INFINITY; 2];
+        let mut f32_best = [f64::INFINITY; 2];
         let mut exchanges = [MomentumExchange::default(), MomentumExchange::default()];
         let mut set_best = vec![f64::INFINITY; sets.len()];
         let mut set_exchanges: Vec<MomentumExchange> = sets.iter().map(|_| MomentumExchange::default()).collect();
@@ -58,6 +67,13 @@ fn with_spheres(collision: &Collision, reps: usize, sets: &[u32]) {
                 stream_collide_with(Some(kernel), &grid, collision, &a, &mut b, solids, &mut exchanges[k]);
                 best[k] = best[k].min(t.elapsed().as_secs_f64());
                 std::mem::swap(&mut a, &mut b);
+                if precision == Precision::Single {
+                    let t = Instant::now();
+                    let mut exchange = MomentumExchange::default();
+                    stream_collide_with(Some(f32_kernel), &grid, collision, &a, &mut b, solids, &mut exchange);
+                    f32_best[k] = f32_best[k].min(t.elapsed().as_secs_f64());
+                    std::mem::swap(&mut a, &mut b);
+                }
             }
             for (k, &set) in sets.iter().enumerate() {
                 leave_out(set);
@@ -97,6 +113,14 @@ fn with_spheres(collision: &Collision, reps: usize, sets: &[u32]) {
             (best[1] - best[0]) / covered * 1e9,
             rayon::current_num_threads()
         );
+        if precision == Precision::Single {
+            println!(
+                "{size:?} Single spheres in f32 arithmetic: plain {:.1} ms, with {covered} covered nodes {:.1} ms: {:.1} ns per covered node over the plain sweep",
+                f32_best[0] * 1e3,
+                f32_best[1] * 1e3,
+                (f32_best[1] - f32_best[0]) / covered * 1e9,
+            );
+        }
     }
 }
 
@@ -157,7 +181,7 @@ fn main() {
                 &[(false, false), (true, false), (true, true)]
             };
             for &(streaming, prefetch) in kernels {
-                let kernel = RowKernel { isa: Isa::detect(), streaming, prefetch };
+                let kernel = RowKernel { streaming, prefetch, ..RowKernel::for_populations(0) };
                 let mut best = f64::INFINITY;
                 for _ in 0..reps.max(3) {
                     let t = Instant::now();

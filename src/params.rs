@@ -6,7 +6,7 @@
 
 use crate::error::{fmt_g, Error, Result};
 use crate::fix_error;
-use crate::lattice::Precision;
+use crate::lattice::{Arithmetic, Precision};
 use std::collections::HashSet;
 
 /// How the spheres' hydrodynamic force and torque are computed.
@@ -88,9 +88,16 @@ pub struct FixParams {
     /// `model lb|drag gamma gamma_r`: hydrodynamic model. Default lb.
     pub model: Model,
     /// `precision double|single`: storage of the populations. Single stores f_i - w_i as f32
-    /// (half the memory traffic of the sweep; every computation stays in double); its effect
+    /// (half the memory traffic of the sweep; every computation stays in double unless `arithmetic single`); its effect
     /// on alpha, drag, Poiseuille flow and mass drift is in docs/RESULTS.md. Default double.
     pub precision: Precision,
+    /// `arithmetic double|single`: how the sweep computes single-precision populations. Double
+    /// widens each stored value and computes in f64; single computes in f32, twice the nodes per
+    /// vector (the sweep of the paper's problem 10-30% faster), with the density's deviation
+    /// kept apart so that the small deviations keep their digits. Single needs `precision
+    /// single` and `solid superposition`; its effect on Couette flow, alpha, drag and mass
+    /// drift is in docs/RESULTS.md. Default double.
+    pub arithmetic: Arithmetic,
     /// `map_tolerance T`: how far a sphere may move (along each axis, in lattice spacings dx)
     /// from where its solid fractions were computed before they are computed again, 0 to 0.5.
     /// Default 0: every sphere that moved at all is mapped again, and the fluid is the same to
@@ -127,6 +134,7 @@ impl Default for FixParams {
             stiffness: None,
             model: Model::LatticeBoltzmann,
             precision: Precision::Double,
+            arithmetic: Arithmetic::Double,
             map_tolerance: 0.0,
             held_loads: HeldLoads::Whole,
         }
@@ -197,6 +205,7 @@ pub const KEYWORDS: &[Keyword] = &[
     lb("vtk", 2, "N prefix", "off"),
     kw("stiffness", 1, "K (force/length) > 0", "unset"),
     lb("precision", 1, "`double` or `single`", "double"),
+    lb("arithmetic", 1, "`double`, or `single` with `precision single`", "double"),
     lb("map_tolerance", 1, "T (lattice spacings), 0 to 0.5", "0"),
     lb("held_loads", 1, "`whole`, or `partial` with optional `Px Py` (integers >= 1)", "whole"),
     kw("model", 1, "`lb` or `drag gamma gamma_r`", "lb"),
@@ -351,6 +360,16 @@ impl FixParams {
                 return Err(fix_error!("keyword {} applies to model lb only, not to model drag", spec.name));
             }
         }
+        if p.arithmetic == Arithmetic::Single {
+            if p.precision != Precision::Single {
+                return Err(fix_error!("arithmetic single needs precision single (f32 arithmetic of f32 storage)"));
+            }
+            if p.solid != SolidOperator::Superposition {
+                return Err(fix_error!(
+                    "arithmetic single needs solid superposition (nebb collides each covered node in f64)"
+                ));
+            }
+        }
         if let (Some([inner, outer]), Some([sliding, rotation])) = (p.lubrication, p.lubrication_tangential) {
             for (what, h) in [("sliding", sliding), ("rotation", rotation)] {
                 if h <= inner || h > outer {
@@ -431,6 +450,9 @@ impl FixParams {
             "precision" => {
                 self.precision = choice(key, v[0], [("double", Precision::Double), ("single", Precision::Single)])?
             }
+            "arithmetic" => {
+                self.arithmetic = choice(key, v[0], [("double", Arithmetic::Double), ("single", Arithmetic::Single)])?
+            }
             "held_loads" => self.held_loads = held_loads_of(v)?,
             _ => unreachable!("keyword {key} is in KEYWORDS"),
         }
@@ -488,6 +510,9 @@ mod tests {
         assert_eq!(p.model, Model::LatticeBoltzmann);
         assert_eq!(p.precision, Precision::Double);
         assert_eq!(parse(&format!("{BASE} precision single")).unwrap().precision, Precision::Single);
+        assert_eq!(p.arithmetic, Arithmetic::Double);
+        let fast = parse(&format!("{BASE} precision single arithmetic single")).unwrap();
+        assert_eq!((fast.precision, fast.arithmetic), (Precision::Single, Arithmetic::Single));
         assert_eq!(p.map_tolerance, 0.0);
         assert!((p.kinematic_viscosity() - 0.1).abs() < 1e-15);
         assert_eq!(parse(&format!("{BASE} map_tolerance 0.05")).unwrap().map_tolerance, 0.05);
@@ -554,6 +579,13 @@ mod tests {
             (&format!("{BASE} weighting foo"), "weighting must be nt or eps"),
             (&format!("{BASE} precision half"), "precision must be double or single, got half"),
             (&format!("{BASE} model drag 1 0 precision single"), "precision applies to model lb only"),
+            (&format!("{BASE} arithmetic half"), "arithmetic must be double or single, got half"),
+            (&format!("{BASE} arithmetic single"), "arithmetic single needs precision single"),
+            (
+                &format!("{BASE} precision single arithmetic single solid nebb"),
+                "arithmetic single needs solid superposition",
+            ),
+            (&format!("{BASE} model drag 1 0 arithmetic double"), "arithmetic applies to model lb only"),
             (&format!("{BASE} model foo"), "model must be lb or drag"),
             (&format!("{BASE} model drag -1 0"), "model drag gamma must be a number >= 0"),
             (&format!("{BASE} model drag 1 0 solid nebb"), "solid applies to model lb only"),

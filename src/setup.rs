@@ -275,6 +275,11 @@ fn storage_rows(params: &FixParams, t: &mut Rows) -> Option<String> {
         crate::lattice::Precision::Single => "single (f_i - w_i as f32; keyword precision)",
     };
     t.row("population storage", storage.into());
+    let arithmetic = match params.arithmetic {
+        crate::lattice::Arithmetic::Double => "double (keyword arithmetic)",
+        crate::lattice::Arithmetic::Single => "single: f32, 2x the nodes per vector (keyword arithmetic)",
+    };
+    t.row("sweep arithmetic", arithmetic.into());
     let held = match params.held_loads {
         HeldLoads::Whole => "whole (keyword held_loads)".to_string(),
         HeldLoads::Partial(None) => "partial: the ranks' sub-domains (keyword held_loads)".to_string(),

@@ -197,7 +197,7 @@ fn threads_do_not_change_the_results() {
 #[test]
 fn the_row_kernel_equals_the_node_by_node_sweep_bitwise() {
     use lbspinner::fluid::{stream_collide_with, Isa, RowKernel};
-    use lbspinner::lattice::{Precision, Q};
+    use lbspinner::lattice::{Arithmetic, Precision, Q};
     use lbspinner::psm::{map_spheres, MomentumExchange, SolidField};
     let spheres = [
         LatticeSphere { centre: [4.3, 5.1, 2.0], radius: 2.0, velocity: [0.01, 0.0, 0.0], omega: [0.0, 0.0, -0.004] },
@@ -247,7 +247,7 @@ fn the_row_kernel_equals_the_node_by_node_sweep_bitwise() {
                 assert!(stream_collide_with(None, &grid, &c, &fluid.f, &mut nodes, solids, &mut ex_nodes).is_none());
                 for isa in Isa::available() {
                     for (streaming, prefetch) in [(false, false), (true, false), (true, true)] {
-                        let kernel = RowKernel { isa, streaming, prefetch };
+                        let kernel = RowKernel { isa, streaming, prefetch, arithmetic: Arithmetic::Double };
                         let mut rows = fluid.f.clone();
                         let mut ex_rows = MomentumExchange::default();
                         let sweep =
@@ -410,4 +410,125 @@ fn sphere_loads_are_the_momentum_the_fluid_loses() {
         assert!((force[d] - lost[d]).abs() < 1e-10 * scale, "force {d}: {} vs {}", force[d], lost[d]);
         assert!((moment[d] - lost_moment[d]).abs() < 1e-8 * scale, "moment {d}: {} vs {}", moment[d], lost_moment[d]);
     }
+}
+
+/// In f32 arithmetic (`arithmetic single`) the row kernel gives bitwise the same populations and
+/// momentum exchange on every instruction set this CPU has (16, 8 and 4 nodes per vector, and
+/// one node at a row's end), with and without streaming stores, for spinning, moving spheres
+/// sharing nodes, a moving top wall or periodic z, from a disturbed state; and stays within
+/// f32's rounding of the f64 node-by-node sweep: each stored deviation f_i - w_i within
+/// 2e-6 of the largest (measured 1.4e-7 and 1.8e-7, 2026-12-25), each load within 1e-5 of the
+/// largest.
+#[test]
+fn the_f32_row_kernel_agrees_on_every_width_and_with_f64_to_its_rounding() {
+    use lbspinner::fluid::{stream_collide_with, Isa, RowKernel};
+    use lbspinner::lattice::{Arithmetic, Precision, Q};
+    use lbspinner::psm::MomentumExchange;
+    let spheres = [
+        LatticeSphere { centre: [4.3, 5.1, 2.0], radius: 2.0, velocity: [0.01, 0.0, 0.0], omega: [0.0, 0.0, -0.004] },
+        LatticeSphere { centre: [150.5, 12.9, 9.0], radius: 2.0, velocity: [0.0; 3], omega: [0.0, 0.002, 0.0] },
+        LatticeSphere { centre: [70.0, 3.0, 6.0], radius: 2.0, velocity: [0.003; 3], omega: [0.0, 0.0, 0.002] },
+        LatticeSphere { centre: [73.9, 3.3, 6.2], radius: 2.0, velocity: [-0.002, 0.0, 0.0], omega: [0.0, 0.001, 0.0] },
+    ];
+    let widths = Isa::available();
+    if widths.len() < 3 {
+        eprintln!("the_f32_row_kernel_agrees_on_every_width...: only {widths:?} on this CPU; the other widths are not checked");
+    }
+    let mut checked = 0;
+    for boundary in [walls([0.01, -0.004]), ZBoundary::Periodic] {
+        let grid = Grid::single([151, 14, 12], boundary);
+        let mut c = collision(0.68, [0.0; 3]);
+        c.weighting = Weighting::SolidFraction;
+        let mut fluid = LbFluid::with_precision(grid.clone(), c, Precision::Single);
+        fluid.set_arithmetic(Arithmetic::Single).unwrap();
+        let mut t = LocalTransport;
+        for _ in 0..20 {
+            fluid.map(&spheres);
+            fluid.step(&mut t).unwrap();
+        }
+        lbspinner::decomposition::exchange_halo(&fluid.grid, &mut fluid.f, &mut t).unwrap();
+        let mut nodes = fluid.f.clone();
+        let mut ex_nodes = MomentumExchange::default();
+        assert!(stream_collide_with(None, &grid, &c, &fluid.f, &mut nodes, &fluid.solids, &mut ex_nodes).is_none());
+        let mut first: Option<(lbspinner::lattice::Populations, MomentumExchange)> = None;
+        for &isa in &widths {
+            for (streaming, prefetch) in [(false, false), (true, true)] {
+                let kernel = RowKernel { isa, streaming, prefetch, arithmetic: Arithmetic::Single };
+                let mut rows = fluid.f.clone();
+                let mut ex_rows = MomentumExchange::default();
+                let sweep =
+                    stream_collide_with(Some(kernel), &grid, &c, &fluid.f, &mut rows, &fluid.solids, &mut ex_rows);
+                assert!(sweep.is_none());
+                match &first {
+                    None => {
+                        // against the f64 sweep: to f32's rounding
+                        let mut largest = 0.0f64;
+                        let mut worst = 0.0f64;
+                        for (_, _, _, n) in grid.interior() {
+                            for i in 0..Q {
+                                largest = largest.max(nodes.raw(i, n).abs());
+                                worst = worst.max((rows.raw(i, n) - nodes.raw(i, n)).abs());
+                            }
+                        }
+                        println!("{boundary:?}: f32 against f64, largest deviation {largest:.3e}, worst difference {:.2e} of it", worst / largest);
+                        assert!(largest > 1e-4 && worst < 2e-6 * largest, "{boundary:?}: {worst:.3e} of {largest:.3e}");
+                        let load = |e: &MomentumExchange| -> Vec<f64> {
+                            e.rows
+                                .iter()
+                                .flat_map(|r| r.0.iter().flat_map(|l| l.load.force.into_iter().chain(l.load.torque)))
+                                .collect()
+                        };
+                        let (a, b) = (load(&ex_rows), load(&ex_nodes));
+                        assert_eq!(a.len(), b.len(), "{boundary:?}: the same loads' entries");
+                        let scale = b.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+                        let off = a.iter().zip(&b).fold(0.0f64, |m, (x, y)| m.max((x - y).abs()));
+                        assert!(scale > 0.0 && off < 1e-5 * scale, "{boundary:?}: loads {off:.3e} of {scale:.3e}");
+                        first = Some((rows, ex_rows));
+                    }
+                    Some((f0, e0)) => {
+                        for (_, _, _, n) in grid.interior() {
+                            for i in 0..Q {
+                                assert_eq!(
+                                    rows.raw(i, n).to_bits(),
+                                    f0.raw(i, n).to_bits(),
+                                    "{kernel:?}: node {n}, direction {i}"
+                                );
+                            }
+                        }
+                        assert_eq!(&ex_rows, e0, "{kernel:?}: momentum exchange");
+                        checked += 1;
+                    }
+                }
+            }
+        }
+    }
+    assert_eq!(checked, 2 * (2 * widths.len() - 1));
+}
+
+/// f32 arithmetic is refused where it would not be used throughout: double-precision storage,
+/// the NEBB solid operator (its covered nodes collide one by one, in f64), a body force (the
+/// sweep then goes node by node).
+#[test]
+fn f32_arithmetic_needs_single_storage_and_the_row_kernel() {
+    use lbspinner::lattice::{Arithmetic, Precision};
+    let grid = Grid::single([8, 8, 6], walls([0.0; 2]));
+    let cases = [
+        (Precision::Double, collision(0.7, [0.0; 3]), "needs precision single"),
+        (
+            Precision::Single,
+            Collision { solid: SolidOperator::NonEquilibriumBounceBack, ..collision(0.7, [0.0; 3]) },
+            "needs solid superposition",
+        ),
+        (Precision::Single, collision(0.7, [1e-6, 0.0, 0.0]), "has no body force"),
+    ];
+    for (precision, c, message) in cases {
+        let mut fluid = LbFluid::with_precision(grid.clone(), c, precision);
+        let err = fluid.set_arithmetic(Arithmetic::Single).unwrap_err().to_string();
+        assert!(err.contains(message), "{err}");
+        assert_eq!(fluid.arithmetic(), Arithmetic::Double);
+        fluid.set_arithmetic(Arithmetic::Double).unwrap();
+    }
+    let mut fluid = LbFluid::with_precision(grid, collision(0.7, [0.0; 3]), Precision::Single);
+    fluid.set_arithmetic(Arithmetic::Single).unwrap();
+    assert_eq!(fluid.arithmetic(), Arithmetic::Single);
 }

@@ -208,13 +208,21 @@ fn restarted_run_continues_exactly() {
     }
 }
 
-/// `precision single`: 1 and 2 ranks (split along x) give the same trajectories to 1e-10 and
-/// the same fluid mass, and a restart written and read on 1 rank continues exactly, as in
-/// double precision (the stored f_i - w_i travel through the halo and the restart file as
-/// they are).
+/// `precision single`, swept in f64 and in f32 (`arithmetic single`): 1 and 2 ranks (split
+/// along x) give the same trajectories to 1e-10 and the same fluid mass, and a restart written
+/// and read on 1 rank continues exactly, as in double precision (the stored f_i - w_i travel
+/// through the halo and the restart file as they are; in f32 every node's update is the same
+/// whatever its place in a row's vectors).
 #[test]
 fn single_precision_keeps_the_rank_and_restart_equalities() {
-    let single = |input: String| input.replace("nevery 10 torque", "nevery 10 precision single torque");
+    for arithmetic in ["double", "single"] {
+        single_precision_equalities(arithmetic);
+    }
+}
+
+fn single_precision_equalities(arithmetic: &str) {
+    let keywords = format!("nevery 10 precision single arithmetic {arithmetic} torque");
+    let single = |input: String| input.replace("nevery 10 torque", &keywords);
     let atoms = [[0.3, 3.0], [2.9, 1.2], [3.1, 4.6], [4.4, 2.8]];
     let mut spec = String::new();
     let mut cols = String::from("thermo_style custom step f_hydro[9]");
@@ -226,15 +234,22 @@ fn single_precision_keeps_the_rank_and_restart_equalities() {
     }
     spec.push_str(&cols);
     spec.push_str("\nthermo 300");
-    let one = run_lammps(&scratch("single_ranks1"), 0, &single(lb_input(6.0, &atoms, -0.41, "", &spec, 600)), &[]);
+    let one = run_lammps(
+        &scratch(&format!("single_{arithmetic}_ranks1")),
+        0,
+        &single(lb_input(6.0, &atoms, -0.41, "", &spec, 600)),
+        &[],
+    );
     let two = run_lammps(
-        &scratch("single_ranks2"),
+        &scratch(&format!("single_{arithmetic}_ranks2")),
         2,
         &single(lb_input(6.0, &atoms, -0.41, "processors 2 1 1", &spec, 600)),
         &[],
     );
     assert!(one.ok && two.ok, "{}\n{}", one.text, two.text);
     assert!(one.log.contains("single (f_i - w_i as f32"), "the setup table names the storage");
+    let named = if arithmetic == "single" { "single: f32" } else { "double (keyword arithmetic)" };
+    assert!(one.log.contains(named), "the setup table names the arithmetic {arithmetic}");
     let (a, b) = (thermo(&one.log), thermo(&two.log));
     assert_eq!((a.len(), b.len()), (3, 3));
     for (p, q) in a.iter().zip(&b) {
@@ -246,14 +261,14 @@ fn single_precision_keeps_the_rank_and_restart_equalities() {
     }
     assert!(a[2][4].abs() > 1e-2, "sphere 1 spun up");
 
-    let dir = scratch("single_restart");
+    let dir = scratch(&format!("single_{arithmetic}_restart"));
     let first = single(lb_input(6.0, &atoms, -0.41, "", &spec, 300)) + "write_restart state.restart\n";
     let run1 = run_lammps(&dir, 0, &first, &[]);
     assert!(run1.ok, "{}", run1.text);
     let second = format!(
         "read_restart state.restart\ncomm_modify vel yes cutoff 1.5\npair_style zero 1.0\npair_coeff * *\n\
          fix nve all nve/sphere\n\
-         fix hydro all lb/spinner dx 0.25 density 1.0 viscosity 1.0 nevery 10 precision single torque 0 0 -0.41\n\
+         fix hydro all lb/spinner dx 0.25 density 1.0 viscosity 1.0 {keywords} 0 0 -0.41\n\
          fix plane all setforce NULL NULL 0.0\ncompute omz all property/atom omegaz\n{spec}\n\
          thermo_modify format float %.17g\ntimestep 0.000375\nrun 300\n"
     );

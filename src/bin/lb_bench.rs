@@ -17,7 +17,7 @@
 mod workload;
 use lbspinner::decomposition::LocalTransport;
 use lbspinner::fluid::{Collision, LbFluid, PREFETCH_NODES};
-use lbspinner::lattice::{Grid, Precision, ZBoundary};
+use lbspinner::lattice::{Arithmetic, Grid, Precision, ZBoundary};
 use lbspinner::memory::{fence, prefetch};
 use lbspinner::psm::LatticeSphere;
 use lbspinner::psm::{SolidOperator, Weighting};
@@ -158,7 +158,7 @@ fn kernel_variants(grid: &Grid, collision: &Collision, steps: usize, meter: &mut
         let (mut a, mut b) = (Populations::at_rest(grid, 1.0, precision), Populations::at_rest(grid, 1.0, precision));
         for isa in Isa::available() {
             for (streaming, prefetch) in [(false, false), (true, false), (true, true)] {
-                let kernel = RowKernel { isa, streaming, prefetch };
+                let kernel = RowKernel { isa, streaming, prefetch, arithmetic: Arithmetic::Double };
                 let bw = meter.now();
                 let mut best = f64::INFINITY;
                 for _ in 0..steps {
@@ -339,23 +339,31 @@ fn reference_sweep(grid: &Grid, collision: &Collision, steps: usize, bw: f64) {
 }
 
 /// The solver's LB step, fluid only and with `spheres` (each moved 1e-3 dx along x per step,
-/// so each is mapped again), in both precisions: (precision, seconds per LB step with the
-/// spheres, of them mapping).
+/// so each is mapped again), in both precisions, and single precision in f32 arithmetic:
+/// (storage and arithmetic, seconds per LB step with the spheres, of them mapping).
 fn lb_steps(
     grid: &Grid,
     collision: &Collision,
     spheres: &[LatticeSphere],
     steps: usize,
     meter: &mut CopyMeter,
-) -> Vec<(Precision, f64, f64)> {
+) -> Vec<(String, f64, f64)> {
     let nodes = grid.n_interior() as f64;
     let collision = *collision;
     let mut lb_step_with_spheres = Vec::new();
-    for (precision, bytes) in [(Precision::Double, 304.0), (Precision::Single, 152.0)] {
+    let cases = [
+        (Precision::Double, Arithmetic::Double, 304.0),
+        (Precision::Single, Arithmetic::Double, 152.0),
+        (Precision::Single, Arithmetic::Single, 152.0),
+    ];
+    for (precision, arithmetic, bytes) in cases {
+        let suffix = if arithmetic == Arithmetic::Single { " in f32 arithmetic" } else { "" };
+        let name = format!("{precision:?}{suffix}");
         // the fluid-only sweep, seconds (for the covered nodes' cost over it)
         let mut plain = 0.0;
         for (label, with_spheres) in [("fluid only", false), ("with spheres", true)] {
             let mut fluid = LbFluid::with_precision(grid.clone(), collision, precision);
+            fluid.set_arithmetic(arithmetic).expect("single storage, superposition, no body force");
             let mut t = LocalTransport;
             // every sphere moves (1e-3 dx per step along x), so every sphere is mapped again
             let mut list: Vec<LatticeSphere> = if with_spheres { spheres.to_vec() } else { Vec::new() };
@@ -387,7 +395,7 @@ fn lb_steps(
             let sweep_mlups = nodes / sweep / 1e6;
             let per_sphere = if list.is_empty() { 0.0 } else { 1e6 * t_map / steps as f64 / list.len() as f64 };
             println!(
-                "{precision:?} {label}: {mlups:.2} MLUPS per LB step ({} spheres, {} covered nodes = {:.1}%): map {:.1} ms ({per_sphere:.2} us per sphere), halo {:.1} ms, sweep {:.1} ms = {sweep_mlups:.2} MLUPS = {:.1}% of the {bytes} B limit at {:.1} GB/s, forces {:.1} ms",
+                "{name} {label}: {mlups:.2} MLUPS per LB step ({} spheres, {} covered nodes = {:.1}%): map {:.1} ms ({per_sphere:.2} us per sphere), halo {:.1} ms, sweep {:.1} ms = {sweep_mlups:.2} MLUPS = {:.1}% of the {bytes} B limit at {:.1} GB/s, forces {:.1} ms",
                 list.len(),
                 fluid.solids.covered_nodes(),
                 100.0 * fluid.solids.covered_nodes() as f64 / nodes,
@@ -399,7 +407,11 @@ fn lb_steps(
                 1e3 * t_sum / steps as f64
             );
             if with_spheres {
-                lb_step_with_spheres.push((precision, total / steps as f64, t_map / steps as f64));
+                lb_step_with_spheres.push((
+                    format!("{precision:?} storage{suffix}"),
+                    total / steps as f64,
+                    t_map / steps as f64,
+                ));
                 let covered = fluid.solids.covered_nodes() as f64;
                 println!(
                     "  covered nodes: {:.1} ns each over the fluid-only sweep ({} threads)",
@@ -477,20 +489,16 @@ fn lubrication_passes(spheres: &[LatticeSphere]) -> f64 {
 
 /// The paper's run projected from the LB steps with spheres, the tolerant mapping and the
 /// lubrication pass.
-fn projection(
-    lb_step_with_spheres: &[(Precision, f64, f64)],
-    map_with_tolerance: f64,
-    lubrication: f64,
-    threads: usize,
-) {
+fn projection(lb_step_with_spheres: &[(String, f64, f64)], map_with_tolerance: f64, lubrication: f64, threads: usize) {
     // the paper's run: 50 laps at Re = 0.1 are 8.4e5 LB steps; at nevery = 10, 8.4e6 DEM steps
     let (lb_steps, dem_steps) = (8.4e5, 8.4e6);
-    for &(precision, lb_step, map) in lb_step_with_spheres {
+    for (name, lb_step, map) in lb_step_with_spheres {
+        let (lb_step, map) = (*lb_step, *map);
         let hours = (lb_steps * lb_step + dem_steps * lubrication) / 3600.0;
         // the same with the mapping of `map_tolerance 0.05` (drifting spheres) for the exact one
         let tolerant = hours + lb_steps * (map_with_tolerance - map) / 3600.0;
         println!(
-            "projected 50-lap paper run, {precision:?} storage, {threads} thread(s), nevery 10: {:.1} h of LB + {:.1} h of lubrication (Verlet list, 1e-4 d per step) = {hours:.1} h; {tolerant:.1} h with map_tolerance 0.05 (LAMMPS's own DEM not included)",
+            "projected 50-lap paper run, {name}, {threads} thread(s), nevery 10: {:.1} h of LB + {:.1} h of lubrication (Verlet list, 1e-4 d per step) = {hours:.1} h; {tolerant:.1} h with map_tolerance 0.05 (LAMMPS's own DEM not included)",
             lb_steps * lb_step / 3600.0,
             dem_steps * lubrication / 3600.0
         );

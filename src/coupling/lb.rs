@@ -48,6 +48,7 @@ impl LbCoupling {
         let collision =
             Collision { tau: units.tau, body_force: [0.0; 3], solid: params.solid, weighting: params.weighting };
         let mut fluid = LbFluid::with_precision(grid, collision, params.precision);
+        fluid.set_arithmetic(params.arithmetic)?;
         fluid.solids.set_map_tolerance(params.map_tolerance);
         Ok(LbCoupling {
             fluid,

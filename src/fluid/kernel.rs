@@ -6,7 +6,7 @@
 use crate::disjoint::Disjoint;
 use crate::lattice::bgk::{bgk, lane_moments, squared};
 use crate::lattice::lanes::Lane;
-use crate::lattice::{Grid, Stored, C, MINUS_X, PLUS_X, Q, W};
+use crate::lattice::{Arithmetic, Grid, Precision, Stored, C, MINUS_X, PLUS_X, Q, W};
 use crate::psm::{psm_collide, Cover, CoverRows, RowLoads, SolidField, SolidOperator, Weighting, MAX_COVER};
 
 /// Nodes per chunk: a multiple of 16, so full chunks are whole cache lines in either precision.
@@ -119,14 +119,23 @@ pub struct RowKernel {
     /// Software prefetches of the source runs `PREFETCH_NODES` ahead: while the core computes a
     /// block, the hardware prefetchers alone do not keep the 19 streams' next lines in flight.
     pub prefetch: bool,
+    /// f32 or f64 arithmetic for single-precision populations (double-precision populations
+    /// are always swept in f64).
+    pub arithmetic: Arithmetic,
 }
 
 impl RowKernel {
     /// The best kernel for populations of `bytes` (one grid) on this CPU: streaming stores and
-    /// prefetches where the two grids are far larger than the caches.
+    /// prefetches where the two grids are far larger than the caches; f64 arithmetic.
     pub fn for_populations(bytes: usize) -> RowKernel {
         let large = 2 * bytes > STREAMING_BYTES;
-        RowKernel { isa: Isa::detect(), streaming: large, prefetch: large }
+        RowKernel { isa: Isa::detect(), streaming: large, prefetch: large, arithmetic: Arithmetic::Double }
+    }
+
+    /// Whether rows of populations stored as `T` are swept in f32.
+    #[inline(always)]
+    pub(super) fn in_f32<T: Stored>(&self) -> bool {
+        T::PRECISION == Precision::Single && self.arithmetic == Arithmetic::Single
     }
 }
 

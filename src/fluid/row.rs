@@ -29,7 +29,7 @@ use super::row_psm::{covered_nodes, first_spheres, prefetch_solids, CoveredBits}
 use crate::lattice::bgk::{bgk, lane_moments};
 use crate::lattice::lanes::Lane;
 #[cfg(target_arch = "x86_64")]
-use crate::lattice::lanes::{V2, V4, V8};
+use crate::lattice::lanes::{S16, S4, S8, V2, V4, V8};
 use crate::lattice::{Stored, ZBoundary, C, MINUS_X, OPPOSITE, PLUS_X, Q, W};
 use crate::memory::{fence, prefetch};
 use crate::psm::{cross, superposition_terms, RowCovers, SolidOperator};
@@ -37,32 +37,52 @@ use crate::psm::{cross, superposition_terms, RowCovers, SolidOperator};
 impl RowKernel {
     /// Stream and collide row (y, z); returns whether every node is sound.
     pub(super) fn run<T: Stored>(self, sweep: &Sweep<T>, y: usize, z: usize, s: &mut RowScratch) -> bool {
-        match self.isa {
+        match (self.isa, self.in_f32::<T>()) {
             // SAFETY: x86_64 has SSE2.
             #[cfg(target_arch = "x86_64")]
-            Isa::Baseline => unsafe { row::<T, V2>(sweep, y, z, s, self) },
+            (Isa::Baseline, false) => unsafe { row::<T, V2>(sweep, y, z, s, self) },
+            #[cfg(target_arch = "x86_64")]
+            (Isa::Baseline, true) => unsafe { row::<T, S4>(sweep, y, z, s, self) },
             // SAFETY: `Isa::detect` found the instruction set on this CPU.
             #[cfg(target_arch = "x86_64")]
-            Isa::Avx2 => unsafe { row_avx2(sweep, y, z, s, self) },
+            (Isa::Avx2, false) => unsafe { row_avx2::<T, V4>(sweep, y, z, s, self) },
             #[cfg(target_arch = "x86_64")]
-            Isa::Avx512 => unsafe { row_avx512(sweep, y, z, s, self) },
+            (Isa::Avx2, true) => unsafe { row_avx2::<T, S8>(sweep, y, z, s, self) },
+            #[cfg(target_arch = "x86_64")]
+            (Isa::Avx512, false) => unsafe { row_avx512::<T, V8>(sweep, y, z, s, self) },
+            #[cfg(target_arch = "x86_64")]
+            (Isa::Avx512, true) => unsafe { row_avx512::<T, S16>(sweep, y, z, s, self) },
+            // SAFETY: f64 and f32 need no instruction set.
             #[cfg(not(target_arch = "x86_64"))]
-            // SAFETY: f64 needs no instruction set.
-            _ => unsafe { row::<T, f64>(sweep, y, z, s, self) },
+            (_, false) => unsafe { row::<T, f64>(sweep, y, z, s, self) },
+            #[cfg(not(target_arch = "x86_64"))]
+            (_, true) => unsafe { row::<T, f32>(sweep, y, z, s, self) },
         }
     }
 }
 
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2,fma")]
-unsafe fn row_avx2<T: Stored>(sweep: &Sweep<T>, y: usize, z: usize, s: &mut RowScratch, kernel: RowKernel) -> bool {
-    row::<T, V4>(sweep, y, z, s, kernel)
+unsafe fn row_avx2<T: Stored, V: Lane>(
+    sweep: &Sweep<T>,
+    y: usize,
+    z: usize,
+    s: &mut RowScratch,
+    kernel: RowKernel,
+) -> bool {
+    row::<T, V>(sweep, y, z, s, kernel)
 }
 
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx512f,avx512dq,avx512vl,avx2,fma")]
-unsafe fn row_avx512<T: Stored>(sweep: &Sweep<T>, y: usize, z: usize, s: &mut RowScratch, kernel: RowKernel) -> bool {
-    row::<T, V8>(sweep, y, z, s, kernel)
+unsafe fn row_avx512<T: Stored, V: Lane>(
+    sweep: &Sweep<T>,
+    y: usize,
+    z: usize,
+    s: &mut RowScratch,
+    kernel: RowKernel,
+) -> bool {
+    row::<T, V>(sweep, y, z, s, kernel)
 }
 
 /// Where direction i of a row streams in from.
@@ -248,12 +268,12 @@ unsafe fn chunk<T: Stored, V: Lane, const WALLS: bool, const PREFETCH: bool>(
             unsafe { block::<T, V, WALLS, PREFETCH>(data, sources, place, (s, out), constants, block_pass!(at, V::N)) };
         x = at + V::N;
     }
-    // rows shorter than a block: node by node
+    // rows shorter than a block: node by node, in the blocks' arithmetic
     for x in x..len {
-        // SAFETY: f64 needs no instruction set; node x is in the row.
+        // SAFETY: f64 and f32 need no instruction set; node x is in the row.
         let place = (x0 + x, x, (false, false));
         sound &= unsafe {
-            block::<T, f64, WALLS, false>(data, sources, place, (s, BlockOut::Scratch), constants, block_pass!(x, 1))
+            block::<T, V::One, WALLS, false>(data, sources, place, (s, BlockOut::Scratch), constants, block_pass!(x, 1))
         };
     }
     let covered_sound = !(pass.first_sphere || pass.f)

@@ -5,10 +5,10 @@ use crate::error::Result;
 
 use super::{stream_collide, Collision, Unstable};
 use crate::decomposition::{exchange_halo, Transport};
-use crate::lattice::{Grid, Populations, Precision};
+use crate::lattice::{Arithmetic, Grid, Populations, Precision};
 use crate::psm::{
     map_clipped_spheres, map_spheres, momentum_exchange, LatticeSphere, MomentumExchange, NodeClip, SolidField,
-    SphereMomentum,
+    SolidOperator, SphereMomentum,
 };
 use crate::timing::timed;
 
@@ -26,6 +26,8 @@ pub struct LbFluid {
     /// Seconds in the halo exchange and in the sweep, accumulated over steps.
     pub halo_seconds: f64,
     pub sweep_seconds: f64,
+    /// The sweep's arithmetic (`set_arithmetic`).
+    arithmetic: Arithmetic,
 }
 
 impl LbFluid {
@@ -50,7 +52,34 @@ impl LbFluid {
             steps: 0,
             halo_seconds: 0.0,
             sweep_seconds: 0.0,
+            arithmetic: Arithmetic::Double,
         }
+    }
+
+    /// Sweep in `arithmetic` from the next step on. f32 arithmetic needs single-precision
+    /// populations and a sweep the row kernel takes whole: the superposition solid operator (the
+    /// others collide each covered node on its own, in f64) and no body force.
+    pub fn set_arithmetic(&mut self, arithmetic: Arithmetic) -> Result<()> {
+        if arithmetic == Arithmetic::Single {
+            if self.f.precision() != Precision::Single {
+                return Err(crate::fix_error!("arithmetic single needs precision single"));
+            }
+            if self.collision.solid != SolidOperator::Superposition {
+                return Err(crate::fix_error!("arithmetic single needs solid superposition"));
+            }
+            if self.collision.body_force != [0.0; 3] {
+                return Err(crate::fix_error!(
+                    "arithmetic single has no body force (the sweep then goes node by node)"
+                ));
+            }
+        }
+        self.arithmetic = arithmetic;
+        Ok(())
+    }
+
+    /// The sweep's arithmetic.
+    pub fn arithmetic(&self) -> Arithmetic {
+        self.arithmetic
     }
 
     /// Map spheres onto the lattice for the next step.
@@ -87,7 +116,8 @@ impl LbFluid {
     pub fn step(&mut self, transport: &mut dyn Transport) -> Result<Option<Unstable>> {
         timed(&mut self.halo_seconds, || exchange_halo(&self.grid, &mut self.f, transport))?;
         let unstable = timed(&mut self.sweep_seconds, || {
-            stream_collide(&self.grid, &self.collision, &self.f, &mut self.scratch, &self.solids, &mut self.exchange)
+            let src = (&self.f, self.arithmetic);
+            stream_collide(&self.grid, &self.collision, src, &mut self.scratch, &self.solids, &mut self.exchange)
         });
         std::mem::swap(&mut self.f, &mut self.scratch);
         self.steps += 1;

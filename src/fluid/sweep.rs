@@ -5,7 +5,7 @@
 use super::kernel::{node_velocity, Collision, ExchangeOut, RowKernel, RowScratch, Sweep, Unstable, MAX_LATTICE_MACH};
 use crate::disjoint::Disjoint;
 use crate::lattice::lanes::Lane;
-use crate::lattice::{Grid, Populations, Storage, Stored, ZBoundary};
+use crate::lattice::{Arithmetic, Grid, Populations, Storage, Stored, ZBoundary};
 use crate::lattice::{C, CS2, MINUS_X, OPPOSITE, PLUS_X, Q, W};
 use crate::psm::{CoverRows, MomentumExchange, RowLoads, SolidField};
 
@@ -127,13 +127,13 @@ impl<T: Stored> Sweep<'_, T> {
 pub fn stream_collide(
     grid: &Grid,
     collision: &Collision,
-    src: &Populations,
+    (src, arithmetic): (&Populations, Arithmetic),
     dst: &mut Populations,
     solids: &SolidField,
     exchange: &mut MomentumExchange,
 ) -> Option<Unstable> {
     let by_rows = collision.body_force == [0.0; 3];
-    let kernel = by_rows.then(|| RowKernel::for_populations(src.bytes()));
+    let kernel = by_rows.then(|| RowKernel { arithmetic, ..RowKernel::for_populations(src.bytes()) });
     stream_collide_with(kernel, grid, collision, src, dst, solids, exchange)
 }
 

@@ -33,9 +33,8 @@ pub(crate) fn lane_moments<V: Lane>(v: impl Fn(usize) -> V, deviations: bool) ->
     // SAFETY: a value of V exists, so the CPU has its instruction set.
     let one = unsafe { V::splat(1.0) };
     // the pair (i, i + 1) = (c, -c): the sum and the difference of its values
-    let s = |i: usize| v(i) + v(i + 1);
     let d = |i: usize| v(i) - v(i + 1);
-    let sum = (((v(0) + s(1)) + (s(3) + s(5))) + ((s(7) + s(9)) + (s(11) + s(13)))) + (s(15) + s(17));
+    let sum = pair_sum(&v);
     let rho = if deviations { one + sum } else { sum };
     // c_7 = (1, 1, 0), c_9 = (1, -1, 0), c_11 = (1, 0, 1), c_13 = (1, 0, -1), c_15 = (0, 1, 1),
     // c_17 = (0, 1, -1)
@@ -46,6 +45,19 @@ pub(crate) fn lane_moments<V: Lane>(v: impl Fn(usize) -> V, deviations: bool) ->
     let r = one / rho;
     let u = [jx * r, jy * r, jz * r];
     (rho, u, squared(u))
+}
+
+/// The sum of a lane's 19 values by the pairs (c, -c), a shallow tree (`lane_moments`'s).
+#[inline(always)]
+fn pair_sum<V: Lane>(v: &impl Fn(usize) -> V) -> V {
+    let s = |i: usize| v(i) + v(i + 1);
+    (((v(0) + s(1)) + (s(3) + s(5))) + ((s(7) + s(9)) + (s(11) + s(13)))) + (s(15) + s(17))
+}
+
+/// rho - 1 = sum_i d_i of a lane's deviations, as `lane_moments` sums them.
+#[inline(always)]
+fn deviation_sum<V: Lane>(d: &[V; Q]) -> V {
+    pair_sum(&|i: usize| d[i])
 }
 
 /// `u.u` with fused multiply-adds, as `lane_moments` computes it.
@@ -73,7 +85,14 @@ pub(crate) fn bgk<V: Lane>(f: &[V; Q], rho: V, u: [V; 3], u2: V, omega: f64, dev
     // the part of omega f^eq even in c with (c.u)^2 = cu2 for weight k: omega w rho
     // (1 - 3/2 u^2 + 9/2 cu2) for f_i; for d_i, omega w (rho - 1) + omega w rho (9/2 cu2 - 3/2 u^2)
     let (even, owd) = if deviations {
-        let owd = [owr[0] - c!(omega * W[0]), owr[1] - c!(omega * W[1]), owr[2] - c!(omega * W[7])];
+        let owd = if V::F32 {
+            // rho - 1 from the deviations themselves: f32's rho = 1 + sum d_i rounds away the
+            // sum's low digits (2^-24 of 1), which omega w rho - omega w would then be left with
+            let drho = deviation_sum(f);
+            [c!(omega * W[0]) * drho, c!(omega * W[1]) * drho, c!(omega * W[7]) * drho]
+        } else {
+            [owr[0] - c!(omega * W[0]), owr[1] - c!(omega * W[1]), owr[2] - c!(omega * W[7])]
+        };
         (c!(-1.5) * u2, owd)
     } else {
         (c!(-1.5).mul_add(u2, c!(1.0)), [c!(0.0); 3])

@@ -1,9 +1,11 @@
-//! Arithmetic over lanes of nodes for the row kernel and the PSM terms: `f64` for one node, and
-//! on x86_64 the vector types of 2 (SSE2), 4 (AVX2 with FMA) and 8 (AVX-512) nodes. The BGK
-//! expressions are written once over `Lane` (`lattice::bgk`), so every width computes the same
-//! IEEE operations in the same order (fused multiply-adds included: one rounding at every
-//! width, lane by lane where SSE2 has none) and gives bitwise the node-by-node results; so do
-//! the PSM superposition terms (`psm::superposition_terms`).
+//! Arithmetic over lanes of nodes for the row kernel and the PSM terms: in f64, `f64` for one
+//! node and on x86_64 the vector types of 2 (SSE2), 4 (AVX2 with FMA) and 8 (AVX-512) nodes; in
+//! f32 (`Arithmetic::Single`, single-precision populations only), `f32` and the types of 4, 8
+//! and 16 nodes. The BGK expressions are written once over `Lane` (`lattice::bgk`), so every
+//! width of one arithmetic computes the same IEEE operations in the same order (fused
+//! multiply-adds included: one rounding at every width, lane by lane where SSE2 has none) and
+//! gives bitwise the results of its one-node lane (`Lane::One`), in f64 the node-by-node
+//! sweep's; so do the PSM superposition terms (`psm::superposition_terms`).
 //!
 //! A vector value can only be made by an `unsafe` constructor (`splat`, `load`), whose caller
 //! promises that the CPU has the instruction set; the arithmetic on a value that exists is then
@@ -19,6 +21,10 @@ pub(crate) trait Lane:
 {
     /// Nodes per value.
     const N: usize;
+    /// Whether the lanes compute in f32 (`Arithmetic::Single`) rather than f64.
+    const F32: bool;
+    /// One node in the same arithmetic: the row kernel's nodes past a row's last whole block.
+    type One: Lane;
     /// Every lane `v`.
     ///
     /// # Safety
@@ -74,6 +80,8 @@ pub(crate) trait Lane:
 
 impl Lane for f64 {
     const N: usize = 1;
+    const F32: bool = false;
+    type One = f64;
     #[inline(always)]
     unsafe fn splat(v: f64) -> f64 {
         v
@@ -100,6 +108,37 @@ impl Lane for f64 {
     }
 }
 
+/// One node in f32 arithmetic (`Arithmetic::Single`): the f32 widths' node-by-node lane.
+impl Lane for f32 {
+    const N: usize = 1;
+    const F32: bool = true;
+    type One = f32;
+    #[inline(always)]
+    unsafe fn splat(v: f64) -> f32 {
+        v as f32
+    }
+    #[inline(always)]
+    unsafe fn load<T: Stored>(src: *const T) -> f32 {
+        (*src).raw() as f32
+    }
+    #[inline(always)]
+    fn mul_add(self, b: f32, c: f32) -> f32 {
+        f32::mul_add(self, b, c)
+    }
+    #[inline(always)]
+    fn store(self, dst: &mut [f64]) {
+        dst[0] = self as f64;
+    }
+    #[inline(always)]
+    unsafe fn stream<T: Stored>(self, dst: *mut T) {
+        *dst = T::from_raw(self as f64);
+    }
+    #[inline(always)]
+    fn sound(rho: f32, u2: f32, max_u2: f64) -> bool {
+        rho > 0.0 && u2 <= max_u2 as f32
+    }
+}
+
 /// Stored values as f64 or f32 (the two `Stored` types; `T::PRECISION` tells which).
 #[inline(always)]
 fn stored_ptr<T: Stored, U>(src: *const T) -> *const U {
@@ -108,7 +147,7 @@ fn stored_ptr<T: Stored, U>(src: *const T) -> *const U {
 }
 
 #[cfg(target_arch = "x86_64")]
-pub(crate) use x86::{V2, V4, V8};
+pub(crate) use x86::{S16, S4, S8, V2, V4, V8};
 
 #[cfg(target_arch = "x86_64")]
 mod x86 {
@@ -179,6 +218,8 @@ mod x86 {
 
     impl Lane for V2 {
         const N: usize = 2;
+        const F32: bool = false;
+        type One = f64;
         #[inline(always)]
         unsafe fn splat(v: f64) -> V2 {
             V2(_mm_set1_pd(v))
@@ -233,6 +274,8 @@ mod x86 {
 
     impl Lane for V4 {
         const N: usize = 4;
+        const F32: bool = false;
+        type One = f64;
         #[inline(always)]
         unsafe fn splat(v: f64) -> V4 {
             V4(_mm256_set1_pd(v))
@@ -280,6 +323,8 @@ mod x86 {
 
     impl Lane for V8 {
         const N: usize = 8;
+        const F32: bool = false;
+        type One = f64;
         #[inline(always)]
         unsafe fn splat(v: f64) -> V8 {
             V8(_mm512_set1_pd(v))
@@ -339,6 +384,217 @@ mod x86 {
                 let positive = _mm512_cmp_pd_mask::<_CMP_GT_OQ>(rho.0, _mm512_setzero_pd());
                 let slow = _mm512_cmp_pd_mask::<_CMP_LE_OQ>(u2.0, _mm512_set1_pd(max_u2));
                 positive & slow == 0xff
+            }
+        }
+    }
+
+    /// 4 nodes in f32 arithmetic, SSE2 (no fused multiply-add: lane by lane, as `V2`).
+    #[derive(Clone, Copy)]
+    pub struct S4(__m128);
+    ops!(S4, _mm_add_ps, _mm_sub_ps, _mm_mul_ps, _mm_div_ps, _mm_set1_ps);
+
+    impl S4 {
+        /// The four lanes, low first.
+        #[inline(always)]
+        fn lanes(self) -> [f32; 4] {
+            let mut out = [0.0; 4];
+            // SAFETY: four values in bounds; a value exists only where the CPU has SSE2.
+            unsafe { _mm_storeu_ps(out.as_mut_ptr(), self.0) };
+            out
+        }
+    }
+
+    impl Lane for S4 {
+        const N: usize = 4;
+        const F32: bool = true;
+        type One = f32;
+        #[inline(always)]
+        unsafe fn splat(v: f64) -> S4 {
+            S4(_mm_set1_ps(v as f32))
+        }
+        #[inline(always)]
+        unsafe fn load<T: Stored>(src: *const T) -> S4 {
+            match T::PRECISION {
+                Precision::Single => S4(_mm_loadu_ps(stored_ptr::<T, f32>(src))),
+                Precision::Double => {
+                    let p = stored_ptr::<T, f64>(src);
+                    S4(_mm_movelh_ps(_mm_cvtpd_ps(_mm_loadu_pd(p)), _mm_cvtpd_ps(_mm_loadu_pd(p.add(2)))))
+                }
+            }
+        }
+        #[inline(always)]
+        fn mul_add(self, b: S4, c: S4) -> S4 {
+            let (a, b, c) = (self.lanes(), b.lanes(), c.lanes());
+            let r: [f32; 4] = std::array::from_fn(|k| a[k].mul_add(b[k], c[k]));
+            // SAFETY: a value exists only where the CPU has SSE2.
+            S4(unsafe { _mm_loadu_ps(r.as_ptr()) })
+        }
+        #[inline(always)]
+        fn store(self, dst: &mut [f64]) {
+            assert!(dst.len() >= 4);
+            // SAFETY: four values in bounds; a value exists only where the CPU has SSE2.
+            unsafe {
+                _mm_storeu_pd(dst.as_mut_ptr(), _mm_cvtps_pd(self.0));
+                _mm_storeu_pd(dst.as_mut_ptr().add(2), _mm_cvtps_pd(_mm_movehl_ps(self.0, self.0)));
+            }
+        }
+        #[inline(always)]
+        unsafe fn stream<T: Stored>(self, dst: *mut T) {
+            match T::PRECISION {
+                Precision::Single => _mm_stream_ps(dst as *mut f32, self.0),
+                Precision::Double => {
+                    _mm_stream_pd(dst as *mut f64, _mm_cvtps_pd(self.0));
+                    _mm_stream_pd((dst as *mut f64).add(2), _mm_cvtps_pd(_mm_movehl_ps(self.0, self.0)));
+                }
+            }
+        }
+        #[inline(always)]
+        fn sound(rho: S4, u2: S4, max_u2: f64) -> bool {
+            // SAFETY: as `store`.
+            unsafe {
+                let ok =
+                    _mm_and_ps(_mm_cmpgt_ps(rho.0, _mm_setzero_ps()), _mm_cmple_ps(u2.0, _mm_set1_ps(max_u2 as f32)));
+                _mm_movemask_ps(ok) == 0b1111
+            }
+        }
+    }
+
+    /// 8 nodes in f32 arithmetic, AVX2 with FMA.
+    #[derive(Clone, Copy)]
+    pub struct S8(__m256);
+    ops!(S8, _mm256_add_ps, _mm256_sub_ps, _mm256_mul_ps, _mm256_div_ps, _mm256_set1_ps);
+
+    impl Lane for S8 {
+        const N: usize = 8;
+        const F32: bool = true;
+        type One = f32;
+        #[inline(always)]
+        unsafe fn splat(v: f64) -> S8 {
+            S8(_mm256_set1_ps(v as f32))
+        }
+        #[inline(always)]
+        unsafe fn load<T: Stored>(src: *const T) -> S8 {
+            match T::PRECISION {
+                Precision::Single => S8(_mm256_loadu_ps(stored_ptr::<T, f32>(src))),
+                Precision::Double => {
+                    let p = stored_ptr::<T, f64>(src);
+                    let (lo, hi) = (_mm256_cvtpd_ps(_mm256_loadu_pd(p)), _mm256_cvtpd_ps(_mm256_loadu_pd(p.add(4))));
+                    S8(_mm256_insertf128_ps::<1>(_mm256_castps128_ps256(lo), hi))
+                }
+            }
+        }
+        #[inline(always)]
+        fn mul_add(self, b: S8, c: S8) -> S8 {
+            // SAFETY: a value exists only where the CPU has AVX2 and FMA (`S8::splat`).
+            S8(unsafe { _mm256_fmadd_ps(self.0, b.0, c.0) })
+        }
+        #[inline(always)]
+        fn store(self, dst: &mut [f64]) {
+            assert!(dst.len() >= 8);
+            // SAFETY: eight values in bounds; a value exists only where the CPU has AVX2.
+            unsafe {
+                _mm256_storeu_pd(dst.as_mut_ptr(), _mm256_cvtps_pd(_mm256_castps256_ps128(self.0)));
+                _mm256_storeu_pd(dst.as_mut_ptr().add(4), _mm256_cvtps_pd(_mm256_extractf128_ps::<1>(self.0)));
+            }
+        }
+        #[inline(always)]
+        unsafe fn stream<T: Stored>(self, dst: *mut T) {
+            match T::PRECISION {
+                Precision::Single => _mm256_stream_ps(dst as *mut f32, self.0),
+                Precision::Double => {
+                    _mm256_stream_pd(dst as *mut f64, _mm256_cvtps_pd(_mm256_castps256_ps128(self.0)));
+                    _mm256_stream_pd((dst as *mut f64).add(4), _mm256_cvtps_pd(_mm256_extractf128_ps::<1>(self.0)));
+                }
+            }
+        }
+        #[inline(always)]
+        unsafe fn put<T: Stored>(self, dst: *mut T) {
+            match T::PRECISION {
+                Precision::Single => _mm256_store_ps(dst as *mut f32, self.0),
+                Precision::Double => {
+                    let mut lanes = [0.0; 8];
+                    self.store(&mut lanes);
+                    _mm256_store_pd(dst as *mut f64, _mm256_loadu_pd(lanes.as_ptr()));
+                    _mm256_store_pd((dst as *mut f64).add(4), _mm256_loadu_pd(lanes.as_ptr().add(4)));
+                }
+            }
+        }
+        #[inline(always)]
+        fn sound(rho: S8, u2: S8, max_u2: f64) -> bool {
+            // SAFETY: as `store`.
+            unsafe {
+                let positive = _mm256_cmp_ps::<_CMP_GT_OQ>(rho.0, _mm256_setzero_ps());
+                let slow = _mm256_cmp_ps::<_CMP_LE_OQ>(u2.0, _mm256_set1_ps(max_u2 as f32));
+                _mm256_movemask_ps(_mm256_and_ps(positive, slow)) == 0xff
+            }
+        }
+    }
+
+    /// 16 nodes in f32 arithmetic, AVX-512 (F and DQ).
+    #[derive(Clone, Copy)]
+    pub struct S16(__m512);
+    ops!(S16, _mm512_add_ps, _mm512_sub_ps, _mm512_mul_ps, _mm512_div_ps, _mm512_set1_ps);
+
+    impl Lane for S16 {
+        const N: usize = 16;
+        const F32: bool = true;
+        type One = f32;
+        #[inline(always)]
+        unsafe fn splat(v: f64) -> S16 {
+            S16(_mm512_set1_ps(v as f32))
+        }
+        #[inline(always)]
+        unsafe fn load<T: Stored>(src: *const T) -> S16 {
+            match T::PRECISION {
+                Precision::Single => S16(_mm512_loadu_ps(stored_ptr::<T, f32>(src))),
+                Precision::Double => {
+                    let p = stored_ptr::<T, f64>(src);
+                    let (lo, hi) = (_mm512_cvtpd_ps(_mm512_loadu_pd(p)), _mm512_cvtpd_ps(_mm512_loadu_pd(p.add(8))));
+                    S16(_mm512_insertf32x8::<1>(_mm512_castps256_ps512(lo), hi))
+                }
+            }
+        }
+        #[inline(always)]
+        fn mul_add(self, b: S16, c: S16) -> S16 {
+            // SAFETY: a value exists only where the CPU has AVX-512.
+            S16(unsafe { _mm512_fmadd_ps(self.0, b.0, c.0) })
+        }
+        #[inline(always)]
+        fn store(self, dst: &mut [f64]) {
+            assert!(dst.len() >= 16);
+            // SAFETY: sixteen values in bounds; a value exists only where the CPU has AVX-512.
+            unsafe {
+                _mm512_storeu_pd(dst.as_mut_ptr(), _mm512_cvtps_pd(_mm512_castps512_ps256(self.0)));
+                _mm512_storeu_pd(dst.as_mut_ptr().add(8), _mm512_cvtps_pd(_mm512_extractf32x8_ps::<1>(self.0)));
+            }
+        }
+        #[inline(always)]
+        unsafe fn stream<T: Stored>(self, dst: *mut T) {
+            match T::PRECISION {
+                Precision::Single => _mm512_stream_ps(dst as *mut f32, self.0),
+                Precision::Double => {
+                    _mm512_stream_pd(dst as *mut f64, _mm512_cvtps_pd(_mm512_castps512_ps256(self.0)));
+                    _mm512_stream_pd((dst as *mut f64).add(8), _mm512_cvtps_pd(_mm512_extractf32x8_ps::<1>(self.0)));
+                }
+            }
+        }
+        #[inline(always)]
+        unsafe fn put<T: Stored>(self, dst: *mut T) {
+            match T::PRECISION {
+                Precision::Single => _mm512_store_ps(dst as *mut f32, self.0),
+                Precision::Double => {
+                    _mm512_store_pd(dst as *mut f64, _mm512_cvtps_pd(_mm512_castps512_ps256(self.0)));
+                    _mm512_store_pd((dst as *mut f64).add(8), _mm512_cvtps_pd(_mm512_extractf32x8_ps::<1>(self.0)));
+                }
+            }
+        }
+        #[inline(always)]
+        fn sound(rho: S16, u2: S16, max_u2: f64) -> bool {
+            // SAFETY: as `store`.
+            unsafe {
+                let positive = _mm512_cmp_ps_mask::<_CMP_GT_OQ>(rho.0, _mm512_setzero_ps());
+                let slow = _mm512_cmp_ps_mask::<_CMP_LE_OQ>(u2.0, _mm512_set1_ps(max_u2 as f32));
+                positive & slow == 0xffff
             }
         }
     }

@@ -9,4 +9,4 @@ mod populations;
 
 pub use d3q19::{equilibrium, moments, C, CS2, MINUS_X, OPPOSITE, PLUS_X, Q, W};
 pub use grid::{Grid, ZBoundary};
-pub use populations::{Populations, Precision, Storage, Stored};
+pub use populations::{Arithmetic, Populations, Precision, Storage, Stored};

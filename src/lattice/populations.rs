@@ -5,8 +5,9 @@
 //!
 //! Storage is double precision, or single precision of `f_i - w_i` (`Precision::Single`): the
 //! deviation from the rest equilibrium keeps its relative precision where f_i itself would lose
-//! three digits to the weight. Every computation is in double either way; only the stored
-//! values are rounded. The sweep computes with the stored values as they are, widened
+//! three digits to the weight. Every computation is in double either way (only the stored
+//! values are rounded), unless the sweep of single-precision populations is told to compute in
+//! f32 (`Arithmetic::Single`). The sweep computes with the stored values as they are, widened
 //! (`Stored::raw`, `Stored::DEVIATIONS`): f_i in double, f_i - w_i in single, so that single
 //! precision adds and subtracts no weight per value (`lattice::bgk`).
 
@@ -19,6 +20,19 @@ pub enum Precision {
     #[default]
     Double,
     /// f_i - w_i as f32: 152 B per node update.
+    Single,
+}
+
+/// The arithmetic of the row kernel's sweep of single-precision populations (keyword
+/// `arithmetic`).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum Arithmetic {
+    /// In f64: the stored values widened, every operation in double (also for single storage).
+    #[default]
+    Double,
+    /// In f32, twice the nodes per vector (single storage only; `lattice::lanes`): the stored
+    /// deviations f_i - w_i as they are, and the density's deviation rho - 1 kept apart from
+    /// rho, so that f32's rounding near 1 never takes the small deviations' digits.
     Single,
 }
 

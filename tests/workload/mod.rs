@@ -45,6 +45,29 @@ pub fn random_monolayer(nx: usize, ny: usize, r: f64, phi: f64, seed: u64) -> Ve
     out
 }
 
+/// A gel-like monolayer: chains of touching spheres of radius `r` along x (centres 2 r apart,
+/// so each sphere has two contacts and shares the nodes around them with its neighbours), the
+/// chains 4 r apart in y (area fraction pi / 8 = 0.39), each chain at a random sub-lattice
+/// offset in x and y, at z = r above the wall, spinning as `random_monolayer`'s. For `nx` and
+/// `ny` multiples of 2 r and 4 r (periodic).
+pub fn touching_chains(nx: usize, ny: usize, r: f64, seed: u64) -> Vec<LatticeSphere> {
+    let mut rand = XorShift::new(seed);
+    let (per_chain, chains) = ((nx as f64 / (2.0 * r)) as usize, (ny as f64 / (4.0 * r)) as usize);
+    let mut out = Vec::with_capacity(per_chain * chains);
+    for c in 0..chains {
+        let (x0, y) = (rand.next_f64(), (c as f64 + 0.5) * 4.0 * r + rand.next_f64());
+        for k in 0..per_chain {
+            out.push(LatticeSphere {
+                centre: [x0 + k as f64 * 2.0 * r, y, r],
+                radius: r,
+                velocity: [0.0; 3],
+                omega: [0.0, 0.0, -3.75e-4],
+            });
+        }
+    }
+    out
+}
+
 /// A sphere of d = 4 dx between walls (24 x 24 x 12 nodes, tau = 0.68) translating along x at
 /// `speed` dx per step and turning about z at 1e-3 rad per step, mapped with `tolerance`: its
 /// drag F_x and torque T_z averaged over the second half of `steps`, and the fraction of those

@@ -12,6 +12,8 @@
 #                                                   BEST=both (single precision layouts)
 #                                                   DOUBLE=1 (0: the single-precision cases only)
 #                                                   NEVERY=10 (DEM steps per LB update)
+#                                                   ARITHMETIC=double (single: the single-precision
+#                                                   cases swept in f32, keyword arithmetic)
 #
 # Not a test: run it on a quiet machine. docs/RESULTS.md ("Speed") records its numbers.
 set -euo pipefail
@@ -22,19 +24,22 @@ L=${L:-120}   # box side in d (the paper: 120)
 N=${N:-$(nproc)}
 MAPTOL=${MAPTOL:-0}
 NEVERY=${NEVERY:-10}
+ARITHMETIC=${ARITHMETIC:-double}
 mkdir -p "$out"
 # laps such that $LB LB updates fill the run: 16755 LB updates per lap at Re = 0.1, whatever nevery
 laps=$(/usr/bin/python3 -c "print(f'{$LB * 10 / 167552:.8f}')")
 run_case() { # name ranks threads precision
   local name=$1 np=$2 threads=$3 precision=$4 dir="$out/$1"
+  local arithmetic=double
+  [ "$precision" = single ] && arithmetic=$ARITHMETIC
   mkdir -p "$dir"
-  echo "== $name: $np rank(s) x $threads thread(s), precision $precision, map_tolerance $MAPTOL, $LB LB updates of $NEVERY DEM steps"
+  echo "== $name: $np rank(s) x $threads thread(s), precision $precision, arithmetic $arithmetic, map_tolerance $MAPTOL, $LB LB updates of $NEVERY DEM steps"
   # the host's bandwidth of the moment, on both cores (the sweep's share of it decides the rate)
   RAYON_NUM_THREADS=$N target/release/lb_bench --bandwidth
   RAYON_NUM_THREADS=$threads mpirun -np "$np" --bind-to none --oversubscribe target/release/lmp_spinner \
     -in lammps-inputs/spinner_gel.in -log none -screen none \
     -var outdir "$dir" -var L "$L" -var Re 0.1 -var laps "$laps" -var precision "$precision" \
-    -var map_tolerance "$MAPTOL" -var nevery "$NEVERY" -var thermo_laps 1 -var dump_laps 1
+    -var map_tolerance "$MAPTOL" -var arithmetic "$arithmetic" -var nevery "$NEVERY" -var thermo_laps 1 -var dump_laps 1
   # the fix's table and LAMMPS's breakdown of the timed (last) run
   /usr/bin/python3 - "$dir/log.lammps" <<'PY'
 import sys

@@ -4,7 +4,7 @@
 # 12 nodes, 7334 spinners at phi 0.4, Re 0.1) with the LB every DEM step (nevery 1) and lubrication
 # off (the peer's lubrication does not build on this LAMMPS), from one push-off start, on NP ranks x
 # 1 thread each: the peer (spinner_gel_peer.in); lbspinner in double with the exact mapping (the
-# defaults); lbspinner in single with map_tolerance 0.05. Prints each one's ms per LB step (LAMMPS's
+# defaults); lbspinner in single with map_tolerance 0.05, in f64 and in f32 arithmetic. Prints each one's ms per LB step (LAMMPS's
 # loop time less its output, over the STEPS steps; every step is an LB step) and lbspinner's
 # speed-up over the peer. Keeps the logs in OUT/<case>/log.lammps.
 #
@@ -47,12 +47,12 @@ out = float(re.findall(r"^Output\s*\|\s*[0-9.eE+-]+\s*\|\s*([0-9.eE+-]+)", log, 
 print(f"{1e3 * (loop - out) / steps:.1f}")
 PY
 }
-lbspinner() { # NAME PRECISION MAP_TOLERANCE
-  echo "== lbspinner, $lb_ranks rank(s) x $LB_THREADS thread(s), precision $2, map_tolerance $3, $STEPS LB steps"
+lbspinner() { # NAME PRECISION MAP_TOLERANCE ARITHMETIC
+  echo "== lbspinner, $lb_ranks rank(s) x $LB_THREADS thread(s), precision $2, arithmetic $4, map_tolerance $3, $STEPS LB steps"
   RAYON_NUM_THREADS=$NP target/release/lb_bench --bandwidth
   RAYON_NUM_THREADS=$LB_THREADS mpirun -np "$lb_ranks" --bind-to none target/release/lmp_spinner -in lammps-inputs/spinner_gel.in "${common[@]}" \
     -var laps "$laps" -var nevery 1 -var lubrication off -var restart_laps 0 -var precision "$2" \
-    -var map_tolerance "$3" -var start_file "$out/start/start.data" -var outdir "$out/$1"
+    -var map_tolerance "$3" -var arithmetic "$4" -var start_file "$out/start/start.data" -var outdir "$out/$1"
   grep -A8 "^fix lb/spinner timing" "$out/$1/log.lammps" | tail -n +2 | head -n 4
 }
 echo "== the peer (LAMMPS-LBM-PSM as released), $NP rank(s), $STEPS LB steps"
@@ -60,10 +60,11 @@ RAYON_NUM_THREADS=$NP target/release/lb_bench --bandwidth
 mpirun -np "$NP" --bind-to none "$PEER" -in lammps-inputs/peer/spinner_gel_peer.in "${common[@]}" \
   -var laps "$laps" -var nevery 1 -var held_loads released -var start_file "$out/start/start_peer.data" \
   -var outdir "$out/peer"
-lbspinner double_exact double 0
-lbspinner single_tolerance single 0.05
+lbspinner double_exact double 0 double
+lbspinner single_tolerance single 0.05 double
+lbspinner single_f32 single 0.05 single
 peer=$(per_step "$out/peer/log.lammps")
-for name in double_exact single_tolerance; do
+for name in double_exact single_tolerance single_f32; do
   ms=$(per_step "$out/$name/log.lammps")
   /usr/bin/python3 -c "print(f'side_by_side: {\"$name\":16s} {$ms:8.1f} ms per LB step, the peer {$peer:.1f}: {$peer / $ms:.1f}x')"
 done

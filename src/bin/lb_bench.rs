@@ -152,13 +152,18 @@ fn kernel_variants(grid: &Grid, collision: &Collision, steps: usize, meter: &mut
     use lbspinner::lattice::Populations;
     let nodes = grid.n_interior() as f64;
     let solids = lbspinner::psm::SolidField::empty(grid.n_nodes());
-    for (precision, bytes, traffic) in [(Precision::Double, 304.0, traffic[0]), (Precision::Single, 152.0, traffic[1])]
-    {
+    let cases = [
+        (Precision::Double, Arithmetic::Double, 304.0, traffic[0]),
+        (Precision::Single, Arithmetic::Double, 152.0, traffic[1]),
+        (Precision::Single, Arithmetic::Single, 152.0, traffic[1]),
+    ];
+    for (precision, arithmetic, bytes, traffic) in cases {
         // two fresh grids, as the solver's (a clone would not get huge pages)
         let (mut a, mut b) = (Populations::at_rest(grid, 1.0, precision), Populations::at_rest(grid, 1.0, precision));
+        let f32_note = if arithmetic == Arithmetic::Single { " in f32 arithmetic" } else { "" };
         for isa in Isa::available() {
             for (streaming, prefetch) in [(false, false), (true, false), (true, true)] {
-                let kernel = RowKernel { isa, streaming, prefetch, arithmetic: Arithmetic::Double };
+                let kernel = RowKernel { isa, streaming, prefetch, arithmetic };
                 let bw = meter.now();
                 let mut best = f64::INFINITY;
                 for _ in 0..steps {
@@ -169,7 +174,7 @@ fn kernel_variants(grid: &Grid, collision: &Collision, steps: usize, meter: &mut
                 }
                 let mlups = nodes / best / 1e6;
                 println!(
-                    "  sweep {precision:?} {isa:?}{}{}: {mlups:6.2} MLUPS, {:.1}% of the {bytes} B limit at {:.1} GB/s, {:.1}% of the traffic alone (best of {steps})",
+                    "  sweep {precision:?} {isa:?}{}{}{f32_note}: {mlups:6.2} MLUPS, {:.1}% of the {bytes} B limit at {:.1} GB/s, {:.1}% of the traffic alone (best of {steps})",
                     if streaming { " streaming" } else { "" },
                     if prefetch { " prefetch" } else { "" },
                     100.0 * mlups / (bw / bytes / 1e6),

@@ -88,15 +88,16 @@ pub struct FixParams {
     /// `model lb|drag gamma gamma_r`: hydrodynamic model. Default lb.
     pub model: Model,
     /// `precision double|single`: storage of the populations. Single stores f_i - w_i as f32
-    /// (half the memory traffic of the sweep; every computation stays in double unless `arithmetic single`); its effect
-    /// on alpha, drag, Poiseuille flow and mass drift is in docs/RESULTS.md. Default double.
+    /// (half the memory traffic of the sweep; every computation stays in double unless
+    /// `arithmetic single`); its effect on alpha, drag, Poiseuille flow and mass drift is in
+    /// docs/RESULTS.md. Default double.
     pub precision: Precision,
     /// `arithmetic double|single`: how the sweep computes single-precision populations. Double
     /// widens each stored value and computes in f64; single computes in f32, twice the nodes per
-    /// vector (the sweep of the paper's problem 10-30% faster), with the density's deviation
-    /// kept apart so that the small deviations keep their digits. Single needs `precision
-    /// single` and `solid superposition`; its effect on Couette flow, alpha, drag and mass
-    /// drift is in docs/RESULTS.md. Default double.
+    /// vector (the paper-size sweep 25-35% faster without spheres and 10-17% with them, measured
+    /// in one process), with the density's deviation kept apart so that the small deviations
+    /// keep their digits. Single needs `precision single` and `solid superposition`; its effect
+    /// on Couette flow, alpha, drag and mass drift is in docs/RESULTS.md. Default double.
     pub arithmetic: Arithmetic,
     /// `map_tolerance T`: how far a sphere may move (along each axis, in lattice spacings dx)
     /// from where its solid fractions were computed before they are computed again, 0 to 0.5.
@@ -550,7 +551,7 @@ mod tests {
             assert_eq!(given.unwrap(), parse(base).unwrap(), "keyword {} given its default {}", k.name, k.default);
             checked += 1;
         }
-        assert_eq!(checked, 9);
+        assert_eq!(checked, 10);
     }
 
     #[test]

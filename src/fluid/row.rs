@@ -4,11 +4,12 @@
 //! Each direction's streamed-in populations of a row are one contiguous run of the source: the
 //! row shifted by c_i; through a wall, the opposite direction's run of the row itself (half-way
 //! bounce-back); with periodic z, the row of the wrapped plane. The kernel takes a chunk's nodes
-//! in blocks of `V::N` (8 with AVX-512, 4 with AVX2, 2 with SSE2; `lattice::lanes`): a block
-//! loads its 19 runs into vector registers (converting single-precision storage to f64),
-//! computes density, velocity and the BGK relaxation (`lattice::bgk`, pair by pair of opposite
-//! directions), adds a covered node's first-sphere PSM term (blocks with a covered node only),
-//! and leaves the post-collision block in an L1-resident scratch. The chunk's further spheres
+//! in blocks of `V::N` (8 with AVX-512, 4 with AVX2, 2 with SSE2; in f32 arithmetic 16, 8 and 4:
+//! `lattice::lanes`): a block loads its 19 runs into vector registers (converting
+//! single-precision storage to f64, unless the sweep computes in f32), computes density,
+//! velocity and the BGK relaxation (`lattice::bgk`, pair by pair of opposite directions), adds
+//! a covered node's first-sphere PSM term (blocks with a covered node only), and leaves the
+//! post-collision block in an L1-resident scratch. The chunk's further spheres
 //! and momentum exchange follow (`row_psm.rs`), then its 19 runs are written out, with streaming
 //! (non-temporal) stores for whole cache lines when the populations are far larger than the
 //! caches. There, a chunk's blocks in whole lines that nothing after them changes stream
@@ -21,7 +22,8 @@
 //!
 //! The moments and the relaxation are `collide_node`'s own functions (`lattice::bgk`, written
 //! once over `Lane` for every width), and the PSM term is `psm_collide`'s; the IEEE results are
-//! the same, so the nodes come out bitwise as node by node.
+//! the same, so the nodes come out bitwise as node by node (in f32 arithmetic, as the one-node f32
+//! lane computes them).
 
 use super::kernel::{Isa, RowKernel, RowScratch, Sweep, CHUNK, PREFETCH_NODES};
 use super::leave_out::{left_out, part};

@@ -94,7 +94,7 @@ pub struct FixParams {
     pub precision: Precision,
     /// `arithmetic double|single`: how the sweep computes single-precision populations. Double
     /// widens each stored value and computes in f64; single computes in f32, twice the nodes per
-    /// vector (the paper-size sweep 25-35% faster without spheres and 10-17% with them, measured
+    /// vector (the paper-size sweep 17-35% faster without spheres and 8-17% with them, measured
     /// in one process), with the density's deviation kept apart so that the small deviations
     /// keep their digits. Single needs `precision single` and `solid superposition`; its effect
     /// on Couette flow, alpha, drag and mass drift is in docs/RESULTS.md. Default double.

@@ -318,6 +318,23 @@ fn held_loads_of(v: &[&str]) -> Result<HeldLoads> {
     }
 }
 
+/// Whether the sweep can compute in `arithmetic` with populations stored in `precision` and
+/// solid operator `solid`: f32 arithmetic needs single storage and the superposition operator
+/// (the fix refuses the rest at parsing, `LbFluid::set_arithmetic` for any fluid).
+pub fn arithmetic_fits(arithmetic: Arithmetic, precision: Precision, solid: SolidOperator) -> Result<()> {
+    if arithmetic == Arithmetic::Single {
+        if precision != Precision::Single {
+            return Err(fix_error!("arithmetic single needs precision single (f32 arithmetic of f32 storage)"));
+        }
+        if solid != SolidOperator::Superposition {
+            return Err(fix_error!(
+                "arithmetic single needs solid superposition (nebb collides each covered node in f64)"
+            ));
+        }
+    }
+    Ok(())
+}
+
 impl FixParams {
     /// Parse the fix's arguments after `fix ID group-ID lb/spinner`.
     pub fn parse<S: AsRef<str>>(args: &[S]) -> Result<FixParams> {
@@ -361,16 +378,7 @@ impl FixParams {
                 return Err(fix_error!("keyword {} applies to model lb only, not to model drag", spec.name));
             }
         }
-        if p.arithmetic == Arithmetic::Single {
-            if p.precision != Precision::Single {
-                return Err(fix_error!("arithmetic single needs precision single (f32 arithmetic of f32 storage)"));
-            }
-            if p.solid != SolidOperator::Superposition {
-                return Err(fix_error!(
-                    "arithmetic single needs solid superposition (nebb collides each covered node in f64)"
-                ));
-            }
-        }
+        arithmetic_fits(p.arithmetic, p.precision, p.solid)?;
         if let (Some([inner, outer]), Some([sliding, rotation])) = (p.lubrication, p.lubrication_tangential) {
             for (what, h) in [("sliding", sliding), ("rotation", rotation)] {
                 if h <= inner || h > outer {

@@ -144,7 +144,14 @@ unsafe fn stream_lines(from: *const u8, to: *mut u8, lines: usize) {
     }
 }
 
-/// The plain sweep (no spheres, no halo exchange) in each storage precision, with each
+/// The storage and arithmetic of the sweeps measured, with the bytes per node update.
+const CASES: [(Precision, Arithmetic, f64); 3] = [
+    (Precision::Double, Arithmetic::Double, 304.0),
+    (Precision::Single, Arithmetic::Double, 152.0),
+    (Precision::Single, Arithmetic::Single, 152.0),
+];
+
+/// The plain sweep (no spheres, no halo exchange) in each of `CASES`, with each
 /// instruction set this CPU has, with and without streaming stores: MLUPS and the fraction of
 /// the bandwidth limit at the precision's bytes per update (304 B double, 152 B single).
 fn kernel_variants(grid: &Grid, collision: &Collision, steps: usize, meter: &mut CopyMeter, traffic: [f64; 2]) {
@@ -152,12 +159,8 @@ fn kernel_variants(grid: &Grid, collision: &Collision, steps: usize, meter: &mut
     use lbspinner::lattice::Populations;
     let nodes = grid.n_interior() as f64;
     let solids = lbspinner::psm::SolidField::empty(grid.n_nodes());
-    let cases = [
-        (Precision::Double, Arithmetic::Double, 304.0, traffic[0]),
-        (Precision::Single, Arithmetic::Double, 152.0, traffic[1]),
-        (Precision::Single, Arithmetic::Single, 152.0, traffic[1]),
-    ];
-    for (precision, arithmetic, bytes, traffic) in cases {
+    for (precision, arithmetic, bytes) in CASES {
+        let traffic = traffic[(precision == Precision::Single) as usize];
         // two fresh grids, as the solver's (a clone would not get huge pages)
         let (mut a, mut b) = (Populations::at_rest(grid, 1.0, precision), Populations::at_rest(grid, 1.0, precision));
         let f32_note = if arithmetic == Arithmetic::Single { " in f32 arithmetic" } else { "" };
@@ -356,12 +359,7 @@ fn lb_steps(
     let nodes = grid.n_interior() as f64;
     let collision = *collision;
     let mut lb_step_with_spheres = Vec::new();
-    let cases = [
-        (Precision::Double, Arithmetic::Double, 304.0),
-        (Precision::Single, Arithmetic::Double, 152.0),
-        (Precision::Single, Arithmetic::Single, 152.0),
-    ];
-    for (precision, arithmetic, bytes) in cases {
+    for (precision, arithmetic, bytes) in CASES {
         let suffix = if arithmetic == Arithmetic::Single { " in f32 arithmetic" } else { "" };
         let name = format!("{precision:?}{suffix}");
         // the fluid-only sweep, seconds (for the covered nodes' cost over it)

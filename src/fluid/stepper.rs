@@ -6,9 +6,10 @@ use crate::error::Result;
 use super::{stream_collide, Collision, Unstable};
 use crate::decomposition::{exchange_halo, Transport};
 use crate::lattice::{Arithmetic, Grid, Populations, Precision};
+use crate::params::arithmetic_fits;
 use crate::psm::{
     map_clipped_spheres, map_spheres, momentum_exchange, LatticeSphere, MomentumExchange, NodeClip, SolidField,
-    SolidOperator, SphereMomentum,
+    SphereMomentum,
 };
 use crate::timing::timed;
 
@@ -60,18 +61,9 @@ impl LbFluid {
     /// populations and a sweep the row kernel takes whole: the superposition solid operator (the
     /// others collide each covered node on its own, in f64) and no body force.
     pub fn set_arithmetic(&mut self, arithmetic: Arithmetic) -> Result<()> {
-        if arithmetic == Arithmetic::Single {
-            if self.f.precision() != Precision::Single {
-                return Err(crate::fix_error!("arithmetic single needs precision single"));
-            }
-            if self.collision.solid != SolidOperator::Superposition {
-                return Err(crate::fix_error!("arithmetic single needs solid superposition"));
-            }
-            if self.collision.body_force != [0.0; 3] {
-                return Err(crate::fix_error!(
-                    "arithmetic single has no body force (the sweep then goes node by node)"
-                ));
-            }
+        arithmetic_fits(arithmetic, self.f.precision(), self.collision.solid)?;
+        if arithmetic == Arithmetic::Single && self.collision.body_force != [0.0; 3] {
+            return Err(crate::fix_error!("arithmetic single has no body force (the sweep then goes node by node)"));
         }
         self.arithmetic = arithmetic;
         Ok(())

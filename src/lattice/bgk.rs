@@ -87,7 +87,10 @@ pub(crate) fn bgk<V: Lane>(f: &[V; Q], rho: V, u: [V; 3], u2: V, omega: f64, dev
     let (even, owd) = if deviations {
         let owd = if V::F32 {
             // rho - 1 from the deviations themselves: f32's rho = 1 + sum d_i rounds away the
-            // sum's low digits (2^-24 of 1), which omega w rho - omega w would then be left with
+            // sum's low digits (2^-24 of 1), which omega w rho - omega w would then be left with.
+            // The same additions of the same values as `lane_moments`' sum: where both are inlined
+            // (the row kernel's blocks) the compiler computes them once (the AVX-512 f32 kernel
+            // has 350 vector additions, a build taking rho - 1 here instead 354; 2026-12-25)
             let drho = deviation_sum(f);
             [c!(omega * W[0]) * drho, c!(omega * W[1]) * drho, c!(omega * W[7]) * drho]
         } else {
